@@ -1,0 +1,11 @@
+"""Crash-safe session data: frame journal, CSV files, session.json, recovery."""
+
+from experiment.datalog.records import (
+    EVENT_COLUMNS,
+    FRAME_COLUMNS,
+    TRIAL_COLUMNS,
+    FrameRecord,
+    trial_columns,
+)
+
+__all__ = ["EVENT_COLUMNS", "FRAME_COLUMNS", "TRIAL_COLUMNS", "FrameRecord", "trial_columns"]

@@ -1,0 +1,1 @@
+"""The PsychoPy session runner: window, frame loop, centre gate, questions, events."""
