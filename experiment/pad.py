@@ -89,7 +89,8 @@ def load_corners(path: str | Path | None = None) -> Corners:
             if len(items) != 3:
                 ck.error(("emotions", name), f"expected 3 numbers (P, A, D), found {len(items)}")
                 continue
-            vals = [ck.number(x, ("emotions", name, i), low=-1, high=1) for i, x in enumerate(items)]
+            vals = [ck.number(x, ("emotions", name, i), low=-1, high=1)
+                    for i, x in enumerate(items)]
             if None in vals:
                 continue
             if not any(vals):

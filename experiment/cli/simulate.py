@@ -1,0 +1,46 @@
+"""``padlab simulate``: run the model offline and write frames.csv columns."""
+
+from __future__ import annotations
+
+import argparse
+
+from experiment.errors import UsageError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "simulate", help="run a profile on a scripted gesture, without a display",
+        description="Run the expressive model offline and write the frames.csv columns of "
+        "the data contract (trial = 1).")
+    p.add_argument("--profile", required=True, metavar="NAME|PATH")
+    p.add_argument("--gesture", required=True, metavar="SPEC",
+                   help="corner:<emotion>, center, sweep, or a CSV file with time,x,y,z")
+    p.add_argument("--duration", required=True, type=float, metavar="SECONDS")
+    p.add_argument("--rate", type=float, default=60.0, metavar="HZ", help="frame rate (60)")
+    p.add_argument("--out", required=True, metavar="FILE.csv")
+    p.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from experiment.gestures import parse_gesture
+    from experiment.model import ExpressiveModel
+    from experiment.offline import simulate, write_frames_csv
+    from experiment.profiles import load_profile
+
+    if not args.duration > 0:
+        raise UsageError(f"--duration must be positive, got {args.duration:g}")
+    if not 1 <= args.rate <= 1000:
+        raise UsageError(f"--rate must be between 1 and 1000 Hz, got {args.rate:g}")
+    out = Path(args.out)
+    if out.exists() and not args.force:
+        raise UsageError(f"{out} exists; choose another --out or add --force to overwrite it")
+    profile = load_profile(args.profile)
+    gesture = parse_gesture(args.gesture, args.duration)
+    rows = simulate(ExpressiveModel(profile), gesture, args.duration, args.rate)
+    write_frames_csv(rows, out)
+    print(f"wrote {len(rows)} frames ({args.duration:g} s at {args.rate:g} Hz, profile "
+          f"'{profile.name}', gesture {args.gesture}) to {out}")
+    return 0

@@ -1,0 +1,44 @@
+"""Run the model offline on a trajectory and produce ``frames.csv`` rows."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from experiment.contract import FRAME_COLUMNS
+from experiment.gestures import Trajectory
+from experiment.model import ExpressiveModel
+
+
+def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,
+             rate: float = 60.0) -> np.ndarray:
+    """Frames at ``t = k / rate`` for ``0 <= t < duration``: an (n, len(FRAME_COLUMNS)) array.
+
+    The stick axes map identically to P, A, D; every frame uses ``dt = 1 / rate``
+    (the first frame too, as if the previous frame had been shown).
+    """
+    n_frames = max(1, int(round(duration * rate)))
+    dt = 1.0 / rate
+    out = np.zeros((n_frames, len(FRAME_COLUMNS)))
+    state = np.empty((3, 8))
+    model.reset()
+    for k in range(n_frames):
+        t = k / rate
+        xyz = np.clip(gesture(t), -1.0, 1.0)
+        model.step_into(xyz, dt, state)
+        out[k, :12] = (1, k, t, dt, t, *xyz, 0, *xyz)
+        out[k, 12:] = state.ravel()
+    return out
+
+
+def write_frames_csv(rows: np.ndarray, path: str | Path) -> None:
+    """Write frames with the contract's header; integers as integers, floats round-trip."""
+    int_cols = {"trial", "frame", "buttons"}
+    with Path(path).open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(FRAME_COLUMNS)
+        for row in rows:
+            w.writerow([int(v) if c in int_cols else repr(float(v))
+                        for c, v in zip(FRAME_COLUMNS, row, strict=True)])
