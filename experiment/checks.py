@@ -90,7 +90,8 @@ class Checker:
     def string(self, value: Any, path: Key, *, nonempty: bool = True) -> str | None:
         if isinstance(value, str) and (value.strip() or not nonempty):
             return value
-        self.error(path, f"expected a {'non-empty ' if nonempty else ''}string, found {describe(value)}")
+        what = "a non-empty string" if nonempty else "a string"
+        self.error(path, f"expected {what}, found {describe(value)}")
         return None
 
     def boolean(self, value: Any, path: Key) -> bool | None:

@@ -51,5 +51,6 @@ def format_table(profile) -> str:
             f"{frames_to_apex(s.dec) / 60:>8.2f}  {s.curve(0.25):>6.2f}{s.curve(0.5):>6.2f}"
             f"{s.curve(1.0):>6.2f}  {pts}")
     lines.append("")
-    lines.append("rise/fall s: seconds from 0 to 1 (and back) at full step, 10/rate frames at 60 Hz")
+    lines.append("rise/fall s: seconds from 0 to 1 (and back) at full step: "
+                 "10/rate frames at 60 Hz")
     return "\n".join(lines)
