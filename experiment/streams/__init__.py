@@ -1,0 +1,53 @@
+"""Live streams out of a running session: OSC/UDP activations and LSL outlets.
+
+:func:`make_observers` turns the protocol's ``streams`` settings and the
+command-line overrides into the session observers that do the sending.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from experiment.session.observers import SessionObserver
+
+__all__ = ["make_observers", "osc_target_for"]
+
+
+def osc_target_for(protocol: Any, osc: str | None = None):
+    """The OSC target to use, or None when OSC is off.
+
+    ``--osc`` (``osc``) wins over the protocol's ``streams.osc``; the external
+    face mode without any target sends to 127.0.0.1:9000.
+    """
+    from experiment.streams.osc import OscTarget, parse_target
+
+    if osc is not None:
+        return parse_target(osc)
+    streams = getattr(protocol, "streams", None)
+    settings = getattr(streams, "osc", None)
+    if settings is not None:
+        return OscTarget(settings.host or OscTarget.host, int(settings.port))
+    if getattr(streams, "external_face", False):
+        return OscTarget()
+    return None
+
+
+def make_observers(protocol: Any, osc: str | None = None,
+                   lsl: bool = False) -> list[SessionObserver]:
+    """The stream observers a session needs (possibly none).
+
+    ``osc`` is ``HOST:PORT`` (or ``PORT``) from the command line, ``lsl`` the
+    ``--lsl`` flag; either enables its stream on top of ``protocol.streams``.
+    Raises :class:`~experiment.errors.UsageError` for a bad target.
+    """
+    observers: list[SessionObserver] = []
+    target = osc_target_for(protocol, osc)
+    if target is not None:
+        from experiment.streams.osc import OscStream
+
+        observers.append(OscStream(target))
+    if lsl or getattr(getattr(protocol, "streams", None), "lsl", False):
+        from experiment.streams.lsl import LslStreams
+
+        observers.append(LslStreams())
+    return observers

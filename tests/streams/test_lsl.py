@@ -1,0 +1,125 @@
+"""LSL: both outlets resolve on this machine, carry the session identity and deliver."""
+
+from __future__ import annotations
+
+import json
+import os
+from types import SimpleNamespace
+
+import numpy as np
+import pylsl
+
+from experiment.streams.lsl import (
+    FRAME_CHANNELS,
+    LslStreams,
+    display_rate,
+    marker_text,
+    session_identity,
+)
+
+
+def test_pylsl_loads_its_bundled_liblsl():
+    import pylsl.lib
+
+    assert pylsl.library_version() == 118  # liblsl 1.18
+    assert os.path.dirname(pylsl.lib.lib._name) == os.path.dirname(pylsl.lib.__file__)
+
+
+def test_identity_and_rate_from_session_json():
+    info = {"status": "running", "participant": "p01", "session": "2", "seed": 7,
+            "protocol": {"name": "demo", "sha256": "abc"}, "screen": {"refresh_rate": 120.0}}
+    assert session_identity(info) == {
+        "participant": "p01", "session": "2", "protocol_name": "demo",
+        "protocol_sha256": "abc", "seed": "7",
+    }
+    assert display_rate(info) == 120.0
+    assert display_rate({"participant": "p01"}) == 60.0
+
+
+def test_marker_text_is_json_with_nan_as_null():
+    text = marker_text({"kind": "answer", "value": np.int64(3), "rt": float("nan")})
+    assert text == '{"kind":"answer","value":3,"rt":null}'
+
+
+def _resolve(source: str) -> pylsl.StreamInfo:
+    found = pylsl.resolve_byprop("source_id", source, timeout=5.0)
+    assert len(found) == 1, f"stream {source} not resolved"
+    return found[0]
+
+
+def _pull(inlet: pylsl.StreamInlet, count: int) -> tuple[list, list]:
+    samples, stamps = [], []
+    for _ in range(50):  # bounded: at most 50 x 0.1 s
+        chunk, ts = inlet.pull_chunk(timeout=0.1)
+        samples += chunk
+        stamps += ts
+        if len(samples) >= count:
+            break
+    return samples, stamps
+
+
+def test_streams_resolve_and_read(make_record):
+    participant = f"lsltest{os.getpid()}"
+    info = {"participant": participant, "session": "1",
+            "protocol": {"name": "demo", "sha256": "f00d"}, "refresh_rate": 60.0}
+    streams = LslStreams()
+    streams.session_started(info)
+    prefix = f"padlab:demo:{participant}:1"
+    marker_in = pylsl.StreamInlet(_resolve(f"{prefix}:markers"))
+    frame_in = pylsl.StreamInlet(_resolve(f"{prefix}:frames"))
+    marker_in.open_stream(timeout=5.0)
+    frame_in.open_stream(timeout=5.0)
+
+    meta = frame_in.info(timeout=5.0)
+    assert (meta.name(), meta.type(), meta.channel_count(), meta.nominal_srate()) == (
+        "PADlab-frames", "PAD", 19, 60.0)
+    session = meta.desc().child("session")
+    assert session.child_value("participant") == participant
+    assert session.child_value("protocol_sha256") == "f00d"
+    ch = meta.desc().child("channels").child("channel")
+    labels = []
+    while not ch.empty():
+        labels.append(ch.child_value("label"))
+        ch = ch.next_sibling()
+    assert tuple(labels) == FRAME_CHANNELS
+    mmeta = marker_in.info(timeout=5.0)
+    assert mmeta.desc().child("session").child_value("participant") == participant
+
+    trial = SimpleNamespace(index=1, agent="A", face="default", block="main", practice=False)
+    streams.trial_started(trial, "slow")
+    t0 = pylsl.local_clock()
+    records = [make_record(1, i, pylsl.local_clock() - t0) for i in range(20)]
+    for rec in records:
+        streams.frame(rec)
+    streams.event(records[-1].time, 1, "pause", "space")
+    streams.question_onset(trial, "emotion")
+    streams.answer(trial, "emotion", "joy", 1.25)
+    streams.trial_ended({"trial": 1, "profile": "slow", "end_reason": "timeout"})
+    streams.session_ended("complete")
+
+    samples, stamps = _pull(frame_in, 20)
+    assert len(samples) == 20
+    np.testing.assert_allclose(samples[5], np.r_[0.25, -0.5, 0.75, records[5].n, records[5].c],
+                               atol=1e-7)
+    # Timestamps are the session times moved onto the LSL clock (offset ~ t0).
+    np.testing.assert_allclose(np.array(stamps) - [r.time for r in records], t0, atol=2e-3)
+
+    markers, _ = _pull(marker_in, 6)
+    parsed = [json.loads(m[0]) for m in markers]
+    assert [m["kind"] for m in parsed] == [
+        "trial_start", "pause", "question_onset", "answer", "trial_end", "session_end"]
+    assert parsed[0] == {"kind": "trial_start", "trial": 1, "profile": "slow", "agent": "A",
+                         "face": "default", "block": "main", "practice": False}
+    assert parsed[3] == {"kind": "answer", "trial": 1, "question": "emotion", "value": "joy",
+                         "rt": 1.25}
+    assert streams.close() == "LSL: 20 frames on PADlab-frames, 7 markers on PADlab-markers"
+
+
+def test_close_without_session_opens_nothing():
+    assert LslStreams().close() == "LSL: no session started, no outlets opened"
+
+
+def test_frames_before_session_start_are_ignored(make_record):
+    streams = LslStreams()
+    streams.frame(make_record(1, 0, 0.0))
+    assert streams.n_frames == 0
