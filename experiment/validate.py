@@ -17,6 +17,7 @@ from experiment.yamlio import load_located
 
 #: (kind, module) in detection order.
 KINDS: tuple[tuple[str, str], ...] = (
+    ("protocol", "experiment.protocol.load"),
     ("profile", "experiment.profiles"),
     ("corners", "experiment.pad"),
 )

@@ -1,0 +1,31 @@
+"""Protocol files: loading (:func:`load_protocol`) and the trial plan (:func:`make_plan`).
+
+See ``docs/protocols.md`` for the file format.
+"""
+
+from experiment.protocol.load import load_protocol
+from experiment.protocol.schema import (
+    Agent,
+    AxisMap,
+    Block,
+    CentreGate,
+    Constraints,
+    DisplaySettings,
+    InputSettings,
+    Instructions,
+    Monitor,
+    Option,
+    OscSettings,
+    Protocol,
+    Question,
+    Scale,
+    StreamSettings,
+    TrialSettings,
+)
+from experiment.protocol.strings import Strings
+
+__all__ = [
+    "Agent", "AxisMap", "Block", "CentreGate", "Constraints", "DisplaySettings",
+    "InputSettings", "Instructions", "Monitor", "Option", "OscSettings", "Protocol",
+    "Question", "Scale", "StreamSettings", "Strings", "TrialSettings", "load_protocol",
+]

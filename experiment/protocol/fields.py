@@ -1,0 +1,116 @@
+"""Reading one mapping of a protocol with defaults, on top of :class:`~experiment.checks.Checker`.
+
+Every reader returns the default when the key is absent and records a problem
+(returning the default) when the value is wrong, so that a whole file is
+checked in one pass and :meth:`Checker.done` reports everything at once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from experiment.checks import Checker, describe
+from experiment.yamlio import Key
+
+
+@dataclass
+class Section:
+    """One mapping of the file at ``path`` (``data`` is ``{}`` when absent or invalid)."""
+
+    ck: Checker
+    data: Mapping[str, Any]
+    path: Key
+
+    @classmethod
+    def of(
+        cls, ck: Checker, value: Any, path: Key, *,
+        required: Iterable[str] = (), optional: Iterable[str] = (),
+    ) -> Section:
+        """Check ``value`` is a mapping with only the allowed keys (null counts as empty)."""
+        if value is None:
+            value = {}
+        mapping = ck.mapping(value, path)
+        if mapping is None:
+            return cls(ck, {}, path)
+        ck.keys(mapping, path, required=required, optional=optional)
+        return cls(ck, mapping, path)
+
+    def at(self, key: str | int) -> Key:
+        return (*self.path, key)
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def sub(
+        self, key: str, *, required: Iterable[str] = (), optional: Iterable[str] = ()
+    ) -> Section:
+        return Section.of(self.ck, self.data.get(key), self.at(key),
+                          required=required, optional=optional)
+
+    def number(self, key: str, default: float | None, **bounds: Any) -> float | None:
+        if key not in self.data:
+            return default
+        value = self.ck.number(self.data[key], self.at(key), **bounds)
+        return default if value is None else float(value)
+
+    def integer(self, key: str, default: int, **bounds: Any) -> int:
+        if key not in self.data:
+            return default
+        value = self.ck.number(self.data[key], self.at(key), integer=True, **bounds)
+        return default if value is None else int(value)
+
+    def boolean(self, key: str, default: bool) -> bool:
+        if key not in self.data:
+            return default
+        value = self.ck.boolean(self.data[key], self.at(key))
+        return default if value is None else value
+
+    def string(self, key: str, default: str) -> str:
+        if key not in self.data:
+            return default
+        value = self.ck.string(self.data[key], self.at(key))
+        return default if value is None else value
+
+    def text(self, key: str, default: str | None) -> str | None:
+        """A string that may also be ``null`` (meaning: none)."""
+        if key not in self.data:
+            return default
+        if self.data[key] is None:
+            return None
+        value = self.ck.string(self.data[key], self.at(key), nonempty=False)
+        return default if value is None else value
+
+    def choice(self, key: str, default: str, choices: Sequence[str]) -> str:
+        if key not in self.data:
+            return default
+        value = self.ck.choice(self.data[key], self.at(key), choices)
+        return default if value is None else value
+
+    def error(self, key: str | int | None, message: str, *, key_pos: bool = False) -> None:
+        path = self.path if key is None else self.at(key)
+        self.ck.error(path, message, key=key_pos)
+
+
+def number_list(
+    ck: Checker, value: Any, path: Key, *, length: int | None = None, **bounds: Any
+) -> list[float] | None:
+    """A list of numbers (of exactly ``length`` items when given); None when wrong."""
+    items = ck.sequence(value, path)
+    if items is None:
+        return None
+    if length is not None and len(items) != length:
+        ck.error(path, f"expected a list of {length} numbers, found {describe(items)}")
+        return None
+    out = [ck.number(x, (*path, i), **bounds) for i, x in enumerate(items)]
+    return None if any(v is None for v in out) else [float(v) for v in out]
+
+
+def string_list(ck: Checker, value: Any, path: Key) -> list[str] | None:
+    """A list of non-empty strings; None when wrong."""
+    items = ck.sequence(value, path)
+    if items is None:
+        return None
+    out = [ck.string(x, (*path, i)) for i, x in enumerate(items)]
+    return None if any(v is None for v in out) else out

@@ -1,0 +1,135 @@
+"""``load_protocol``: the one boundary from a protocol YAML file to a :class:`Protocol`.
+
+Every problem in the file (and in the profile and calibration files it names)
+is collected and raised as one :class:`~experiment.errors.InputError`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import replace
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from experiment.checks import Checker, describe
+from experiment.errors import InputError, Problem, suggest
+from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
+from experiment.protocol.fields import Section
+from experiment.protocol.questions import read_questions
+from experiment.protocol.schema import Block, Instructions, Protocol
+from experiment.protocol.settings import (
+    read_display,
+    read_input,
+    read_streams,
+    read_strings,
+    read_trial,
+)
+from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START
+from experiment.yamlio import parse_located
+
+TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
+            "trial", "questions", "instructions", "strings", "streams")
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+
+def looks_like(path: Path, data: Any) -> bool:
+    """Validator detection: a YAML mapping with a top-level ``blocks`` key."""
+    return isinstance(data, dict) and "blocks" in data
+
+
+def validate_file(path: Path) -> None:
+    load_protocol(path)
+
+
+def load_protocol(path: str | Path) -> Protocol:
+    """Read, validate and resolve a protocol file; raises InputError listing every problem."""
+    path = Path(path)
+    raw = _read_bytes(path)
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError([Problem(str(path), 0, 0, f"not UTF-8 text: {exc}")]) from None
+    data, loc = parse_located(text, str(path))
+    ck = Checker(loc)
+    protocol = build_protocol(ck, data, path.resolve().parent)
+    ck.done()
+    assert protocol is not None  # done() raised otherwise
+    return replace(protocol, source_path=path.resolve(), sha256=hashlib.sha256(raw).hexdigest())
+
+
+def _read_bytes(path: Path) -> bytes:
+    try:
+        return path.read_bytes()
+    except FileNotFoundError:
+        raise InputError([Problem(str(path), 0, 0, "no such file")]) from None
+    except OSError as exc:
+        raise InputError([Problem(str(path), 0, 0, f"cannot read the file: {exc}")]) from None
+
+
+def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
+    """The protocol from parsed data (relative paths from ``base``); problems go to ``ck``."""
+    top = Section.of(ck, data, (), required=("name", "blocks"), optional=TOP_KEYS)
+    if not top.data:
+        return None
+    seen: dict = {}
+    explicit = "agents" in top.data
+    if explicit:
+        agents = read_agents(ck, top.data["agents"], base, seen)
+    else:
+        agents = implicit_agents(ck, top.data.get("blocks"), base, seen)
+    blocks = read_blocks(ck, top.data.get("blocks"), agents, explicit)
+    main = [b for b in blocks if not b.practice] or blocks
+    used = [agents[label] for b in main for label in b.agents]
+    return Protocol(
+        name=_name(top), version=_version(top), seed=top.integer("seed", 0, low=0),
+        description=top.text("description", "") or "",
+        blocks=tuple(blocks), agents=MappingProxyType(agents),
+        display=read_display(ck, top.data.get("display")),
+        input=read_input(ck, top.data.get("input"), base),
+        trial=read_trial(ck, top.data.get("trial")),
+        questions=tuple(read_questions(ck, top.data.get("questions"), used)),
+        instructions=read_instructions(ck, top.data.get("instructions"), blocks),
+        strings=read_strings(ck, top.data.get("strings")),
+        streams=read_streams(ck, top.data.get("streams")),
+    )
+
+
+def _name(top: Section) -> str:
+    name = top.string("name", "protocol")
+    if not _NAME.match(name):
+        top.error("name", "expected letters, digits, '_', '-' or '.' (it names the data "
+                          f"folder), found {describe(name)}")
+    return name
+
+
+def _version(top: Section) -> str:
+    value = top.data.get("version", "1")
+    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+        top.error("version", f"expected a version like 1 or '1.2', found {describe(value)}")
+        return "1"
+    return str(value)
+
+
+def read_instructions(ck: Checker, value: Any, blocks: list[Block]) -> Instructions:
+    s = Section.of(ck, value, ("instructions",), optional=("start", "blocks", "break", "end"))
+    names = [b.name for b in blocks]
+    intro = s.sub("blocks")
+    texts = {}
+    for name in intro.data:
+        if name not in names:
+            intro.error(name, f"no block '{name}'{suggest(str(name), names)}; "
+                              f"blocks: {', '.join(names)}", key_pos=True)
+        elif (checked := intro.text(name, None)) is not None:
+            texts[name] = checked
+    brk = s.data.get("break")
+    every, break_text = 0, DEFAULT_BREAK
+    if brk is not None:
+        b = s.sub("break", required=("every",), optional=("text",))
+        every = b.integer("every", 0, low=0)
+        break_text = b.string("text", DEFAULT_BREAK)
+    return Instructions(
+        start=s.text("start", DEFAULT_START), block_intro=MappingProxyType(texts),
+        break_every=every, break_text=break_text, end=s.text("end", DEFAULT_END),
+    )

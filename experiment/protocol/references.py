@@ -1,0 +1,107 @@
+"""Checks that the files a protocol names exist and are valid: profiles, faces, calibration.
+
+Relative paths are relative to the protocol file's folder; bare names are
+looked up in the project's folders (``profiles/NAME.yaml``,
+``stimuli/faces/NAME.yaml``).
+"""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+from typing import Any
+
+from experiment.checks import Checker
+from experiment.errors import InputError, UsageError
+from experiment.paths import profiles_dir, resolve_named, stimuli_dir
+from experiment.yamlio import Key
+
+
+def faces_dir() -> Path:
+    return stimuli_dir() / "faces"
+
+
+def _looks_like_path(name: str) -> bool:
+    return "/" in name or "\\" in name or name.endswith((".yaml", ".yml"))
+
+
+def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: str) -> Path | None:
+    if _looks_like_path(name):
+        candidate = Path(name).expanduser()
+        candidate = candidate if candidate.is_absolute() else base / candidate
+        if candidate.is_file():
+            return candidate.resolve()
+        ck.error(path, f"the {what} file {candidate} does not exist")
+        return None
+    try:
+        return resolve_named(name, folder, ".yaml", what).resolve()
+    except UsageError as exc:
+        ck.error(path, str(exc))
+        return None
+
+
+def check_profile(
+    ck: Checker, value: Any, path: Key, base: Path, seen: dict
+) -> tuple[str, Path | None]:
+    """(profile name, resolved file) for a profile reference; validates the file once."""
+    name = ck.string(value, path)
+    if name is None:
+        return str(value), None
+    found = _resolve(ck, name, path, base, profiles_dir(), "profile")
+    if found is None:
+        return Path(name).stem, None
+    if found not in seen:
+        seen[found] = _profile_problems(found)
+    if seen[found]:
+        ck.error(path, f"the profile file {found} is invalid (problems listed under its name)")
+        ck.problems.extend(seen[found])
+        seen[found] = []  # report its problems once
+    return found.stem, found
+
+
+def _profile_problems(path: Path) -> list:
+    from experiment.profiles import load_profile
+
+    try:
+        load_profile(path)
+    except InputError as exc:
+        return list(exc.problems)
+    return []
+
+
+def check_face(ck: Checker, value: Any, path: Key, base: Path) -> tuple[str, Path | None]:
+    """(face name, resolved file) for a face reference; the file must exist."""
+    name = ck.string(value, path)
+    if name is None:
+        return str(value), None
+    found = _resolve(ck, name, path, base, faces_dir(), "face")
+    return (found.stem if found else Path(name).stem), found
+
+
+def check_calibration(ck: Checker, value: Any, path: Key, base: Path) -> Path | None:
+    """The resolved calibration file; validated by the devices package when it can."""
+    name = ck.string(value, path)
+    if name is None:
+        return None
+    candidate = Path(name).expanduser()
+    candidate = (candidate if candidate.is_absolute() else base / candidate).resolve()
+    if not candidate.is_file():
+        ck.error(path, f"the calibration file {candidate} does not exist")
+        return candidate
+    loader = _calibration_loader()
+    if loader is not None:
+        try:
+            loader(candidate)
+        except InputError as exc:
+            ck.error(path, f"the calibration file {candidate} is invalid "
+                           "(problems listed under its name)")
+            ck.problems.extend(exc.problems)
+    return candidate
+
+
+def _calibration_loader():
+    try:
+        module = importlib.import_module("experiment.devices.calibration")
+    except ImportError:
+        return None
+    return getattr(module, "load_calibration", None)

@@ -1,0 +1,197 @@
+"""Readers for the simple protocol sections: display, input, trial, streams, strings."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+from experiment.checks import Checker, describe
+from experiment.errors import suggest
+from experiment.protocol.fields import Section, number_list
+from experiment.protocol.references import check_calibration
+from experiment.protocol.schema import (
+    AXIS_NAMES,
+    TRIAL_ENDS,
+    UNITS,
+    AxisMap,
+    CentreGate,
+    DisplaySettings,
+    InputSettings,
+    Monitor,
+    OscSettings,
+    StreamSettings,
+    TrialSettings,
+)
+from experiment.protocol.strings import PLACEHOLDERS, Strings, placeholders_in, string_keys
+from experiment.yamlio import Key
+
+_HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+_SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
+_HID_IDS = re.compile(r"^hid:(0x)?[0-9a-fA-F]{1,4}:(0x)?[0-9a-fA-F]{1,4}$")
+SOURCE_FORMS = "hid, hid:VID:PID (hex), joystick, mouse, scripted:FILE, simulated"
+
+
+def read_display(ck: Checker, value: Any) -> DisplaySettings:
+    s = Section.of(ck, value, ("display",),
+                   optional=("fullscreen", "size", "screen", "background", "units", "monitor"))
+    d = DisplaySettings()
+    size = d.size
+    if s.has("size"):
+        got = number_list(ck, s.data["size"], s.at("size"), length=2, low=1, integer=True)
+        size = (int(got[0]), int(got[1])) if got else size
+    mon = s.sub("monitor", optional=("width_cm", "distance_cm"))
+    return DisplaySettings(
+        fullscreen=s.boolean("fullscreen", d.fullscreen),
+        size=size,
+        screen=s.integer("screen", d.screen, low=0),
+        background=_colour(ck, s, d.background),
+        units=s.choice("units", d.units, UNITS),
+        monitor=Monitor(
+            width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True),
+            distance_cm=mon.number("distance_cm", d.monitor.distance_cm, low=0, low_open=True),
+        ),
+    )
+
+
+def _colour(ck: Checker, s: Section, default: tuple[float, float, float]):
+    """PsychoPy rgb: three numbers in [-1, 1], or ``'#rrggbb'``."""
+    if not s.has("background"):
+        return default
+    value = s.data["background"]
+    if isinstance(value, str):
+        if _HEX_COLOUR.match(value):
+            return tuple(round(int(value[i:i + 2], 16) / 255 * 2 - 1, 6) for i in (1, 3, 5))
+        s.error("background",
+                f"expected '#rrggbb' or [r, g, b] in [-1, 1], found {describe(value)}")
+        return default
+    got = number_list(ck, value, s.at("background"), length=3, low=-1, high=1)
+    return tuple(got) if got else default
+
+
+def read_input(ck: Checker, value: Any, base: Path) -> InputSettings:
+    s = Section.of(ck, value, ("input",),
+                   optional=("source", "axis_map", "calibration", "end_button", "confirm_button"))
+    d = InputSettings()
+    calibration = None
+    if s.text("calibration", None) is not None:
+        calibration = check_calibration(ck, s.data["calibration"], s.at("calibration"), base)
+    return InputSettings(
+        source=_source(ck, s, base, d.source),
+        axis_map=_axis_map(ck, s),
+        calibration=calibration,
+        end_button=s.integer("end_button", d.end_button, low=0),
+        confirm_button=s.integer("confirm_button", d.confirm_button, low=0),
+    )
+
+
+def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
+    value = s.string("source", default)
+    if value in _SIMPLE_SOURCES or _HID_IDS.match(value):
+        return value
+    if value.startswith("scripted:") and len(value) > len("scripted:"):
+        path = Path(value[len("scripted:"):]).expanduser()
+        path = path if path.is_absolute() else base / path
+        if not path.is_file():
+            s.error("source", f"the scripted input file {path} does not exist")
+        return f"scripted:{path.resolve()}"
+    head = value.split(":")[0]
+    s.error("source", f"expected one of {SOURCE_FORMS}; found {describe(value)}"
+                      f"{suggest(head, (*_SIMPLE_SOURCES, 'scripted'))}")
+    return default
+
+
+def _axis_map(ck: Checker, s: Section) -> AxisMap:
+    m = s.sub("axis_map", optional=("pleasure", "arousal", "dominance"))
+    d = AxisMap()
+    out = {axis: m.choice(axis, getattr(d, axis), AXIS_NAMES) for axis in d.as_dict()}
+    used: dict[str, str] = {}
+    for pad_axis, stick in out.items():
+        bare = stick.lstrip("-")
+        if bare in used:
+            m.error(pad_axis, f"stick axis {bare} already drives {used[bare]}; "
+                              "each of x, y, z must drive exactly one PAD axis")
+        used.setdefault(bare, pad_axis)
+    return AxisMap(**out)
+
+
+def read_trial(ck: Checker, value: Any) -> TrialSettings:
+    s = Section.of(ck, value, ("trial",),
+                   optional=("duration", "min_duration", "end", "centre_gate", "countdown"))
+    d = TrialSettings()
+    end = s.choice("end", d.end, TRIAL_ENDS)
+    duration: float | None = d.duration
+    if end == "button":
+        duration = None
+        if s.has("duration"):
+            s.error("duration", "has no effect with end: button (no time limit); "
+                                "use end: either for a button with a time limit")
+    else:
+        duration = s.number("duration", d.duration, low=0, low_open=True)
+    min_duration = s.number("min_duration", d.min_duration, low=0)
+    if duration is not None and min_duration > duration:
+        s.error("min_duration", f"expected at most duration ({duration:g} s), "
+                                f"found {min_duration:g}")
+    if end == "time" and min_duration > 0:
+        s.error("min_duration", "has no effect with end: time (the button cannot end "
+                                "the trial); use end: either or end: button")
+    return TrialSettings(
+        duration=duration, min_duration=min_duration, end=end,
+        centre_gate=_centre_gate(ck, s), countdown=s.number("countdown", d.countdown, low=0),
+    )
+
+
+def _centre_gate(ck: Checker, s: Section) -> CentreGate:
+    d = CentreGate()
+    value = s.data.get("centre_gate")
+    if isinstance(value, bool):
+        return CentreGate(enabled=value)
+    g = s.sub("centre_gate", optional=("enabled", "radius", "hold"))
+    return CentreGate(
+        enabled=g.boolean("enabled", d.enabled),
+        radius=g.number("radius", d.radius, low=0, high=1, low_open=True),
+        hold=g.number("hold", d.hold, low=0),
+    )
+
+
+def read_streams(ck: Checker, value: Any) -> StreamSettings:
+    s = Section.of(ck, value, ("streams",), optional=("osc", "lsl", "external_face"))
+    osc = None
+    if s.data.get("osc") not in (None, False):
+        o = s.sub("osc", optional=("host", "port"))
+        d = OscSettings()
+        osc = OscSettings(host=o.string("host", d.host),
+                          port=o.integer("port", d.port, low=1, high=65535))
+    external = s.boolean("external_face", False)
+    if external and osc is None:
+        s.error("external_face", "needs streams.osc (the external face is driven over OSC)")
+    return StreamSettings(osc=osc, lsl=s.boolean("lsl", False), external_face=external)
+
+
+def read_strings(ck: Checker, value: Any) -> Strings:
+    keys = string_keys()
+    s = Section.of(ck, value, ("strings",), optional=keys)
+    out = {}
+    for key in keys:
+        if key in s.data:
+            out[key] = check_placeholders(ck, s.data[key], s.at(key), PLACEHOLDERS.get(key))
+    return Strings(**{k: v for k, v in out.items() if v is not None})
+
+
+def check_placeholders(ck: Checker, value: Any, path: Key, allowed: frozenset | None) -> str | None:
+    """A string whose ``{names}`` are all in ``allowed`` (none when ``allowed`` is None)."""
+    text = ck.string(value, path, nonempty=False)
+    if text is None:
+        return None
+    allowed = allowed or frozenset()
+    try:
+        used = placeholders_in(text)
+    except ValueError as exc:
+        ck.error(path, f"malformed placeholder ({exc}); write {{{{ and }}}} for literal braces")
+        return None
+    for name in sorted(used - allowed):
+        hint = f"allowed: {', '.join('{' + a + '}' for a in sorted(allowed))}" if allowed \
+            else "this text takes no placeholders (write {{ and }} for literal braces)"
+        ck.error(path, f"unknown placeholder {{{name}}}{suggest(name, allowed)}; {hint}")
+    return text
+
