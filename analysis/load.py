@@ -1,0 +1,231 @@
+"""Find session folders under a path and load them into tidy tables."""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
+from tqdm import tqdm
+
+from analysis.contract import TRIAL_COLUMNS
+from analysis.errors import DataError
+from analysis.readers import (
+    Question,
+    read_frames,
+    read_questions,
+    read_session_json,
+    read_trials_raw,
+    typed_trials,
+)
+
+
+@dataclass(frozen=True)
+class Study:
+    """Everything loaded from a set of session folders.
+
+    Attributes
+    ----------
+    sessions : pandas.DataFrame
+        One row per session: ``participant, session, protocol, status, flagged,
+        n_trials, ...`` (``flagged`` is true for aborted, crashed or running sessions).
+    trials : pandas.DataFrame
+        One row per finished trial: ``participant, session, session_status`` and
+        the ``trials.csv`` columns, typed (``practice`` bool, answers of slider and
+        Likert questions float, choice answers str).
+    frames : pandas.DataFrame or None
+        ``participant, session`` (categorical) and the ``frames.csv`` columns
+        (float32 values, float64 times), or None when no session has frames.csv.
+    questions : tuple of Question
+        The questions of the protocols (or inferred from trials.csv without one).
+    notes : tuple of str
+        What the loader dropped, flagged or guessed.
+    """
+
+    sessions: pd.DataFrame
+    trials: pd.DataFrame
+    frames: pd.DataFrame | None
+    questions: tuple[Question, ...]
+    notes: tuple[str, ...]
+
+    def question(self, qid: str) -> Question | None:
+        """The question with id ``qid``, or None."""
+        return next((q for q in self.questions if q.id == qid), None)
+
+
+def find_sessions(path: str | Path) -> list[Path]:
+    """Every session folder (a folder holding ``session.json``) at or under ``path``.
+
+    Raises
+    ------
+    DataError
+        When ``path`` does not exist or holds no session folder.
+    """
+    root = Path(path)
+    if not root.exists():
+        raise DataError(str(root), "expected a session folder or a folder of them, "
+                                   "found nothing at this path")
+    if root.is_file():
+        if root.name == "session.json":
+            return [root.parent]
+        raise DataError(str(root), "expected a folder (or its session.json), found a file")
+    if (root / "session.json").exists():
+        return [root]
+    found = sorted(p.parent for p in root.rglob("session.json"))
+    if not found:
+        hint = (" (it has trials.csv but no session.json)"
+                if (root / "trials.csv").exists() else "")
+        raise DataError(str(root), "expected session folders (each with session.json, as in "
+                                   f"data/<protocol>/sub-<id>/ses-<n>/), found none{hint}")
+    return found
+
+
+def _answer_kinds(header: list[str], rows: list[list[str]],
+                  questions: tuple[Question, ...] | None) -> tuple[dict, tuple[Question, ...]]:
+    if questions is not None:
+        kinds = {q.id: "float" if q.type in ("slider", "likert") else "str" for q in questions}
+        return kinds, questions
+    inferred = []
+    kinds = {}
+    for j, name in enumerate(header):
+        if name in TRIAL_COLUMNS or f"{name}_rt" not in header:
+            continue
+        values = [r[j] for r in rows if r[j] != ""]
+        try:
+            [float(v) for v in values]
+            numeric = bool(values)
+        except ValueError:
+            numeric = False
+        kinds[name] = "float" if numeric else "str"
+        inferred.append(Question(name, "slider" if numeric else "choice"))
+    return kinds, tuple(inferred)
+
+
+def _check_questions(path: Path, header: list[str], questions: tuple[Question, ...]) -> None:
+    for q in questions:
+        if q.id not in header:
+            raise DataError(str(path), f"protocol.yaml declares question {q.id!r}; expected a "
+                                       f"column {q.id!r}, found none", 1)
+
+
+def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool):
+    meta = read_session_json(folder / "session.json")
+    trials_path = folder / "trials.csv"
+    if not trials_path.exists():
+        raise DataError(str(trials_path), "expected trials.csv in every session folder, "
+                                          "found no such file")
+    proto_path = folder / "protocol.yaml"
+    questions = read_questions(proto_path) if proto_path.exists() else None
+    header, rows = read_trials_raw(trials_path, notes)
+    if questions is not None:
+        _check_questions(trials_path, header, questions)
+    kinds, questions = _answer_kinds(header, rows, questions)
+    trials = typed_trials(trials_path, header, rows, kinds)
+    if not practice:
+        trials = trials[~trials["practice"]].reset_index(drop=True)
+    table = None
+    frames_path = folder / "frames.csv"
+    if frames and frames_path.exists():
+        table = read_frames(frames_path, notes)
+        keep = pc.is_in(table["trial"], pa.array(trials["trial"].to_numpy(), pa.int32()))
+        table = table.filter(keep)
+    return meta, trials, table, questions, proto_path.exists()
+
+
+def _session_row(meta: dict, folder: Path, n_trials: int) -> dict:
+    proto = meta.get("protocol") if isinstance(meta.get("protocol"), dict) else {}
+    return {
+        "participant": str(meta["participant"]), "session": str(meta["session"]),
+        "protocol": str(proto.get("name", meta.get("protocol", ""))),
+        "protocol_sha256": str(proto.get("sha256", "")), "status": meta["status"],
+        "flagged": meta["status"] != "complete", "n_trials": n_trials,
+        "start": meta.get("start"), "end": meta.get("end"),
+        "refresh_rate": meta.get("refresh_rate"), "dropped_frames": meta.get("dropped_frames"),
+        "seed": meta.get("seed"), "path": str(folder),
+    }
+
+
+def _merge_questions(found: list[tuple[Question, ...]], notes: list[str]) -> tuple:
+    merged: dict[str, Question] = {}
+    for qs in found:
+        for q in qs:
+            if q.id in merged and merged[q.id] != q:
+                notes.append(f"question {q.id!r} differs between sessions; "
+                             "using its first definition")
+            merged.setdefault(q.id, q)
+    return tuple(merged.values())
+
+
+def _frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.DataFrame:
+    lengths = np.array([t.num_rows for t in tables])
+    frames = pa.concat_tables(tables).to_pandas(self_destruct=True)
+    for i, name in enumerate(("participant", "session")):
+        labels = [k[i] for k in keys]
+        cats = list(dict.fromkeys(labels))
+        codes = np.repeat(np.array([cats.index(v) for v in labels], dtype=np.int32), lengths)
+        frames.insert(i, name, pd.Categorical.from_codes(codes, categories=cats))
+    return frames
+
+
+def load(path: str | Path, *, practice: bool = False, frames: bool = True,
+         progress: bool | None = None) -> Study:
+    """Load every session folder at or under ``path``.
+
+    Parameters
+    ----------
+    path : str or Path
+        A session folder, a folder of them (searched recursively), or a session.json.
+    practice : bool, default False
+        Keep practice trials (they are dropped by default).
+    frames : bool, default True
+        Read frames.csv where present (False: recognition and ratings only, faster).
+    progress : bool, optional
+        Show a progress bar; by default when there are several sessions and
+        stderr is a terminal.
+
+    Returns
+    -------
+    Study
+        Sessions, trials and frames tables, questions and notes.
+
+    Raises
+    ------
+    DataError
+        For a path without session folders, or a file that breaks the contract.
+    """
+    folders = find_sessions(path)
+    show = progress if progress is not None else (len(folders) > 1 and sys.stderr.isatty())
+    notes: list[str] = []
+    rows, trials, tables, keys, questions = [], [], [], [], []
+    seen: dict[tuple[str, str], Path] = {}
+    for folder in tqdm(folders, desc="loading sessions", unit="session", disable=not show):
+        meta, tr, table, qs, has_protocol = _load_session(folder, notes, practice, frames)
+        key = (str(meta["participant"]), str(meta["session"]))
+        if key in seen:
+            raise DataError(str(folder / "session.json"), f"participant {key[0]} session "
+                            f"{key[1]} was already loaded from {seen[key]}")
+        seen[key] = folder
+        if meta["status"] != "complete":
+            notes.append(f"{folder}: session {meta['status']}; its {len(tr)} finished trials "
+                         "are included and flagged")
+        if not has_protocol:
+            notes.append(f"{folder}: no protocol.yaml; question types inferred from trials.csv")
+        rows.append(_session_row(meta, folder, len(tr)))
+        tr.insert(0, "participant", key[0])
+        tr.insert(1, "session", key[1])
+        tr.insert(2, "session_status", meta["status"])
+        trials.append(tr)
+        questions.append(qs)
+        if table is not None:
+            tables.append(table)
+            keys.append(key)
+    all_trials = pd.concat(trials, ignore_index=True)
+    for col in ("participant", "session", "session_status"):
+        all_trials[col] = all_trials[col].astype("str")
+    frames_df = _frames_frame(tables, keys) if tables else None
+    return Study(pd.DataFrame(rows), all_trials, frames_df,
+                 _merge_questions(questions, notes), tuple(notes))
