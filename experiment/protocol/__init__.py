@@ -4,6 +4,7 @@ See ``docs/protocols.md`` for the file format.
 """
 
 from experiment.protocol.load import load_protocol
+from experiment.protocol.plan import Plan, PlannedBlock, PlannedTrial, make_plan
 from experiment.protocol.schema import (
     Agent,
     AxisMap,
@@ -27,5 +28,6 @@ from experiment.protocol.strings import Strings
 __all__ = [
     "Agent", "AxisMap", "Block", "CentreGate", "Constraints", "DisplaySettings",
     "InputSettings", "Instructions", "Monitor", "Option", "OscSettings", "Protocol",
-    "Question", "Scale", "StreamSettings", "Strings", "TrialSettings", "load_protocol",
+    "Plan", "PlannedBlock", "PlannedTrial", "Question", "Scale", "StreamSettings", "Strings",
+    "TrialSettings", "load_protocol", "make_plan",
 ]

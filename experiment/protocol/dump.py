@@ -70,7 +70,7 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
 
 def _input(p: Protocol) -> dict[str, Any]:
     i = p.input
-    return {"source": i.source, "axis_map": i.axis_map.as_dict(),
+    return {"source": i.source, "axis_map": i.axis_map.to_dict(),
             "calibration": str(i.calibration) if i.calibration else None,
             "end_button": i.end_button, "confirm_button": i.confirm_button}
 

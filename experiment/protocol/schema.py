@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
+from experiment.devices.calibration import AxisMap  # the devices package owns it
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
 
 #: Allowed values, shared by the loader, the docs and the tests.
@@ -21,6 +22,7 @@ QUESTION_TYPES: tuple[str, ...] = ("choice", "slider", "likert", "text")
 RESPONSE_DEVICES: tuple[str, ...] = ("stick", "keyboard", "mouse")
 UNITS: tuple[str, ...] = ("height", "norm", "pix", "deg", "cm")
 AXIS_NAMES: tuple[str, ...] = ("x", "y", "z", "-x", "-y", "-z")
+
 
 
 def _frozen_map(items: Mapping | None = None) -> Mapping:
@@ -45,18 +47,6 @@ class DisplaySettings:
     background: tuple[float, float, float] = (-0.2, -0.2, -0.2)
     units: str = "height"
     monitor: Monitor = field(default_factory=Monitor)
-
-
-@dataclass(frozen=True)
-class AxisMap:
-    """Which calibrated stick axis drives each PAD axis: ``x|y|z|-x|-y|-z``."""
-
-    pleasure: str = "x"
-    arousal: str = "y"
-    dominance: str = "z"
-
-    def as_dict(self) -> dict[str, str]:
-        return {"pleasure": self.pleasure, "arousal": self.arousal, "dominance": self.dominance}
 
 
 @dataclass(frozen=True)

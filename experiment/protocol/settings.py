@@ -104,14 +104,15 @@ def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
 def _axis_map(ck: Checker, s: Section) -> AxisMap:
     m = s.sub("axis_map", optional=("pleasure", "arousal", "dominance"))
     d = AxisMap()
-    out = {axis: m.choice(axis, getattr(d, axis), AXIS_NAMES) for axis in d.as_dict()}
+    out = {axis: m.choice(axis, getattr(d, axis), AXIS_NAMES) for axis in d.to_dict()}
     used: dict[str, str] = {}
     for pad_axis, stick in out.items():
         bare = stick.lstrip("-")
         if bare in used:
             m.error(pad_axis, f"stick axis {bare} already drives {used[bare]}; "
                               "each of x, y, z must drive exactly one PAD axis")
-        used.setdefault(bare, pad_axis)
+            return d
+        used[bare] = pad_axis
     return AxisMap(**out)
 
 

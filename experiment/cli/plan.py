@@ -1,0 +1,33 @@
+"""``padlab plan PROTOCOL --participant ID [--session N]``: print the trial list."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "plan",
+        help="print the trial list of a protocol for one participant and session",
+        description="Print the ordered trials that `padlab run` would present, without "
+        "running anything. The list depends only on the protocol, the participant ID "
+        "and the session number.",
+    )
+    p.add_argument("protocol", metavar="PROTOCOL",
+                   help="a protocol file, or the name of one in protocols/")
+    p.add_argument("--participant", required=True, metavar="ID",
+                   help="participant ID; Latin squares use the number in it (007 -> 7)")
+    p.add_argument("--session", type=int, default=1, metavar="N",
+                   help="session number (default: 1)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from experiment.paths import protocols_dir, resolve_named
+    from experiment.protocol import load_protocol, make_plan
+    from experiment.protocol.table import format_plan
+
+    path = resolve_named(args.protocol, protocols_dir(), ".yaml", "protocol")
+    plan = make_plan(load_protocol(path), args.participant, args.session)
+    print(format_plan(plan))
+    return 0
