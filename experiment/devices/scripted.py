@@ -1,0 +1,134 @@
+"""Replay of a recorded trajectory: a CSV file with columns ``time,x,y,z[,buttons]``.
+
+Values are interpolated linearly between rows (buttons hold the previous
+row's value); before the first row the first row is reported, after the last
+row the last. Time 0 of the file is the moment :meth:`start` is called.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from experiment.devices.sample import (
+    HOLD_LAST,
+    NO_OUTAGES,
+    Clock,
+    ClockDrivenSource,
+    LossPolicy,
+    Outages,
+    Sample,
+)
+from experiment.errors import InputError, Problem
+
+COLUMNS = ("time", "x", "y", "z")
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Rows of a trajectory: times (increasing), xyz (n, 3) in [-1, 1], buttons (n,)."""
+
+    times: np.ndarray
+    xyz: np.ndarray
+    buttons: np.ndarray
+    source: str = ""
+
+    def at(self, t: float) -> tuple[np.ndarray, int]:
+        """Interpolated (x, y, z) and the buttons at time ``t``."""
+        times = self.times
+        i = int(np.searchsorted(times, t, side="right"))
+        if i <= 0:
+            return self.xyz[0], int(self.buttons[0])
+        if i >= len(times):
+            return self.xyz[-1], int(self.buttons[-1])
+        t0, t1 = times[i - 1], times[i]
+        w = (t - t0) / (t1 - t0)
+        return self.xyz[i - 1] + w * (self.xyz[i] - self.xyz[i - 1]), int(self.buttons[i - 1])
+
+
+def load_trajectory(path: str | Path) -> Trajectory:
+    """Read and check a trajectory CSV; every bad cell is reported as FILE:LINE:COL."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError([Problem(str(path), 0, 0, f"cannot read the file: {exc}")]) from None
+    rows = list(csv.reader(text.splitlines()))
+    if not rows:
+        raise InputError([Problem(str(path), 1, 1, "the file is empty; expected a header "
+                                                   "time,x,y,z[,buttons]")])
+    header = [h.strip() for h in rows[0]]
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise InputError([Problem(str(path), 1, 1, f"expected columns time,x,y,z[,buttons]; "
+                                                   f"missing {', '.join(missing)}")])
+    cols = [header.index(c) for c in COLUMNS]
+    bcol = header.index("buttons") if "buttons" in header else None
+    problems: list[Problem] = []
+    data = [_row(path, n + 2, row, cols, bcol, problems) for n, row in enumerate(rows[1:])
+            if any(cell.strip() for cell in row)]
+    data = [d for d in data if d is not None]
+    if not problems and not data:
+        problems.append(Problem(str(path), 2, 1, "expected at least one data row"))
+    times = np.array([d[0] for d in data])
+    for k in np.flatnonzero(np.diff(times) <= 0) if len(times) > 1 else ():
+        problems.append(Problem(str(path), k + 3, cols[0] + 1,
+                                f"time: expected a time after {times[k]!r}, found {times[k+1]!r}"))
+    if problems:
+        raise InputError(problems)
+    arr = np.array(data, dtype=np.float64)
+    return Trajectory(arr[:, 0], arr[:, 1:4], arr[:, 4].astype(np.int64), str(path))
+
+
+def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | None,
+         problems: list[Problem]) -> tuple[float, ...] | None:
+    out: list[float] = []
+    ok = True
+    for name, c in zip((*COLUMNS, "buttons"), (*cols, bcol), strict=True):
+        if c is None:
+            out.append(0.0)
+            continue
+        cell = row[c].strip() if c < len(row) else ""
+        try:
+            v = int(cell) if name == "buttons" else float(cell)
+            bad = (name == "buttons" and v < 0) or (name in "xyz" and not -1.0 <= v <= 1.0) \
+                or v != v
+        except ValueError:
+            bad = True
+        if bad:
+            ok = False
+            want = {"time": "a number", "buttons": "a non-negative integer"}.get(
+                name, "a number in [-1, 1]")
+            problems.append(Problem(str(path), line, c + 1, f"{name}: expected {want}, "
+                                                           f"found {cell!r}"))
+            continue
+        out.append(v)
+    return tuple(out) if ok else None
+
+
+class ScriptedSource(ClockDrivenSource):
+    """Replays a :class:`Trajectory`, evaluated at ``clock()`` in :meth:`latest`."""
+
+    def __init__(self, trajectory: Trajectory, *, clock: Clock, loss: LossPolicy = HOLD_LAST,
+                 outages: Outages = NO_OUTAGES):
+        super().__init__(clock, loss=loss, outages=outages)
+        self.trajectory = trajectory
+        self._t0 = 0.0
+
+    def start(self) -> None:
+        self._t0 = self.clock()
+        super().start()
+
+    def evaluate(self, t: float) -> Sample:
+        xyz, buttons = self.trajectory.at(t - self._t0)
+        return Sample(t, float(xyz[0]), float(xyz[1]), float(xyz[2]), buttons, True)
+
+    def describe(self) -> dict[str, Any]:
+        tr = self.trajectory
+        return {"kind": "scripted", "name": tr.source, "vid_pid": None,
+                "rows": int(len(tr.times)), "duration_s": float(tr.times[-1] - tr.times[0]),
+                "calibration": None}
