@@ -1,0 +1,89 @@
+"""Recognition by dimension (expressivity, speed, valence) and yes/no d'.
+
+Each of the paper's six profiles is one pole of a dimension
+(:data:`analysis.contract.DIMENSIONS`). For each dimension whose two poles were
+both presented:
+
+* *dimension recognised regardless of pole*: of the trials presenting either
+  pole, the share answered with either pole; chance is (options in the
+  dimension) / k = 2/k; Wilson interval and exact binomial test as for profiles;
+* *pole d'*: among those trials answered with one of the two poles, a yes/no
+  task with the second pole (high expressivity, fast, positive) as the signal:
+  ``H`` = P(answer b | b shown), ``F`` = P(answer b | a shown), with the
+  log-linear correction (Hautus 1995: add 0.5 to each count and 1 to each total)
+  so that d' = z(H) - z(F) is finite; pooled, and per participant with a
+  one-sample t-test of the participants' d' against 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+from statsmodels.stats.proportion import proportion_confint
+
+from analysis.contract import DIMENSIONS
+
+
+def d_prime(hits: int, n_signal: int, false_alarms: int, n_noise: int) -> float:
+    """Yes/no d' with the log-linear correction (Hautus 1995).
+
+    ``H = (hits + 0.5) / (n_signal + 1)``, ``F = (false_alarms + 0.5) / (n_noise + 1)``,
+    ``d' = Phi^-1(H) - Phi^-1(F)``.
+    """
+    h = (hits + 0.5) / (n_signal + 1.0)
+    f = (false_alarms + 0.5) / (n_noise + 1.0)
+    return float(stats.norm.ppf(h) - stats.norm.ppf(f))
+
+
+def _sdt_counts(sub: pd.DataFrame, a: str, b: str) -> tuple[int, int, int, int]:
+    both = sub[sub["answer"].isin([a, b])]
+    sig = both[both["profile"] == b]
+    noise = both[both["profile"] == a]
+    return (int((sig["answer"] == b).sum()), len(sig),
+            int((noise["answer"] == b).sum()), len(noise))
+
+
+def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
+    out = []
+    for _, g in sub.groupby("participant", sort=True):
+        h, ns, f, nn = _sdt_counts(g, a, b)
+        if ns and nn:
+            out.append(d_prime(h, ns, f, nn))
+    return np.array(out)
+
+
+def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
+                    alternative: str = "two-sided") -> pd.DataFrame:
+    """One row per dimension present (both poles presented).
+
+    Columns: ``dimension, pole_a, pole_b, n, within, within_rate, ci_low, ci_high,
+    chance, p_binom, hits, signal_n, false_alarms, noise_n, d_prime, n_participants,
+    mean_d_prime, t, p_t``.
+    """
+    k = len(options)
+    shown = set(answers["profile"])
+    rows = []
+    for dim, (a, b) in DIMENSIONS.items():
+        if a not in shown or b not in shown:
+            continue
+        sub = answers[answers["profile"].isin([a, b])]
+        n = len(sub)
+        within = int(sub["answer"].isin([a, b]).sum())
+        chance = sum(o in (a, b) for o in options) / k
+        low, high = proportion_confint(within, n, alpha=0.05, method="wilson")
+        p = stats.binomtest(within, n, chance, alternative=alternative).pvalue
+        h, ns, f, nn = _sdt_counts(sub, a, b)
+        per = _participant_dprimes(sub, a, b)
+        if len(per) >= 2 and np.ptp(per) > 0:
+            res = stats.ttest_1samp(per, 0.0, alternative=alternative)
+            t, pt = float(res.statistic), float(res.pvalue)
+        else:
+            t, pt = np.nan, np.nan
+        rows.append((dim, a, b, n, within, within / n, low, high, chance, p, h, ns, f, nn,
+                     d_prime(h, ns, f, nn) if ns and nn else np.nan, len(per),
+                     per.mean() if len(per) else np.nan, t, pt))
+    cols = ["dimension", "pole_a", "pole_b", "n", "within", "within_rate", "ci_low", "ci_high",
+            "chance", "p_binom", "hits", "signal_n", "false_alarms", "noise_n", "d_prime",
+            "n_participants", "mean_d_prime", "t", "p_t"]
+    return pd.DataFrame(rows, columns=cols)

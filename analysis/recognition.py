@@ -1,0 +1,161 @@
+"""Forced-choice recognition: confusion, hit rates, Wagner's Hu, Cohen's kappa.
+
+Rows are the presented profiles, columns the answers. Library implementations
+are used wherever one exists: Wilson intervals from
+``statsmodels.stats.proportion.proportion_confint(method='wilson')``, exact
+binomial tests from ``scipy.stats.binomtest``, paired t-tests from
+``scipy.stats.ttest_rel`` and kappa from ``statsmodels.stats.inter_rater``.
+Wagner's unbiased hit rate (Wagner 1993, J. Nonverbal Behav. 17:3-28) has no
+well-kept library implementation and is written here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+from statsmodels.stats.inter_rater import cohens_kappa
+from statsmodels.stats.proportion import proportion_confint
+
+from analysis.question import Choice
+
+
+def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, list[str]]:
+    """``participant, profile, answer, correct`` for the trials that have an answer."""
+    notes = []
+    df = pd.DataFrame({
+        "participant": trials["participant"].astype("str"),
+        "profile": trials[choice.truth].astype("str"),
+        "answer": trials[choice.id].astype("str"),
+    })
+    missing = trials[choice.id].isna()
+    if missing.any():
+        notes.append(f"{int(missing.sum())} trial(s) without an answer to {choice.id!r} "
+                     "were left out")
+    df = df[~missing.to_numpy()].reset_index(drop=True)
+    stray = sorted(set(df["answer"]) - set(choice.options))
+    if stray:
+        notes.append(f"answers outside the options of {choice.id!r}: {', '.join(stray)} "
+                     "(kept as extra columns)")
+    df["correct"] = df["profile"] == df["answer"]
+    return df, notes
+
+
+def confusion(answers: pd.DataFrame, choice: Choice) -> pd.DataFrame:
+    """Counts: one row per presented profile, one column per answer option (in option order)."""
+    rows = list(choice.presented)
+    cols = list(choice.options) + sorted(set(answers["answer"]) - set(choice.options))
+    counts = pd.crosstab(answers["profile"], answers["answer"])
+    counts = counts.reindex(index=rows, columns=cols, fill_value=0).astype("int64")
+    counts.index.name, counts.columns.name = "profile", "answer"
+    return counts
+
+
+def row_percent(counts: pd.DataFrame) -> pd.DataFrame:
+    """Each row of a confusion matrix as percentages of its total (NaN for an empty row)."""
+    totals = counts.sum(axis=1).replace(0, np.nan)
+    return counts.div(totals, axis=0) * 100.0
+
+
+def unbiased_hit_rate(counts: pd.DataFrame) -> pd.DataFrame:
+    """Wagner's (1993) unbiased hit rate and its chance proportion, per presented category.
+
+    ``Hu_i = n_ii**2 / (n_i. * n_.i)`` and ``pc_i = (n_i. / N) * (n_.i / N)``, with
+    ``n_i.`` the row total (times i was presented), ``n_.i`` the column total (times
+    answer i was given) and ``N`` the grand total. Hu is 0 when answer i was never
+    given (``n_ii = 0``), NaN when i was never presented or is not an answer option.
+
+    Parameters
+    ----------
+    counts : pandas.DataFrame
+        Confusion counts, rows = presented, columns = answers (same labels).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by profile: ``hu``, ``pc``, ``answer_used`` (n_.i > 0).
+    """
+    total = counts.to_numpy().sum()
+    out = []
+    for prof in counts.index:
+        n_row = counts.loc[prof].sum()
+        if prof not in counts.columns or n_row == 0:
+            out.append((prof, np.nan, np.nan, False))
+            continue
+        n_col = counts[prof].sum()
+        hit = counts.loc[prof, prof]
+        hu = hit**2 / (n_row * n_col) if n_col > 0 else 0.0
+        out.append((prof, float(hu), float(n_row * n_col / total**2), bool(n_col > 0)))
+    return pd.DataFrame(out, columns=["profile", "hu", "pc", "answer_used"]).set_index("profile")
+
+
+def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> pd.DataFrame:
+    """Per profile: ``n, hits, hit_rate, ci_low, ci_high, p_binom, hu, pc``.
+
+    The interval is Wilson's 95 % score interval; ``p_binom`` is the exact binomial
+    test of the hits against chance ``1/k`` (``alternative`` as in scipy.stats.binomtest).
+    """
+    hu = unbiased_hit_rate(counts)
+    rows = []
+    for prof in counts.index:
+        n = int(counts.loc[prof].sum())
+        hits = int(counts.loc[prof, prof]) if prof in counts.columns else 0
+        if n == 0:
+            rows.append((prof, 0, 0, np.nan, np.nan, np.nan, np.nan, np.nan, np.nan))
+            continue
+        low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+        p = stats.binomtest(hits, n, 1.0 / k, alternative=alternative).pvalue
+        rows.append((prof, n, hits, hits / n, low, high, p,
+                     hu.loc[prof, "hu"], hu.loc[prof, "pc"]))
+    cols = ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high", "p_binom", "hu", "pc"]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
+                   ) -> pd.DataFrame:
+    """Per participant and profile: ``participant, profile, n, hits, hit_rate, hu, pc,
+    p_binom`` (Hu from the participant's own confusion matrix)."""
+    k = len(choice.options)
+    parts = []
+    for pid, group in answers.groupby("participant", sort=True):
+        table = hit_table(confusion(group, choice), k, alternative)
+        table.insert(0, "participant", pid)
+        parts.append(table[table["n"] > 0])
+    out = pd.concat(parts, ignore_index=True)
+    cols = ["participant", "profile", "n", "hits", "hit_rate", "hu", "pc", "p_binom"]
+    return out[cols]
+
+
+def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
+             alternative: str = "two-sided") -> pd.DataFrame:
+    """Paired t-test across participants of ``asin(sqrt(Hu))`` against ``asin(sqrt(pc))``.
+
+    Returns ``profile, mean_asin_hu, mean_asin_pc, t, df, p`` (radians; NaN
+    statistics when fewer than two participants saw the profile).
+    """
+    rows = []
+    for prof in presented:
+        sub = per_participant[per_participant["profile"] == prof].dropna(subset=["hu", "pc"])
+        a = np.arcsin(np.sqrt(sub["hu"].to_numpy(float)))
+        b = np.arcsin(np.sqrt(sub["pc"].to_numpy(float)))
+        if len(a) < 2 or np.all(a - b == (a - b)[0]):
+            t, p = np.nan, np.nan
+        else:
+            res = stats.ttest_rel(a, b, alternative=alternative)
+            t, p = float(res.statistic), float(res.pvalue)
+        rows.append((prof, a.mean() if len(a) else np.nan, b.mean() if len(b) else np.nan,
+                     t, len(a) - 1, p))
+    return pd.DataFrame(rows, columns=["profile", "mean_asin_hu", "mean_asin_pc", "t", "df", "p"])
+
+
+def kappa(counts: pd.DataFrame) -> dict:
+    """Cohen's kappa between presented and answered category, with its 95 % interval.
+
+    The table is squared over the union of labels (an option never presented
+    gets an empty row) as ``statsmodels.stats.inter_rater.cohens_kappa`` needs.
+    """
+    labels = list(dict.fromkeys(list(counts.index) + list(counts.columns)))
+    square = counts.reindex(index=labels, columns=labels, fill_value=0).to_numpy(float)
+    res = cohens_kappa(square)
+    return {"kappa": float(res.kappa), "ci_low": float(res.kappa_low),
+            "ci_high": float(res.kappa_upp), "se": float(res.std_kappa)}
