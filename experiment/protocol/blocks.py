@@ -38,7 +38,8 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
         if "profile" not in s.data:
             continue
         profile, profile_path = check_profile(ck, s.data["profile"], s.at("profile"), base, seen)
-        face, face_path = check_face(ck, s.data.get("face", DEFAULT_FACE), s.at("face"), base)
+        face, face_path = check_face(ck, s.data.get("face", DEFAULT_FACE), s.at("face"), base,
+                                     seen)
         agents[str(label)] = Agent(str(label), profile, face, profile_path, face_path)
     return agents
 
@@ -46,7 +47,7 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
 def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[str, Agent]:
     """One agent per profile named in the blocks (used when there is no ``agents`` section)."""
     agents: dict[str, Agent] = {}
-    face, face_path = check_face(ck, DEFAULT_FACE, ("blocks",), base)
+    face, face_path = check_face(ck, DEFAULT_FACE, ("blocks",), base, seen)
     for i, block in enumerate(blocks if isinstance(blocks, list) else []):
         if not isinstance(block, dict):
             continue

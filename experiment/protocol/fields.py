@@ -26,15 +26,19 @@ class Section:
     @classmethod
     def of(
         cls, ck: Checker, value: Any, path: Key, *,
-        required: Iterable[str] = (), optional: Iterable[str] = (),
+        required: Iterable[str] = (), optional: Iterable[str] | None = (),
     ) -> Section:
-        """Check ``value`` is a mapping with only the allowed keys (null counts as empty)."""
+        """Check ``value`` is a mapping with only the allowed keys (null counts as empty).
+
+        ``optional=None`` allows any key (a mapping whose keys are names, not settings).
+        """
         if value is None:
             value = {}
         mapping = ck.mapping(value, path)
         if mapping is None:
             return cls(ck, {}, path)
-        ck.keys(mapping, path, required=required, optional=optional)
+        if optional is not None:
+            ck.keys(mapping, path, required=required, optional=optional)
         return cls(ck, mapping, path)
 
     def at(self, key: str | int) -> Key:
@@ -44,7 +48,7 @@ class Section:
         return key in self.data
 
     def sub(
-        self, key: str, *, required: Iterable[str] = (), optional: Iterable[str] = ()
+        self, key: str, *, required: Iterable[str] = (), optional: Iterable[str] | None = ()
     ) -> Section:
         return Section.of(self.ck, self.data.get(key), self.at(key),
                           required=required, optional=optional)

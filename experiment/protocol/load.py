@@ -115,7 +115,7 @@ def _version(top: Section) -> str:
 def read_instructions(ck: Checker, value: Any, blocks: list[Block]) -> Instructions:
     s = Section.of(ck, value, ("instructions",), optional=("start", "blocks", "break", "end"))
     names = [b.name for b in blocks]
-    intro = s.sub("blocks")
+    intro = s.sub("blocks", optional=None)
     texts = {}
     for name in intro.data:
         if name not in names:

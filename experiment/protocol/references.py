@@ -50,32 +50,47 @@ def check_profile(
     found = _resolve(ck, name, path, base, profiles_dir(), "profile")
     if found is None:
         return Path(name).stem, None
-    if found not in seen:
-        seen[found] = _profile_problems(found)
-    if seen[found]:
-        ck.error(path, f"the profile file {found} is invalid (problems listed under its name)")
-        ck.problems.extend(seen[found])
-        seen[found] = []  # report its problems once
+    _report_once(ck, path, found, seen, "profile", "experiment.profiles", "load_profile")
     return found.stem, found
 
 
-def _profile_problems(path: Path) -> list:
-    from experiment.profiles import load_profile
-
-    try:
-        load_profile(path)
-    except InputError as exc:
-        return list(exc.problems)
-    return []
-
-
-def check_face(ck: Checker, value: Any, path: Key, base: Path) -> tuple[str, Path | None]:
-    """(face name, resolved file) for a face reference; the file must exist."""
+def check_face(
+    ck: Checker, value: Any, path: Key, base: Path, seen: dict
+) -> tuple[str, Path | None]:
+    """(face name, resolved file) for a face reference; validates the file once."""
     name = ck.string(value, path)
     if name is None:
         return str(value), None
     found = _resolve(ck, name, path, base, faces_dir(), "face")
-    return (found.stem if found else Path(name).stem), found
+    if found is None:
+        return Path(name).stem, None
+    _report_once(ck, path, found, seen, "face", "experiment.face.params", "load_params")
+    return found.stem, found
+
+
+def _report_once(
+    ck: Checker, path: Key, found: Path, seen: dict, what: str, module: str, loader: str
+) -> None:
+    """Validate ``found`` with ``module.loader`` once per file; report its problems once."""
+    if found not in seen:
+        seen[found] = _problems(found, module, loader)
+    if seen[found]:
+        ck.error(path, f"the {what} file {found} is invalid (problems listed under its name)")
+        ck.problems.extend(seen[found])
+        seen[found] = []
+
+
+def _problems(path: Path, module: str, loader: str) -> list:
+    """The problems ``module.loader(path)`` raises (none when that loader does not exist)."""
+    try:
+        load = getattr(importlib.import_module(module), loader)
+    except (ImportError, AttributeError):
+        return []
+    try:
+        load(path)
+    except InputError as exc:
+        return list(exc.problems)
+    return []
 
 
 def check_calibration(ck: Checker, value: Any, path: Key, base: Path) -> Path | None:
@@ -88,20 +103,6 @@ def check_calibration(ck: Checker, value: Any, path: Key, base: Path) -> Path | 
     if not candidate.is_file():
         ck.error(path, f"the calibration file {candidate} does not exist")
         return candidate
-    loader = _calibration_loader()
-    if loader is not None:
-        try:
-            loader(candidate)
-        except InputError as exc:
-            ck.error(path, f"the calibration file {candidate} is invalid "
-                           "(problems listed under its name)")
-            ck.problems.extend(exc.problems)
+    _report_once(ck, path, candidate, {}, "calibration", "experiment.devices.calibration",
+                 "load_calibration")
     return candidate
-
-
-def _calibration_loader():
-    try:
-        module = importlib.import_module("experiment.devices.calibration")
-    except ImportError:
-        return None
-    return getattr(module, "load_calibration", None)
