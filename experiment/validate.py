@@ -19,6 +19,7 @@ from experiment.yamlio import load_located
 KINDS: tuple[tuple[str, str], ...] = (
     ("protocol", "experiment.protocol.load"),
     ("profile", "experiment.profiles"),
+    ("calibration", "experiment.devices.calibration"),
     ("corners", "experiment.pad"),
 )
 

@@ -21,6 +21,9 @@ COMMANDS: tuple[str, ...] = (
     "validate",
     "profiles",
     "simulate",
+    "devices",
+    "hid",
+    "calibrate",
     "plan",
 )
 

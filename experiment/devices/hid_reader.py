@@ -86,6 +86,7 @@ class HidSource(AxisSource):
         self._error: BaseException | None = None
         self._thread: threading.Thread | None = None
         self._offset = 0.0
+        self._ranges: dict[str, tuple[int, int]] = {}
         self.reports = 0  # reports received (for benchmarks and diagnostics)
 
     # -- the frame loop's side ---------------------------------------------------------
@@ -95,6 +96,15 @@ class HidSource(AxisSource):
     def latest_raw(self) -> dict[str, int | None]:
         """The latest raw logical values by usage name (for ``padlab calibrate``)."""
         return self._raw
+
+    @property
+    def active_calibration(self) -> Calibration:
+        """The calibration resolved against the open device (the given one before start)."""
+        return self._resolved or self.calibration
+
+    def decoder_ranges(self) -> dict[str, tuple[int, int]]:
+        """Logical ranges of the device's axes (after :meth:`start`)."""
+        return dict(self._ranges)
 
     def start(self) -> None:
         if self._thread is not None:
@@ -117,7 +127,7 @@ class HidSource(AxisSource):
             self._thread.join(timeout=2.0)
 
     def describe(self) -> dict[str, Any]:
-        cal = self._resolved or self.calibration
+        cal = self.active_calibration
         return {"kind": "hid", "name": self.info.name or self.info.label(),
                 "vid_pid": self.info.vid_pid, "manufacturer": self.info.manufacturer,
                 "transport": getattr(self.transport, "name", type(self.transport).__name__),
@@ -147,6 +157,7 @@ class HidSource(AxisSource):
             self._ready.set()
             return None
         self._resolved = link.calibration
+        self._ranges = link.decoder.ranges()
         self._latest = centre_sample(self.clock())
         self._ready.set()
         return link

@@ -69,6 +69,12 @@ class JoystickSource(AxisSource):
             self._open = False
             self.joystick.close()
 
+    def pump(self) -> None:
+        """Step pyglet's event loop (for use without a window, e.g. ``padlab devices``)."""
+        import pyglet.app
+
+        pyglet.app.platform_event_loop.step(timeout=0.0)
+
     def latest(self) -> Sample:
         j = self.joystick
         raw = {a: float(getattr(j, a, 0.0)) for a in PYGLET_AXES}
