@@ -1,0 +1,158 @@
+"""Read one trial of a session folder for replay: its frames and the face it used.
+
+Works on any folder that follows the data contract (DESIGN.md §4), including a
+crashed session that was recovered: a torn last line is ignored, a trial that
+was restarted keeps its last attempt (a new attempt starts at ``frame == 0``),
+and a trial missing from ``trials.csv`` is still found in ``frames.csv``.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from experiment.errors import UsageError
+from experiment.pad import AXES, EMOTIONS
+
+C_COLUMNS = tuple(f"c_{e}" for e in EMOTIONS)
+N_COLUMNS = tuple(f"n_{e}" for e in EMOTIONS)
+NEEDED = ("trial", "frame", "time", "dt", *AXES, *N_COLUMNS, *C_COLUMNS)
+DEFAULT_FACE = "default"
+
+
+@dataclass(frozen=True)
+class TrialFrames:
+    """The recorded frames of one trial (arrays in recording order) and what was shown."""
+
+    trial: int
+    frame: np.ndarray  # (n,) int
+    time: np.ndarray  # (n,) flip times, s, session clock
+    dt: np.ndarray  # (n,)
+    pad: np.ndarray  # (n, 3) pleasure, arousal, dominance
+    n: np.ndarray  # (n, 8)
+    c: np.ndarray  # (n, 8)
+    profile: str
+    agent: str
+    face: str
+    note: str = ""  # why the face is a guess, when it is one
+
+    @property
+    def duration(self) -> float:
+        return float(self.time[-1] - self.time[0]) if len(self.time) else 0.0
+
+
+def check_session_dir(folder: Path) -> None:
+    """UsageError unless ``folder`` looks like a session folder."""
+    if not folder.is_dir():
+        raise UsageError(f"{folder}: no such session folder")
+    missing = [n for n in ("session.json", "frames.csv") if not (folder / n).is_file()]
+    if missing:
+        raise UsageError(f"{folder} is not a PADlab session folder (no {' or '.join(missing)})")
+
+
+def read_frames(folder: Path) -> pd.DataFrame:
+    """frames.csv with the columns replay needs; torn or incomplete rows dropped."""
+    path = folder / "frames.csv"
+    try:
+        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False)
+    except pd.errors.EmptyDataError:
+        raise UsageError(f"{path} is empty") from None
+    missing = [c for c in NEEDED if c not in table.columns]
+    if missing:
+        raise UsageError(f"{path}: missing column(s) {', '.join(missing)}")
+    table = table.loc[:, list(NEEDED)].apply(pd.to_numeric, errors="coerce")
+    # A torn line parses with NaN in its last columns; dt may be empty on a first frame.
+    return table.dropna(subset=[c for c in NEEDED if c != "dt"])
+
+
+def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a trial's last attempt (a new attempt starts at frame 0)."""
+    starts = np.flatnonzero(rows["frame"].to_numpy() == 0)
+    return rows.iloc[starts[-1]:] if len(starts) else rows
+
+
+def read_trials(folder: Path) -> dict[int, dict[str, Any]]:
+    """trials.csv rows by trial number (empty when the file is missing or empty)."""
+    path = folder / "trials.csv"
+    if not path.is_file():
+        return {}
+    try:
+        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False)
+    except pd.errors.EmptyDataError:
+        return {}
+    out: dict[int, dict[str, Any]] = {}
+    for row in table.to_dict("records"):
+        try:
+            out[int(row["trial"])] = row
+        except (KeyError, ValueError):
+            continue
+    return out
+
+
+def read_agents(folder: Path) -> dict[str, dict[str, Any]]:
+    """protocol.yaml's agents: label → {profile, face, ...} (empty when unreadable)."""
+    path = folder / "protocol.yaml"
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except (OSError, yaml.YAMLError):
+        return {}
+    agents = data.get("agents") if isinstance(data, dict) else None
+    if isinstance(agents, dict):
+        return {str(k): v if isinstance(v, dict) else {} for k, v in agents.items()}
+    if isinstance(agents, list):
+        return {str(a.get("label")): a for a in agents if isinstance(a, dict)}
+    return {}
+
+
+def which_face(agent: str, agents: dict[str, dict[str, Any]]) -> tuple[str, str]:
+    """(face name, note): the agent's face, the only face in use, or the default."""
+    if agent in agents:
+        return str(agents[agent].get("face") or DEFAULT_FACE), ""
+    faces = {str(a.get("face") or DEFAULT_FACE) for a in agents.values()}
+    if len(faces) == 1:
+        return faces.pop(), ""
+    why = f"agent '{agent}' not in protocol.yaml" if agent else "trial not in trials.csv"
+    return DEFAULT_FACE, f"{why}; using face '{DEFAULT_FACE}'"
+
+
+def load_trial(folder: str | Path, trial: int) -> TrialFrames:
+    """The frames of ``trial`` in the session folder; UsageError naming the trials that exist."""
+    folder = Path(folder)
+    check_session_dir(folder)
+    frames = read_frames(folder)
+    available = sorted(int(t) for t in frames["trial"].unique())
+    if trial not in available:
+        listed = ", ".join(map(str, available)) or "none"
+        raise UsageError(f"{folder} has no frames for trial {trial}; trials with frames: {listed}")
+    rows = last_attempt(frames[frames["trial"] == trial])
+    row = read_trials(folder).get(trial, {})
+    agent = str(row.get("agent", ""))
+    face, note = which_face(agent, read_agents(folder))
+    return TrialFrames(
+        trial=trial,
+        frame=rows["frame"].to_numpy(dtype=np.int64),
+        time=rows["time"].to_numpy(dtype=np.float64),
+        dt=rows["dt"].to_numpy(dtype=np.float64),
+        pad=rows[list(AXES)].to_numpy(dtype=np.float64),
+        n=rows[list(N_COLUMNS)].to_numpy(dtype=np.float64),
+        c=rows[list(C_COLUMNS)].to_numpy(dtype=np.float64),
+        profile=str(row.get("profile", "")), agent=agent, face=face, note=note,
+    )
+
+
+def session_label(folder: Path) -> str:
+    """``protocol · sub-X · ses-Y`` from session.json, for titles (folder name if unreadable)."""
+    try:
+        info = json.loads((folder / "session.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return folder.name
+    proto = info.get("protocol", "")
+    if isinstance(proto, dict):
+        proto = proto.get("name", "")
+    return f"{proto} · sub-{info.get('participant', '?')} · ses-{info.get('session', '?')}"
