@@ -5,7 +5,8 @@ and ``x`` non-decreasing. Then ``x(t)`` is strictly increasing (its derivative
 is a Bernstein sum of non-negative differences, not all zero), so ``B`` is a
 function of ``x``: ``B(N) = y(t*)`` where ``x(t*) = N``. ``t*`` is found by
 Newton's method safeguarded by bisection, to full double precision, on the
-polynomials in power form (Horner's rule: no scratch memory in the kernel).
+x polynomial in power form (Horner's rule: no scratch memory in the kernel);
+y(t) is evaluated in Bernstein form, exact at the ends and never negative.
 """
 
 from __future__ import annotations
@@ -65,6 +66,25 @@ def horner(coef: np.ndarray, deg: int, t: float) -> float:
 
 
 @numba.njit(cache=True, nogil=True)
+def bernstein(coef: np.ndarray, deg: int, t: float) -> float:
+    """A Bézier polynomial in Bernstein form at ``t`` without scratch memory.
+
+    The nested scheme of Volk & Schumaker: exact at both ends (``coef[0]`` at
+    t = 0, ``coef[deg]`` at t = 1) and never negative for non-negative
+    coefficients, unlike the power form.
+    """
+    s = 1.0 - t
+    power = 1.0
+    binom = 1.0
+    acc = coef[0] * s
+    for i in range(1, deg):
+        power *= t
+        binom = binom * (deg - i + 1) / i
+        acc = (acc + power * binom * coef[i]) * s
+    return acc + power * t * coef[deg]
+
+
+@numba.njit(cache=True, nogil=True)
 def _x_and_slope(ax: np.ndarray, deg: int, t: float) -> tuple[float, float]:
     """x(t) and x'(t) together by Horner's rule."""
     val = ax[deg]
@@ -106,9 +126,9 @@ def solve_t(ax: np.ndarray, deg: int, n: float) -> float:
 
 
 @numba.njit(cache=True, nogil=True)
-def evaluate(ax: np.ndarray, ay: np.ndarray, deg: int, n: float) -> float:
-    """``B(n)``: the y of the curve at ``x = n`` (power-basis coefficients)."""
-    return horner(ay, deg, solve_t(ax, deg, n))
+def evaluate(ax: np.ndarray, ys: np.ndarray, deg: int, n: float) -> float:
+    """``B(n)``: x(t) = n solved in power form, y(t) from the control points' ys."""
+    return min(max(bernstein(ys, deg, solve_t(ax, deg, n)), 0.0), 1.0)
 
 
 @dataclass(frozen=True)
@@ -143,19 +163,14 @@ class BezierCurve:
         return power_coefficients(self.xs)
 
     @property
-    def power_y(self) -> np.ndarray:
-        """Power-basis coefficients of y(t)."""
-        return power_coefficients(self.ys)
-
-    @property
     def apex(self) -> float:
         """``B(1)``, the largest target this curve gives (the last point's y)."""
         return self.points[-1][1]
 
     def __call__(self, n: float | np.ndarray) -> float | np.ndarray:
-        ax, ay, deg = self.power_x, self.power_y, self.degree
+        ax, ys, deg = self.power_x, self.ys, self.degree
         if np.ndim(n) == 0:
-            return float(evaluate(ax, ay, deg, float(n)))
+            return float(evaluate(ax, ys, deg, float(n)))
         flat = np.asarray(n, dtype=np.float64).ravel()
-        out = np.array([evaluate(ax, ay, deg, v) for v in flat])
+        out = np.array([evaluate(ax, ys, deg, v) for v in flat])
         return out.reshape(np.shape(n))

@@ -14,13 +14,13 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from experiment.curves import horner, solve_t
+from experiment.curves import evaluate
 from experiment.dynamics import approach
 from experiment.pad import Corners, load_corners
 from experiment.profiles import Profile
 
 # Column layout of the packed parameter table (one row per emotion).
-_A, _INC, _DEC, _DEG, _PTS = 0, 3, 4, 5, 6
+_A, _NORM2, _INC, _DEC, _DEG, _PTS = 0, 3, 4, 5, 6, 7
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,19 +33,21 @@ class StepResult:
 
 
 def pack_parameters(profile: Profile, corners: Corners) -> np.ndarray:
-    """The (8, 6 + 2(d+1)) table the kernel reads: A/|A|^2, inc, dec, degree, x(t), y(t).
+    """The (8, 7 + 2(d+1)) table the kernel reads: A, |A|^2, inc, dec, degree, x(t), ys.
 
-    x(t) and y(t) are stored as power-basis coefficients (see :mod:`experiment.curves`).
+    x(t) is stored as power-basis coefficients, y as the control points' ys
+    (see :mod:`experiment.curves`).
     """
     settings = profile.ordered()
     max_deg = max(s.curve.degree for s in settings)
     table = np.zeros((8, _PTS + 2 * (max_deg + 1)))
-    table[:, _A:_A + 3] = corners.scaled
+    table[:, _A:_A + 3] = corners.vectors
+    table[:, _NORM2] = corners.norms2
     for i, s in enumerate(settings):
         deg = s.curve.degree
         table[i, _INC], table[i, _DEC], table[i, _DEG] = s.inc, s.dec, deg
         table[i, _PTS:_PTS + deg + 1] = s.curve.power_x
-        table[i, _PTS + max_deg + 1:_PTS + max_deg + 2 + deg] = s.curve.power_y
+        table[i, _PTS + max_deg + 1:_PTS + max_deg + 2 + deg] = s.curve.ys
     return table
 
 
@@ -57,12 +59,12 @@ def _step(m: np.ndarray, dt: float, params: np.ndarray, state: np.ndarray) -> No
     d = min(max(m[2], -1.0), 1.0)
     width = (params.shape[1] - _PTS) // 2
     for i in range(8):
-        act = p * params[i, 0] + a * params[i, 1] + d * params[i, 2]
+        act = (p * params[i, 0] + a * params[i, 1] + d * params[i, 2]) / params[i, _NORM2]
         act = min(max(act, 0.0), 1.0)
         deg = int(params[i, _DEG])
         ax = params[i, _PTS:_PTS + width]
-        ay = params[i, _PTS + width:]
-        target = horner(ay, deg, solve_t(ax, deg, act))
+        ys = params[i, _PTS + width:]
+        target = evaluate(ax, ys, deg, act)
         state[0, i] = act
         state[1, i] = target
         state[2, i] = approach(state[2, i], target, params[i, _INC], params[i, _DEC], dt)

@@ -39,9 +39,9 @@ class Corners:
         object.__setattr__(self, "vectors", v)
 
     @property
-    def scaled(self) -> np.ndarray:
-        """``A_i / |A_i|^2`` rows: Act is ``clip(M @ scaled.T, 0, 1)``."""
-        return self.vectors / (self.vectors**2).sum(axis=1, keepdims=True)
+    def norms2(self) -> np.ndarray:
+        """``|A_i|^2`` per emotion (8,)."""
+        return (self.vectors**2).sum(axis=1)
 
     def valence(self, emotion: str) -> str:
         """``'positive'`` or ``'negative'`` by the sign of the corner's pleasure."""
@@ -51,7 +51,9 @@ class Corners:
 def activation(m: np.ndarray, corners: Corners) -> np.ndarray:
     """Act for one point (3,) or many points (n, 3): values in [0, 1], shape (..., 8)."""
     m = np.clip(np.asarray(m, dtype=np.float64), -1.0, 1.0)
-    return np.clip(m @ corners.scaled.T, 0.0, 1.0)
+    # Dot product first, then divide: the sign of M.A is then exact for the
+    # +-1 corners, so N is exactly 0 on the opposite half-space.
+    return np.clip((m @ corners.vectors.T) / corners.norms2, 0.0, 1.0)
 
 
 # -- the corner file -----------------------------------------------------------
