@@ -25,6 +25,7 @@ COMMANDS: tuple[str, ...] = (
     "hid",
     "calibrate",
     "plan",
+    "replay",
 )
 
 

@@ -41,3 +41,30 @@ class CachedRenderer:
 
     def close(self) -> None:
         self.inner.close()
+
+
+class FaceImageRenderer:
+    """The agent's face through ``experiment.face.render_image`` (a square image)."""
+
+    def __init__(self, face, size: int):
+        from experiment.face import render_image
+
+        self._render_image = render_image
+        self.face = face
+        self.size = size
+
+    def render(self, c: np.ndarray) -> np.ndarray:
+        return self._render_image(self.face, c, size=self.size)
+
+    def close(self) -> None:
+        pass
+
+
+def face_renderer(face_name: str, size: int) -> FrameRenderer:
+    """The renderer factory ``padlab replay`` uses: the named face, ``size`` pixels square."""
+    from experiment import face as faces
+    from experiment.errors import UsageError
+
+    if not hasattr(faces, "load_face"):
+        raise UsageError("this PADlab build has no face renderer (experiment.face.load_face)")
+    return FaceImageRenderer(faces.load_face(face_name), size)

@@ -1,0 +1,44 @@
+"""``padlab replay SESSION_DIR --trial N --out FILE.mp4|FILE.gif|DIR/``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "replay",
+        help="re-render a recorded trial to a video, a GIF or PNG frames",
+        description="Re-render one trial of a session folder headless, from frames.csv, with "
+        "the face the trial used, at the recorded flip times. Works on recovered sessions.",
+    )
+    p.add_argument("session_dir", metavar="SESSION_DIR", help="a session folder (ses-*)")
+    p.add_argument("--trial", type=int, required=True, metavar="N", help="the trial number")
+    p.add_argument("--out", required=True, metavar="FILE.mp4|FILE.gif|DIR/",
+                   help="output: an MP4, a GIF, or a folder for PNG frames (end it with /)")
+    p.add_argument("--fps", type=float, metavar="HZ",
+                   help="video rate (default: the recorded display rate; 25 for GIF)")
+    p.add_argument("--size", type=int, default=360, metavar="PX",
+                   help="face image height and width in pixels, even (default 360)")
+    p.add_argument("--panel", action="store_true",
+                   help="add a side panel with the PAD point and the eight C bars")
+    p.add_argument("--face", metavar="NAME", help="replay with this face instead")
+    p.add_argument("--overwrite", action="store_true", help="replace existing output")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from experiment.replay import ReplayOptions, replay_trial
+    from experiment.replay.render import face_renderer
+
+    options = ReplayOptions(fps=args.fps, size=args.size, panel=args.panel,
+                            overwrite=args.overwrite, progress=not args.no_progress,
+                            face=args.face)
+    result = replay_trial(args.session_dir, args.trial, args.out, face_renderer, options)
+    if result.note:
+        print(f"padlab: note: {result.note}", file=sys.stderr)
+    print(f"trial {args.trial} → {result.out}: {result.frames} frames at {result.fps:g} fps "
+          f"({result.duration:.2f} s), face '{result.face}'")
+    return 0
