@@ -34,6 +34,10 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
         path: Key = ("agents", label)
         if isinstance(spec, str):
             spec = {"profile": spec}
+        elif not isinstance(spec, dict):
+            ck.error(path, f"expected a profile name or a mapping with profile (and face), "
+                           f"found {describe(spec)}")
+            continue
         s = Section.of(ck, spec, path, required=("profile",), optional=("face",))
         if "profile" not in s.data:
             continue
@@ -47,6 +51,8 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
 def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[str, Agent]:
     """One agent per profile named in the blocks (used when there is no ``agents`` section)."""
     agents: dict[str, Agent] = {}
+    if not blocks:
+        return agents
     face, face_path = check_face(ck, DEFAULT_FACE, ("blocks",), base, seen)
     for i, block in enumerate(blocks if isinstance(blocks, list) else []):
         if not isinstance(block, dict):
@@ -64,13 +70,15 @@ def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[st
 
 def read_blocks(ck: Checker, value: Any, agents: dict[str, Agent], explicit: bool) -> list[Block]:
     blocks: list[Block] = []
+    if value is None:
+        return blocks  # missing: already reported as a missing required key
     items = ck.sequence(value, ("blocks",), min_len=1)
     names: dict[str, int] = {}
     for i, item in enumerate(items or []):
         s = Section.of(ck, item, ("blocks", i), required=("name",), optional=BLOCK_KEYS[1:])
         name = s.string("name", f"block {i + 1}")
         if name in names:
-            s.error("name", f"duplicate block name '{name}' (also block {names[name] + 1})")
+            s.error("name", f"duplicate block name '{name}' (also blocks[{names[name]}])")
         names.setdefault(name, i)
         block = _read_block(s, name, agents, explicit)
         if block is not None:
@@ -169,8 +177,9 @@ def _check_order(s: Section, block: Block) -> None:
     if block.order == "fixed":
         bad = [k + 1 for k in range(total - 1) if sequence[k] == sequence[k + 1]]
         if bad:
-            s.error("constraints", f"the fixed order repeats an agent at trial {bad[0]} and "
+            s.error("constraints", f"the fixed order repeats an agent at trials {bad[0]} and "
                                    f"{bad[0] + 1} of the block, against no_immediate_repeat")
     elif most > (total + 1) // 2:
         s.error("constraints", f"no_immediate_repeat is impossible: one agent has {most} of "
-                               f"{total} trials (at most {(total + 1) // 2} can be kept apart)")
+                               f"the {total} trials; without immediate repetition it could have "
+                               f"at most {(total + 1) // 2}")

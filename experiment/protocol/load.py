@@ -6,6 +6,7 @@ is collected and raised as one :class:`~experiment.errors.InputError`.
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import re
 from dataclasses import replace
@@ -34,9 +35,18 @@ TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agent
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
+#: Keys only a protocol has: a file with one of them (but no ``blocks``) is a broken protocol.
+PROTOCOL_ONLY = ("blocks", "agents", "trial", "questions", "instructions", "display", "input",
+                 "streams", "strings")
+
+
 def looks_like(path: Path, data: Any) -> bool:
-    """Validator detection: a YAML mapping with a top-level ``blocks`` key."""
-    return isinstance(data, dict) and "blocks" in data
+    """Validator detection: a YAML mapping with a top-level ``blocks`` (or other protocol) key."""
+    if not isinstance(data, dict):
+        return False
+    keys = [str(k) for k in data]
+    return any(k in PROTOCOL_ONLY or difflib.get_close_matches(k, ["blocks"], cutoff=0.8)
+               for k in keys)
 
 
 def validate_file(path: Path) -> None:
@@ -70,7 +80,9 @@ def _read_bytes(path: Path) -> bytes:
 
 def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     """The protocol from parsed data (relative paths from ``base``); problems go to ``ck``."""
-    top = Section.of(ck, data, (), required=("name", "blocks"), optional=TOP_KEYS)
+    required = ("name", "blocks")
+    top = Section.of(ck, data, (), required=required,
+                     optional=[k for k in TOP_KEYS if k not in required])
     if not top.data:
         return None
     seen: dict = {}

@@ -7,6 +7,7 @@ from dataclasses import replace
 from typing import Any
 
 from experiment.checks import Checker, describe
+from experiment.errors import suggest
 from experiment.protocol.fields import Section, number_list, string_list
 from experiment.protocol.schema import (
     QUESTION_TYPES,
@@ -37,17 +38,21 @@ def read_questions(ck: Checker, value: Any, used: list[Agent]) -> list[Question]
     if value is None:
         return []
     out: list[Question] = []
-    ids: dict[str, int] = {}
+    columns: dict[str, int] = {}  # trials.csv column -> index of the question writing it
     for i, item in enumerate(ck.sequence(value, ("questions",)) or []):
         q = _read_question(ck, item, ("questions", i), used)
         if q is None:
             continue
+        path = ("questions", i, "id")
+        clash = [c for c in (q.id, f"{q.id}_rt") if c in columns]
+        if any(out[j].id == q.id for j in range(len(out))):
+            first = next(j for j in range(len(out)) if out[j].id == q.id)
+            ck.error(path, f"duplicate question id '{q.id}' (also questions[{first}])")
+        elif clash:
+            ck.error(path, f"question id '{q.id}' clashes with questions[{columns[clash[0]]}]: "
+                           f"both would write the trials.csv column '{clash[0]}'")
         for col in (q.id, f"{q.id}_rt"):
-            if col in ids:
-                ck.error(("questions", i, "id"), f"duplicate question id '{q.id}' (column "
-                                                 f"'{col}' is used by question {ids[col] + 1})")
-        ids.setdefault(q.id, i)
-        ids.setdefault(f"{q.id}_rt", i)
+            columns.setdefault(col, len(out))
         out.append(q)
     return out
 
@@ -55,6 +60,8 @@ def read_questions(ck: Checker, value: Any, used: list[Agent]) -> list[Question]
 def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Question | None:
     kind = item.get("type") if isinstance(item, dict) else None
     extra = TYPE_KEYS.get(kind, ()) if isinstance(kind, str) else ()
+    if kind in TYPE_KEYS:
+        item = _drop_other_type_keys(ck, item, path, kind)
     s = Section.of(ck, item, path, required=("id", "type", "prompt"),
                    optional=("response", *extra))
     if not s.data or not all(k in s.data for k in ("id", "type", "prompt")):
@@ -76,6 +83,21 @@ def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Ques
     return None
 
 
+def _drop_other_type_keys(ck: Checker, item: dict, path: Key, kind: str) -> dict:
+    """Report keys that belong to another question type, and leave them out."""
+    own = set(COMMON_KEYS) | set(TYPE_KEYS[kind])
+    out = {}
+    for key, value in item.items():
+        owners = [t for t, keys in TYPE_KEYS.items() if key in keys and key not in own]
+        if owners:
+            ck.error((*path, key), f"'{key}' is not a key of a {kind} question (it is for "
+                                   f"{' and '.join(owners)}); a {kind} question takes: "
+                                   f"{', '.join(TYPE_KEYS[kind])}", key=True)
+        else:
+            out[key] = value
+    return out
+
+
 def _question_id(s: Section) -> str:
     qid = s.string("id", "")
     if qid and not _ID.match(qid):
@@ -95,7 +117,7 @@ def _choice(s: Section, base: Question, used: list[Agent]) -> Question:
     if isinstance(value, str):
         if value not in SHORTHANDS:
             s.error("options", f"expected a list of options or one of {', '.join(SHORTHANDS)}, "
-                               f"found {describe(value)}")
+                               f"found {describe(value)}{suggest(value, SHORTHANDS)}")
             return base
         return replace(base, options=shorthand_options(value, used), options_from=value)
     items = s.ck.sequence(value, s.at("options"), min_len=2)
@@ -106,8 +128,8 @@ def _choice(s: Section, base: Question, used: list[Agent]) -> Question:
         for j, o in enumerate(options):
             key = getattr(o, attr)
             if key in seen:
-                s.error("options", f"duplicate option {attr} '{key}' (options {seen[key] + 1} "
-                                   f"and {j + 1}); each option needs its own {attr}")
+                s.error("options", f"duplicate option {attr} '{key}' (options[{seen[key]}] "
+                                   f"and options[{j}]); each option needs its own {attr}")
             seen.setdefault(key, j)
     return replace(base, options=tuple(options))
 

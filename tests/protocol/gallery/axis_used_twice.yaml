@@ -1,0 +1,5 @@
+name: g
+input:
+  axis_map: {pleasure: x, arousal: -x}
+blocks:
+  - {name: main, trials: [slow]}

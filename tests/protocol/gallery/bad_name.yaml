@@ -1,0 +1,3 @@
+name: my study
+blocks:
+  - {name: main, trials: [slow]}

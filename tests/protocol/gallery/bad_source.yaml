@@ -1,0 +1,5 @@
+name: g
+input:
+  source: joystik
+blocks:
+  - {name: main, trials: [slow]}

@@ -1,0 +1,8 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+questions:
+  - id: pick
+    type: choice
+    prompt: Which one?
+    options: [only]

@@ -1,0 +1,4 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+  - {name: main, trials: [fast]}

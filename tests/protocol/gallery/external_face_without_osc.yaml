@@ -1,0 +1,5 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+streams:
+  external_face: true

@@ -1,0 +1,3 @@
+format: padlab-calibration
+axes:
+  x: {usage: x, dead_zone: 5}

@@ -1,0 +1,5 @@
+name: broken
+defaults:
+  inc: 2
+  dec: 0.3
+  curve: linear

@@ -1,0 +1,6 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+instructions:
+  blocks:
+    mian: Here we go.

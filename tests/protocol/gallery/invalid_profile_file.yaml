@@ -1,0 +1,5 @@
+name: g
+agents:
+  A: {profile: files/broken_profile.yaml}
+blocks:
+  - {name: main, trials: [A]}

@@ -1,0 +1,5 @@
+name: g
+blocks:
+  - name: main
+    trials: [slow, fast, slow]
+    order: latin_square

@@ -1,0 +1,7 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+trial:
+  duration: 10
+  min_duration: 12
+  end: either

@@ -1,0 +1,5 @@
+name: g
+input:
+  calibration: files/nowhere.yaml
+blocks:
+  - {name: main, trials: [slow]}

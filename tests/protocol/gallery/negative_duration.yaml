@@ -1,0 +1,5 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]}
+trial:
+  duration: -5

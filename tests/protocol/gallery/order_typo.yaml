@@ -1,0 +1,5 @@
+name: g
+blocks:
+  - name: main
+    profiles: [slow, fast]
+    order: rand

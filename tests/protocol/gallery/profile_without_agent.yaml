@@ -1,0 +1,5 @@
+name: g
+agents:
+  A: {profile: slow}
+blocks:
+  - {name: main, profiles: [slow, fast]}

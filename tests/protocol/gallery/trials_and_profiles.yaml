@@ -1,0 +1,5 @@
+name: g
+blocks:
+  - name: main
+    trials: [slow]
+    profiles: [fast]

@@ -1,0 +1,6 @@
+name: g
+agents:
+  Anna: {profile: slow}
+  Bert: {profile: fast}
+blocks:
+  - {name: main, trials: [Anna, Berta]}

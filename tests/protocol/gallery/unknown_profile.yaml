@@ -1,0 +1,5 @@
+name: g
+agents:
+  A: {profile: slwo}
+blocks:
+  - {name: main, trials: [A]}

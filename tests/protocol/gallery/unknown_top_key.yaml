@@ -1,0 +1,3 @@
+name: g
+blokcs:
+  - {name: main, trials: [slow]}

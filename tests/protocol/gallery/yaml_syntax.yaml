@@ -1,0 +1,3 @@
+name: g
+blocks:
+  - {name: main, trials: [slow]
