@@ -1,0 +1,90 @@
+"""What the face showed: per-trial dynamics metrics from the logged N and C.
+
+Per trial and emotion:
+
+* ``peak_n_<e>``, ``peak_c_<e>``: largest activation N and displayed value C;
+* ``gain_<e>``: apex gain, peak C / peak N (NaN when N never exceeded 1e-6);
+* ``lag_<e>``: response lag in seconds, the lag ``l`` in [0, ``max_lag``] that
+  maximises the cross-correlation ``sum_t (N_t - mean N)(C_{t+l} - mean C)``
+  (computed by FFT), times the trial's median ``dt``; NaN when N or C is constant;
+* ``attack_<e>``, ``decay_<e>``: the largest observed rise and fall of C per
+  frame, in the profile's units (``inc``, ``dec``: the step limit is
+  ``rate/10 * dt*60``, so the estimate is ``|dC| / (6 dt)``). They equal the
+  profile's ``inc`` / ``dec`` whenever the rate limit was reached in the trial, and
+  are lower bounds otherwise. The first frame of a trial is not used.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from analysis.contract import EMOTIONS
+from analysis.segments import Segments
+
+MAX_LAG_S = 3.0
+_CHUNK = 64
+
+
+def _block(frames: pd.DataFrame, prefix: str) -> np.ndarray:
+    return frames[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float32)
+
+
+def _padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """(trials, max length, 8) copy of the rows of each trial, zero-padded."""
+    out = np.zeros((len(starts), int(lengths.max()), values.shape[1]))
+    rows = np.repeat(np.arange(len(starts)), lengths)
+    cols = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
+    out[rows, cols] = values[np.repeat(starts, lengths) + cols]
+    return out
+
+
+def _centred(mat: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    mask = np.arange(mat.shape[1])[None, :] < lengths[:, None]
+    mean = mat.sum(axis=1) / lengths[:, None]
+    return np.where(mask[..., None], mat - mean[:, None, :], 0.0)
+
+
+def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
+                  max_lag_s: float = MAX_LAG_S) -> np.ndarray:
+    """Lag (s) of C behind N per trial and emotion, shape (trials, 8)."""
+    out = np.full((len(seg.starts), n.shape[1]), np.nan)
+    med_dt = np.array([np.median(dt[s:s + k]) for s, k in zip(seg.starts, seg.lengths,
+                                                               strict=True)])
+    for lo in range(0, len(seg.starts), _CHUNK):
+        sl = slice(lo, lo + _CHUNK)
+        starts, lengths = seg.starts[sl], seg.lengths[sl]
+        a = _centred(_padded(n, starts, lengths), lengths)
+        b = _centred(_padded(c, starts, lengths), lengths)
+        size = 1 << int(np.ceil(np.log2(2 * a.shape[1])))
+        xc = np.fft.irfft(np.conj(np.fft.rfft(a, size, axis=1)) * np.fft.rfft(b, size, axis=1),
+                          size, axis=1)
+        max_lag = np.maximum((max_lag_s / med_dt[sl]).astype(int), 0)
+        usable = np.arange(size)[None, :] <= np.minimum(max_lag, lengths - 1)[:, None]
+        xc = np.where(usable[..., None], xc, -np.inf)
+        lag = np.argmax(xc, axis=1).astype(float)
+        flat = (np.abs(a).max(axis=1) < 1e-9) | (np.abs(b).max(axis=1) < 1e-9)
+        out[sl] = np.where(flat, np.nan, lag * med_dt[sl, None])
+    return out
+
+
+def dynamics_metrics(frames: pd.DataFrame, seg: Segments) -> pd.DataFrame:
+    """Peaks, apex gain, response lag and attack/decay estimates, one row per trial."""
+    n, c = _block(frames, "n"), _block(frames, "c")
+    dt = frames["dt"].to_numpy(np.float64)
+    peak_n = np.maximum.reduceat(n, seg.starts, axis=0)
+    peak_c = np.maximum.reduceat(c, seg.starts, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gain = np.where(peak_n > 1e-6, peak_c / peak_n, np.nan)
+        rate = np.diff(c.astype(np.float64), axis=0, prepend=0.0) / (6.0 * dt[:, None])
+    rate[seg.first] = 0.0
+    rate[~np.isfinite(rate)] = 0.0
+    attack = np.maximum.reduceat(rate, seg.starts, axis=0)
+    decay = np.maximum.reduceat(-rate, seg.starts, axis=0)
+    lags = response_lags(n, c, seg, dt)
+    cols: dict[str, np.ndarray] = {}
+    for name, arr in (("peak_n", peak_n), ("peak_c", peak_c), ("gain", gain),
+                      ("lag", lags), ("attack", attack), ("decay", decay)):
+        for i, e in enumerate(EMOTIONS):
+            cols[f"{name}_{e}"] = arr[:, i].astype(np.float64)
+    return pd.concat([seg.keys.reset_index(drop=True), pd.DataFrame(cols)], axis=1)

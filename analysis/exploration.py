@@ -1,0 +1,97 @@
+"""How participants explored the PAD cube: per-trial gesture metrics from frames.csv.
+
+* ``path_length``: summed Euclidean distance between successive PAD points;
+* ``mean_distance`` / ``max_distance``: mean and largest distance of the PAD
+  point from the centre (0, 0, 0) — the gesture amplitude;
+* ``time_centre`` and ``time_<emotion>``: seconds (sum of ``dt``) spent within
+  ``centre_radius`` of the centre, and in each octant outside it, the octant named
+  after the corner emotion of the default corner table with the same signs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from statsmodels.stats.proportion import proportion_confint
+
+from analysis.contract import AXES, CORNER_SIGNS, EMOTIONS
+from analysis.segments import Segments
+
+CENTRE_RADIUS = 0.1
+
+
+def _octant_index() -> np.ndarray:
+    """Map the sign code ``4*(P>0) + 2*(A>0) + (D>0)`` to the emotion index."""
+    table = np.zeros(8, dtype=np.int64)
+    for i, (p, a, d) in enumerate(CORNER_SIGNS):
+        table[4 * (p > 0) + 2 * (a > 0) + (d > 0)] = i
+    return table
+
+
+def gesture_metrics(frames: pd.DataFrame, seg: Segments,
+                    centre_radius: float = CENTRE_RADIUS) -> pd.DataFrame:
+    """Path length, distances and time per octant, one row per trial of ``seg``."""
+    m = frames[list(AXES)].to_numpy(np.float64)
+    dt = frames["dt"].to_numpy(np.float64)
+    step = np.sqrt((np.diff(m, axis=0) ** 2).sum(axis=1))
+    step = np.concatenate([[0.0], step])
+    step[seg.starts] = 0.0
+    dist = np.sqrt((m**2).sum(axis=1))
+    out = seg.keys.copy()
+    out["n_frames"] = seg.lengths
+    out["duration"] = np.add.reduceat(dt, seg.starts)
+    out["path_length"] = np.add.reduceat(step, seg.starts)
+    out["mean_distance"] = np.add.reduceat(dist, seg.starts) / seg.lengths
+    out["max_distance"] = np.maximum.reduceat(dist, seg.starts)
+    code = 4 * (m[:, 0] > 0) + 2 * (m[:, 1] > 0) + (m[:, 2] > 0)
+    octant = np.where(dist < centre_radius, 8, _octant_index()[code])
+    idx = seg.row_ids() * 9 + octant
+    time = np.bincount(idx, weights=dt, minlength=9 * len(seg.starts)).reshape(-1, 9)
+    out["time_centre"] = time[:, 8]
+    for i, e in enumerate(EMOTIONS):
+        out[f"time_{e}"] = time[:, i]
+    return out
+
+
+def summary_by_profile(metrics: pd.DataFrame, columns: list[str]) -> pd.DataFrame:
+    """Mean and SD over trials of each of ``columns``, per profile (``n`` trials)."""
+    grouped = metrics.groupby("profile", sort=False)[columns]
+    mean = grouped.mean().add_suffix("_mean")
+    sd = grouped.std().add_suffix("_sd")
+    out = pd.concat([grouped.size().rename("n"), mean, sd], axis=1)
+    order = [c for pair in zip(mean.columns, sd.columns, strict=True) for c in pair]
+    return out[["n", *order]].reset_index()
+
+
+def amplitude_vs_accuracy(metrics: pd.DataFrame, bins: int = 4) -> pd.DataFrame:
+    """Accuracy per quantile bin of gesture amplitude (``mean_distance``).
+
+    ``metrics`` needs ``mean_distance`` and ``correct``. Returns ``bin, low, high,
+    n, hits, accuracy, ci_low, ci_high`` (Wilson 95 %; trials pooled, so the
+    intervals ignore that trials are nested in participants).
+    """
+    df = metrics.dropna(subset=["mean_distance", "correct"])
+    q = pd.qcut(df["mean_distance"], bins, duplicates="drop")
+    rows = []
+    for i, (interval, g) in enumerate(df.groupby(q, observed=True, sort=True)):
+        hits, n = int(g["correct"].sum()), len(g)
+        low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+        rows.append((i + 1, interval.left, interval.right, n, hits, hits / n, low, high))
+    cols = ["bin", "low", "high", "n", "hits", "accuracy", "ci_low", "ci_high"]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def amplitude_correlation(metrics: pd.DataFrame) -> dict:
+    """Spearman correlation, across participants, of mean amplitude and accuracy.
+
+    One point per participant (their mean ``mean_distance`` and their share
+    of correct answers), so participants, not trials, are the independent units.
+    """
+    from scipy import stats
+
+    per = metrics.dropna(subset=["mean_distance", "correct"]).groupby("participant").agg(
+        amplitude=("mean_distance", "mean"), accuracy=("correct", "mean"))
+    if len(per) < 3 or per["amplitude"].nunique() < 2 or per["accuracy"].nunique() < 2:
+        return {"n": len(per), "rho": None, "p": None}
+    res = stats.spearmanr(per["amplitude"], per["accuracy"])
+    return {"n": len(per), "rho": float(res.statistic), "p": float(res.pvalue)}

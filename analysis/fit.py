@@ -1,0 +1,186 @@
+"""Fit an expressive profile (inc, dec, curve) from logged N and C.
+
+The model (DESIGN.md §1) logs, per frame k of a trial, ``C_k = C_{k-1} +
+clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
+(``rate/10 * dt*60``). So:
+
+1. the rate of change ``r_k = (C_k - C_{k-1}) / s_k`` never exceeds ``inc`` nor
+   falls below ``-dec``, and sits exactly on the bound on the frames where the
+   limit was active: ``inc`` is estimated as the largest ``r_k`` and ``dec`` as the
+   largest ``-r_k``. When fewer than three frames sit on that value the limit was
+   probably never reached and the estimate is only a lower bound
+   (``inc_reached = False``);
+2. on every other frame the step was not limited, so ``C_k = B(N_k)`` exactly:
+   those frames are samples of the curve. Their medians in 64 bins of N are fitted
+   by a Bézier curve of the requested degree (least squares, control points in
+   [0, 1]^2, x non-decreasing from 0 to 1; several starting polygons, best kept).
+   The curve is identified only for N up to the largest N observed (``n_max``);
+3. as a check, C is re-simulated from the logged N with the fitted values and
+   compared with the logged C (``rmse_c``).
+
+The first frame of each trial is never used as a step (C before it is unknown).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import least_squares
+from scipy.special import comb
+
+from analysis.contract import EMOTIONS
+from analysis.segments import Segments
+
+_BINS = 64
+_T = np.linspace(0.0, 1.0, 513)
+
+
+@dataclass(frozen=True)
+class EmotionFit:
+    """The fitted dynamics of one emotion (see the module docstring)."""
+
+    emotion: str
+    inc: float
+    inc_reached: bool
+    dec: float
+    dec_reached: bool
+    curve: tuple[tuple[float, float], ...]
+    n_max: float
+    n_curve_frames: int
+    rmse_curve: float
+
+
+def _basis(degree: int) -> np.ndarray:
+    k = np.arange(degree + 1)
+    return comb(degree, k) * _T[:, None] ** k * (1.0 - _T[:, None]) ** (degree - k)
+
+
+def _points(params: np.ndarray, degree: int) -> np.ndarray:
+    ys = params[: degree + 1]
+    xs = np.concatenate([[0.0], np.sort(params[degree + 1:]), [1.0]])
+    return np.column_stack([xs, ys])
+
+
+def curve_on(points: np.ndarray, n: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """``B(n)`` by interpolation on 513 samples of the curve (error below 1e-5)."""
+    x = basis @ points[:, 0]
+    y = basis @ points[:, 1]
+    return np.interp(n, x, y)
+
+
+def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray, float]:
+    """Least-squares Bézier of ``degree`` through the samples ``C = B(N)``.
+
+    Returns the control points (degree + 1, 2) and the RMS error on the binned medians.
+    """
+    edges = np.linspace(0.0, max(float(n.max()), 1e-6), _BINS + 1)
+    which = np.clip(np.searchsorted(edges, n, side="right") - 1, 0, _BINS - 1)
+    frame = pd.DataFrame({"bin": which, "n": n, "c": c}).groupby("bin")
+    med = frame.median()
+    weight = np.sqrt(frame.size().to_numpy(float))
+    weight = weight / weight.max()
+    bn, bc = med["n"].to_numpy(), med["c"].to_numpy()
+    basis = _basis(degree)
+
+    def resid(p: np.ndarray) -> np.ndarray:
+        return (curve_on(_points(p, degree), bn, basis) - bc) * weight
+
+    inner = np.arange(1, degree) / degree
+    starts = [np.concatenate([np.linspace(0, 1, degree + 1) * s, inner ** e])
+              for s in (1.0, float(bc.max())) for e in (1.0, 0.3, 3.0)]
+    best = min((least_squares(resid, np.clip(x0, 0, 1), bounds=(0.0, 1.0)) for x0 in starts),
+               key=lambda r: r.cost)
+    pts = _points(best.x, degree)
+    rmse = float(np.sqrt(np.mean((curve_on(pts, bn, basis) - bc) ** 2)))
+    return pts, rmse
+
+
+def _rate_bound(r: np.ndarray) -> tuple[float, bool, np.ndarray]:
+    """Largest rate, whether >= 3 frames sit on it, and the mask of those frames."""
+    if not np.any(r > 0):
+        return np.nan, False, np.zeros(len(r), dtype=bool)
+    top = float(r.max())
+    on = r >= top - (1e-3 * top + 5e-5)
+    return top, int(on.sum()) >= 3, on
+
+
+def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
+                emotion: str = "", degree: int = 3) -> EmotionFit:
+    """Fit one emotion from its logged N and C (1-D arrays over all frames of all trials).
+
+    ``first`` marks the first frame of each trial; ``dt`` is the frame interval (s).
+    """
+    n, c, dt = (np.asarray(a, dtype=np.float64) for a in (n, c, dt))
+    step = np.diff(c, prepend=0.0)
+    valid = ~first & (dt > 0)
+    r = np.where(valid, step / np.where(dt > 0, 6.0 * dt, 1.0), 0.0)
+    inc, inc_ok, up = _rate_bound(np.where(valid, r, -np.inf))
+    dec, dec_ok, down = _rate_bound(np.where(valid, -r, -np.inf))
+    free = valid & ~(up & inc_ok) & ~(down & dec_ok)
+    if free.sum() < 2:
+        return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, (), float(n.max()), 0, np.nan)
+    pts, rmse = fit_curve(n[free], c[free], degree)
+    curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
+    return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, float(n[valid].max()),
+                      int(free.sum()), rmse)
+
+
+def simulate_c(fit: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c0: np.ndarray,
+               seg: Segments) -> np.ndarray:
+    """C re-simulated from logged N (rows, 8), starting each trial at its logged C."""
+    basis = _basis(3)
+    target = np.column_stack([
+        curve_on(_elevate(np.asarray(f.curve), 3), n[:, i], basis) if f.curve else n[:, i]
+        for i, f in enumerate(fit)])
+    inc = np.array([f.inc if np.isfinite(f.inc) else 1.0 for f in fit]) * 6.0
+    dec = np.array([f.dec if np.isfinite(f.dec) else 1.0 for f in fit]) * 6.0
+    out = np.empty_like(target)
+    rows = np.arange(int(seg.lengths.max()))
+    cur = c0[seg.starts].astype(np.float64)
+    out[seg.starts] = cur
+    for k in rows[1:]:
+        alive = seg.lengths > k
+        idx = seg.starts[alive] + k
+        scale = dt[idx, None]
+        cur[alive] += np.clip(target[idx] - cur[alive], -dec * scale, inc * scale)
+        out[idx] = cur[alive]
+    return out
+
+
+def _elevate(points: np.ndarray, degree: int) -> np.ndarray:
+    """Raise a control polygon to ``degree`` (same curve; Farin's degree elevation)."""
+    pts = points
+    while len(pts) - 1 < degree:
+        d = len(pts) - 1
+        a = np.arange(1, d + 1)[:, None] / (d + 1)
+        pts = np.vstack([pts[:1], a * pts[:-1] + (1 - a) * pts[1:], pts[-1:]])
+    return pts
+
+
+def fit_profile(frames: pd.DataFrame, seg: Segments, degree: int = 3) -> pd.DataFrame:
+    """Fit all eight emotions on the trials in ``seg``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per emotion: ``emotion, inc, inc_reached, dec, dec_reached, curve``
+        (control points as text), ``n_max, n_curve_frames, rmse_curve, rmse_c``.
+    """
+    first = seg.first
+    dt = frames["dt"].to_numpy(np.float64)
+    n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float64)
+    c = frames[[f"c_{e}" for e in EMOTIONS]].to_numpy(np.float64)
+    fits = [fit_emotion(n[:, i], c[:, i], dt, first, e, degree) for i, e in enumerate(EMOTIONS)]
+    sim = simulate_c(fits, n, dt, c, seg) if degree <= 3 else None
+    rows = []
+    for i, f in enumerate(fits):
+        rmse_c = float(np.sqrt(np.mean((sim[:, i] - c[:, i]) ** 2))) if sim is not None \
+            else np.nan
+        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached,
+                     " ".join(f"({x:g}, {y:g})" for x, y in f.curve), f.n_max,
+                     f.n_curve_frames, f.rmse_curve, rmse_c))
+    cols = ["emotion", "inc", "inc_reached", "dec", "dec_reached", "curve", "n_max",
+            "n_curve_frames", "rmse_curve", "rmse_c"]
+    return pd.DataFrame(rows, columns=cols)

@@ -1,0 +1,85 @@
+"""The trials inside a frames table: contiguous row ranges, one per trial.
+
+Per-trial metrics over millions of frames are computed with ``numpy.ufunc.reduceat``
+over these ranges rather than with a pandas groupby.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+
+@dataclass(frozen=True)
+class Segments:
+    """Row ranges of a frames table ordered by participant, session, trial and frame.
+
+    ``starts`` and ``lengths`` are int64 arrays; ``keys`` has one row per trial
+    (``participant, session, trial``) in the same order.
+    """
+
+    starts: np.ndarray
+    lengths: np.ndarray
+    keys: pd.DataFrame
+
+    @property
+    def first(self) -> np.ndarray:
+        """Boolean row mask: the first frame of each trial."""
+        mask = np.zeros(int(self.lengths.sum()), dtype=bool)
+        mask[self.starts] = True
+        return mask
+
+    def row_ids(self) -> np.ndarray:
+        """For each row, the index of its trial."""
+        return np.repeat(np.arange(len(self.starts)), self.lengths)
+
+
+def _codes(frames: pd.DataFrame, column: str) -> np.ndarray:
+    col = frames[column]
+    if isinstance(col.dtype, pd.CategoricalDtype):
+        return col.cat.codes.to_numpy().astype(np.int64)
+    return pd.factorize(col)[0].astype(np.int64)
+
+
+def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
+    """Order ``frames`` by trial (only if needed) and find each trial's rows.
+
+    Returns
+    -------
+    (pandas.DataFrame, Segments)
+        The frames (the same object when already ordered) and their segments.
+    """
+    key = (_codes(frames, "participant") << 40) | (_codes(frames, "session") << 20) \
+        | frames["trial"].to_numpy().astype(np.int64)
+    frame_no = frames["frame"].to_numpy()
+    change = np.flatnonzero(key[1:] != key[:-1]) + 1
+    boundary = np.zeros(max(len(key) - 1, 0), dtype=bool)
+    boundary[change - 1] = True
+    heads = key[np.concatenate([[0], change])] if len(key) else key
+    ordered = len(np.unique(heads)) == len(heads) and \
+        bool(np.all((np.diff(frame_no) > 0) | boundary))
+    if not ordered:
+        order = np.lexsort((frame_no, key))
+        frames = frames.iloc[order].reset_index(drop=True)
+        key = key[order]
+        change = np.flatnonzero(key[1:] != key[:-1]) + 1
+    starts = np.concatenate([[0], change]).astype(np.int64)
+    lengths = np.diff(np.concatenate([starts, [len(frames)]])).astype(np.int64)
+    keys = pd.DataFrame({
+        "participant": frames["participant"].to_numpy()[starts].astype(str),
+        "session": frames["session"].to_numpy()[starts].astype(str),
+        "trial": frames["trial"].to_numpy()[starts].astype(np.int64),
+    })
+    return frames, Segments(starts, lengths, keys)
+
+
+def take(frames: pd.DataFrame, seg: Segments, which: np.ndarray) -> tuple[pd.DataFrame, Segments]:
+    """The frames and segments of the trials selected by the boolean mask ``which``."""
+    starts, lengths = seg.starts[which], seg.lengths[which]
+    rows = np.repeat(starts, lengths) + (
+        np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths))
+    new_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    sub = frames.iloc[rows].reset_index(drop=True)
+    return sub, Segments(new_starts, lengths, seg.keys[which].reset_index(drop=True))
