@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 
 from experiment.errors import UsageError
 
+MAX_REPORT_BITS = 8 * 4096  # longer than any report the OS hands over
 MAIN_KINDS = {0x8: "input", 0x9: "output", 0xB: "feature"}
 
 #: Generic Desktop (page 0x01) usages with a name PADlab reports.
@@ -200,7 +201,7 @@ class _Parser:
 
     def main(self, tag: int, value: int, pos: int) -> None:
         if tag in MAIN_KINDS:
-            self._field(MAIN_KINDS[tag], value)
+            self._field(MAIN_KINDS[tag], value, pos)
         elif tag == 0xA:  # Collection
             ranges = self.loc.ranges(self.g.page)
             page_usage = (ranges[0].page, ranges[0].low) if ranges else (self.g.page, 0)
@@ -213,8 +214,11 @@ class _Parser:
             self.collections.pop()
         self.loc = _Locals()
 
-    def _field(self, kind: str, flags: int) -> None:
+    def _field(self, kind: str, flags: int, pos: int) -> None:
         g = self.g
+        if g.size * g.count > MAX_REPORT_BITS:
+            raise UsageError(f"a main item at byte {pos} declares {g.count} fields of {g.size} "
+                             f"bits, longer than a report can be")
         lmin, lmax = g.logical_min, g.logical_max
         if lmax < lmin:  # a maximum below the minimum was meant as an unsigned value
             lmax = g.logical_max_raw[0]
@@ -226,6 +230,9 @@ class _Parser:
             usages=self.loc.ranges(g.page), collection=tuple(self.collections),
         ))
         self.offsets[key] = offset + g.size * g.count
+        if self.offsets[key] > MAX_REPORT_BITS:
+            raise UsageError(f"the {kind} report {g.report_id} grows past {MAX_REPORT_BITS // 8} "
+                             f"bytes at byte {pos}")
 
     def global_(self, tag: int, value: int, nbytes: int, pos: int) -> None:
         g = self.g

@@ -39,8 +39,8 @@ def _compile(fields: list[Field], length: int) -> _Plan:
     arrays = []
     seen: set[str] = set()
     for f in fields:
-        if f.constant or f.size == 0 or f.count == 0:
-            continue  # padding (Report Size 0 is tolerated as empty)
+        if f.constant or f.size == 0 or f.count == 0 or f.size > 32:
+            continue  # padding (Report Size 0 is tolerated as empty), or not an axis
         mask = (1 << f.size) - 1
         if not f.variable:
             if any(r.page == 0x09 for r in f.usages):
