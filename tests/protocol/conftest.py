@@ -13,13 +13,17 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+PROFILES = ("fast", "high_expressivity", "low_expressivity", "negative", "neutral", "positive",
+            "slow")
 FACE = "face:\n  name: {name}\n"
 
 
 @pytest.fixture
 def home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     root = tmp_path / "home"
-    shutil.copytree(REPO / "profiles", root / "profiles")
+    (root / "profiles").mkdir(parents=True)
+    for name in PROFILES:
+        shutil.copy(REPO / "profiles" / f"{name}.yaml", root / "profiles")
     faces = root / "stimuli" / "faces"
     faces.mkdir(parents=True)
     for name in ("default", "round"):
