@@ -29,6 +29,7 @@ class FakeStick:
         self.denied = denied
         self.plugged = True
         self.opens = 0
+        self.closes = 0
         self.reads = 0
         self.lock = threading.Lock()
 
@@ -87,6 +88,8 @@ class FakeHidDevice:
         return self.stick.descriptor
 
     def close(self) -> None:
+        if self._open:
+            self.stick.closes += 1
         self._open = False
 
 

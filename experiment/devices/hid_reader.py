@@ -20,6 +20,7 @@ from experiment.devices.calibration import Calibration
 from experiment.devices.hid_descriptor import parse_descriptor
 from experiment.devices.hid_report import ReportDecoder
 from experiment.devices.hid_transport import (
+    DOCS,
     DeviceGone,
     DeviceInfo,
     HidDevice,
@@ -119,7 +120,10 @@ class HidSource(AxisSource):
                              f"{self.settings.open_timeout_s:g} s")
         if self._error is not None:
             self.stop()
-            raise UsageError(str(self._error))
+            message = str(self._error)
+            if isinstance(self._error, PermissionDenied) and DOCS not in message:
+                message += f"; install the udev rule described in {DOCS}"
+            raise UsageError(message)
 
     def stop(self) -> None:
         self._stop.set()
