@@ -74,7 +74,7 @@ class Section:
     def string(self, key: str, default: str) -> str:
         if key not in self.data:
             return default
-        value = self.ck.string(self.data[key], self.at(key))
+        value = text(self.ck, self.data[key], self.at(key))
         return default if value is None else value
 
     def text(self, key: str, default: str | None) -> str | None:
@@ -83,7 +83,7 @@ class Section:
             return default
         if self.data[key] is None:
             return None
-        value = self.ck.string(self.data[key], self.at(key), nonempty=False)
+        value = text(self.ck, self.data[key], self.at(key), nonempty=False)
         return default if value is None else value
 
     def choice(self, key: str, default: str, choices: Sequence[str]) -> str:
@@ -95,6 +95,18 @@ class Section:
     def error(self, key: str | int | None, message: str, *, key_pos: bool = False) -> None:
         path = self.path if key is None else self.at(key)
         self.ck.error(path, message, key=key_pos)
+
+
+BOOLEAN_HINT = ("; YAML reads unquoted yes, no, on, off, true and false as booleans: "
+                "put the text in quotes")
+
+
+def text(ck: Checker, value: Any, path: Key, *, nonempty: bool = True) -> str | None:
+    """A string; a boolean gets a hint about YAML's unquoted yes/no."""
+    if isinstance(value, bool):
+        ck.error(path, f"expected a string, found {describe(value)}{BOOLEAN_HINT}")
+        return None
+    return ck.string(value, path, nonempty=nonempty)
 
 
 def number_list(
@@ -116,5 +128,5 @@ def string_list(ck: Checker, value: Any, path: Key) -> list[str] | None:
     items = ck.sequence(value, path)
     if items is None:
         return None
-    out = [ck.string(x, (*path, i)) for i, x in enumerate(items)]
+    out = [text(ck, x, (*path, i)) for i, x in enumerate(items)]
     return None if any(v is None for v in out) else out

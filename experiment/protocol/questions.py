@@ -8,7 +8,7 @@ from typing import Any
 
 from experiment.checks import Checker, describe
 from experiment.errors import suggest
-from experiment.protocol.fields import Section, number_list, string_list
+from experiment.protocol.fields import Section, number_list, string_list, text
 from experiment.protocol.schema import (
     QUESTION_TYPES,
     RESPONSE_DEVICES,
@@ -146,12 +146,15 @@ def shorthand_options(kind: str, used: list[Agent]) -> tuple[Option, ...]:
 def _option(ck: Checker, value: Any, path: Key) -> Option | None:
     if isinstance(value, str) and value.strip():
         return Option(value, value)
+    if isinstance(value, bool):
+        text(ck, value, path)
+        return None
     o = Section.of(ck, value, path, required=("id",), optional=("label",))
     if "id" not in o.data:
         return None
     oid = o.data["id"]
     oid = str(oid) if isinstance(oid, (int, float)) and not isinstance(oid, bool) else oid
-    oid = ck.string(oid, o.at("id"))
+    oid = text(ck, oid, o.at("id"))
     return Option(oid, o.string("label", oid)) if oid else None
 
 

@@ -192,6 +192,10 @@ EXPECTED: dict[str, list[str]] = {
         'blocks, version, seed, description, display, input, agents, trial, questions, '
         'instructions, strings, streams',
     ],
+    "yaml_booleans": [
+        "9:14: questions[0].labels[0]: expected a string, found boolean False; YAML reads "
+        "unquoted yes, no, on, off, true and false as booleans: put the text in quotes",
+    ],
     "yaml_duplicate_key": [
         "3:1: duplicate key 'seed'",
     ],
