@@ -1,0 +1,116 @@
+"""The frame journal: fixed-size binary records appended with ``os.write``.
+
+File layout: a 16-byte header (``b"PADJRNL1"``, then the number of float64
+fields per record as little-endian uint32, then 4 reserved bytes) followed by
+records of :data:`N_FIELDS` little-endian float64 values in
+:data:`~experiment.datalog.records.FRAME_COLUMNS` order (integers are stored
+exactly as floats). Each record is written by one ``os.write`` call, so when
+the process dies the kernel still holds every record written so far; a torn
+record at the end (power loss) is ignored on reading.
+
+The journal is append-only, also across ``--resume``: a trial that was
+restarted appears twice, and :func:`last_attempts` keeps its last attempt.
+"""
+
+from __future__ import annotations
+
+import os
+import struct
+from pathlib import Path
+
+import numpy as np
+
+from experiment.datalog.records import FRAME_COLUMNS, FrameRecord
+
+MAGIC = b"PADJRNL1"
+N_FIELDS = len(FRAME_COLUMNS)
+RECORD_BYTES = 8 * N_FIELDS
+HEADER = MAGIC + struct.pack("<II", N_FIELDS, 0)
+_SCALARS = 12  # trial .. dominance
+_N, _T, _C = 12, 20, 28
+
+
+class JournalError(Exception):
+    """A journal file that is not a PADlab frame journal."""
+
+
+class FrameJournal:
+    """Appends one record per frame; ``offset`` is the file size in bytes."""
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+        size = os.fstat(self._fd).st_size
+        if size == 0:
+            os.write(self._fd, HEADER)
+            size = len(HEADER)
+        else:
+            _check_header(self.path)
+            torn = (size - len(HEADER)) % RECORD_BYTES
+            if torn:  # a partial record from a crash: drop it before appending
+                size -= torn
+                os.truncate(self.path, size)
+        self.offset = size
+        self._buf = np.zeros(N_FIELDS, dtype="<f8")
+
+    def append(self, r: FrameRecord) -> None:
+        """Write one frame (one ``os.write`` of :data:`RECORD_BYTES` bytes)."""
+        buf = self._buf
+        buf[:_SCALARS] = (r.trial, r.frame, r.time, r.dt, r.input_time, r.x, r.y, r.z,
+                          r.buttons, r.pleasure, r.arousal, r.dominance)
+        buf[_N:_T] = r.n
+        buf[_T:_C] = r.target
+        buf[_C:] = r.c
+        os.write(self._fd, buf)
+        self.offset += RECORD_BYTES
+
+    def read_from(self, offset: int) -> np.ndarray:
+        """The records written since byte ``offset`` as an (n, N_FIELDS) array."""
+        return _records(self.path, offset)
+
+    def sync(self) -> None:
+        os.fsync(self._fd)
+
+    def close(self) -> None:
+        if self._fd >= 0:
+            os.fsync(self._fd)
+            os.close(self._fd)
+            self._fd = -1
+
+
+def _check_header(path: Path) -> None:
+    with open(path, "rb") as fh:
+        head = fh.read(len(HEADER))
+    if head[:8] != MAGIC:
+        raise JournalError(f"{path}: not a PADlab frame journal (bad magic)")
+    (n_fields,) = struct.unpack("<I", head[8:12])
+    if n_fields != N_FIELDS:
+        raise JournalError(f"{path}: journal has {n_fields} fields per record, expected {N_FIELDS}")
+
+
+def _records(path: Path, offset: int) -> np.ndarray:
+    offset = max(offset, len(HEADER))
+    with open(path, "rb") as fh:
+        fh.seek(offset)
+        data = fh.read()
+    whole = len(data) - len(data) % RECORD_BYTES
+    return np.frombuffer(data[:whole], dtype="<f8").reshape(-1, N_FIELDS).copy()
+
+
+def read_journal(path: Path) -> np.ndarray:
+    """Every whole record of a journal file as an (n, N_FIELDS) float64 array."""
+    _check_header(Path(path))
+    return _records(Path(path), len(HEADER))
+
+
+def last_attempts(records: np.ndarray) -> dict[int, np.ndarray]:
+    """Split records into attempts (a new one starts at ``frame == 0``); keep each trial's last."""
+    out: dict[int, np.ndarray] = {}
+    if len(records) == 0:
+        return out
+    starts = np.flatnonzero((records[:, 1] == 0) | (np.r_[np.nan, records[:-1, 0]]
+                                                     != records[:, 0]))
+    bounds = np.r_[starts, len(records)]
+    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+        out[int(records[a, 0])] = records[a:b]
+    return out

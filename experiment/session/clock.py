@@ -1,0 +1,47 @@
+"""Session clocks: seconds since the session's zero, real or simulated.
+
+Every time PADlab logs (frame flips, input samples, events) comes from one
+clock object called as ``clock()``. :class:`SessionClock` follows
+``time.perf_counter``; :class:`FakeClock` only moves when told to, which is
+how fast-forward runs (tests, simulated pilots) stay deterministic.
+"""
+
+from __future__ import annotations
+
+import time
+
+
+class SessionClock:
+    """Real time: ``clock()`` is ``start`` plus the seconds since construction."""
+
+    fake = False
+
+    def __init__(self, start: float = 0.0):
+        self._origin = time.perf_counter() - start
+
+    def __call__(self) -> float:
+        return time.perf_counter() - self._origin
+
+    def sleep_until(self, t: float) -> None:
+        """Sleep until ``clock() >= t`` (no-op when already past)."""
+        remaining = t - self()
+        if remaining > 0:
+            time.sleep(remaining)
+
+
+class FakeClock:
+    """Simulated time: starts at ``start`` and moves only with :meth:`advance`."""
+
+    fake = True
+
+    def __init__(self, start: float = 0.0):
+        self.now = float(start)
+
+    def __call__(self) -> float:
+        return self.now
+
+    def advance(self, dt: float) -> None:
+        self.now += dt
+
+    def sleep_until(self, t: float) -> None:
+        self.now = max(self.now, t)

@@ -1,0 +1,64 @@
+"""What a session runs with, grouped: the devices (:class:`SessionIO`) and the study
+(:class:`SessionSpec`). Tests build these with fakes; ``padlab run`` with the real things.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+
+class SessionAborted(Exception):
+    """The experimenter confirmed Escape (or interrupted the process)."""
+
+
+@dataclass(frozen=True)
+class ControlKeys:
+    """Experimenter keys: ``abort`` asks to end the session, ``pause`` pauses/resumes."""
+
+    abort: str = "escape"
+    pause: str = "p"
+    yes: tuple[str, ...] = ("y",)
+    no: tuple[str, ...] = ("n", "escape")
+
+
+@dataclass(frozen=True)
+class SessionIO:
+    """The collaborators that touch hardware (or stand in for it).
+
+    ``display.flip() -> float`` shows a frame and returns its time; ``screen``
+    draws texts and questions; ``renderers(face_name)`` gives an object with
+    ``draw(c)``; ``source.latest()`` the stick sample; ``keys.poll()`` /
+    ``keys.text()`` the keyboard; ``pointer.state()`` the mouse; ``clock()`` the
+    session clock.
+    """
+
+    display: Any
+    screen: Any
+    renderers: Callable[[str], Any]
+    source: Any
+    keys: Any
+    pointer: Any
+    clock: Any
+
+
+@dataclass(frozen=True)
+class SessionSpec:
+    """The study side: protocol, plan, who answers, the models and who listens.
+
+    ``models(profile_name)`` returns an ``ExpressiveModel``-like object
+    (``reset()``, ``step_into(m, dt, out)``); ``axis_map(sample)`` the PAD point;
+    ``info`` is session.json's content at start; ``first_trial`` the position
+    in ``plan.trials`` to start at (``--resume``).
+    """
+
+    protocol: Any
+    plan: Any
+    participant: Any
+    models: Callable[[str], Any]
+    axis_map: Callable[[Any], Any]
+    observers: tuple = ()
+    info: dict = field(default_factory=dict)
+    first_trial: int = 0
+    control_keys: ControlKeys = field(default_factory=ControlKeys)

@@ -1,0 +1,91 @@
+"""Experimenter control at any moment: Escape (confirm, then abort), pause, lost device.
+
+Each method runs its own small screen loop (draw, flip, poll) and returns the
+seconds it took, so the exploration can leave that time out.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from experiment.session.context import ControlKeys, SessionAborted
+
+
+class Controls:
+    def __init__(self, io: Any, reader: Any, events: Any, strings: Any, keys: ControlKeys):
+        self.io = io
+        self.reader = reader
+        self.events = events
+        self.strings = strings
+        self.keys = keys
+
+    def check(self, keys: tuple[str, ...], text_entry: bool = False) -> float:
+        """Log key presses and act on Escape / the pause key; returns the seconds spent."""
+        spent = 0.0
+        for k in keys:
+            self.events.emit("key", k)
+        for k in keys:
+            if k == self.keys.abort:
+                spent += self.confirm_abort()
+            elif k == self.keys.pause and not text_entry:
+                spent += self.pause()
+        return spent
+
+    def _screen(self, text: str) -> tuple[str, ...]:
+        self.io.screen.message(text)
+        self.io.display.flip()
+        keys, _ = self.reader.poll_keys()
+        for k in keys:
+            self.events.emit("key", k)
+        return keys
+
+    def confirm_abort(self) -> float:
+        """Ask to confirm ending the session: raises SessionAborted on yes."""
+        t0 = self.io.clock()
+        self.events.emit("escape")
+        while True:
+            keys = self._screen(self.strings.escape_confirm)
+            if any(k in self.keys.yes for k in keys):
+                self.events.emit("abort", "confirmed by the experimenter")
+                raise SessionAborted("ended by the experimenter")
+            if any(k in self.keys.no for k in keys):
+                self.events.emit("escape_cancelled")
+                break
+        self.reader.hold_buttons()
+        return self.io.clock() - t0
+
+    def pause(self) -> float:
+        """Pause until the pause key is pressed again (Escape still works)."""
+        t0 = self.io.clock()
+        self.events.emit("pause", self.keys.pause)
+        while True:
+            keys = self._screen(self.strings.pause)
+            if self.keys.abort in keys:
+                self.confirm_abort()
+            if self.keys.pause in keys:
+                break
+        self.events.emit("resume_pause", self.keys.pause)
+        self.reader.hold_buttons()
+        return self.io.clock() - t0
+
+    def wait_for_device(self) -> float:
+        """The stick is gone: show a message until it is back (Escape still works)."""
+        t0 = self.io.clock()
+        self.events.emit("device_lost", _describe(self.io.source))
+        while True:
+            keys = self._screen(self.strings.device_lost)
+            if self.keys.abort in keys:
+                self.confirm_abort()
+            if self.io.source.latest().connected:
+                break
+        self.events.emit("device_found", _describe(self.io.source))
+        self.reader.hold_buttons()
+        return self.io.clock() - t0
+
+
+def _describe(source: Any) -> str:
+    try:
+        d = source.describe()
+    except Exception:  # noqa: BLE001 - a description is only informative
+        return ""
+    return str(d.get("name") or d.get("kind") or "") if isinstance(d, dict) else str(d)

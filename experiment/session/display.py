@@ -1,0 +1,143 @@
+"""The window and its flip: real refresh, software pacing, or fast-forward.
+
+A display's ``flip()`` shows the frame and returns the flip time on the
+session clock. Three kinds:
+
+- :class:`WindowDisplay` - a PsychoPy window synchronised to the screen's
+  refresh; when the refresh could not be measured or is implausible (a virtual
+  display without vsync runs at hundreds of Hz), frames are paced in software
+  at ``pace_hz`` instead, so logged data keep a sane frame rate.
+- :class:`FastForwardDisplay` - a PsychoPy window drawn as fast as it goes,
+  with a :class:`~experiment.session.clock.FakeClock` advanced by a fixed
+  frame interval per flip (tests, fast simulated pilots).
+- :class:`HeadlessDisplay` - no window at all, fake clock (unit tests).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import Any
+
+#: Measured rates above this are taken as "no vsync" (virtual display).
+MAX_PLAUSIBLE_HZ = 300.0
+
+
+@dataclass(frozen=True)
+class WindowOptions:
+    """How to open the PsychoPy window (from the protocol's display section and the CLI)."""
+
+    size: tuple[int, int] = (1280, 1024)
+    fullscreen: bool = True
+    screen: int = 0
+    background: tuple[float, float, float] = (-0.2, -0.2, -0.2)
+    units: str = "height"
+    monitor_width_cm: float = 53.0
+    monitor_distance_cm: float = 60.0
+
+    @classmethod
+    def from_protocol(cls, display: Any, windowed: bool = False,
+                      size: tuple[int, int] | None = None) -> WindowOptions:
+        return cls(size=tuple(size or display.size), fullscreen=display.fullscreen and not windowed,
+                   screen=display.screen, background=tuple(display.background),
+                   units=display.units, monitor_width_cm=display.monitor.width_cm,
+                   monitor_distance_cm=display.monitor.distance_cm)
+
+
+@dataclass(frozen=True)
+class Refresh:
+    """The measured refresh (None when not measurable) and the frame period used."""
+
+    measured_hz: float | None
+    period: float
+    paced: bool  # frames paced in software (no usable vsync)
+    note: str = ""
+
+
+def open_window(opts: WindowOptions, wait_blanking: bool = True) -> Any:
+    """A PsychoPy window for the session (PsychoPy's own log kept to errors)."""
+    from psychopy import logging, monitors, visual
+
+    logging.console.setLevel(logging.ERROR)
+    mon = monitors.Monitor("padlab", width=opts.monitor_width_cm,
+                           distance=opts.monitor_distance_cm)
+    mon.setSizePix(list(opts.size))
+    return visual.Window(size=list(opts.size), fullscr=opts.fullscreen, screen=opts.screen,
+                         color=list(opts.background), colorSpace="rgb", units=opts.units,
+                         monitor=mon, allowGUI=not opts.fullscreen, waitBlanking=wait_blanking,
+                         checkTiming=False)
+
+
+def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
+    """Measure the refresh rate; fall back to software pacing (with a warning) if unusable."""
+    rate = win.getActualFrameRate(nIdentical=20, nMaxFrames=120, nWarmUpFrames=10, threshold=1)
+    if rate is None:
+        note = f"refresh rate could not be measured; pacing frames at {pace_hz:g} Hz in software"
+        warnings.warn(note, stacklevel=2)
+        return Refresh(None, 1.0 / pace_hz, True, note)
+    if rate > MAX_PLAUSIBLE_HZ:
+        note = (f"measured {rate:.0f} Hz: no vsync (virtual display?); "
+                f"pacing frames at {pace_hz:g} Hz in software")
+        warnings.warn(note, stacklevel=2)
+        return Refresh(float(rate), 1.0 / pace_hz, True, note)
+    return Refresh(float(rate), 1.0 / rate, False)
+
+
+class WindowDisplay:
+    """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip."""
+
+    def __init__(self, win: Any, clock: Any, refresh: Refresh):
+        self.win = win
+        self.clock = clock
+        self.refresh = refresh
+        self.period = refresh.period
+        self._last = clock()
+
+    def flip(self) -> float:
+        if self.refresh.paced:
+            # start the flip a hair early: the buffer swap itself takes a little time
+            self.clock.sleep_until(self._last + self.period - 0.0005)
+        self.win.flip()
+        self._last = self.clock()
+        return self._last
+
+    def close(self) -> None:
+        self.win.close()
+
+
+class FastForwardDisplay:
+    """A PsychoPy window flipped without waiting; the fake clock moves ``period`` per flip."""
+
+    def __init__(self, win: Any, clock: Any, period: float):
+        self.win = win
+        self.clock = clock
+        self.period = period
+        self.refresh = Refresh(None, period, False, f"fast-forward at {period * 1000:g} ms/frame")
+
+    def flip(self) -> float:
+        self.win.flip()
+        self.clock.advance(self.period)
+        return self.clock()
+
+    def close(self) -> None:
+        self.win.close()
+
+
+class HeadlessDisplay:
+    """No window: each flip advances the fake clock by ``period`` (unit tests)."""
+
+    win = None
+
+    def __init__(self, clock: Any, period: float = 1 / 60):
+        self.clock = clock
+        self.period = period
+        self.refresh = Refresh(None, period, False, "headless")
+        self.flips = 0
+
+    def flip(self) -> float:
+        self.flips += 1
+        self.clock.advance(self.period)
+        return self.clock()
+
+    def close(self) -> None:
+        pass

@@ -1,0 +1,39 @@
+"""Discrete session events (the rows of events.csv), sent to every observer."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+from experiment.session.observers import SessionObserver
+
+#: Event kinds the runner writes (``detail`` in brackets).
+KINDS: tuple[str, ...] = (
+    "session_start",  # [mode, first trial]
+    "resume",  # [first trial run now]
+    "instructions",  # [which]
+    "trial_start",  # [JSON: block, practice, agent, profile, face]
+    "exploration_end",  # [end reason]
+    "question_onset",  # [question id]
+    "answer",  # [JSON: question, value, rt]
+    "trial_end",  # [end reason]
+    "key",  # [key name]
+    "pause", "resume_pause",  # [experimenter key]
+    "device_lost", "device_found",
+    "escape", "escape_cancelled", "abort",
+    "error",  # [exception]
+    "session_end",  # [status]
+)
+
+
+class EventLog:
+    """Stamps events with the session clock and the current trial, then notifies."""
+
+    def __init__(self, observers: Sequence[SessionObserver], clock: Callable[[], float]):
+        self.observers = tuple(observers)
+        self.clock = clock
+        self.trial = 0  # 0 outside trials
+
+    def emit(self, kind: str, detail: str = "", time: float | None = None) -> None:
+        t = self.clock() if time is None else time
+        for obs in self.observers:
+            obs.event(t, self.trial, kind, detail)

@@ -1,0 +1,94 @@
+"""Drawing the agent from its displayed values C (8 numbers): ``renderer.draw(c)``.
+
+- :class:`FaceRenderer` - the animated face (``experiment.face.psychopy_stim.FaceStim``).
+- :class:`ShapeRenderer` - a stand-in without the face: a disc whose size
+  follows the overall activation and whose colour mixes one colour per emotion.
+- :class:`NullRenderer` - draws nothing (the face is shown by an external
+  engine, ``streams.external_face``, or in headless tests).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+#: One colour per emotion (PsychoPy rgb, EMOTIONS order) for the stand-in disc.
+EMOTION_COLOURS = np.array([
+    (0.2, -0.2, 0.9),   # fear: violet-blue
+    (-0.3, -0.3, 0.5),  # distress: grey-blue
+    (1.0, -0.6, -0.6),  # anger: red
+    (0.6, -0.2, -0.5),  # reproach: brick
+    (1.0, 0.9, -0.4),   # joy: yellow
+    (-0.2, 0.8, 0.3),   # relief: green
+    (0.9, 0.4, -0.2),   # satisfaction: orange
+    (0.8, 0.2, 0.8),    # admiration: pink
+])
+NEUTRAL_COLOUR = np.array((0.1, 0.1, 0.1))
+
+
+class NullRenderer:
+    def draw(self, c: np.ndarray) -> None:
+        pass
+
+
+class ShapeRenderer:
+    """A disc: radius 0.1..0.3 (height units) with the total of C, colour from C's mix."""
+
+    def __init__(self, win: Any):
+        from psychopy import visual
+
+        self._disc = visual.Circle(win, radius=0.1, edges=64, units="height",
+                                   fillColor=NEUTRAL_COLOUR, lineColor=None, pos=(0, 0.05))
+
+    def draw(self, c: np.ndarray) -> None:
+        total = float(c.sum())
+        weight = min(total, 1.0)
+        mix = (c @ EMOTION_COLOURS) / total if total > 1e-9 else NEUTRAL_COLOUR
+        self._disc.radius = 0.1 + 0.2 * min(float(c.max()), 1.0)
+        self._disc.fillColor = NEUTRAL_COLOUR * (1 - weight) + mix * weight
+        self._disc.draw()
+
+
+class FaceRenderer:
+    """The face model drawn by ``FaceStim`` (which restores PsychoPy's GL state)."""
+
+    def __init__(self, win: Any, face_name: str, size: float | None = None):
+        from experiment.face import load_face
+        from experiment.face.psychopy_stim import FaceStim
+
+        self._stim = FaceStim(win, load_face(face_name), size=size)
+
+    def draw(self, c: np.ndarray) -> None:
+        self._stim.draw(c)
+
+
+def face_available() -> bool:
+    """Whether the face package (loader and PsychoPy stimulus) is installed."""
+    try:
+        from experiment.face import load_face  # noqa: F401
+        from experiment.face.psychopy_stim import FaceStim  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+class RendererCache:
+    """One renderer per face name, made on first use (``kind``: face, shape or none)."""
+
+    def __init__(self, win: Any, kind: str):
+        self.win = win
+        self.kind = kind
+        self._made: dict[str, Any] = {}
+
+    def __call__(self, face: str) -> Any:
+        r = self._made.get(face)
+        if r is None:
+            if self.kind == "face":
+                r = FaceRenderer(self.win, face)
+            elif self.kind == "shape":
+                r = ShapeRenderer(self.win)
+            else:
+                r = NullRenderer()
+            self._made[face] = r
+        return r

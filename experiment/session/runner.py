@@ -1,0 +1,145 @@
+"""The session runner: instructions, then per trial centre gate -> exploration -> questions.
+
+:func:`run_session` runs a whole session with injected collaborators
+(:class:`~experiment.session.context.SessionIO`,
+:class:`~experiment.session.context.SessionSpec`) and returns its status.
+Whatever happens, the observers hear about it in order: Escape or Ctrl-C ends
+the session as ``aborted``; any other exception as ``crashed``, after the
+running trial's row has been written, and is then re-raised.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from experiment.datalog.records import trial_columns
+from experiment.session.context import SessionAborted, SessionIO, SessionSpec
+from experiment.session.control import Controls
+from experiment.session.events import EventLog
+from experiment.session.explore import TrialProgress, explore
+from experiment.session.inputs import InputReader
+from experiment.session.questions import ask
+from experiment.session.screens import centre_gate, countdown, show_instructions
+
+
+class Session:
+    """The running session: its collaborators and the trial in progress."""
+
+    def __init__(self, spec: SessionSpec, io: SessionIO):
+        self.spec = spec
+        self.io = io
+        self.strings = spec.protocol.strings
+        self.events = EventLog(spec.observers, io.clock)
+        self.reader = InputReader(io.source, io.keys, io.pointer, io.clock)
+        self.controls = Controls(io, self.reader, self.events, self.strings, spec.control_keys)
+        self.columns = trial_columns([q.id for q in spec.protocol.questions])
+        self.current: TrialProgress | None = None
+
+    # -- the whole session --------------------------------------------------------------
+    def run(self) -> str:
+        self._notify("session_started", self.spec.info)
+        try:
+            self._run_trials()
+        except SessionAborted:
+            self._close("aborted")
+            return "aborted"
+        except KeyboardInterrupt:
+            self.events.emit("abort", "interrupted (Ctrl-C)")
+            self._close("aborted")
+            raise
+        except BaseException as exc:
+            self.events.emit("error", f"{type(exc).__name__}: {exc}")
+            try:
+                self._close("crashed")
+            except Exception as inner:  # keep the original error, note the second one
+                exc.add_note(f"padlab: while saving after the crash: {inner!r}")
+            raise
+        self._close("complete")
+        return "complete"
+
+    def _run_trials(self) -> None:
+        plan, proto = self.spec.plan, self.spec.protocol
+        trials = plan.trials[self.spec.first_trial:]
+        mode = "resume" if self.spec.first_trial else "session_start"
+        self.events.emit(mode, f"first trial {trials[0].index}" if trials else "no trials left")
+        if not self.spec.first_trial:
+            show_instructions(self, proto.instructions.start or self.strings.start,
+                              self.strings.continue_hint)
+        previous_block = None if not self.spec.first_trial else trials[0].block
+        for trial in trials:
+            if trial.block != previous_block:
+                self._block_intro(trial.block)
+                previous_block = trial.block
+            self.run_trial(trial)
+            if plan.break_after(trial.index) and trial is not trials[-1]:
+                show_instructions(self, proto.instructions.break_text or self.strings.break_text)
+        show_instructions(self, proto.instructions.end or self.strings.end)
+
+    def _block_intro(self, block: str) -> None:
+        text = self.spec.protocol.instructions.block_intro.get(block)
+        if text:
+            title = self.strings.block_intro.format(block=block)
+            show_instructions(self, f"{title}\n\n{text}", self.strings.continue_hint)
+
+    # -- one trial ---------------------------------------------------------------------
+    def run_trial(self, trial: Any) -> None:
+        """Centre gate, exploration, questions, then the trial's row to every observer."""
+        total = len(self.spec.plan.trials)
+        title = self.strings.trial_title.format(trial=trial.index, total=total)
+        agent = self.strings.agent_intro.format(agent=trial.agent)
+        centre_gate(self, f"{title}\n{agent}")
+        countdown(self)
+        progress = self.current = TrialProgress(trial)
+        self.events.trial = trial.index
+        model = self.spec.models(trial.profile)
+        model.reset()
+        renderer = self.io.renderers(trial.face)
+        self.events.emit("trial_start", json.dumps({
+            "block": trial.block, "practice": int(trial.practice), "agent": trial.agent,
+            "profile": trial.profile, "face": trial.face}))
+        self._notify("trial_started", trial, trial.profile)
+        explore(self, progress, model, renderer)
+        for q in self.spec.protocol.questions:
+            progress.answers[q.id] = ask(self, progress, q)
+        self._send_row(progress, progress.end_reason)
+
+    def trial_row(self, p: TrialProgress, end_reason: str) -> dict[str, Any]:
+        """The trials.csv row of ``p`` (answers not given yet are empty)."""
+        t = p.trial
+        start, end = p.start_time, p.end_time
+        row: dict[str, Any] = {
+            "trial": t.index, "block": t.block, "practice": int(t.practice),
+            "profile": t.profile, "agent": t.agent, "start_time": start, "end_time": end,
+            "duration": None if start is None else end - start, "n_frames": p.n_frames,
+            "dropped_frames": p.dropped, "end_reason": end_reason,
+        }
+        for q in self.spec.protocol.questions:
+            value, rt = p.answers.get(q.id, (None, None))
+            row[q.id], row[f"{q.id}_rt"] = value, rt
+        return row
+
+    def _send_row(self, p: TrialProgress, end_reason: str) -> None:
+        p.row_sent = True
+        self.events.emit("trial_end", end_reason)
+        self._notify("trial_ended", self.trial_row(p, end_reason))
+        self.events.trial = 0
+        self.current = None
+
+    # -- endings ------------------------------------------------------------------------
+    def _close(self, status: str) -> None:
+        """Write the running trial's row (if any) with ``status`` as end reason, then end."""
+        p = self.current
+        if p is not None and not p.row_sent:
+            self._send_row(p, status)
+        self.events.emit("session_end", status)
+        self._notify("session_ended", status)
+
+    def _notify(self, method: str, *args: Any) -> None:
+        for obs in self.spec.observers:
+            getattr(obs, method)(*args)
+
+
+def run_session(spec: SessionSpec, io: SessionIO) -> str:
+    """Run a whole session; returns ``complete`` or ``aborted`` (re-raises after a crash)."""
+    return Session(spec, io).run()

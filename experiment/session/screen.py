@@ -1,0 +1,171 @@
+"""Drawing everything but the agent: messages, the centre gate, questions, hints.
+
+:class:`PsychoPyScreen` draws with PsychoPy stimuli in ``height`` units (one
+stimulus per role, created once, its text changed only when it changes, since
+re-laying out text is the expensive part). :class:`RecordingScreen` draws
+nothing and remembers what it was asked to show, for tests.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from experiment.session.answers import AnswerState
+from experiment.session.layout import (
+    CONFIRM_POS,
+    CONFIRM_SIZE,
+    GATE_SCALE,
+    HINT_Y,
+    PROMPT_Y,
+    SCALE_Y,
+    Layout,
+)
+
+TEXT_COLOUR = (0.9, 0.9, 0.9)
+HIGHLIGHT = (0.2, 0.45, 0.8)
+DIM = (-0.4, -0.4, -0.4)
+
+
+class RecordingScreen:
+    """A screen for tests: ``shown`` lists ``(kind, text)`` for each call."""
+
+    def __init__(self, aspect: float = 4 / 3):
+        self.layout = Layout(aspect)
+        self.shown: list[tuple[str, str]] = []
+
+    def _log(self, kind: str, text: str) -> None:
+        if not self.shown or self.shown[-1] != (kind, text):
+            self.shown.append((kind, text))
+
+    def message(self, text: str, hint: str | None = None) -> None:
+        self._log("message", text)
+
+    def gate(self, text: str, xy: tuple[float, float], radius: float, inside: bool) -> None:
+        self._log("gate", text)
+
+    def exploration(self, hint: str | None) -> None:
+        self._log("exploration", hint or "")
+
+    def question(self, state: AnswerState, hint: str | None) -> None:
+        self._log("question", state.question.id)
+
+
+class PsychoPyScreen:
+    """Messages, gate and questions in a PsychoPy window."""
+
+    def __init__(self, win: Any, confirm_label: str = "Confirm"):
+        from psychopy import visual
+
+        self._visual = visual
+        self.win = win
+        w, h = win.size
+        self.layout = Layout(w / h)
+        self._stims: dict[str, Any] = {}
+        self.confirm_label = confirm_label
+
+    # -- stimuli ----------------------------------------------------------------------
+    def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
+              colour=TEXT_COLOUR, wrap: float | None = None) -> None:
+        stim = self._stims.get(role)
+        if stim is None:
+            stim = self._visual.TextStim(
+                self.win, text=text, pos=pos, height=height, units="height", color=colour,
+                wrapWidth=wrap or self.layout.aspect * 0.85, alignText="center")
+            self._stims[role] = stim
+        else:
+            if stim.text != text:
+                stim.text = text
+            if tuple(stim.pos) != tuple(pos):
+                stim.pos = pos
+            if tuple(stim.color) != tuple(colour):
+                stim.color = colour
+        stim.draw()
+
+    def _rect(self, role: str, pos, size, fill, line=None) -> None:
+        stim = self._stims.get(role)
+        if stim is None:
+            stim = self._visual.Rect(self.win, width=size[0], height=size[1], pos=pos,
+                                     units="height", fillColor=fill, lineColor=line or fill)
+            self._stims[role] = stim
+        else:
+            stim.pos, stim.width, stim.height = pos, size[0], size[1]
+            stim.fillColor, stim.lineColor = fill, line or fill
+        stim.draw()
+
+    def _circle(self, role: str, pos, radius, fill=None, line=TEXT_COLOUR) -> None:
+        stim = self._stims.get(role)
+        if stim is None:
+            stim = self._visual.Circle(self.win, radius=radius, pos=pos, units="height",
+                                       fillColor=fill, lineColor=line, edges=48)
+            self._stims[role] = stim
+        else:
+            stim.pos, stim.radius, stim.fillColor = pos, radius, fill
+        stim.draw()
+
+    def _hint(self, hint: str | None) -> None:
+        if hint:
+            self._text("hint", hint, (0.0, HINT_Y), 0.028, colour=(0.6, 0.6, 0.6))
+
+    # -- screens ------------------------------------------------------------------------
+    def message(self, text: str, hint: str | None = None) -> None:
+        self._text("message", text, (0.0, 0.05), 0.045)
+        self._hint(hint)
+
+    def gate(self, text: str, xy: tuple[float, float], radius: float, inside: bool) -> None:
+        self._text("gate_text", text, (0.0, PROMPT_Y), 0.04)
+        self._circle("gate_zone", (0.0, 0.0), max(radius * GATE_SCALE, 0.01),
+                     fill=(-0.1, 0.3, -0.1) if inside else None)
+        self._circle("gate_frame", (0.0, 0.0), GATE_SCALE, line=DIM)
+        dot = (xy[0] * GATE_SCALE, xy[1] * GATE_SCALE)
+        self._circle("gate_dot", dot, 0.012, fill=TEXT_COLOUR)
+
+    def exploration(self, hint: str | None) -> None:
+        self._hint(hint)
+
+    def question(self, state: AnswerState, hint: str | None) -> None:
+        q = state.question
+        self._text("prompt", q.prompt, (0.0, PROMPT_Y), 0.04)
+        if q.type == "choice":
+            self._choice(state)
+        elif q.type in ("slider", "likert"):
+            self._scale(state)
+        else:
+            self._text("typed", state.text + "|", (0.0, 0.0), 0.04)
+        if q.response == "mouse" and q.type != "text":
+            fill = HIGHLIGHT if state.ready else DIM
+            self._rect("confirm_box", CONFIRM_POS, CONFIRM_SIZE, fill)
+            self._text("confirm_label", self.confirm_label, CONFIRM_POS, 0.03)
+        self._hint(hint)
+
+    def _choice(self, state: AnswerState) -> None:
+        opts = state.question.options
+        size = self.layout.option_size(len(opts))
+        for i, (opt, pos) in enumerate(zip(opts, self.layout.option_positions(len(opts)),
+                                           strict=True)):
+            if i == state.choice:
+                self._rect("option_box", pos, size, HIGHLIGHT)
+            self._text(f"option{i}", opt.label, pos, min(0.035, size[1] * 0.6))
+
+    def _scale(self, state: AnswerState) -> None:
+        s = state.question.scale
+        lay = self.layout
+        w = lay.scale_half_width
+        self._rect("scale_line", (0.0, SCALE_Y), (2 * w, 0.006), TEXT_COLOUR)
+        span = (s.max - s.min) or 1.0
+        for k, tick in enumerate(s.ticks):
+            x = lay.scale_x((tick - s.min) / span)
+            self._rect(f"tick{k}", (x, SCALE_Y), (0.004, 0.03), TEXT_COLOUR)
+        if s.labels:
+            n = len(s.labels)
+            for k, label in enumerate(s.labels):
+                frac = 0.5 if n == 1 else k / (n - 1)
+                self._text(f"scale_label{k}", label, (lay.scale_x(frac), SCALE_Y - 0.06), 0.028,
+                           wrap=0.3)
+        frac = state.fraction()
+        if frac is not None:
+            self._circle("marker", (lay.scale_x(frac), SCALE_Y), 0.018, fill=HIGHLIGHT,
+                         line=HIGHLIGHT)
+            shown = state.result()
+            label = f"{shown:g}" if isinstance(shown, float) else str(shown)
+            self._text("marker_value", label, (lay.scale_x(frac), SCALE_Y + 0.05), 0.028)
+
