@@ -29,6 +29,10 @@ IDENTITY_KEYS: tuple[str, ...] = (
     "seed", "start", "counterbalancing", "cell",
 )
 FALLBACK_RATE = 60.0
+#: events.csv kinds that have their own observer hook (and a richer marker from it): the
+#: event only lends its time to the hook's marker.
+HOOKED_KINDS = frozenset({"session_start", "trial_start", "question_onset", "answer",
+                          "trial_end", "session_end"})
 
 
 def flatten(info: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -52,11 +56,13 @@ def session_identity(info: Mapping[str, Any]) -> dict[str, str]:
 
 
 def display_rate(info: Mapping[str, Any]) -> float:
-    """The measured refresh rate found in session.json (Hz), else 60."""
+    """The measured refresh rate in session.json (a ``*refresh*rate*``/``*hz*`` key), else 60."""
     for key, value in flatten(info).items():
-        if "refresh" in key and isinstance(value, (int, float)) and value > 0:
-            if math.isfinite(value):
-                return float(value)
+        key = key.lower()
+        if "refresh" not in key or not ("rate" in key or "hz" in key):
+            continue
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and 1 < value < 1000:
+            return float(value)
     return FALLBACK_RATE
 
 
@@ -117,9 +123,10 @@ def marker_text(marker: Mapping[str, Any]) -> str:
 class ClockMap:
     """Session clock → LSL clock: offset = the smallest ``local_clock() - t`` seen.
 
-    Each observed time is reported just after it happened, so every sample
-    over-estimates the offset by its reporting latency; the minimum is the best
-    estimate and only ever gets better.
+    Frame flip times are observed (each is reported just after the flip, so
+    every sample over-estimates the offset by its reporting latency; the
+    minimum is the best estimate and only ever gets better); event times are
+    only mapped, since an event may be reported long after it happened.
     """
 
     def __init__(self) -> None:
@@ -130,6 +137,10 @@ class ClockMap:
         self.offset = min(self.offset, pylsl.local_clock() - t)
         return t + self.offset
 
+    def map(self, t: float) -> float:
+        """``t`` on the LSL clock with the current estimate (observing it if there is none)."""
+        return t + self.offset if math.isfinite(self.offset) else self.observe(t)
+
 
 class LslStreams(SessionObserver):
     """Session observer that publishes the marker and frame outlets."""
@@ -138,6 +149,7 @@ class LslStreams(SessionObserver):
         self._markers: pylsl.StreamOutlet | None = None
         self._frames: pylsl.StreamOutlet | None = None
         self._clock = ClockMap()
+        self._stamps: dict[str, float] = {}  # kind -> LSL time of its event, for the hook
         self.n_markers = 0
         self.n_frames = 0
 
@@ -147,9 +159,12 @@ class LslStreams(SessionObserver):
         self._frames = pylsl.StreamOutlet(frame_info(identity, display_rate(info)))
         self._mark({"kind": "session_start", **identity})
 
-    def _mark(self, marker: dict[str, Any], timestamp: float = 0.0) -> None:
+    def _mark(self, marker: dict[str, Any], timestamp: float | None = None) -> None:
+        """Push one marker, stamped ``timestamp``, else its event's time, else now."""
         if self._markers is None:
             return
+        if timestamp is None:
+            timestamp = self._stamps.pop(marker["kind"], 0.0)
         self._markers.push_sample([marker_text(marker)], timestamp)
         self.n_markers += 1
 
@@ -170,8 +185,11 @@ class LslStreams(SessionObserver):
         self.n_frames += 1
 
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
-        stamp = self._clock.observe(time) if math.isfinite(time) else 0.0
-        self._mark({"kind": kind, "trial": int(trial), "detail": detail}, stamp)
+        stamp = self._clock.map(time) if math.isfinite(time) else 0.0
+        if kind in HOOKED_KINDS:
+            self._stamps[kind] = stamp
+        else:
+            self._mark({"kind": kind, "trial": int(trial), "detail": detail}, stamp)
 
     def question_onset(self, trial: Any, question_id: str) -> None:
         self._mark({"kind": "question_onset", "trial": int(getattr(trial, "index", trial)),

@@ -28,6 +28,8 @@ DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 9000
 
 FRAME_ADDRESS = "/padlab/frame"
+#: events.csv kinds not sent as /padlab/event because they have their own message.
+OWN_MESSAGES = frozenset({"session_start", "trial_start", "trial_end", "session_end"})
 #: OSC type tags of a frame message: trial, frame, time (double), P, A, D, N x 8, C x 8.
 FRAME_TYPETAGS = ",iid" + "f" * 19
 
@@ -172,6 +174,8 @@ class OscStream(SessionObserver):
         self._udp.send(pack_frame(record))
 
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
+        if kind in OWN_MESSAGES:
+            return
         self._udp.send(osc_message("/padlab/event", float(time), int(trial), kind, str(detail)))
 
     def trial_ended(self, row: dict[str, Any]) -> None:

@@ -34,6 +34,7 @@ def test_identity_and_rate_from_session_json():
     }
     assert display_rate(info) == 120.0
     assert display_rate({"participant": "p01"}) == 60.0
+    assert display_rate({"refresh": {"measured": True, "period": 0.01, "rate_hz": 100}}) == 100.0
 
 
 def test_marker_text_is_json_with_nan_as_null():
@@ -86,13 +87,17 @@ def test_streams_resolve_and_read(make_record):
     assert mmeta.desc().child("session").child_value("participant") == participant
 
     trial = SimpleNamespace(index=1, agent="A", face="default", block="main", practice=False)
-    streams.trial_started(trial, "slow")
+    streams.event(0.0, 0, "session_start", "first trial 1")  # the hook's marker covers it
     t0 = pylsl.local_clock()
+    streams.event(pylsl.local_clock() - t0, 1, "trial_start", "{}")
+    streams.trial_started(trial, "slow")
     records = [make_record(1, i, pylsl.local_clock() - t0) for i in range(20)]
     for rec in records:
         streams.frame(rec)
     streams.event(records[-1].time, 1, "pause", "space")
     streams.question_onset(trial, "emotion")
+    answer_time = pylsl.local_clock() - t0
+    streams.event(answer_time, 1, "answer", '{"question": "emotion"}')
     streams.answer(trial, "emotion", "joy", 1.25)
     streams.trial_ended({"trial": 1, "profile": "slow", "end_reason": "timeout"})
     streams.session_ended("complete")
@@ -104,7 +109,7 @@ def test_streams_resolve_and_read(make_record):
     # Timestamps are the session times moved onto the LSL clock (offset ~ t0).
     np.testing.assert_allclose(np.array(stamps) - [r.time for r in records], t0, atol=2e-3)
 
-    markers, _ = _pull(marker_in, 6)
+    markers, marker_stamps = _pull(marker_in, 6)
     parsed = [json.loads(m[0]) for m in markers]
     assert [m["kind"] for m in parsed] == [
         "trial_start", "pause", "question_onset", "answer", "trial_end", "session_end"]
@@ -112,6 +117,9 @@ def test_streams_resolve_and_read(make_record):
                          "face": "default", "block": "main", "practice": False}
     assert parsed[3] == {"kind": "answer", "trial": 1, "question": "emotion", "value": "joy",
                          "rt": 1.25}
+    # The answer marker carries its event's time; the pause marker too.
+    assert abs(marker_stamps[3] - (answer_time + t0)) < 2e-3
+    assert abs(marker_stamps[1] - (records[-1].time + t0)) < 2e-3
     assert streams.close() == "LSL: 20 frames on PADlab-frames, 7 markers on PADlab-markers"
 
 

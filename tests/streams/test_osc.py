@@ -58,6 +58,7 @@ def test_session_messages_arrive_with_documented_layout(listener, make_record):
     trial = SimpleNamespace(index=2, agent="A", face="default", profile="fast")
     stream.session_started({"participant": "p01", "session": "1",
                             "protocol": {"name": "demo", "sha256": "ab"}})
+    stream.event(9.9, 2, "trial_start", "{}")  # not sent: /padlab/trial/start says it
     stream.trial_started(trial, "fast")
     records = [make_record(2, i, 10.0 + i / 60) for i in range(5)]
     for rec in records:
