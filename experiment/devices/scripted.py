@@ -8,6 +8,7 @@ row the last. Time 0 of the file is the moment :meth:`start` is called.
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -69,18 +70,20 @@ def load_trajectory(path: str | Path) -> Trajectory:
     cols = [header.index(c) for c in COLUMNS]
     bcol = header.index("buttons") if "buttons" in header else None
     problems: list[Problem] = []
-    data = [_row(path, n + 2, row, cols, bcol, problems) for n, row in enumerate(rows[1:])
-            if any(cell.strip() for cell in row)]
-    data = [d for d in data if d is not None]
+    data: list[tuple[int, tuple[float, ...]]] = []  # (line, values)
+    for n, row in enumerate(rows[1:], start=2):
+        values = _row(path, n, row, cols, bcol, problems) if any(c.strip() for c in row) else None
+        if values is not None:
+            data.append((n, values))
     if not problems and not data:
         problems.append(Problem(str(path), 2, 1, "expected at least one data row"))
-    times = np.array([d[0] for d in data])
-    for k in np.flatnonzero(np.diff(times) <= 0) if len(times) > 1 else ():
-        problems.append(Problem(str(path), k + 3, cols[0] + 1,
-                                f"time: expected a time after {times[k]!r}, found {times[k+1]!r}"))
+    for (_, prev), (line, cur) in zip(data, data[1:], strict=False):
+        if cur[0] <= prev[0]:
+            problems.append(Problem(str(path), line, cols[0] + 1,
+                                    f"time: expected a time after {prev[0]!r}, found {cur[0]!r}"))
     if problems:
         raise InputError(problems)
-    arr = np.array(data, dtype=np.float64)
+    arr = np.array([values for _, values in data], dtype=np.float64)
     return Trajectory(arr[:, 0], arr[:, 1:4], arr[:, 4].astype(np.int64), str(path))
 
 
@@ -96,7 +99,7 @@ def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | Non
         try:
             v = int(cell) if name == "buttons" else float(cell)
             bad = (name == "buttons" and v < 0) or (name in "xyz" and not -1.0 <= v <= 1.0) \
-                or v != v
+                or not math.isfinite(v)
         except ValueError:
             bad = True
         if bad:
