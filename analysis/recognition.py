@@ -21,10 +21,12 @@ from analysis.question import Choice
 
 
 def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, list[str]]:
-    """``participant, profile, answer, correct`` for the trials that have an answer."""
+    """``participant, session, trial, profile, answer, correct`` for the answered trials."""
     notes = []
     df = pd.DataFrame({
         "participant": trials["participant"].astype("str"),
+        "session": trials["session"].astype("str"),
+        "trial": trials["trial"].to_numpy(),
         "profile": trials[choice.truth].astype("str"),
         "answer": trials[choice.id].astype("str"),
     })

@@ -1,0 +1,30 @@
+"""``padlab analyse PATH --out DIR [--question ID]``: the command's work, minus argparse."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from analysis.errors import DataError
+
+
+def run(path: str, out: str, question: str | None = None, alternative: str = "two-sided",
+        practice: bool = False, fit: bool = True) -> int:
+    """Load, analyse, write every output under ``out`` and print the recognition table.
+
+    Returns the exit code: 0 on success, 2 on unusable input (message on stderr).
+    """
+    from analysis.load import load
+    from analysis.outputs import recognition_text, write_outputs
+    from analysis.pipeline import analyse
+
+    try:
+        study = load(path, practice=practice)
+        results = analyse(study, question=question, alternative=alternative, fit=fit)
+    except DataError as exc:
+        print(f"padlab analyse: {exc}", file=sys.stderr)
+        return 2
+    written = write_outputs(results, out)
+    print(recognition_text(results))
+    print(f"\nwrote {len(written)} files to {Path(out)} (open {Path(out) / 'report.html'})")
+    return 0

@@ -1,0 +1,125 @@
+"""Writing results: CSV tables, summary.json, figures, the report; the terminal table."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from analysis import plots
+from analysis.pipeline import Results
+
+
+def fmt(value: float) -> str:
+    """Numbers for people: 3 decimals, scientific below 0.001 (p values)."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "–"
+    if isinstance(value, (int, np.integer)):
+        return str(value)
+    v = float(value)
+    return f"{v:.2e}" if v != 0 and abs(v) < 1e-3 else f"{v:.3f}"
+
+
+def recognition_text(results: Results) -> str:
+    """The recognition table as plain text (what ``padlab analyse`` prints)."""
+    s = results.summary
+    rec = results.tables["recognition"]
+    head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
+            f"{'p binom':>9} {'Hu':>6} {'pc':>6}")
+    lines = [f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
+             f"{s['n_participants']} participants, k = {s['k']} (chance {s['chance']:.3f})",
+             head, "-" * len(head)]
+    for r in rec.itertuples(index=False):
+        ci = f"[{r.ci_low:.3f}, {r.ci_high:.3f}]"
+        lines.append(f"{plots.label(r.profile):<20} {r.n:>5} {r.hits:>5} {r.hit_rate:>8.3f}  "
+                     f"{ci:<15} {fmt(r.p_binom):>9} {r.hu:>6.3f} {r.pc:>6.3f}")
+    kap = s["kappa"]
+    lines.append(f"overall accuracy {s['accuracy']:.3f}; Cohen's kappa {kap['kappa']:.3f} "
+                 f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}]; binomial tests {s['alternative']}")
+    lines += [f"note: {n}" for n in s["notes"]]
+    return "\n".join(lines)
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        return None if math.isnan(obj) else float(obj)
+    return obj
+
+
+def figures(results: Results) -> dict[str, object]:
+    """The report's figures by file stem (Figure objects)."""
+    t = results.tables
+    figs = {
+        "confusion": plots.confusion_heatmap(t["confusion"].set_index("profile")),
+        "hit_rates": plots.hit_rates(t["recognition"], results.summary["k"]),
+        "hu": plots.hu_plot(t["recognition"], t["recognition_by_participant"]),
+    }
+    if "ratings" in t:
+        figs["ratings"] = plots.ratings_plot(t["ratings"], results.rating_means,
+                                             results.summary.get("scales"))
+    if results.example is not None:
+        title = results.example.attrs.get("title", "")
+        figs["trajectory"] = plots.trajectory_plot(results.example, f"PAD trajectory: {title}")
+        figs["timecourse"] = plots.timecourse_plot(results.example, f"N(t) and C(t): {title}")
+    if "amplitude_accuracy" in t and len(t["amplitude_accuracy"]):
+        figs["amplitude"] = plots.amplitude_plot(t["amplitude_accuracy"])
+    return figs
+
+
+def write_outputs(results: Results, out: str | Path) -> list[Path]:
+    """Write every table (CSV), ``summary.json``, the figures (PNG) and ``report.html``.
+
+    Parameters
+    ----------
+    results : Results
+        From :func:`analysis.analyse`.
+    out : str or Path
+        Output folder (created if needed; existing files of the same names are replaced).
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    from analysis.report import render_report
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, table in results.tables.items():
+        path = out / f"{name}.csv"
+        table.to_csv(path, index=False)
+        written.append(path)
+    path = out / "summary.json"
+    path.write_text(json.dumps(_jsonable(results.summary), indent=2) + "\n")
+    written.append(path)
+    pngs = {}
+    for stem, fig in figures(results).items():
+        pngs[stem] = plots.save(fig, out / f"{stem}.png")
+        written.append(pngs[stem])
+    path = out / "report.html"
+    path.write_text(render_report(results, pngs), encoding="utf-8")
+    written.append(path)
+    return written
+
+
+def recognition_report(path: str | Path, question: str | None = None) -> str:
+    """Load the session folder(s) at ``path`` and return the recognition table as text.
+
+    Only ``session.json`` and ``trials.csv`` are read (no frames), so it is quick
+    enough to call at the end of a session.
+    """
+    from analysis.load import load
+    from analysis.pipeline import analyse
+
+    study = load(path, frames=False, progress=False)
+    return recognition_text(analyse(study, question=question, fit=False))
+

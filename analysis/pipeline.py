@@ -1,0 +1,202 @@
+"""Every analysis of a loaded study, as named tables plus a JSON-ready summary."""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from analysis.contract import EMOTIONS
+from analysis.dimensions import dimension_table
+from analysis.dynamics import dynamics_metrics
+from analysis.exploration import (
+    amplitude_correlation,
+    amplitude_vs_accuracy,
+    gesture_metrics,
+    summary_by_profile,
+)
+from analysis.fit import fit_profile
+from analysis.load import Study, load
+from analysis.mixed import mixed_model
+from analysis.question import Choice, resolve_choice
+from analysis.ratings import participant_means, pole_comparisons, rating_questions, rating_summary
+from analysis.recognition import (
+    answer_table,
+    by_participant,
+    confusion,
+    hit_table,
+    hu_tests,
+    kappa,
+    row_percent,
+)
+from analysis.segments import Segments, segment, take
+
+ALTERNATIVES = ("two-sided", "greater")
+_SUMMARY_METRICS = ["duration", "path_length", "mean_distance", "max_distance", "time_centre",
+                    "peak_c_max", "lag_median", "attack_max", "decay_max"]
+
+
+@dataclass(frozen=True)
+class Results:
+    """The outcome of :func:`analyse`.
+
+    Attributes
+    ----------
+    choice : Choice
+        The recognition question analysed and how it was chosen.
+    tables : dict of str to pandas.DataFrame
+        Named result tables (each written as ``<name>.csv``).
+    summary : dict
+        Accuracy, kappa, counts, settings and notes (written as ``summary.json``).
+    example : pandas.DataFrame or None
+        Frames of the trial drawn in the trajectory and time-course figures.
+    rating_means : dict of str to pandas.DataFrame
+        Participant means per rating question (for the ratings figure).
+    """
+
+    choice: Choice
+    tables: dict[str, pd.DataFrame]
+    summary: dict
+    example: pd.DataFrame | None
+    rating_means: dict[str, pd.DataFrame]
+
+    @property
+    def notes(self) -> list[str]:
+        return list(self.summary["notes"])
+
+
+def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided"
+                       ) -> tuple[dict[str, pd.DataFrame], dict, list[str], pd.DataFrame]:
+    """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed."""
+    answers, notes = answer_table(study.trials, choice)
+    if answers.empty:
+        raise ValueError(f"no answered trials for question {choice.id!r}")
+    k = len(choice.options)
+    counts = confusion(answers, choice)
+    rec = hit_table(counts, k, alternative)
+    per = by_participant(answers, choice, alternative)
+    tables = {
+        "confusion": counts.reset_index(),
+        "confusion_percent": row_percent(counts).round(2).reset_index(),
+        "recognition": rec,
+        "recognition_by_participant": per.drop(columns="p_binom"),
+        "binomial_by_participant": per[["participant", "profile", "n", "hits", "hit_rate",
+                                        "p_binom"]],
+        "hu_tests": hu_tests(per, choice.presented, alternative),
+        "dimensions": dimension_table(answers, choice.options, alternative),
+    }
+    unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
+    if unused:
+        notes.append(f"Hu is 0 for {', '.join(unused)}: that answer was never given")
+    mixed, note = mixed_model(answers, choice.presented)
+    notes.append(note)
+    if mixed is not None:
+        tables["mixed_model"] = mixed
+    summary = {
+        "question": choice.id, "question_chosen": choice.how, "truth_column": choice.truth,
+        "k": k, "chance": 1.0 / k, "alternative": alternative,
+        "accuracy": float(answers["correct"].mean()), "n_trials": int(len(answers)),
+        "n_participants": int(answers["participant"].nunique()),
+        "kappa": kappa(counts),
+        "counts": {p: int(counts.loc[p].sum()) for p in counts.index},
+        "hu_zero": unused,
+    }
+    return tables, summary, notes, answers
+
+
+def _trial_profile(seg: Segments, trials: pd.DataFrame) -> np.ndarray:
+    keys = trials[["participant", "session", "trial", "profile"]]
+    return seg.keys.merge(keys, how="left", on=["participant", "session", "trial"])[
+        "profile"].to_numpy()
+
+
+def _per_emotion(metrics: pd.DataFrame, prefix: str) -> np.ndarray:
+    return metrics[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float64)
+
+
+def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
+                 ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
+    """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits."""
+    frames, seg = segment(study.frames)
+    keys = ["participant", "session", "trial"]
+    metrics = gesture_metrics(frames, seg).merge(dynamics_metrics(frames, seg), on=keys)
+    profile = _trial_profile(seg, study.trials)
+    metrics.insert(3, "profile", profile)
+    metrics["peak_c_max"] = _per_emotion(metrics, "peak_c").max(axis=1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows give NaN
+        metrics["lag_median"] = np.nanmedian(_per_emotion(metrics, "lag"), axis=1)
+    metrics["attack_max"] = _per_emotion(metrics, "attack").max(axis=1)
+    metrics["decay_max"] = _per_emotion(metrics, "decay").max(axis=1)
+    metrics = metrics.merge(answers[[*keys, "correct"]], how="left", on=keys)
+    tables = {
+        "trial_metrics": metrics,
+        "exploration_by_profile": summary_by_profile(metrics, _SUMMARY_METRICS),
+        "amplitude_accuracy": amplitude_vs_accuracy(metrics),
+    }
+    if fit:
+        tables["profile_fits"] = _fits(frames, seg, profile)
+    typical = int((metrics["path_length"] - metrics["path_length"].median()).abs().idxmin())
+    ex = take(frames, seg, np.arange(len(seg.starts)) == typical)[0]
+    ex.attrs["title"] = (f"participant {metrics.at[typical, 'participant']}, trial "
+                         f"{metrics.at[typical, 'trial']} ({metrics.at[typical, 'profile']};"
+                         " the trial of median path length)")
+    return tables, {"amplitude_correlation": amplitude_correlation(metrics)}, ex
+
+
+def _fits(frames: pd.DataFrame, seg: Segments, profile: np.ndarray) -> pd.DataFrame:
+    parts = []
+    for name in pd.unique(profile):
+        sub, sub_seg = take(frames, seg, profile == name)
+        table = fit_profile(sub, sub_seg)
+        table.insert(0, "profile", name)
+        parts.append(table)
+    return pd.concat(parts, ignore_index=True)
+
+
+def analyse(study: Study | str | Path, question: str | None = None,
+            alternative: str = "two-sided", fit: bool = True) -> Results:
+    """Run every analysis on a study (or on the session folders under a path).
+
+    Parameters
+    ----------
+    study : Study, str or Path
+        A loaded study, or a path for :func:`analysis.load`.
+    question : str, optional
+        The choice question to analyse (default: the one whose options are the profiles).
+    alternative : {'two-sided', 'greater'}
+        Alternative hypothesis of the binomial tests and t-tests against chance.
+    fit : bool, default True
+        Fit each profile's dynamics from the logged N and C (needs frames.csv).
+
+    Returns
+    -------
+    Results
+    """
+    if alternative not in ALTERNATIVES:
+        raise ValueError(f"alternative must be one of {ALTERNATIVES}, found {alternative!r}")
+    if not isinstance(study, Study):
+        study = load(study)
+    choice = resolve_choice(study, question)
+    tables, summary, notes, answers = recognition_tables(study, choice, alternative)
+    qids = rating_questions(study.questions, study.trials)
+    means = {q: participant_means(study.trials, q) for q in qids}
+    if qids:
+        tables["ratings"] = rating_summary(study.trials, qids, choice.presented)
+        tables["rating_poles"] = pole_comparisons(study.trials, qids)
+        summary["scales"] = {q: (study.question(q).low, study.question(q).high) for q in qids}
+    example = None
+    if study.frames is not None and len(study.frames):
+        more, extra, example = frame_tables(study, answers, fit)
+        tables.update(more)
+        summary.update(extra)
+    else:
+        notes.append("no frames.csv: exploration and dynamics were not computed")
+    flagged = study.sessions.loc[study.sessions["flagged"], ["participant", "session", "status"]]
+    summary["flagged_sessions"] = flagged.to_dict(orient="records")
+    summary["n_sessions"] = int(len(study.sessions))
+    summary["notes"] = list(study.notes) + [f"recognition question: {choice.how}"] + notes
+    return Results(choice, tables, summary, example, means)
