@@ -26,6 +26,7 @@ STEPS = (
     ("rest2", "Let go of the stick again, then press Enter."),
 )
 MIN_TRAVEL = 0.3  # an axis must have moved over this fraction of its logical range
+REST_S = 1.0  # seconds of samples taken at rest (twice)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -95,10 +96,10 @@ def calibrate(source: Any, ask: Callable[[str], Any], *, min_dead_zone: float = 
         u = axis.usage
         values = [s[u] for s in rest if s.get(u) is not None]
         lo_l, hi_l = ranges[u]
-        if not values or u not in rec.low:
+        if not values:
             raise UsageError(f"no values were read for {stick} ({u}); is the stick connected?")
         centre = statistics.median(values)
-        lo, hi = rec.low[u], rec.high[u]
+        lo, hi = min(rec.low.get(u, centre), *values), max(rec.high.get(u, centre), *values)
         if (hi - lo) < MIN_TRAVEL * (hi_l - lo_l) or not lo < centre < hi:
             raise UsageError(f"{stick} ({u}) moved only over {lo}..{hi} of {lo_l}..{hi_l}; "
                              f"run the calibration again and move the stick to its extremes")
@@ -127,7 +128,8 @@ def run(args: argparse.Namespace, transport: Any = None,
     source = open_source(spec, clock=time.perf_counter, transport=transport)
     with source:
         print(f"Calibrating {source.describe()['name']} ({source.describe()['vid_pid']}).")
-        cal = calibrate(source, lambda text: ask(text + " "), min_dead_zone=args.dead_zone)
+        cal = calibrate(source, lambda text: ask(text + " "), min_dead_zone=args.dead_zone,
+                        rest_s=REST_S)
     save_calibration(cal, out, overwrite=args.force)
     print(f"saved {out}; use it with --calibration {out}")
     return 0

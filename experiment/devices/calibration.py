@@ -66,7 +66,7 @@ class AxisCalibration:
         a = abs(u)
         dz = self.dead_zone
         v = 0.0 if a <= dz else math.copysign((a - dz) / (1.0 - dz), u)
-        return -v if self.invert else v
+        return -v if self.invert and v else v  # (no -0.0)
 
 
 @dataclass(frozen=True)
