@@ -71,6 +71,19 @@ def read_frames(folder: Path) -> pd.DataFrame:
     return table.dropna(subset=[c for c in NEEDED if c != "dt"])
 
 
+def read_journal_frames(folder: Path) -> pd.DataFrame:
+    """frames.journal (the crash-safe frame log) as a frames table; empty if unreadable."""
+    from experiment.datalog.journal import JournalError, read_journal
+    from experiment.datalog.records import FRAME_COLUMNS
+
+    path = folder / "frames.journal"
+    try:
+        records = read_journal(path)
+    except (OSError, JournalError):
+        return pd.DataFrame(columns=list(NEEDED))
+    return pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)]
+
+
 def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
     """The rows of a trial's last attempt (a new attempt starts at frame 0)."""
     starts = np.flatnonzero(rows["frame"].to_numpy() == 0)
@@ -110,6 +123,18 @@ def read_agents(folder: Path) -> dict[str, dict[str, Any]]:
     return {}
 
 
+def started_as(folder: Path, trial: int) -> dict[str, Any]:
+    """The trial's ``trial_start`` event detail in events.csv (agent, profile, face), or {}."""
+    path = folder / "events.csv"
+    try:
+        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False)
+        starts = table[(table["kind"] == "trial_start") & (table["trial"] == str(trial))]
+        detail = json.loads(starts["detail"].iloc[-1]) if len(starts) else {}
+    except (OSError, ValueError, KeyError, pd.errors.EmptyDataError):
+        return {}
+    return detail if isinstance(detail, dict) else {}
+
+
 def which_face(agent: str, agents: dict[str, dict[str, Any]]) -> tuple[str, str]:
     """(face name, note): the agent's face, the only face in use, or the default."""
     if agent in agents:
@@ -121,19 +146,35 @@ def which_face(agent: str, agents: dict[str, dict[str, Any]]) -> tuple[str, str]
     return DEFAULT_FACE, f"{why}; using face '{DEFAULT_FACE}'"
 
 
+def trial_rows(folder: Path, trial: int) -> tuple[pd.DataFrame, str]:
+    """The frame rows of the trial's last attempt, and where they came from if not frames.csv.
+
+    A killed session that was not recovered has its last trial only in the journal.
+    """
+    frames = read_frames(folder)
+    if (frames["trial"] == trial).any():
+        return last_attempt(frames[frames["trial"] == trial]), ""
+    journal = read_journal_frames(folder)
+    if (journal["trial"] == trial).any():
+        return (last_attempt(journal[journal["trial"] == trial]),
+                "frames read from frames.journal (session not recovered)")
+    available = sorted({int(t) for t in frames["trial"]} | {int(t) for t in journal["trial"]})
+    listed = ", ".join(map(str, available)) or "none"
+    raise UsageError(f"{folder} has no frames for trial {trial}; trials with frames: {listed}")
+
+
 def load_trial(folder: str | Path, trial: int) -> TrialFrames:
     """The frames of ``trial`` in the session folder; UsageError naming the trials that exist."""
     folder = Path(folder)
     check_session_dir(folder)
-    frames = read_frames(folder)
-    available = sorted(int(t) for t in frames["trial"].unique())
-    if trial not in available:
-        listed = ", ".join(map(str, available)) or "none"
-        raise UsageError(f"{folder} has no frames for trial {trial}; trials with frames: {listed}")
-    rows = last_attempt(frames[frames["trial"] == trial])
-    row = read_trials(folder).get(trial, {})
-    agent = str(row.get("agent", ""))
-    face, note = which_face(agent, read_agents(folder))
+    rows, source = trial_rows(folder, trial)
+    row = read_trials(folder).get(trial) or started_as(folder, trial)
+    agent, agents = str(row.get("agent", "")), read_agents(folder)
+    if agent not in agents and row.get("face"):  # the trial_start event names the face
+        face, note = str(row["face"]), ""
+    else:
+        face, note = which_face(agent, agents)
+    note = "; ".join(x for x in (source, note) if x)
     return TrialFrames(
         trial=trial,
         frame=rows["frame"].to_numpy(dtype=np.int64),

@@ -102,3 +102,26 @@ def test_bad_inputs_are_usage_errors(session, tmp_path, band_renderers):
     (tmp_path / "old.mp4").write_bytes(b"")
     with pytest.raises(UsageError, match=r"old.mp4 exists \(use --overwrite"):
         replay_trial(session, 1, str(tmp_path / "old.mp4"), band_renderers, QUIET)
+
+
+def test_killed_session_not_recovered_reads_the_journal(tmp_path, band_renderers,
+                                                        make_session, frames_for):
+    from experiment.datalog.journal import FrameJournal
+    from experiment.datalog.records import FrameRecord
+
+    # Killed during trial 2: frames.csv has trial 1 only, the journal has both; the face
+    # comes from trial 2's trial_start event (no trials.csv row).
+    folder = make_session(tmp_path / "ses-3", frames_for(1, 6, 1.0),
+                          [{"trial": 1, "profile": "fast", "agent": "A"}])
+    journal = FrameJournal(folder / "frames.journal")
+    for row in frames_for(1, 6, 1.0) + frames_for(2, 10, 4.0):
+        journal.append(FrameRecord(*row[:12], np.array(row[12:20]), np.array(row[20:28]),
+                                   np.array(row[28:36])))
+    journal.close()
+    (folder / "events.csv").write_text(
+        'time,trial,kind,detail\n4.0,2,trial_start,"{""agent"": ""Z"", ""face"": ""other""}"\n')
+    result = replay_trial(folder, 2, f"{tmp_path / 'out'}/", band_renderers, QUIET)
+    assert (result.frames, result.face) == (10, "other")
+    assert result.note == "frames read from frames.journal (session not recovered)"
+    with pytest.raises(UsageError, match=r"trials with frames: 1, 2$"):
+        load_trial(folder, 5)
