@@ -35,3 +35,19 @@ def t16000m_report(x: int, y: int, rz: int, buttons: int = 0, hat: int = 15) -> 
 def counting_report(n: int) -> bytes:
     """Report n carries n in X (mod 16384), so a sample tells which report it came from."""
     return t16000m_report(n % 16384, 8191, 128)
+
+# Sony DualShock 4 (054C:09CC), USB: the input part of its descriptor (report ID 1) and two
+# of its feature reports, as quoted by USB-sniffing projects. The report layout below is the
+# one documented for the DS4 (psdevwiki / eleccelerator "DualShock 4"): LX LY RX RY, hat in
+# the low nibble of byte 5 (8 = released) and square, cross, circle, triangle in its high
+# nibble, L1 R1 L2 R2 share options L3 R3 in byte 6, PS and touchpad in bits 0-1 of byte 7
+# (bits 2-7: a counter), then the L2 and R2 triggers.
+DS4 = bytes.fromhex(
+    "05 01 09 05 a1 01 85 01 09 30 09 31 09 32 09 35 15 00 26 ff 00 75 08 95 04 81 02"
+    " 09 39 15 00 25 07 35 00 46 3b 01 65 14 75 04 95 01 81 42 65 00 05 09 19 01 29 0e"
+    " 15 00 25 01 75 01 95 0e 81 02 06 00 ff 09 20 75 06 95 01 15 00 25 7f 81 02"
+    " 05 01 09 33 09 34 15 00 26 ff 00 75 08 95 02 81 02 06 00 ff 09 21 95 36 81 02"
+    " 85 05 09 22 95 1f 91 02 85 04 09 23 95 24 b1 02 c0")
+# LX 0x80, LY 0x7f, RX 0x20, RY 0xe0; hat released (8) + square + triangle; options;
+# PS + counter 5; L2 0x40, R2 0xff; 54 bytes of motion data
+DS4_REPORT = bytes.fromhex("01 80 7f 20 e0 98 20 15 40 ff") + bytes(54)

@@ -203,3 +203,16 @@ def test_short_report_reads_missing_bits_as_zero():
 def test_malformed_descriptors_are_reported_with_the_byte_position(data, message):
     with pytest.raises(UsageError, match=message):
         parse_descriptor(data)
+
+
+def test_dualshock4_numbered_report_decodes_as_documented():
+    from hid_vectors import DS4, DS4_REPORT
+
+    desc = parse_descriptor(DS4)
+    assert desc.numbered and desc.input_report_ids() == (1,)
+    assert desc.report_bytes(1) == 63  # (4*8 + 4 + 14 + 6 + 2*8) bits = 9 bytes, + 54 vendor
+    values = to_json_values(ReportDecoder(desc).decode(DS4_REPORT))
+    # buttons 1-4 = byte 5 bits 4-7 (square 1, triangle 4), 5-12 = byte 6 (options: bit 5 ->
+    # button 10), 13-14 = byte 7 bits 0-1 (PS -> 13); hat 8 is outside 0..7: released
+    assert values == {"x": 0x80, "y": 0x7F, "z": 0x20, "rz": 0xE0, "rx": 0x40, "ry": 0xFF,
+                      "hat": None, "buttons": [1, 4, 10, 13]}
