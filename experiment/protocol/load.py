@@ -27,7 +27,7 @@ from experiment.protocol.settings import (
     read_strings,
     read_trial,
 )
-from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START
+from experiment.protocol.strings import Strings
 from experiment.yamlio import parse_located
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
@@ -94,6 +94,7 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     blocks = read_blocks(ck, top.data.get("blocks"), agents, explicit)
     main = [b for b in blocks if not b.practice] or blocks
     used = [agents[label] for b in main for label in b.agents]
+    strings = read_strings(ck, top.data.get("strings"))
     return Protocol(
         name=_name(top), version=_version(top), seed=top.integer("seed", 0, low=0),
         description=top.text("description", "") or "",
@@ -102,8 +103,8 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         input=read_input(ck, top.data.get("input"), base),
         trial=read_trial(ck, top.data.get("trial")),
         questions=tuple(read_questions(ck, top.data.get("questions"), used)),
-        instructions=read_instructions(ck, top.data.get("instructions"), blocks),
-        strings=read_strings(ck, top.data.get("strings")),
+        instructions=read_instructions(ck, top.data.get("instructions"), blocks, strings),
+        strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
     )
 
@@ -124,7 +125,10 @@ def _version(top: Section) -> str:
     return str(value)
 
 
-def read_instructions(ck: Checker, value: Any, blocks: list[Block]) -> Instructions:
+def read_instructions(
+    ck: Checker, value: Any, blocks: list[Block], strings: Strings
+) -> Instructions:
+    """The instruction texts; those not given come from ``strings``."""
     s = Section.of(ck, value, ("instructions",), optional=("start", "blocks", "break", "end"))
     names = [b.name for b in blocks]
     intro = s.sub("blocks", optional=None)
@@ -133,15 +137,14 @@ def read_instructions(ck: Checker, value: Any, blocks: list[Block]) -> Instructi
         if name not in names:
             intro.error(name, f"no block '{name}'{suggest(str(name), names)}; "
                               f"blocks: {', '.join(names)}", key_pos=True)
-        elif (checked := intro.text(name, None)) is not None:
-            texts[name] = checked
-    brk = s.data.get("break")
-    every, break_text = 0, DEFAULT_BREAK
-    if brk is not None:
+        else:
+            texts[name] = intro.string(name, "")
+    every, break_text = 0, strings.break_text
+    if s.data.get("break") is not None:
         b = s.sub("break", required=("every",), optional=("text",))
         every = b.integer("every", 0, low=0)
-        break_text = b.string("text", DEFAULT_BREAK)
+        break_text = b.string("text", strings.break_text)
     return Instructions(
-        start=s.text("start", DEFAULT_START), block_intro=MappingProxyType(texts),
-        break_every=every, break_text=break_text, end=s.text("end", DEFAULT_END),
+        start=s.string("start", strings.start), block_intro=MappingProxyType(texts),
+        break_every=every, break_text=break_text, end=s.string("end", strings.end),
     )

@@ -161,11 +161,11 @@ class Question:
 class Instructions:
     """Texts shown at the start, before each block (by block name), at breaks and at the end."""
 
-    start: str | None = DEFAULT_START  # None: no start screen
+    start: str = DEFAULT_START
     block_intro: Mapping[str, str] = field(default_factory=_frozen_map)  # blocks without: none
     break_every: int = 0  # 0 = no breaks; see Plan.break_after
     break_text: str = DEFAULT_BREAK
-    end: str | None = DEFAULT_END  # None: no end screen
+    end: str = DEFAULT_END
 
 
 @dataclass(frozen=True)

@@ -1,14 +1,22 @@
 """Every string PADlab shows on screen, with English defaults.
 
 A protocol overrides any of them under ``strings:`` (for another language, or
-other wording). Some contain ``{placeholders}``, filled in by the session; an
-override may use only the placeholders listed in :data:`PLACEHOLDERS`.
+other wording). ``start``, ``break_text`` and ``end`` are the default
+instruction texts: a protocol's ``instructions`` section, when it gives them,
+wins. ``block_intro`` is the title above a block's instruction text. Some
+strings contain ``{placeholders}``, filled in by the session; an override may
+use only the placeholders listed in :data:`PLACEHOLDERS`.
 """
 
 from __future__ import annotations
 
 import string
 from dataclasses import dataclass, fields
+
+#: Instruction texts used when a protocol's ``instructions`` section omits them.
+DEFAULT_START = "Welcome, and thank you for taking part.\n\nPress the button to begin."
+DEFAULT_BREAK = "Take a short break. Press the button when you are ready to go on."
+DEFAULT_END = "This is the end of the session. Thank you!"
 
 
 @dataclass(frozen=True)
@@ -34,12 +42,10 @@ class Strings:
     pause: str = "Paused. The experimenter will resume the session."
     device_lost: str = "The stick is disconnected. Please ask the experimenter."
     escape_confirm: str = "End the session now? Press Y to end it, N to go on."
-
-
-#: Instruction texts used when a protocol's ``instructions`` section omits them.
-DEFAULT_START = "Welcome, and thank you for taking part.\n\nPress the button to begin."
-DEFAULT_BREAK = "Take a short break. Press the button when you are ready to go on."
-DEFAULT_END = "This is the end of the session. Thank you!"
+    block_intro: str = "Block {block}"
+    start: str = DEFAULT_START
+    break_text: str = DEFAULT_BREAK
+    end: str = DEFAULT_END
 
 
 #: Placeholders each string may contain (strings not listed take none).
@@ -47,6 +53,7 @@ PLACEHOLDERS: dict[str, frozenset[str]] = {
     "countdown": frozenset({"seconds"}),
     "trial_title": frozenset({"trial", "total"}),
     "agent_intro": frozenset({"agent"}),
+    "block_intro": frozenset({"block"}),
 }
 
 

@@ -14,6 +14,7 @@ import pytest
 from experiment.cli import main
 from experiment.errors import InputError
 from experiment.protocol import load_protocol
+from experiment.protocol.strings import string_keys
 
 GALLERY = Path(__file__).parent / "gallery"
 
@@ -157,10 +158,7 @@ EXPECTED: dict[str, list[str]] = {
     ],
     "strings": [
         "5:3: strings.confrim: unknown key 'confrim' (did you mean 'confirm'?); allowed "
-        'keys: continue_hint, continue_hint_keyboard, centre_gate, countdown, '
-        'trial_title, agent_intro, explore_hint, end_trial_hint, choice_hint_stick, '
-        'choice_hint_keyboard, choice_hint_mouse, scale_hint_stick, scale_hint_keyboard, '
-        'scale_hint_mouse, text_hint, confirm, pause, device_lost, escape_confirm',
+        f"keys: {', '.join(string_keys())}",
         "6:16: strings.trial_title: unknown placeholder {totl} (did you mean 'total'?); "
         'allowed: {total}, {trial}',
         '7:10: strings.pause: unknown placeholder {now}; this text takes no placeholders '

@@ -63,7 +63,7 @@ instructions:
   start: Hello
   blocks: {main: Main part}
   break: {every: 2, text: Rest}
-  end: null
+  end: Goodbye
 strings:
   confirm: Valider
   trial_title: "Essai {trial} / {total}"
@@ -109,9 +109,15 @@ def test_full_protocol_values(write, home):
     assert not p.trial.centre_gate.enabled and p.trial.countdown == 3.0
     assert p.instructions.block_intro == {"main": "Main part"}
     assert (p.instructions.break_every, p.instructions.break_text) == (2, "Rest")
-    assert p.instructions.end is None
+    assert p.instructions.end == "Goodbye"
     assert p.strings.confirm == "Valider" and p.strings.pause == Strings().pause
     assert p.streams.osc.host == "127.0.0.1" and p.streams.osc.port == 9100
+
+
+def test_instruction_texts_default_to_the_strings(write):
+    p = load_protocol(write(MINIMAL + "strings: {start: Bonjour, end: Au revoir}\n"))
+    assert (p.instructions.start, p.instructions.end) == ("Bonjour", "Au revoir")
+    assert p.instructions.break_text == Strings().break_text
 
 
 def test_question_shorthands_and_scales(write):
