@@ -9,6 +9,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 
+class SessionWarning(UserWarning):
+    """Something the experimenter should know before the session starts (printed by run)."""
+
+
 class SessionAborted(Exception):
     """The experimenter confirmed Escape (or interrupted the process)."""
 

@@ -19,6 +19,8 @@ import warnings
 from dataclasses import dataclass
 from typing import Any
 
+from experiment.session.context import SessionWarning
+
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
 
@@ -73,12 +75,12 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     rate = win.getActualFrameRate(nIdentical=20, nMaxFrames=120, nWarmUpFrames=10, threshold=1)
     if rate is None:
         note = f"refresh rate could not be measured; pacing frames at {pace_hz:g} Hz in software"
-        warnings.warn(note, stacklevel=2)
+        warnings.warn(note, SessionWarning, stacklevel=2)
         return Refresh(None, 1.0 / pace_hz, True, note)
     if rate > MAX_PLAUSIBLE_HZ:
         note = (f"measured {rate:.0f} Hz: no vsync (virtual display?); "
                 f"pacing frames at {pace_hz:g} Hz in software")
-        warnings.warn(note, stacklevel=2)
+        warnings.warn(note, SessionWarning, stacklevel=2)
         return Refresh(float(rate), 1.0 / pace_hz, True, note)
     return Refresh(float(rate), 1.0 / rate, False)
 

@@ -1,0 +1,77 @@
+"""``padlab run PROTOCOL --participant ID``: run a session in PsychoPy."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from experiment.errors import UsageError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "run", help="run a session (PsychoPy window, stick, questions, data logging)",
+        description="Run a session of PROTOCOL. Data go to DATA/<protocol>/sub-<ID>/ses-<N>/; "
+        "an existing session folder is never overwritten (--resume continues it). "
+        "Keys: Escape asks to end the session, P pauses and resumes.")
+    p.add_argument("protocol", metavar="PROTOCOL", help="protocol file (or name in protocols/)")
+    p.add_argument("--participant", metavar="ID", help="participant ID (dialog if omitted)")
+    p.add_argument("--session", metavar="N", type=int, help="session number (default 1)")
+    p.add_argument("--input", metavar="SOURCE",
+                   help="hid[:VID:PID] | joystick[:N] | mouse | scripted:FILE | simulated "
+                   "(default: the protocol's input.source)")
+    p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
+                   help="data folder (default: ./data)")
+    p.add_argument("--windowed", action="store_true", help="a window instead of full screen")
+    p.add_argument("--size", metavar="WxH", type=_size, help="window size, e.g. 800x600")
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted session at its first unfinished trial")
+    p.add_argument("--fast-forward", action="store_true",
+                   help="simulated time at a fixed 1/60 s per frame (pilots with --input "
+                   "simulated, tests)")
+    p.add_argument("--noise", type=float, metavar="X",
+                   help="decision noise of the simulated participant (default 0.5)")
+    p.add_argument("--renderer", choices=("auto", "face", "shape", "none"), default="auto",
+                   help="how the agent is drawn (default: the face when installed)")
+    p.add_argument("--osc", metavar="HOST:PORT", help="stream frames over OSC/UDP")
+    p.add_argument("--lsl", action="store_true", help="open LSL marker and frame outlets")
+    p.add_argument("--screenshot", metavar="PNG", type=Path,
+                   help="save one frame of the first trial as a PNG")
+    p.set_defaults(handler=run)
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected WIDTHxHEIGHT like 800x600, found {text!r}") from None
+    if w < 16 or h < 16:
+        raise argparse.ArgumentTypeError(f"window size too small: {text!r}")
+    return w, h
+
+
+def options(args: argparse.Namespace):
+    from experiment.session.build import RunOptions
+
+    if args.noise is not None and args.noise < 0:
+        raise UsageError(f"--noise must be >= 0, found {args.noise}")
+    if args.session is not None and args.session < 1:
+        raise UsageError(f"--session must be 1 or more, found {args.session}")
+    return RunOptions(
+        protocol=_protocol_path(args.protocol), participant=args.participant,
+        session=args.session, input=args.input, data=args.data, windowed=args.windowed,
+        resume=args.resume, size=args.size, fast_forward=args.fast_forward, noise=args.noise,
+        renderer=args.renderer, osc=args.osc, lsl=args.lsl, screenshot=args.screenshot)
+
+
+def _protocol_path(name: str) -> Path:
+    from experiment.paths import protocols_dir, resolve_named
+
+    return resolve_named(name, protocols_dir(), ".yaml", "protocol")
+
+
+def run(args: argparse.Namespace) -> int:
+    from experiment.session.build import run_command
+
+    return run_command(options(args))

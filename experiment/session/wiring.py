@@ -1,0 +1,218 @@
+"""Wiring the real collaborators of a session (window, input, renderer, observers)."""
+
+from __future__ import annotations
+
+import os
+import platform
+from pathlib import Path
+from typing import Any
+
+from experiment.errors import UsageError
+
+FAST_FORWARD_PERIOD = 1 / 60
+
+
+def build(opts: Any, prep: Any):
+    """Open everything ``padlab run`` needs; returns a :class:`~.build.Built`."""
+    from experiment.session.build import Built
+    from experiment.session.clock import FakeClock, SessionClock
+    from experiment.session.context import SessionIO, SessionSpec
+    from experiment.session.display import (
+        FastForwardDisplay,
+        WindowDisplay,
+        WindowOptions,
+        measure_refresh,
+        open_window,
+    )
+    from experiment.session.inputs import PsychoPyPointer
+    from experiment.session.keys import PsychoPyKeys
+    from experiment.session.screen import PsychoPyScreen
+
+    protocol, plan = prep.protocol, prep.plan
+    resume = _resume_point(opts, prep)
+    start = resume.last_time + 1.0 if resume else 0.0
+    clock = FakeClock(start) if opts.fast_forward else SessionClock(start)
+    win = open_window(WindowOptions.from_protocol(protocol.display, opts.windowed, opts.size),
+                      wait_blanking=not opts.fast_forward)
+    try:
+        if opts.fast_forward:
+            display = FastForwardDisplay(win, clock, FAST_FORWARD_PERIOD)
+        else:
+            display = WindowDisplay(win, clock, measure_refresh(win))
+        spec_text = opts.input or protocol.input.source
+        participant, source, sim = _input(spec_text, protocol, plan, clock, win, opts)
+        screen = PsychoPyScreen(win, protocol.strings.confirm)
+        models = ModelCache(protocol)
+        observers = ([sim] if sim is not None else [])
+        observers += _streams(protocol, opts) + list(opts.extra_observers)
+        if opts.screenshot:
+            from experiment.session.screenshot import Screenshot
+
+            display = Screenshot(display, Path(opts.screenshot))
+            observers.append(display)
+        info = _info(opts, prep, display, source, spec_text, win, resume)
+        renderers = _renderers(win, protocol, opts)
+        observers.insert(0, _datalog(_folder(prep, resume), protocol))  # the last step
+        io = SessionIO(display=display, screen=screen, renderers=renderers,
+                       source=source, keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win),
+                       clock=clock)
+        spec = SessionSpec(protocol=protocol, plan=plan, participant=participant, models=models,
+                           axis_map=_axis_map(protocol), observers=tuple(observers), info=info,
+                           first_trial=resume.first_trial if resume else 0)
+    except BaseException:
+        win.close()
+        raise
+    if resume and resume.recovery is not None:
+        for line in resume.recovery.lines():
+            print(line)
+    return Built(spec, io, prep.root, win, tuple(observers))
+
+
+class ModelCache:
+    """One ExpressiveModel per profile name (the protocol's profile files)."""
+
+    def __init__(self, protocol: Any):
+        self._paths = {a.profile: a.profile_path for a in protocol.agents.values()}
+        self._made: dict[str, Any] = {}
+
+    def __call__(self, name: str) -> Any:
+        model = self._made.get(name)
+        if model is None:
+            from experiment.model import ExpressiveModel
+            from experiment.profiles import load_profile
+
+            model = ExpressiveModel(load_profile(self._paths.get(name) or name))
+            self._made[name] = model
+        return model
+
+
+def _resume_point(opts: Any, prep: Any):
+    if not opts.resume:
+        return None
+    from experiment.datalog.resume import prepare_resume
+
+    return prepare_resume(prep.root, prep.protocol, prep.plan)
+
+
+def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any):
+    """(participant driver, AxisSource, simulated participant or None)."""
+    from experiment.session.layout import Layout
+    from experiment.session.participant import HumanParticipant
+
+    if spec == "simulated":
+        from experiment.simulate import SimulatedParticipant, SimulatedStick
+
+        sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
+                                   noise=opts.noise)
+        source = SimulatedStick(sim, clock)
+        source.start()
+        return sim, source, sim
+    from experiment.devices.factory import open_source
+
+    calibration = None
+    if protocol.input.calibration is not None:
+        from experiment.devices.calibration import load_calibration
+
+        calibration = load_calibration(protocol.input.calibration)
+    source = open_source(spec, clock=clock, window=win, calibration=calibration, seed=plan.seed)
+    source.start()
+    w, h = win.size
+    human = HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
+                             Layout(w / h))
+    return human, source, None
+
+
+def _axis_map(protocol: Any):
+    axis_map = protocol.input.axis_map
+    if hasattr(axis_map, "apply"):
+        return axis_map.apply
+    from experiment.devices.calibration import AxisMap
+
+    return AxisMap(**axis_map.as_dict()).apply
+
+
+def _renderers(win: Any, protocol: Any, opts: Any):
+    from experiment.session.renderers import RendererCache, face_available
+
+    kind = opts.renderer
+    if protocol.streams.external_face:
+        kind = "none"
+    elif kind == "auto":
+        kind = "face" if face_available() else "shape"
+        if kind == "shape":
+            import warnings
+
+            from experiment.session.context import SessionWarning
+
+            warnings.warn("the face renderer is not installed; drawing a stand-in disc",
+                          SessionWarning, stacklevel=2)
+    return RendererCache(win, kind)
+
+
+def _folder(prep: Any, resume: Any):
+    from experiment.datalog.folder import SessionPaths, create_session_folder
+
+    if resume:
+        return SessionPaths(prep.root)
+    protocol = prep.protocol
+    files = {a.profile: a.profile_path for a in protocol.agents.values()
+             if a.profile_path is not None and a.profile in protocol.profiles_used}
+    return create_session_folder(prep.root, protocol.to_yaml(), files,
+                                 [q.id for q in protocol.questions])
+
+
+def _datalog(paths: Any, protocol: Any):
+    from experiment.datalog.logger import DataLog
+
+    return DataLog(paths, [q.id for q in protocol.questions])
+
+
+def _streams(protocol: Any, opts: Any) -> list:
+    wanted = opts.osc or opts.lsl or protocol.streams.osc or protocol.streams.lsl \
+        or protocol.streams.external_face
+    if not wanted:
+        return []
+    try:
+        from experiment.streams import make_observers
+    except ImportError:
+        raise UsageError("streams were asked for but experiment.streams is not installed") \
+            from None
+    return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
+
+
+def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, resume: Any):
+    from experiment.datalog.sessionfile import utc_now
+    from experiment.session.build import versions
+
+    if resume:
+        return resume.info
+    protocol, plan = prep.protocol, prep.plan
+    refresh = display.refresh
+    try:
+        described = source.describe()
+    except Exception:  # noqa: BLE001 - informative only
+        described = {}
+    return {
+        "status": "running", "participant": plan.participant, "session": plan.session,
+        "protocol": {"name": protocol.name, "version": protocol.version,
+                     "sha256": protocol.sha256, "file": str(protocol.source_path or "")},
+        "seed": plan.seed,
+        "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
+        "start": utc_now(), "end": None,
+        "versions": versions(), "os": platform.platform(),
+        "screen": [int(v) for v in win.size], "fullscreen": bool(win._isFullScr),
+        "refresh_rate": refresh.measured_hz, "frame_interval": refresh.period,
+        "frame_pacing": "software" if refresh.paced else (
+            "fast-forward" if opts.fast_forward else "vsync"),
+        "refresh_note": refresh.note or None,
+        "clock": "fast-forward" if opts.fast_forward else "real-time",
+        "dropped_frames": 0, "n_trials": len(plan.trials), "trials_completed": 0,
+        "input": {"device": spec, "description": described,
+                  "calibration": str(protocol.input.calibration or "") or None,
+                  "axis_map": _axis_names(protocol.input.axis_map)},
+        "host": os.uname().nodename if hasattr(os, "uname") else None,
+    }
+
+
+def _axis_names(axis_map: Any) -> dict[str, str]:
+    return {k: getattr(axis_map, k) for k in ("pleasure", "arousal", "dominance")}
