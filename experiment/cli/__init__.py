@@ -25,6 +25,8 @@ COMMANDS: tuple[str, ...] = (
     "hid",
     "calibrate",
     "plan",
+    "run",
+    "recover",
     "replay",
     "analyse",
 )
