@@ -175,6 +175,16 @@ def test_to_yaml_loads_again_to_the_same_protocol(write, text):
         p, questions=questions, **strip)
 
 
+@pytest.mark.parametrize("order", ["random", "balanced_latin_square"])
+def test_resolved_protocol_gives_the_same_plan(write, order):
+    from experiment.protocol import make_plan
+
+    p = load_protocol(write(FULL.replace("order: random", f"order: {order}")))
+    again = load_protocol(write(p.to_yaml(), "resolved.yaml"))
+    for participant in ("1", "2", "P03"):
+        assert make_plan(again, participant, 2).trials == make_plan(p, participant, 2).trials
+
+
 def test_resolved_questions_list_ids_types_and_expanded_options(write):
     data = yaml.safe_load(load_protocol(write(FULL)).to_yaml())
     which = data["questions"][0]
