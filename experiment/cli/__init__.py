@@ -26,6 +26,7 @@ COMMANDS: tuple[str, ...] = (
     "calibrate",
     "plan",
     "run",
+    "demo",
     "recover",
     "replay",
     "analyse",

@@ -1,0 +1,131 @@
+"""``padlab demo``: the whole main job in one command.
+
+Runs ``protocols/demo.yaml`` with the simulated participant in a real
+PsychoPy window (starting a virtual display when the machine has none), then
+prints the recognition table of the session it just recorded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+PARTICIPANT = "demo"
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "demo", help="run the demo protocol with a simulated participant and show the results",
+        description="Run protocols/demo.yaml with the simulated participant in a PsychoPy "
+        "window (a virtual display is started when there is no screen), then print the "
+        "recognition table. Each run records a new session (participant 'demo').")
+    p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
+                   help="data folder (default: ./data)")
+    p.add_argument("--size", metavar="WxH", default=None,
+                   help="window size (default: the protocol's)")
+    p.add_argument("--noise", type=float, default=None, metavar="X",
+                   help="decision noise of the simulated participant (default 0.5)")
+    p.add_argument("--fast-forward", action="store_true",
+                   help="simulated time instead of real time (finishes in seconds)")
+    p.add_argument("--screenshot", metavar="PNG", type=Path,
+                   help="save one frame of the first trial as a PNG")
+    p.set_defaults(handler=run)
+
+
+def next_session(data: Path, protocol: str, participant: str) -> int:
+    """The first session number without a folder."""
+    base = Path(data) / protocol / f"sub-{participant}"
+    n = 1
+    while (base / f"ses-{n}").exists():
+        n += 1
+    return n
+
+
+def run(args: argparse.Namespace) -> int:
+    from experiment.cli.run import _size
+    from experiment.paths import protocols_dir
+    from experiment.protocol import load_protocol
+    from experiment.session.build import RunOptions, run_command
+
+    path = protocols_dir() / "demo.yaml"
+    protocol = load_protocol(path)
+    session = next_session(args.data, protocol.name, PARTICIPANT)
+    opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
+                      input="simulated", data=args.data, windowed=True,
+                      size=_size(args.size) if args.size else None,
+                      fast_forward=args.fast_forward, noise=args.noise,
+                      screenshot=args.screenshot)
+    t0 = time.perf_counter()
+    print(f"padlab demo: {len(protocol.blocks[0].agents)} profiles, simulated participant, "
+          f"session {session}", flush=True)
+    with virtual_display(protocol.display.size):
+        code = run_command(opts)
+    folder = Path(args.data) / protocol.name / f"sub-{PARTICIPANT}" / f"ses-{session}"
+    print(f"ran in {time.perf_counter() - t0:.0f} s\n")
+    if folder.exists():
+        print(recognition_table(folder))
+    return code
+
+
+class virtual_display:
+    """A context that starts Xvfb (pyvirtualdisplay) when there is no display."""
+
+    def __init__(self, size):
+        self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
+        self._display = None
+
+    def __enter__(self):
+        if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+            from pyvirtualdisplay import Display
+
+            self._display = Display(visible=False, size=self.size, color_depth=24)
+            self._display.start()
+            print("(no display: running in a virtual one)", flush=True)
+        return self
+
+    def __exit__(self, *exc):
+        if self._display is not None:
+            self._display.stop()
+            os.environ.pop("DISPLAY", None)
+
+
+def recognition_table(folder: Path) -> str:
+    """The analysis package's recognition table, or a plain count of right answers."""
+    try:
+        import analysis
+
+        text_of = analysis.recognition_text
+        results = analysis.analyse(analysis.load(folder, progress=False))
+    except ImportError:
+        return plain_counts(folder)
+    return text_of(results)
+
+
+def plain_counts(folder: Path) -> str:
+    """Right answers per profile from trials.csv (the first choice question)."""
+    from experiment.datalog.csvfiles import read_rows
+    from experiment.protocol import load_protocol
+
+    protocol = load_protocol(folder / "protocol.yaml")
+    choice = next((q for q in protocol.questions if q.type == "choice"), None)
+    if choice is None:
+        return "no choice question: nothing to count"
+    to_profile = {label: a.profile for label, a in protocol.agents.items()}
+    _, rows = read_rows(folder / "trials.csv")
+    counts: dict[str, list[int]] = {}
+    for r in rows:
+        if r["practice"] == "1":
+            continue
+        right = to_profile.get(r[choice.id], r[choice.id]) == r["profile"]
+        c = counts.setdefault(r["profile"], [0, 0])
+        c[0] += int(right)
+        c[1] += 1
+    width = max([len(p) for p in counts] + [7])
+    lines = [f"{'profile':<{width}}  right / trials", "-" * (width + 16)]
+    lines += [f"{p:<{width}}  {c[0]:>5} / {c[1]}" for p, c in counts.items()]
+    total = [sum(c[0] for c in counts.values()), sum(c[1] for c in counts.values())]
+    lines.append(f"{'all':<{width}}  {total[0]:>5} / {total[1]}")
+    return "\n".join(lines)
