@@ -89,6 +89,7 @@ class HidSource(AxisSource):
         self._offset = 0.0
         self._ranges: dict[str, tuple[int, int]] = {}
         self.reports = 0  # reports received (for benchmarks and diagnostics)
+        self.failure: str | None = None  # the last unexpected reader error, if any
 
     # -- the frame loop's side ---------------------------------------------------------
     def latest(self) -> Sample:
@@ -145,6 +146,8 @@ class HidSource(AxisSource):
                 self._read_loop(link)
             except DeviceGone:
                 pass
+            except Exception as exc:  # a bad report must not kill the thread silently
+                self.failure = f"{type(exc).__name__}: {exc}"
             finally:
                 link.dev.close()
             if self._stop.is_set():

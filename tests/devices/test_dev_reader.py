@@ -152,3 +152,20 @@ def test_describe_is_json_and_records_the_calibration_in_use(fake_transport):
     assert (d["kind"], d["vid_pid"], d["name"]) == ("hid", "044F:B10A", "T.16000M")
     assert d["calibration"]["axes"]["y"] == {"usage": "y", "centre": 8191.5, "min": 0,
                                              "max": 16383, "dead_zone": 0.05, "invert": True}
+
+
+def test_a_report_that_breaks_the_decoder_disconnects_and_recovers():
+    calls = {"n": 0}
+
+    def report(n):
+        calls["n"] += 1
+        if calls["n"] == 20:
+            raise RuntimeError("garbled")  # raised inside read(), as a broken driver might
+        return t16000m_report(12000, 8191, 128)
+
+    stick = FakeStick(T16000M_INFO, T16000M, report, rate_hz=500.0)
+    with open_source("hid", clock=clock, transport=FakeTransport([stick])) as source:
+        assert wait_for(lambda: source.failure is not None)
+        assert source.failure == "RuntimeError: garbled"
+        assert wait_for(lambda: stick.opens == 2 and source.latest().connected
+                        and source.latest().x > 0)
