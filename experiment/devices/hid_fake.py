@@ -21,12 +21,13 @@ class FakeStick:
     """One simulated device, shared by the transport and the handles opened on it."""
 
     def __init__(self, info: DeviceInfo, descriptor: bytes, report: Callable[[int], bytes],
-                 rate_hz: float = 500.0, *, denied: bool = False):
+                 rate_hz: float = 500.0, *, denied: bool = False, silent_unplug: bool = False):
         self.info = info
         self.descriptor = bytes(descriptor)
         self.report = report
         self.rate_hz = rate_hz
         self.denied = denied
+        self.silent_unplug = silent_unplug  # reads time out instead of failing when unplugged
         self.plugged = True
         self.opens = 0
         self.closes = 0
@@ -67,8 +68,11 @@ class FakeHidDevice:
             raise ValueError("device not open")
         deadline = time.perf_counter() + timeout_ms / 1000
         while True:
-            if not s.plugged:
+            if not s.plugged and not s.silent_unplug:
                 raise DeviceGone(f"{s.info.vid_pid}: read error")
+            if not s.plugged:
+                time.sleep(timeout_ms / 1000)
+                return b""
             now = time.perf_counter()
             due = self._t0 + self._n / s.rate_hz
             if now >= due:

@@ -37,6 +37,7 @@ class ReaderSettings:
 
     read_timeout_ms: int = 50
     reconnect_interval_s: float = 0.25
+    presence_check_s: float = 1.0  # after this long without a report, check it is still there
     open_timeout_s: float = 5.0
     loss: LossPolicy = LossPolicy()
 
@@ -200,11 +201,19 @@ class HidSource(AxisSource):
         state: dict[str, int | None] = {}
         size, timeout = link.size, self.settings.read_timeout_ms
         stop = self._stop
+        check_ns = int(self.settings.presence_check_s * 1e9)
+        now_ns = time.perf_counter_ns
+        last_ns = now_ns()
         while not stop.is_set():
             data = read(size, timeout)
-            if not data:
+            if not data:  # a stick at rest may send nothing; one that is gone may too
+                if now_ns() - last_ns > check_ns:
+                    if self._find() is None:
+                        raise DeviceGone(f"{self.info.vid_pid}: no longer enumerated")
+                    last_ns = now_ns()
                 continue
-            t = time.perf_counter_ns() * 1e-9 + offset
+            last_ns = now_ns()
+            t = last_ns * 1e-9 + offset
             values = decode(data)
             if values is None:
                 continue

@@ -169,3 +169,20 @@ def test_a_report_that_breaks_the_decoder_disconnects_and_recovers():
         assert source.failure == "RuntimeError: garbled"
         assert wait_for(lambda: stick.opens == 2 and source.latest().connected
                         and source.latest().x > 0)
+
+
+def test_a_silent_unplug_is_noticed_by_the_presence_check():
+    # some platforms just stop delivering reports: after presence_check_s without any,
+    # the reader checks that the stick is still enumerated
+    from experiment.devices.hid_reader import HidSource, ReaderSettings
+
+    stick = FakeStick(T16000M_INFO, T16000M, lambda n: t16000m_report(12000, 8191, 128),
+                      silent_unplug=True)
+    source = HidSource(FakeTransport([stick]), T16000M_INFO, clock=clock,
+                       settings=ReaderSettings(presence_check_s=0.1))
+    with source:
+        assert wait_for(lambda: source.reports > 0)
+        stick.unplug()
+        assert wait_for(lambda: not source.latest().connected)
+        stick.replug()
+        assert wait_for(lambda: source.latest().connected and source.latest().x > 0)
