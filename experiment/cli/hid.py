@@ -80,6 +80,8 @@ def run_decode(args: argparse.Namespace) -> int:
     if args.report is None:
         return 0
     report = parse_hex(args.report, "--report")
+    if not desc.inputs():
+        raise UsageError("--report: the descriptor declares no input report to decode")
     decoder = ReportDecoder(desc)
     values = decoder.decode(report)
     if values is None:

@@ -68,6 +68,8 @@ def test_hid_decode_centred_hat_is_null(capsys):
     (["--descriptor", "85 01 09 30 75 08 95 01 81 02", "--report", "02 10"],
      "--report: report ID 2 is not an input report of this descriptor (input report IDs: 1)"),
     (["--descriptor", XBOX.hex(), "--report", "0g"], "--report: expected hexadecimal bytes"),
+    (["--descriptor", "06 00 ff 09 01 75 08 95 04 b1 02", "--report", "00"],
+     "--report: the descriptor declares no input report to decode"),
 ])
 def test_hid_decode_bad_input_exits_2_with_a_message(capsys, args, message):
     code, out, err = decode_cli(capsys, *args)
