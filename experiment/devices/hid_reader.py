@@ -70,7 +70,11 @@ class _Link:
 
 
 class HidSource(AxisSource):
-    """A HID joystick read by its own thread (see the module docstring)."""
+    """A HID joystick read by its own thread (see the module docstring).
+
+    ``clock`` is called from the reader thread too (it must be thread-safe, as
+    ``time.perf_counter`` and PsychoPy clocks are). A source is started once.
+    """
 
     def __init__(self, transport: HidTransport, info: DeviceInfo, *, clock: Clock,
                  calibration: Calibration | None = None,
@@ -123,6 +127,8 @@ class HidSource(AxisSource):
         if self._error is not None:
             self.stop()
             message = str(self._error)
+            if not isinstance(self._error, (OSError, UsageError)):
+                message = f"{self.info.label()}: {type(self._error).__name__}: {message}"
             if isinstance(self._error, PermissionDenied) and DOCS not in message:
                 message += f"; install the udev rule described in {DOCS}"
             raise UsageError(message)
@@ -160,7 +166,7 @@ class HidSource(AxisSource):
     def _connect_first(self) -> _Link | None:
         try:
             link = _Link(self.transport.device(self.info), self.calibration)
-        except (PermissionDenied, DeviceGone, UsageError) as exc:
+        except Exception as exc:  # reported by start() in the caller's thread
             self._error = exc
             self._ready.set()
             return None
@@ -177,7 +183,7 @@ class HidSource(AxisSource):
                 continue
             try:
                 link = _Link(self.transport.device(info), self.calibration)
-            except (DeviceGone, PermissionDenied, UsageError):
+            except Exception:  # not ready yet (e.g. udev still setting permissions)
                 continue
             self.info = info
             self._resolved = link.calibration
