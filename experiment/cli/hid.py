@@ -10,7 +10,18 @@ from pathlib import Path
 
 from experiment.errors import UsageError
 
-_HEX_TEXT = re.compile(rb"^[0-9a-fA-FxX,:;\s]*$")
+_COMMENTS = re.compile(r"/\*.*?\*/|(//|#)[^\n]*", re.DOTALL)
+
+
+def _as_text(data: bytes) -> str | None:
+    """The file as text (comments removed) if it is printable ASCII, else None (binary)."""
+    try:
+        text = data.decode("ascii")
+    except UnicodeDecodeError:
+        return None
+    if not all(c.isprintable() or c in "\r\n\t" for c in text):
+        return None
+    return _COMMENTS.sub(" ", text)
 
 
 def parse_hex(text: str, what: str) -> bytes:
@@ -39,11 +50,10 @@ def read_descriptor_arg(value: str) -> bytes:
         is_file = False
     if is_file:
         data = path.read_bytes()
-        if data and _HEX_TEXT.match(data):
-            return parse_hex(data.decode("ascii"), str(path))
         if not data:
             raise UsageError(f"{path}: the file is empty")
-        return data
+        text = _as_text(data)
+        return data if text is None else parse_hex(text, str(path))
     if re.search(r"\s", value) or re.fullmatch(r"[0-9a-fA-FxX,:;]+", value):
         return parse_hex(value, "--descriptor")
     raise UsageError(f"--descriptor: no such file '{value}', and it is not hexadecimal bytes")

@@ -43,6 +43,15 @@ def test_hid_decode_xbox_from_a_hex_text_file(tmp_path, capsys):
                                                 "z": 1024, "hat": 8, "buttons": [1, 2]}
 
 
+def test_hid_decode_commented_c_array_file(tmp_path, capsys):
+    # the form descriptor tools print: "0x05, 0x01,  // Usage Page (Generic Desktop)"
+    lines = [f"0x{b:02X},  // item byte {i}" for i, b in enumerate(XBOX)]
+    path = tmp_path / "xbox.h"
+    path.write_text("/* Xbox One controller */\n" + "\n".join(lines) + "\n")
+    code, out, _ = decode_cli(capsys, "--descriptor", str(path), "--report", XBOX_REPORT.hex())
+    assert code == 0 and json.loads(out.splitlines()[-1])["ry"] == 4660
+
+
 def test_hid_decode_raw_binary_file_without_report_lists_fields(tmp_path, capsys):
     path = tmp_path / "t16000m.bin"
     path.write_bytes(T16000M)
