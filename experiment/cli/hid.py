@@ -67,7 +67,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                       description="Print the fields of a HID report descriptor and, with "
                       "--report, the decoded values as one JSON object (last line).")
     d.add_argument("--descriptor", required=True, metavar="HEX_OR_FILE",
-                   help="hex bytes (spaces allowed) or a file of hex text or raw bytes")
+                   help="hex bytes (spaces allowed) or a file of hex text "
+                   "(// # /* */ comments allowed) or raw bytes")
     d.add_argument("--report", metavar="HEX", help="an input report as hex bytes "
                    "(with its report-ID byte when the descriptor declares report IDs)")
     d.set_defaults(handler=run_decode)
