@@ -13,6 +13,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
+import numpy as np
+
 from experiment.datalog.records import trial_columns
 from experiment.session.context import SessionAborted, SessionIO, SessionSpec
 from experiment.session.control import Controls
@@ -61,6 +63,7 @@ class Session:
     def _run_trials(self) -> None:
         plan, proto = self.spec.plan, self.spec.protocol
         trials = plan.trials[self.spec.first_trial:]
+        self._warm_up(trials)
         mode = "resume" if self.spec.first_trial else "session_start"
         self.events.emit(mode, f"first trial {trials[0].index}" if trials else "no trials left")
         if not self.spec.first_trial:
@@ -75,6 +78,15 @@ class Session:
             if plan.break_after(trial.index) and trial is not trials[-1]:
                 show_instructions(self, proto.instructions.break_text or self.strings.break_text)
         show_instructions(self, proto.instructions.end or self.strings.end)
+
+    def _warm_up(self, trials: Any) -> None:
+        """Load every model and renderer now, so no trial's first frames pay for it."""
+        m, out = np.zeros(3), np.zeros((3, 8))
+        for t in trials:
+            model = self.spec.models(t.profile)
+            model.step_into(m, 1 / 60, out)
+            model.reset()
+            self.io.renderers(t.face)
 
     def _block_intro(self, block: str) -> None:
         text = self.spec.protocol.instructions.block_intro.get(block)

@@ -7,6 +7,8 @@ import platform
 from pathlib import Path
 from typing import Any
 
+from experiment.datalog.rebuild import iso_at
+from experiment.datalog.sessionfile import seconds_between, utc_now
 from experiment.errors import UsageError
 
 FAST_FORWARD_PERIOD = 1 / 60
@@ -30,8 +32,9 @@ def build(opts: Any, prep: Any):
 
     protocol, plan = prep.protocol, prep.plan
     resume = _resume_point(opts, prep)
-    start = resume.last_time + 1.0 if resume else 0.0
+    start = _clock_start(resume, opts.fast_forward)
     clock = FakeClock(start) if opts.fast_forward else SessionClock(start)
+    zero_utc = iso_at(utc_now(), -start)  # the UTC time of session-clock zero
     win = open_window(WindowOptions.from_protocol(protocol.display, opts.windowed, opts.size),
                       wait_blanking=not opts.fast_forward)
     try:
@@ -51,6 +54,8 @@ def build(opts: Any, prep: Any):
             display = Screenshot(display, Path(opts.screenshot))
             observers.append(display)
         info = _info(opts, prep, display, source, spec_text, win, resume)
+        if not info.get("start"):
+            info["start"] = zero_utc
         renderers = _renderers(win, protocol, opts)
         observers.insert(0, _datalog(_folder(prep, resume), protocol))  # the last step
         io = SessionIO(display=display, screen=screen, renderers=renderers,
@@ -84,6 +89,16 @@ class ModelCache:
             model = ExpressiveModel(load_profile(self._paths.get(name) or name))
             self._made[name] = model
         return model
+
+
+def _clock_start(resume: Any, fast_forward: bool) -> float:
+    """Session-clock time to start at: 0, or on resume the time since the session began."""
+    if resume is None:
+        return 0.0
+    since = seconds_between(resume.info.get("start"), utc_now())
+    if fast_forward or since is None or since <= resume.last_time:
+        return resume.last_time + 1.0
+    return since
 
 
 def _resume_point(opts: Any, prep: Any):
@@ -181,7 +196,6 @@ def _streams(protocol: Any, opts: Any) -> list:
 
 
 def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, resume: Any):
-    from experiment.datalog.sessionfile import utc_now
     from experiment.session.build import versions
 
     if resume:
@@ -198,7 +212,7 @@ def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, 
                      "sha256": protocol.sha256, "file": str(protocol.source_path or "")},
         "seed": plan.seed,
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
-        "start": utc_now(), "end": None,
+        "start": None, "end": None,
         "versions": versions(), "os": platform.platform(),
         "screen": [int(v) for v in win.size], "fullscreen": bool(win._isFullScr),
         "refresh_rate": refresh.measured_hz, "frame_interval": refresh.period,

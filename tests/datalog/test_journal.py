@@ -1,0 +1,89 @@
+"""The frame journal: exact round trip, torn records, attempts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experiment.datalog.journal import (
+    HEADER,
+    N_FIELDS,
+    RECORD_BYTES,
+    FrameJournal,
+    JournalError,
+    last_attempts,
+    read_journal,
+)
+from experiment.datalog.records import FRAME_COLUMNS, FrameRecord
+
+
+def record(trial: int, frame: int, t: float) -> FrameRecord:
+    base = np.arange(8) / 8
+    return FrameRecord(trial, frame, t, 1 / 60, t - 0.004, 0.1, -0.2, 0.3, 5,
+                       0.1, -0.2, 0.3, base + trial, base * 2, base * 3)
+
+
+def test_records_round_trip_exactly(tmp_path):
+    j = FrameJournal(tmp_path / "j")
+    recs = [record(1, k, 0.5 + k / 60) for k in range(5)]
+    for r in recs:
+        j.append(r)
+    j.close()
+    out = read_journal(tmp_path / "j")
+    assert out.shape == (5, N_FIELDS)
+    assert N_FIELDS == len(FRAME_COLUMNS) == 36
+    for row, r in zip(out, recs, strict=True):
+        assert tuple(row.tolist()) == tuple(float(v) for v in r.as_row())
+
+
+def test_file_size_is_header_plus_fixed_records(tmp_path):
+    j = FrameJournal(tmp_path / "j")
+    for k in range(3):
+        j.append(record(1, k, k / 60))
+    assert (tmp_path / "j").stat().st_size == len(HEADER) + 3 * RECORD_BYTES == j.offset
+    j.close()
+
+
+def test_torn_last_record_is_ignored_and_cut_before_appending(tmp_path):
+    path = tmp_path / "j"
+    j = FrameJournal(path)
+    for k in range(3):
+        j.append(record(1, k, k / 60))
+    j.close()
+    with open(path, "ab") as fh:  # a crash in the middle of a write
+        fh.write(b"\x01" * 100)
+    assert len(read_journal(path)) == 3
+    j = FrameJournal(path)
+    j.append(record(2, 0, 1.0))
+    j.close()
+    out = read_journal(path)
+    assert out[:, 0].tolist() == [1, 1, 1, 2]
+    assert path.stat().st_size == len(HEADER) + 4 * RECORD_BYTES
+
+
+def test_read_from_offset_gives_only_the_new_records(tmp_path):
+    j = FrameJournal(tmp_path / "j")
+    j.append(record(1, 0, 0.0))
+    mark = j.offset
+    j.append(record(2, 0, 1.0))
+    j.append(record(2, 1, 1.1))
+    assert j.read_from(mark)[:, :2].tolist() == [[2, 0], [2, 1]]
+    j.close()
+
+
+def test_not_a_journal(tmp_path):
+    path = tmp_path / "j"
+    path.write_bytes(b"something else entirely")
+    with pytest.raises(JournalError, match="not a PADlab frame journal"):
+        read_journal(path)
+
+
+def test_last_attempt_of_each_trial_is_kept(tmp_path):
+    rows = [(1, 0), (1, 1), (2, 0), (2, 1), (2, 2), (2, 0), (2, 1), (3, 0)]
+    recs = np.zeros((len(rows), N_FIELDS))
+    recs[:, :2] = rows
+    recs[:, 2] = np.arange(len(rows))
+    attempts = last_attempts(recs)
+    assert sorted(attempts) == [1, 2, 3]
+    assert attempts[2][:, 2].tolist() == [5.0, 6.0]  # the restarted attempt
+    assert attempts[1][:, 1].tolist() == [0, 1]
