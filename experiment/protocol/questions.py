@@ -60,7 +60,7 @@ def read_questions(ck: Checker, value: Any, used: list[Agent]) -> list[Question]
 def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Question | None:
     kind = item.get("type") if isinstance(item, dict) else None
     extra = TYPE_KEYS.get(kind, ()) if isinstance(kind, str) else ()
-    if kind in TYPE_KEYS:
+    if isinstance(kind, str) and kind in TYPE_KEYS:
         item = _drop_other_type_keys(ck, item, path, kind)
     s = Section.of(ck, item, path, required=("id", "type", "prompt"),
                    optional=("response", *extra))
@@ -189,7 +189,7 @@ def _labels(s: Section, n_ticks: int) -> tuple[str, ...]:
     got = string_list(s.ck, s.data["labels"], s.at("labels"))
     if got is None:
         return ()
-    if len(got) not in (2, n_ticks):
+    if len(got) not in (0, 2, n_ticks):
         s.error("labels", f"expected 2 end labels or one per tick ({n_ticks}), found {len(got)}")
         return ()
     return tuple(got)
