@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from experiment.checks import Checker
 from experiment.devices import AxisMap, Calibration, Sample, load_calibration, save_calibration
@@ -145,3 +147,18 @@ def test_axis_map_from_yaml():
 def test_axis_map_from_yaml_problems(text, problem):
     amap, problems = _check(text)
     assert (amap, problems) == (None, [problem])
+
+
+@given(lo=st.integers(-40000, 40000), span=st.integers(10, 80000),
+       centre_frac=st.floats(0.1, 0.9), dz=st.floats(0.0, 0.5),
+       raws=st.lists(st.floats(0.0, 1.0), min_size=2, max_size=20))
+def test_calibrated_axis_is_monotonic_bounded_and_exact_at_centre_and_stops(
+        lo, span, centre_frac, dz, raws):
+    hi = lo + span
+    c = lo + centre_frac * span
+    ax = AxisCalibration("x", c, lo, hi, dz)
+    assert (ax.apply(c), ax.apply(lo), ax.apply(hi)) == (0.0, -1.0, 1.0)
+    values = sorted(lo + r * span for r in raws)
+    out = [ax.apply(v) for v in values]
+    assert all(-1.0 <= o <= 1.0 for o in out)
+    assert all(b >= a for a, b in zip(out, out[1:], strict=False))

@@ -186,3 +186,15 @@ def test_a_silent_unplug_is_noticed_by_the_presence_check():
         assert wait_for(lambda: not source.latest().connected)
         stick.replug()
         assert wait_for(lambda: source.latest().connected and source.latest().x > 0)
+
+
+def test_the_calibrations_device_is_preferred_over_the_first_stick(fake_stick):
+    from experiment.devices.factory import find_controller
+
+    other = FakeStick(DeviceInfo(b"/dev/hidraw-fake1", 0x045E, 0x02FF, "Xbox", usage_page=1,
+                                 usage=5), b"", lambda n: b"")
+    transport = FakeTransport([other, fake_stick])
+    assert find_controller("", transport).vid_pid == "045E:02FF"  # the first one
+    cal = Calibration(device="044F:B10A")
+    assert find_controller("", transport, cal).vid_pid == "044F:B10A"
+    assert find_controller("045e:02ff", transport, cal).vid_pid == "045E:02FF"  # spec wins
