@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -29,5 +31,8 @@ def run(args: argparse.Namespace) -> int:
 
     path = resolve_named(args.protocol, protocols_dir(), ".yaml", "protocol")
     plan = make_plan(load_protocol(path), args.participant, args.session)
-    print(format_plan(plan))
+    try:
+        print(format_plan(plan), flush=True)
+    except BrokenPipeError:  # `padlab plan ... | head`: the reader has seen enough
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0
