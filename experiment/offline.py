@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 
-from experiment.contract import FRAME_COLUMNS
+from experiment.datalog.csvfiles import append_frames, create_csv
+from experiment.datalog.records import FRAME_COLUMNS
 from experiment.gestures import Trajectory
 from experiment.model import ExpressiveModel
 
@@ -34,11 +34,7 @@ def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,
 
 
 def write_frames_csv(rows: np.ndarray, path: str | Path) -> None:
-    """Write frames with the contract's header; integers as integers, floats round-trip."""
-    int_cols = {"trial", "frame", "buttons"}
-    with Path(path).open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(FRAME_COLUMNS)
-        for row in rows:
-            w.writerow([int(v) if c in int_cols else repr(float(v))
-                        for c, v in zip(FRAME_COLUMNS, row, strict=True)])
+    """Write frames exactly as a session's frames.csv (same header and number format)."""
+    path = Path(path)
+    create_csv(path, FRAME_COLUMNS)
+    append_frames(path, rows)

@@ -40,6 +40,8 @@ def run(args: argparse.Namespace) -> int:
     profile = load_profile(args.profile)
     gesture = parse_gesture(args.gesture, args.duration)
     rows = simulate(ExpressiveModel(profile), gesture, args.duration, args.rate)
+    if args.force:
+        out.unlink(missing_ok=True)
     write_frames_csv(rows, out)
     print(f"wrote {len(rows)} frames ({args.duration:g} s at {args.rate:g} Hz, profile "
           f"'{profile.name}', gesture {args.gesture}) to {out}")
