@@ -53,6 +53,7 @@ def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[st
     agents: dict[str, Agent] = {}
     if not blocks:
         return agents
+    # the default face of the agents made from profile names, reported at `blocks`
     face, face_path = check_face(ck, DEFAULT_FACE, ("blocks",), base, seen)
     for i, block in enumerate(blocks if isinstance(blocks, list) else []):
         if not isinstance(block, dict):
@@ -123,8 +124,11 @@ def _trial_labels(s: Section, agents: dict[str, Agent], explicit: bool) -> list[
         elif label in agents:
             out.append(label)
         elif explicit:
+            shown_by = [a.label for a in agents.values() if a.profile == label]
+            hint = (f"; '{label}' is the profile of {', '.join(shown_by)}: list agent labels "
+                    "under trials, or profile names under profiles") if shown_by else ""
             s.ck.error(path, f"no agent '{label}'{suggest(label, agents)}; "
-                             f"agents: {', '.join(agents) or 'none'}")
+                             f"agents: {', '.join(agents) or 'none'}{hint}")
     return out if len(out) == len(items) else None
 
 

@@ -119,7 +119,12 @@ def _choice(s: Section, base: Question, used: list[Agent]) -> Question:
             s.error("options", f"expected a list of options or one of {', '.join(SHORTHANDS)}, "
                                f"found {describe(value)}{suggest(value, SHORTHANDS)}")
             return base
-        return replace(base, options=shorthand_options(value, used), options_from=value)
+        options = shorthand_options(value, used)
+        if used and len(options) < 2:
+            s.error("options", f"'options: {value}' gives {len(options)} option(s) (the main "
+                               f"blocks use {len(options)} {value[:-1]}); a choice needs at "
+                               "least 2: list the options")
+        return replace(base, options=options, options_from=value)
     items = s.ck.sequence(value, s.at("options"), min_len=2)
     options = [_option(s.ck, x, (*s.at("options"), j)) for j, x in enumerate(items or [])]
     options = [o for o in options if o is not None]

@@ -121,6 +121,10 @@ EXPECTED: dict[str, list[str]] = {
         "6:29: blocks[0].profiles[0]: profile 'slow' is shown by several agents (A, B); "
         "list the agents you mean under 'trials' instead",
     ],
+    "profile_under_trials": [
+        "6:30: blocks[0].trials[1]: no agent 'slow'; agents: A, B; 'slow' is the profile of A: "
+        "list agent labels under trials, or profile names under profiles",
+    ],
     "profile_without_agent": [
         "5:35: blocks[0].profiles[1]: no agent shows profile 'fast'; agents: A (slow)",
     ],
@@ -145,6 +149,10 @@ EXPECTED: dict[str, list[str]] = {
     "seed_and_version": [
         '2:7: seed: expected an integer in [0, inf), found -1',
         "3:10: version: expected a version like 1 or '1.2', found a list of 2 item(s)",
+    ],
+    "single_option_shorthand": [
+        "5:59: questions[0].options: 'options: profiles' gives 1 option(s) (the main blocks "
+        "use 1 profile); a choice needs at least 2: list the options",
     ],
     "single_agent_no_repeat": [
         '7:18: blocks[0].constraints: no_immediate_repeat is impossible: one agent has 3 '

@@ -138,8 +138,10 @@ def test_question_shorthands_and_scales(write):
 
 def test_profile_labels_use_spaces(write):
     question = "questions:\n  - {id: q, type: choice, prompt: P, options: profiles}\n"
-    p = load_protocol(write(MINIMAL.replace("[slow, fast]", "[low_expressivity]") + question))
-    assert p.question("q").options == (Option("low_expressivity", "low expressivity"),)
+    p = load_protocol(write(MINIMAL.replace("[slow, fast]", "[low_expressivity, slow]")
+                            + question))
+    assert p.question("q").options == (Option("low_expressivity", "low expressivity"),
+                                       Option("slow", "slow"))
 
 
 def test_protocol_is_frozen(write):

@@ -1,0 +1,6 @@
+name: g
+agents:
+  A: {profile: slow}
+  B: {profile: fast}
+blocks:
+  - {name: main, trials: [A, slow]}
