@@ -241,3 +241,11 @@ def test_trial_start_events_carry_the_trial_metadata(tmp_path):
     ev = [e for e in read_rows(paths.events_csv)[1] if e["kind"] == "trial_start"]
     assert json.loads(ev[0]["detail"]) == {"block": "main", "practice": 0, "agent": "fast",
                                            "profile": "fast", "face": "default"}
+
+
+def test_a_noiseless_simulated_participant_recognises_every_profile(tmp_path):
+    _, _, paths = run(tmp_path, protocol=tiny_protocol(profiles=(
+        "low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive"),
+        duration=4.0), noise=0.0)
+    rows = trial_rows(paths)
+    assert [r["profile_choice"] for r in rows] == [r["profile"] for r in rows]
