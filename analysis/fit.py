@@ -7,13 +7,13 @@ clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
 1. the rate of change ``r_k = (C_k - C_{k-1}) / s_k`` never exceeds ``inc`` nor
    falls below ``-dec``, and sits exactly on the bound on the frames where the
    limit was active: ``inc`` is estimated as the largest ``r_k`` and ``dec`` as the
-   largest ``-r_k``. When fewer than three frames sit on that value the limit was
-   probably never reached and the estimate is only a lower bound
-   (``inc_reached = False``);
+   largest ``-r_k``. The limit counts as reached when at least three frames sit on
+   that value *and* lag the fitted curve (C below B(N) on a rise); otherwise the
+   estimate is only a lower bound (``inc_reached = False``);
 2. on every other frame the step was not limited, so ``C_k = B(N_k)`` exactly:
    those frames are samples of the curve. Their medians in 64 bins of N are fitted
    by a Bézier curve of the requested degree (least squares, control points in
-   [0, 1]^2, x non-decreasing from 0 to 1; several starting polygons, best kept).
+   [0, 1]^2, x non-decreasing from 0 to 1; see :func:`fit_curve`).
    The curve is identified only for N up to the largest N observed (``n_max``);
 3. as a check, C is re-simulated from the logged N with the fitted values and
    compared with the logged C (``rmse_c``).
@@ -24,10 +24,11 @@ The first frame of each trial is never used as a step (C before it is unknown).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import combinations_with_replacement
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import least_squares
+from scipy.optimize import lsq_linear, minimize
 from scipy.special import comb
 
 from analysis.contract import EMOTIONS
@@ -52,15 +53,13 @@ class EmotionFit:
     rmse_curve: float
 
 
-def _basis(degree: int) -> np.ndarray:
+def _bernstein(t: np.ndarray, degree: int) -> np.ndarray:
     k = np.arange(degree + 1)
-    return comb(degree, k) * _T[:, None] ** k * (1.0 - _T[:, None]) ** (degree - k)
+    return comb(degree, k) * t[:, None] ** k * (1.0 - t[:, None]) ** (degree - k)
 
 
-def _points(params: np.ndarray, degree: int) -> np.ndarray:
-    ys = params[: degree + 1]
-    xs = np.concatenate([[0.0], np.sort(params[degree + 1:]), [1.0]])
-    return np.column_stack([xs, ys])
+def _basis(degree: int) -> np.ndarray:
+    return _bernstein(_T, degree)
 
 
 def curve_on(points: np.ndarray, n: np.ndarray, basis: np.ndarray) -> np.ndarray:
@@ -70,40 +69,58 @@ def curve_on(points: np.ndarray, n: np.ndarray, basis: np.ndarray) -> np.ndarray
     return np.interp(n, x, y)
 
 
+def _design(inner: np.ndarray, n: np.ndarray, degree: int) -> np.ndarray:
+    """Bernstein basis at the t where x(t) = n, for interior x control points ``inner``."""
+    xs = np.concatenate([[0.0], np.sort(np.clip(inner, 0.0, 1.0)), [1.0]])
+    t = np.interp(n, _basis(degree) @ xs, _T)
+    return _bernstein(t, degree)
+
+
+def _cost(inner: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray, degree: int) -> float:
+    a = _design(inner, n, degree) * w[:, None]
+    y = np.clip(np.linalg.lstsq(a, c * w, rcond=None)[0], 0.0, 1.0)
+    return float(np.sum((a @ y - c * w) ** 2))
+
+
 def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray, float]:
     """Least-squares Bézier of ``degree`` through the samples ``C = B(N)``.
+
+    The samples are reduced to medians in 64 bins of N (weighted by the square root
+    of their counts). For fixed x control points the curve is linear in the y
+    control points, so y is solved by bounded linear least squares
+    (``scipy.optimize.lsq_linear``) and only the interior x are searched: a grid,
+    then Nelder-Mead from the best grid point (variable projection).
 
     Returns the control points (degree + 1, 2) and the RMS error on the binned medians.
     """
     edges = np.linspace(0.0, max(float(n.max()), 1e-6), _BINS + 1)
     which = np.clip(np.searchsorted(edges, n, side="right") - 1, 0, _BINS - 1)
-    frame = pd.DataFrame({"bin": which, "n": n, "c": c}).groupby("bin")
-    med = frame.median()
-    weight = np.sqrt(frame.size().to_numpy(float))
-    weight = weight / weight.max()
+    groups = pd.DataFrame({"bin": which, "n": n, "c": c}).groupby("bin")
+    med = groups.median()
+    w = np.sqrt(groups.size().to_numpy(float))
+    w = w / w.max()
     bn, bc = med["n"].to_numpy(), med["c"].to_numpy()
-    basis = _basis(degree)
-
-    def resid(p: np.ndarray) -> np.ndarray:
-        return (curve_on(_points(p, degree), bn, basis) - bc) * weight
-
-    inner = np.arange(1, degree) / degree
-    starts = [np.concatenate([np.linspace(0, 1, degree + 1) * s, inner ** e])
-              for s in (1.0, float(bc.max())) for e in (1.0, 0.3, 3.0)]
-    best = min((least_squares(resid, np.clip(x0, 0, 1), bounds=(0.0, 1.0)) for x0 in starts),
-               key=lambda r: r.cost)
-    pts = _points(best.x, degree)
-    rmse = float(np.sqrt(np.mean((curve_on(pts, bn, basis) - bc) ** 2)))
+    inner = np.zeros(0)
+    if degree > 1:
+        grid = np.linspace(0.0, 1.0, 13)
+        cands = [np.array(x) for x in combinations_with_replacement(grid, degree - 1)]
+        inner = min(cands, key=lambda x: _cost(x, bn, bc, w, degree))
+        res = minimize(_cost, inner, args=(bn, bc, w, degree), method="Nelder-Mead",
+                       options={"xatol": 1e-5, "fatol": 1e-12, "maxiter": 400})
+        inner = np.sort(np.clip(res.x, 0.0, 1.0))
+    a = _design(inner, bn, degree)
+    ys = lsq_linear(a * w[:, None], bc * w, bounds=(0.0, 1.0)).x
+    pts = np.column_stack([np.concatenate([[0.0], inner, [1.0]]), ys])
+    rmse = float(np.sqrt(np.mean((a @ ys - bc) ** 2)))
     return pts, rmse
 
 
-def _rate_bound(r: np.ndarray) -> tuple[float, bool, np.ndarray]:
-    """Largest rate, whether >= 3 frames sit on it, and the mask of those frames."""
+def _rate_bound(r: np.ndarray) -> tuple[float, np.ndarray]:
+    """The largest rate and the mask of the frames that sit on it (within 1e-3 + 5e-5)."""
     if not np.any(r > 0):
-        return np.nan, False, np.zeros(len(r), dtype=bool)
+        return np.nan, np.zeros(len(r), dtype=bool)
     top = float(r.max())
-    on = r >= top - (1e-3 * top + 5e-5)
-    return top, int(on.sum()) >= 3, on
+    return top, r >= top - (1e-3 * top + 5e-5)
 
 
 def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
@@ -111,17 +128,25 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
     """Fit one emotion from its logged N and C (1-D arrays over all frames of all trials).
 
     ``first`` marks the first frame of each trial; ``dt`` is the frame interval (s).
+    A bound counts as reached when at least three frames on it lag the fitted curve
+    by more than 0.002 (C below B(N) on a rise, above it on a fall): a steady ramp
+    that the face simply follows also has a constant rate, but no lag.
     """
     n, c, dt = (np.asarray(a, dtype=np.float64) for a in (n, c, dt))
-    step = np.diff(c, prepend=0.0)
     valid = ~first & (dt > 0)
-    r = np.where(valid, step / np.where(dt > 0, 6.0 * dt, 1.0), 0.0)
-    inc, inc_ok, up = _rate_bound(np.where(valid, r, -np.inf))
-    dec, dec_ok, down = _rate_bound(np.where(valid, -r, -np.inf))
-    free = valid & ~(up & inc_ok) & ~(down & dec_ok)
+    r = np.where(valid, np.diff(c, prepend=0.0) / np.where(dt > 0, 6.0 * dt, 1.0), -np.inf)
+    inc, up = _rate_bound(r)
+    dec, down = _rate_bound(np.where(valid, -r, -np.inf))
+    free = valid & ~up & ~down
     if free.sum() < 2:
-        return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, (), float(n.max()), 0, np.nan)
+        return EmotionFit(emotion, inc, False, dec, False, (), float(n.max()), 0, np.nan)
     pts, rmse = fit_curve(n[free], c[free], degree)
+    fitted = curve_on(pts, n, _basis(degree))
+    inc_ok = int((up & (fitted - c > 2e-3)).sum()) >= 3
+    dec_ok = int((down & (c - fitted > 2e-3)).sum()) >= 3
+    if not (inc_ok and dec_ok):
+        free = valid & ~(up & inc_ok) & ~(down & dec_ok)
+        pts, rmse = fit_curve(n[free], c[free], degree)
     curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
     return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, float(n[valid].max()),
                       int(free.sum()), rmse)

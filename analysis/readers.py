@@ -12,6 +12,7 @@ import csv
 import io
 import json
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -168,8 +169,12 @@ def read_frames(path: Path, notes: list[str]) -> pa.Table:
         stream = pa.BufferReader(source) if isinstance(source, pa.Buffer) else source
         return pacsv.read_csv(stream, convert_options=convert)
     except pa.ArrowInvalid as exc:
-        raise DataError(str(path), f"expected {len(FRAME_COLUMNS)} numeric fields per line; "
-                                   f"{exc}") from None
+        msg = str(exc)
+        col = re.search(r"column #(\d+)", msg)
+        if col and int(col.group(1)) < len(FRAME_COLUMNS):
+            msg = msg.replace(col.group(0), f"column {FRAME_COLUMNS[int(col.group(1))]!r}")
+        raise DataError(str(path), f"expected {len(FRAME_COLUMNS)} numeric fields per line "
+                                   f"(integers for trial, frame, buttons); {msg}") from None
 
 
 def _number(value, where: str, path: Path) -> float | None:

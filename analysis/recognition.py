@@ -11,6 +11,8 @@ well-kept library implementation and is written here.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 from scipy import stats
@@ -158,6 +160,8 @@ def kappa(counts: pd.DataFrame) -> dict:
     """
     labels = list(dict.fromkeys(list(counts.index) + list(counts.columns)))
     square = counts.reindex(index=labels, columns=labels, fill_value=0).to_numpy(float)
-    res = cohens_kappa(square)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a degenerate table gives NaN
+        res = cohens_kappa(square)
     return {"kappa": float(res.kappa), "ci_low": float(res.kappa_low),
             "ci_high": float(res.kappa_upp), "se": float(res.std_kappa)}
