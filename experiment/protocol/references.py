@@ -50,7 +50,7 @@ def check_profile(
     found = _resolve(ck, name, path, base, profiles_dir(), "profile")
     if found is None:
         return Path(name).stem, None
-    _report_once(ck, path, found, seen, "profile", "experiment.profiles", "load_profile")
+    report_once(ck, path, found, seen, "profile", "experiment.profiles", "load_profile")
     return found.stem, found
 
 
@@ -64,11 +64,11 @@ def check_face(
     found = _resolve(ck, name, path, base, faces_dir(), "face")
     if found is None:
         return Path(name).stem, None
-    _report_once(ck, path, found, seen, "face", "experiment.face.params", "load_params")
+    report_once(ck, path, found, seen, "face", "experiment.face.params", "load_params")
     return found.stem, found
 
 
-def _report_once(
+def report_once(
     ck: Checker, path: Key, found: Path, seen: dict, what: str, module: str, loader: str
 ) -> None:
     """Validate ``found`` with ``module.loader`` once per file; report its problems once."""
@@ -103,6 +103,6 @@ def check_calibration(ck: Checker, value: Any, path: Key, base: Path) -> Path | 
     if not candidate.is_file():
         ck.error(path, f"the calibration file {candidate} does not exist")
         return candidate
-    _report_once(ck, path, candidate, {}, "calibration", "experiment.devices.calibration",
+    report_once(ck, path, candidate, {}, "calibration", "experiment.devices.calibration",
                  "load_calibration")
     return candidate

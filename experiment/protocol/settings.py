@@ -7,9 +7,10 @@ from pathlib import Path
 from typing import Any
 
 from experiment.checks import Checker, describe
-from experiment.errors import suggest
+from experiment.devices.calibration import parse_vid_pid
+from experiment.errors import UsageError, suggest
 from experiment.protocol.fields import Section, number_list
-from experiment.protocol.references import check_calibration
+from experiment.protocol.references import check_calibration, report_once
 from experiment.protocol.schema import (
     AXIS_NAMES,
     TRIAL_ENDS,
@@ -28,8 +29,8 @@ from experiment.yamlio import Key
 
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
-_HID_IDS = re.compile(r"^hid:(0x)?[0-9a-fA-F]{1,4}:(0x)?[0-9a-fA-F]{1,4}$")
-SOURCE_FORMS = "hid, hid:VID:PID (hex), joystick, mouse, scripted:FILE, simulated"
+SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
+                "simulated")
 
 
 def read_display(ck: Checker, value: Any) -> DisplaySettings:
@@ -86,18 +87,28 @@ def read_input(ck: Checker, value: Any, base: Path) -> InputSettings:
 
 
 def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
+    """An input spec as ``experiment.devices.open_source`` takes it (scripted paths resolved)."""
     value = s.string("source", default)
-    if value in _SIMPLE_SOURCES or _HID_IDS.match(value):
+    kind, sep, arg = value.partition(":")
+    if value in _SIMPLE_SOURCES or (kind == "joystick" and arg.isdigit()):
         return value
-    if value.startswith("scripted:") and len(value) > len("scripted:"):
-        path = Path(value[len("scripted:"):]).expanduser()
-        path = path if path.is_absolute() else base / path
+    if kind == "hid" and sep:
+        try:
+            parse_vid_pid(arg)
+        except UsageError as exc:
+            s.error("source", f"hid:VID:PID: {exc}")
+        return value
+    if kind == "scripted" and arg:
+        path = Path(arg).expanduser()
+        path = (path if path.is_absolute() else base / path).resolve()
         if not path.is_file():
             s.error("source", f"the scripted input file {path} does not exist")
-        return f"scripted:{path.resolve()}"
-    head = value.split(":")[0]
+        else:
+            report_once(ck, s.at("source"), path, {}, "scripted input",
+                        "experiment.devices.scripted", "load_trajectory")
+        return f"scripted:{path}"
     s.error("source", f"expected one of {SOURCE_FORMS}; found {describe(value)}"
-                      f"{suggest(head, (*_SIMPLE_SOURCES, 'scripted'))}")
+                      f"{suggest(kind, (*_SIMPLE_SOURCES, 'scripted'))}")
     return default
 
 

@@ -32,9 +32,14 @@ EXPECTED: dict[str, list[str]] = {
         "1:7: name: expected letters, digits, '_', '-' or '.' (it names the data "
         "folder), found string 'my study'",
     ],
+    "bad_hid_ids": [
+        "3:11: input.source: hid:VID:PID: expected VID:PID in hexadecimal like 044F:B10A, "
+        "found '044G:1'",
+    ],
     "bad_source": [
-        '3:11: input.source: expected one of hid, hid:VID:PID (hex), joystick, mouse, '
-        "scripted:FILE, simulated; found string 'joystik' (did you mean 'joystick'?)",
+        "3:11: input.source: expected one of hid, hid:VID:PID (hexadecimal), joystick, "
+        "joystick:N, mouse, scripted:FILE, simulated; found string 'joystik' "
+        "(did you mean 'joystick'?)",
     ],
     "choice_one_option": [
         '8:14: questions[0].options: expected at least 2 item(s), found 1',
@@ -225,7 +230,7 @@ def _messages(path: Path, home: Path) -> list[str]:
 
 def test_every_gallery_file_has_expectations():
     assert sorted(p.stem for p in GALLERY.glob("*.yaml")) == sorted(
-        [*EXPECTED, "invalid_profile_file", "invalid_calibration"])
+        [*EXPECTED, "invalid_profile_file", "invalid_calibration", "invalid_script"])
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
@@ -247,6 +252,14 @@ def test_invalid_calibration_file_is_checked_by_the_devices_loader(home: Path):
             " is invalid (problems listed under its name)") in got
     assert any(m.startswith("{gallery}/files/broken_calibration.yaml:3:28: axes.x.dead_zone")
                for m in got)
+
+
+def test_invalid_scripted_input_is_checked_by_the_devices_loader(home: Path):
+    assert _messages(GALLERY / "invalid_script.yaml", home) == [
+        "{gallery}/files/bad_moves.csv:3:2: x: expected a number in [-1, 1], found '2'",
+        "3:11: input.source: the scripted input file {gallery}/files/bad_moves.csv is invalid "
+        "(problems listed under its name)",
+    ]
 
 
 def test_messages_name_the_file(home: Path):

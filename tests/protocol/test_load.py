@@ -161,7 +161,7 @@ def test_source_path_and_sha256_of_the_bytes(write):
 
 def test_relative_paths_are_resolved_from_the_protocol_folder(write):
     path = write(MINIMAL + "input:\n  source: scripted:moves.csv\n")
-    (path.parent / "moves.csv").write_text("t,x,y,z\n")
+    (path.parent / "moves.csv").write_text("time,x,y,z\n0,0,0,0\n1,0.5,0,0\n")
     p = load_protocol(path)
     assert p.input.source == f"scripted:{(path.parent / 'moves.csv').resolve()}"
 
