@@ -118,6 +118,8 @@ def _trial_labels(s: Section, agents: dict[str, Agent], explicit: bool) -> list[
     out = []
     for j, label in enumerate(items):
         path = (*s.at("trials"), j)
+        if explicit and isinstance(label, int) and not isinstance(label, bool):
+            label = str(label)  # agents labelled 1, 2, 3 (YAML keys read as numbers)
         if not isinstance(label, str) or not label.strip():
             s.ck.error(path, f"expected an {what} {'label' if explicit else 'name'}, "
                              f"found {describe(label)}")

@@ -144,6 +144,12 @@ def test_profile_labels_use_spaces(write):
                                        Option("slow", "slow"))
 
 
+def test_numeric_agent_labels(write):
+    p = load_protocol(write("name: n\nagents: {1: slow, 2: fast}\n"
+                            "blocks:\n  - {name: b, trials: [2, 1]}\n"))
+    assert list(p.agents) == ["1", "2"] and p.blocks[0].agents == ("2", "1")
+
+
 def test_protocol_is_frozen(write):
     p = load_protocol(write(MINIMAL))
     with pytest.raises(dataclasses.FrozenInstanceError):
