@@ -24,6 +24,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--panel", action="store_true",
                    help="add a side panel with the PAD point and the eight C bars")
     p.add_argument("--face", metavar="NAME", help="replay with this face instead")
+    p.add_argument("--no-antialias", action="store_true",
+                   help="no multisampling: rougher edges, about 4x faster without a GPU")
     p.add_argument("--overwrite", action="store_true", help="replace existing output")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(handler=run)
@@ -31,12 +33,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from experiment.replay import ReplayOptions, replay_trial
-    from experiment.replay.render import face_renderer
+    from experiment.replay.render import face_renderer_factory
 
     options = ReplayOptions(fps=args.fps, size=args.size, panel=args.panel,
                             overwrite=args.overwrite, progress=not args.no_progress,
                             face=args.face)
-    result = replay_trial(args.session_dir, args.trial, args.out, face_renderer, options)
+    make = face_renderer_factory(samples=0 if args.no_antialias else 4)
+    result = replay_trial(args.session_dir, args.trial, args.out, make, options)
     if result.note:
         print(f"padlab: note: {result.note}", file=sys.stderr)
     print(f"trial {args.trial} → {result.out}: {result.frames} frames at {result.fps:g} fps "

@@ -13,7 +13,7 @@ from experiment.replay.panel import Panel
 from experiment.replay.render import CachedRenderer, FrameRenderer
 from experiment.replay.session import TrialFrames, load_trial, session_label
 from experiment.replay.timeline import default_fps, display_interval, video_indices
-from experiment.replay.writers import open_writer, output_kind
+from experiment.replay.writers import check_output, open_writer
 
 #: Makes the renderer for (face name, image size in pixels).
 RendererFactory = Callable[[str, int], FrameRenderer]
@@ -62,7 +62,7 @@ def replay_trial(session_dir: str | Path, trial: int, out: str, make_renderer: R
                  options: ReplayOptions = ReplayOptions()) -> ReplayResult:
     """Re-render ``trial`` of a session folder into ``out`` (FILE.mp4, FILE.gif or DIR/)."""
     check_options(options)
-    kind = output_kind(out)
+    kind = check_output(out, options.overwrite)
     frames = load_trial(session_dir, trial)
     interval = display_interval(frames.time, frames.dt)
     fps = options.fps or default_fps(interval, f".{kind}")

@@ -44,27 +44,35 @@ class CachedRenderer:
 
 
 class FaceImageRenderer:
-    """The agent's face through ``experiment.face.render_image`` (a square image)."""
+    """The agent's face drawn offscreen by :class:`experiment.face.HeadlessRenderer`."""
 
-    def __init__(self, face, size: int):
-        from experiment.face import render_image
+    def __init__(self, face, size: int, samples: int = 4, ctx=None):
+        from experiment.face import HeadlessRenderer
 
-        self._render_image = render_image
-        self.face = face
-        self.size = size
+        self._inner = HeadlessRenderer(face, size, ctx=ctx, samples=samples)
 
     def render(self, c: np.ndarray) -> np.ndarray:
-        return self._render_image(self.face, c, size=self.size)
+        return self._inner.render(c)
 
     def close(self) -> None:
-        pass
+        # Bind the default framebuffer first: moderngl would otherwise re-bind the
+        # released one (a deleted GL name) when the context's next framebuffer is made.
+        self._inner.ctx.detect_framebuffer(0).use()
+        self._inner.release()
 
 
-def face_renderer(face_name: str, size: int) -> FrameRenderer:
-    """The renderer factory ``padlab replay`` uses: the named face, ``size`` pixels square."""
-    from experiment import face as faces
-    from experiment.errors import UsageError
+def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None, ctx=None):
+    """A ``(face name, size) -> renderer`` factory for replay.
 
-    if not hasattr(faces, "load_face"):
-        raise UsageError("this PADlab build has no face renderer (experiment.face.load_face)")
-    return FaceImageRenderer(faces.load_face(face_name), size)
+    ``samples`` is the multisampling (4 = smooth edges, 0 = off and about 4x faster
+    on a software renderer); ``resolution_mm`` the face mesh spacing (None = the
+    face's own); ``ctx`` a moderngl context to draw in (None = a new headless one).
+    """
+
+    def make(face_name: str, size: int) -> FaceImageRenderer:
+        from experiment.face import load_face
+
+        return FaceImageRenderer(load_face(face_name, resolution_mm=resolution_mm), size,
+                                 samples=samples, ctx=ctx)
+
+    return make

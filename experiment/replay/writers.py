@@ -28,16 +28,29 @@ def output_kind(text: str) -> str:
     raise UsageError(f"--out: expected FILE.mp4, FILE.gif or DIR/ (ending with /), found '{text}'")
 
 
+def check_output(out: str, overwrite: bool = False) -> str:
+    """The output kind; UsageError if ``out`` exists (and not ``overwrite``) or has no folder."""
+    kind = output_kind(out)
+    path = Path(out)
+    if kind == "dir":
+        old = list(path.glob("frame_*.png")) if path.is_dir() else []
+        if old and not overwrite:
+            raise UsageError(f"{path} already holds {len(old)} frame PNGs "
+                             "(use --overwrite to replace them)")
+    elif path.exists() and not overwrite:
+        raise UsageError(f"{path} exists (use --overwrite to replace it)")
+    if not path.absolute().parent.is_dir():
+        raise UsageError(f"--out: folder {path.absolute().parent} does not exist")
+    return kind
+
+
 class FileWriter:
     """An MP4 or GIF written through imageio to ``NAME.partial.EXT``, renamed on close."""
 
     def __init__(self, path: Path, fps: float, overwrite: bool):
         import imageio.v2 as iio
 
-        if path.exists() and not overwrite:
-            raise UsageError(f"{path} exists (use --overwrite to replace it)")
-        if not path.parent.is_dir():
-            raise UsageError(f"--out: folder {path.parent} does not exist")
+        check_output(str(path), overwrite)
         self.path = path
         self._tmp = path.with_name(f"{path.stem}.partial{path.suffix}")
         if path.suffix.lower() == ".mp4":
@@ -66,14 +79,9 @@ class DirWriter:
     """``frame_000000.png``… plus ``index.csv`` (video frame → recorded frame and flip time)."""
 
     def __init__(self, folder: Path, fps: float, overwrite: bool):
-        old = sorted(folder.glob("frame_*.png")) if folder.is_dir() else []
-        if old and not overwrite:
-            raise UsageError(f"{folder} already holds {len(old)} frame PNGs "
-                             "(use --overwrite to replace them)")
-        if not folder.parent.is_dir():
-            raise UsageError(f"--out: folder {folder.parent} does not exist")
+        check_output(f"{folder}/", overwrite)
         folder.mkdir(exist_ok=True)
-        for path in old:
+        for path in folder.glob("frame_*.png"):
             path.unlink()
         self.path = folder
         self.fps = fps

@@ -25,8 +25,8 @@ FRAME_CHANNELS: tuple[str, ...] = (
 )
 #: session.json keys (after flattening nested keys with "_") copied into the metadata.
 IDENTITY_KEYS: tuple[str, ...] = (
-    "participant", "session", "protocol", "protocol_name", "protocol_sha256", "sha256",
-    "seed", "start", "counterbalancing", "cell",
+    "participant", "session", "protocol", "protocol_name", "protocol_version",
+    "protocol_sha256", "seed", "start", "counterbalancing_cell", "host",
 )
 FALLBACK_RATE = 60.0
 #: events.csv kinds that have their own observer hook (and a richer marker from it): the
@@ -55,14 +55,25 @@ def session_identity(info: Mapping[str, Any]) -> dict[str, str]:
     return {k: str(flat[k]) for k in IDENTITY_KEYS if k in flat and flat[k] is not None}
 
 
-def display_rate(info: Mapping[str, Any]) -> float:
-    """The measured refresh rate in session.json (a ``*refresh*rate*``/``*hz*`` key), else 60."""
-    for key, value in flatten(info).items():
-        key = key.lower()
-        if "refresh" not in key or not ("rate" in key or "hz" in key):
-            continue
-        if isinstance(value, (int, float)) and not isinstance(value, bool) and 1 < value < 1000:
+def _positive(value: Any) -> float | None:
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if math.isfinite(value) and value > 0:
             return float(value)
+    return None
+
+
+def display_rate(info: Mapping[str, Any]) -> float:
+    """The display rate (Hz): session.json's ``refresh_rate``, else ``1 / frame_interval``, else 60.
+
+    The measured rate is absent (null) when it could not be measured; the frame
+    interval is then the software pacing the session ran at.
+    """
+    rate = _positive(info.get("refresh_rate"))
+    if rate is not None and 1 < rate < 1000:
+        return rate
+    interval = _positive(info.get("frame_interval"))
+    if interval is not None and 1e-3 < interval < 1:
+        return 1.0 / interval
     return FALLBACK_RATE
 
 

@@ -26,15 +26,20 @@ def test_pylsl_loads_its_bundled_liblsl():
 
 
 def test_identity_and_rate_from_session_json():
-    info = {"status": "running", "participant": "p01", "session": "2", "seed": 7,
-            "protocol": {"name": "demo", "sha256": "abc"}, "screen": {"refresh_rate": 120.0}}
+    # The shape session.json has at start (experiment/session/wiring.py).
+    info = {"status": "running", "participant": "p01", "session": 2, "seed": 7,
+            "protocol": {"name": "demo", "version": "1", "sha256": "abc", "file": "x.yaml"},
+            "counterbalancing": {"cell": 3, "n_cells": 6}, "start": None,
+            "screen": [1280, 1024], "refresh_rate": 120.0, "frame_interval": 1 / 120}
     assert session_identity(info) == {
         "participant": "p01", "session": "2", "protocol_name": "demo",
-        "protocol_sha256": "abc", "seed": "7",
+        "protocol_version": "1", "protocol_sha256": "abc", "seed": "7",
+        "counterbalancing_cell": "3",
     }
     assert display_rate(info) == 120.0
+    assert display_rate({**info, "refresh_rate": None, "frame_interval": 0.01}) == 100.0
     assert display_rate({"participant": "p01"}) == 60.0
-    assert display_rate({"refresh": {"measured": True, "period": 0.01, "rate_hz": 100}}) == 100.0
+    assert display_rate({"refresh_rate": True}) == 60.0
 
 
 def test_marker_text_is_json_with_nan_as_null():
