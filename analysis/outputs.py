@@ -29,7 +29,7 @@ def recognition_text(results: Results) -> str:
     head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
             f"{'p binom':>9} {'Hu':>6} {'pc':>6}")
     lines = [f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
-             f"{s['n_participants']} participants, k = {s['k']} (chance {s['chance']:.3f})",
+             f"{s['n_participants']} participant(s), k = {s['k']} (chance {s['chance']:.3f})",
              head, "-" * len(head)]
     for r in rec.itertuples(index=False):
         ci = f"[{r.ci_low:.3f}, {r.ci_high:.3f}]"

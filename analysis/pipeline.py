@@ -194,9 +194,10 @@ def analyse(study: Study | str | Path, question: str | None = None,
         tables.update(more)
         summary.update(extra)
     else:
-        notes.append("no frames.csv: exploration and dynamics were not computed")
+        notes.append("no frame data (no frames.csv, or loaded without frames): exploration "
+                     "and dynamics were not computed")
     flagged = study.sessions.loc[study.sessions["flagged"], ["participant", "session", "status"]]
     summary["flagged_sessions"] = flagged.to_dict(orient="records")
     summary["n_sessions"] = int(len(study.sessions))
-    summary["notes"] = list(study.notes) + [f"recognition question: {choice.how}"] + notes
+    summary["notes"] = [*study.notes, f"recognition question {choice.id!r}: {choice.how}", *notes]
     return Results(choice, tables, summary, example, means)

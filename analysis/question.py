@@ -78,21 +78,20 @@ def resolve_choice(study: Study, qid: str | None = None) -> Choice:
             raise DataError("--question", f"expected a choice question, found {qid!r} of "
                             f"type {q.type}")
         if q.options:
-            return _from_options(study, q.id, q.options, f"question {qid!r} (as requested)")
-        return _inferred(study, q.id, f"column {qid!r} (as requested; no protocol.yaml)")
+            return _from_options(study, q.id, q.options, "as requested")
+        return _inferred(study, q.id, "as requested (no protocol.yaml: options inferred)")
     shown = _values(study.trials, "profile")
     for truth in ("profile", "agent"):
         values = _values(study.trials, truth)
         for q in study.questions:
             if q.type == "choice" and q.options and values and values <= set(q.options):
                 return _from_options(study, q.id, q.options,
-                                     f"question {q.id!r}: the choice question whose options "
-                                     f"are the {truth}s")
+                                     f"the choice question whose options are the {truth}s")
     for q in study.questions:
         if q.type == "choice" and not q.options and q.id in study.trials:
             answers = _values(study.trials, q.id)
             if answers and answers <= shown:
-                return _inferred(study, q.id, f"column {q.id!r}: no protocol.yaml, and its "
+                return _inferred(study, q.id, "no protocol.yaml; the trials.csv column whose "
                                  "values are all profile names")
     raise DataError("trials.csv", "expected a choice question whose options are the presented "
                     f"profiles ({', '.join(sorted(shown))}), found none; name one with "

@@ -81,7 +81,7 @@ def test_prints_the_recognition_table(frames_study, tmp_path, capsys):
     assert main(["analyse", str(frames_study), "--out", str(tmp_path), "--no-fit",
                  "--question", "perceived"]) == 0
     out = capsys.readouterr().out
-    assert "Recognition: question 'perceived', 72 trials, 6 participants, k = 6" in out
+    assert "Recognition: question 'perceived', 72 trials, 6 participant(s), k = 6" in out
     assert "high expressivity" in out and "Cohen's kappa" in out
 
 

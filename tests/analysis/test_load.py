@@ -46,7 +46,7 @@ def test_fallback_question_without_protocol_is_named(tmp_path):
     study = analysis.load(tmp_path)
     choice = analysis.resolve_choice(study)
     assert (choice.id, choice.options) == ("q", ("slow", "fast"))
-    assert "no protocol.yaml, and its values are all profile names" in choice.how
+    assert "the trials.csv column whose values are all profile names" in choice.how
     assert any("no protocol.yaml" in n for n in study.notes)
 
 
