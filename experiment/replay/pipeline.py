@@ -50,6 +50,14 @@ def check_options(options: ReplayOptions) -> None:
         raise UsageError(f"--fps: expected a rate in (0, 240], found {options.fps}")
 
 
+def panel_title(frames: TrialFrames) -> str:
+    """``trial 3 · fast (agent B)``; the agent is left out when it is named after the profile."""
+    title = f"trial {frames.trial} · {frames.profile or '?'}"
+    if frames.agent and frames.agent != frames.profile:
+        title += f" (agent {frames.agent})"
+    return title
+
+
 def compose(face: np.ndarray, panel: Panel | None, trial: TrialFrames, i: int) -> np.ndarray:
     """The face image, with the panel for recorded frame ``i`` on its right."""
     if panel is None:
@@ -70,9 +78,7 @@ def replay_trial(session_dir: str | Path, trial: int, out: str, make_renderer: R
     face = options.face or frames.face
     panel = None
     if options.panel:
-        title = f"trial {trial} · {frames.profile or '?'}" + (
-            f" ({frames.agent})" if frames.agent else "")
-        panel = Panel(options.size, title, session_label(Path(session_dir)),
+        panel = Panel(options.size, panel_title(frames), session_label(Path(session_dir)),
                       frames.duration + interval)
     renderer = CachedRenderer(make_renderer(face, options.size))
     writer = open_writer(out, fps, options.overwrite)

@@ -53,7 +53,10 @@ def check_session_dir(folder: Path) -> None:
         raise UsageError(f"{folder}: no such session folder")
     missing = [n for n in ("session.json", "frames.csv") if not (folder / n).is_file()]
     if missing:
-        raise UsageError(f"{folder} is not a PADlab session folder (no {' or '.join(missing)})")
+        inside = sorted(p.name for p in folder.iterdir() if (p / "session.json").is_file())
+        hint = f"; session folders in it: {', '.join(inside)}" if inside else ""
+        raise UsageError(
+            f"{folder} is not a PADlab session folder (no {' or '.join(missing)}){hint}")
 
 
 def read_frames(folder: Path) -> pd.DataFrame:

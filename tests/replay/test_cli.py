@@ -40,3 +40,9 @@ def test_trial_is_required(session, capsys):
     with pytest.raises(SystemExit, match="2"):
         main(["replay", str(session), "--out", "x.mp4"])
     assert "the following arguments are required: --trial" in capsys.readouterr().err
+
+
+def test_a_participant_folder_names_its_sessions(session, capsys):
+    code, err = _run(capsys, session.parent, "--trial", 1, "--out", session.parent / "x.mp4")
+    assert code == 2
+    assert err.endswith("(no session.json or frames.csv); session folders in it: ses-1\n")
