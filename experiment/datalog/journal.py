@@ -55,6 +55,10 @@ class FrameJournal:
 
     def append(self, r: FrameRecord) -> None:
         """Write one frame (one ``os.write`` of :data:`RECORD_BYTES` bytes)."""
+        if r.packed is not None:
+            os.write(self._fd, r.packed)
+            self.offset += RECORD_BYTES
+            return
         buf = self._buf
         buf[:_SCALARS] = (r.trial, r.frame, r.time, r.dt, r.input_time, r.x, r.y, r.z,
                           r.buttons, r.pleasure, r.arousal, r.dominance)

@@ -40,6 +40,22 @@ def trial_columns(question_ids: tuple[str, ...] | list[str]) -> tuple[str, ...]:
     return TRIAL_COLUMNS + tuple(extra)
 
 
+def pack_frame(trial: int, frame: int, time: float, dt: float, input_time: float,
+               sample: object, m: np.ndarray, ntc: np.ndarray) -> FrameRecord:
+    """A :class:`FrameRecord` built on one packed array (the frame loop's fast path).
+
+    ``sample`` has ``x, y, z, buttons``; ``m`` is the PAD point (3,) and ``ntc``
+    the (3, 8) rows N, T, C.
+    """
+    packed = np.empty(len(FRAME_COLUMNS))
+    packed[:12] = (trial, frame, time, dt, input_time, sample.x, sample.y, sample.z,
+                   sample.buttons, m[0], m[1], m[2])
+    packed[12:] = ntc.reshape(24)
+    return FrameRecord(trial, frame, time, dt, input_time, sample.x, sample.y, sample.z,
+                       int(sample.buttons), float(m[0]), float(m[1]), float(m[2]),
+                       packed[12:20], packed[20:28], packed[28:36], packed)
+
+
 @dataclass(frozen=True, slots=True)
 class FrameRecord:
     """One displayed frame, as logged (the ``frames.csv`` row).
@@ -51,7 +67,11 @@ class FrameRecord:
     button i pressed); ``pleasure, arousal, dominance`` is the PAD point after
     the axis map; ``n``, ``target`` and ``c`` are (8,) float64 arrays (Act,
     profile targets and displayed values) in EMOTIONS order. The arrays belong
-    to the record: observers may keep them.
+    to the record: observers may keep them (and must not change them).
+
+    ``packed``, when given, is the whole record as one (36,) float64 array in
+    :data:`FRAME_COLUMNS` order (``n``, ``target`` and ``c`` are then views
+    into it): the frame journal writes it as it is, without copying.
     """
 
     trial: int
@@ -69,6 +89,7 @@ class FrameRecord:
     n: np.ndarray
     target: np.ndarray
     c: np.ndarray
+    packed: np.ndarray | None = None
 
     def as_row(self) -> tuple:
         """The values in :data:`FRAME_COLUMNS` order."""

@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import time
 
+#: The last part of a wait is spun rather than slept: sleeping wakes up late and cold.
+SPIN = 0.002
+
 
 class SessionClock:
     """Real time: ``clock()`` is ``start`` plus the seconds since construction."""
@@ -23,10 +26,12 @@ class SessionClock:
         return time.perf_counter() - self._origin
 
     def sleep_until(self, t: float) -> None:
-        """Sleep until ``clock() >= t`` (no-op when already past)."""
+        """Wait until ``clock() >= t``: sleep, then spin the last :data:`SPIN` seconds."""
         remaining = t - self()
-        if remaining > 0:
-            time.sleep(remaining)
+        if remaining > SPIN:
+            time.sleep(remaining - SPIN)
+        while self() < t:
+            pass
 
 
 class FakeClock:

@@ -1,7 +1,8 @@
 """The window and its flip: real refresh, software pacing, or fast-forward.
 
 A display's ``flip()`` shows the frame and returns the flip time on the
-session clock. Three kinds:
+session clock; ``wait_for_frame()`` is called by the exploration loop before
+it reads the input (a no-op except with software pacing). Three kinds:
 
 - :class:`WindowDisplay` - a PsychoPy window synchronised to the screen's
   refresh; when the refresh could not be measured or is implausible (a virtual
@@ -85,6 +86,11 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     return Refresh(float(rate), 1.0 / rate, False)
 
 
+#: With software pacing, the frame loop waits until this long before the next frame is
+#: due before it reads the input, so the sample is as fresh as the drawing allows.
+PACED_LEAD = 0.004
+
+
 class WindowDisplay:
     """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip."""
 
@@ -94,6 +100,11 @@ class WindowDisplay:
         self.refresh = refresh
         self.period = refresh.period
         self._last = clock()
+
+    def wait_for_frame(self) -> None:
+        """Paced mode: wait until shortly before the next frame is due (vsync: no wait)."""
+        if self.refresh.paced:
+            self.clock.sleep_until(self._last + self.period - PACED_LEAD)
 
     def flip(self) -> float:
         if self.refresh.paced:
@@ -116,6 +127,9 @@ class FastForwardDisplay:
         self.period = period
         self.refresh = Refresh(None, period, False, f"fast-forward at {period * 1000:g} ms/frame")
 
+    def wait_for_frame(self) -> None:
+        pass
+
     def flip(self) -> float:
         self.win.flip()
         self.clock.advance(self.period)
@@ -135,6 +149,9 @@ class HeadlessDisplay:
         self.period = period
         self.refresh = Refresh(None, period, False, "headless")
         self.flips = 0
+
+    def wait_for_frame(self) -> None:
+        pass
 
     def flip(self) -> float:
         self.flips += 1

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from experiment.datalog.records import FrameRecord
+from experiment.datalog.records import pack_frame
 from experiment.session.inputs import Inputs
 
 
@@ -49,6 +49,7 @@ def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
     step_dt, prev_flip, excluded, frame = period, None, 0.0, 0
     s.reader.hold_buttons()
     while True:
+        s.io.display.wait_for_frame()
         keys, _ = s.reader.poll_keys()
         spent = s.controls.check(keys)
         sample, pressed = s.reader.sample()
@@ -63,10 +64,7 @@ def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
         renderer.draw(ntc[2])
         s.io.screen.exploration(hint)
         t = s.io.display.flip()
-        out = ntc.copy()
-        record = FrameRecord(trial_no, frame, t, step_dt, sample.time,
-                             sample.x, sample.y, sample.z, int(sample.buttons),
-                             float(m[0]), float(m[1]), float(m[2]), out[0], out[1], out[2])
+        record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc)
         for obs in s.spec.observers:
             obs.frame(record)
         if prev_flip is not None:

@@ -39,6 +39,9 @@ class Screenshot(SessionObserver):
     def win(self) -> Any:
         return self.display.win
 
+    def wait_for_frame(self) -> None:
+        self.display.wait_for_frame()
+
     def flip(self) -> float:
         if self._armed and not self.saved:
             self.display.win.getMovieFrame(buffer="back")

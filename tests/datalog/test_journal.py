@@ -87,3 +87,20 @@ def test_last_attempt_of_each_trial_is_kept(tmp_path):
     assert sorted(attempts) == [1, 2, 3]
     assert attempts[2][:, 2].tolist() == [5.0, 6.0]  # the restarted attempt
     assert attempts[1][:, 1].tolist() == [0, 1]
+
+
+def test_packed_records_are_written_as_they_are(tmp_path):
+    from types import SimpleNamespace
+
+    from experiment.datalog.records import pack_frame
+
+    ntc = np.arange(24, dtype=float).reshape(3, 8) / 24
+    sample = SimpleNamespace(x=0.5, y=-0.5, z=0.25, buttons=3)
+    r = pack_frame(4, 9, 2.5, 1 / 60, 2.49, sample, np.array([0.5, -0.5, 0.25]), ntc)
+    assert r.c.tolist() == ntc[2].tolist() and r.buttons == 3
+    j = FrameJournal(tmp_path / "j")
+    j.append(r)
+    j.append(FrameRecord(*r.as_row()[:12], r.n.copy(), r.target.copy(), r.c.copy()))
+    j.close()
+    a, b = read_journal(tmp_path / "j")
+    assert a.tolist() == b.tolist() == [float(v) for v in r.as_row()]

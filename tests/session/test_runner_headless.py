@@ -166,6 +166,9 @@ class JumpyDisplay:
         self.clock, self.period, self.flips = clock, PERIOD, 0
         self.refresh = Refresh(60.0, PERIOD, False)
 
+    def wait_for_frame(self):
+        pass
+
     def flip(self):
         self.flips += 1
         self.clock.advance(PERIOD * (3 if self.flips % 20 == 0 else 1))

@@ -1,0 +1,224 @@
+"""Benchmark: CPU time per frame of a simulated session in a real PsychoPy window.
+
+One trial of SECONDS (default 60) s with the simulated participant, real time,
+in a window (a virtual display is started when there is none). Every part of
+the frame loop is timed with perf_counter around the collaborator call:
+
+- input read: ``source.latest()``
+- model step: ``model.step_into()``
+- log write: the data log's ``frame()`` (journal record with os.write)
+- draw: ``renderer.draw(c)`` (uniform upload + draw submission)
+- CPU per frame: from the return of one flip to the call of the next (all of
+  the above plus the hint text and the loop itself; the GPU/vsync wait and the
+  software pacing sleep are inside flip and excluded)
+
+and the input-to-flip latency (flip time - sample time, from frames.csv).
+Baselines measured in the same run: a bare ``os.write`` of one record to a
+file, and an empty Python call, so the logging figure can be read as a ratio.
+
+Usage: .venv/bin/python benchmarks/bench_session.py [--seconds S] [--size WxH]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+class Clocked:
+    """Wraps ``method`` of ``target`` and records each call's duration (seconds)."""
+
+    def __init__(self, target, method: str, sink: list):
+        self._target, self._method, self._sink = target, method, sink
+        self._call = getattr(target, method)
+        setattr(self, method, self._timed)
+
+    def _timed(self, *args):
+        t0 = time.perf_counter()
+        out = self._call(*args)
+        self._sink.append(time.perf_counter() - t0)
+        return out
+
+    def __getattr__(self, name):
+        return getattr(self._target, name)
+
+
+class FrameTimer:
+    """Wraps the display: CPU time per frame outside the waits.
+
+    From one flip's return to the next flip's call, minus the time spent in
+    ``wait_for_frame`` (software pacing) - the vsync/GPU wait is inside flip.
+    """
+
+    def __init__(self, display, sink: list):
+        self._display, self._sink, self._last = display, sink, None
+        self.period, self.refresh, self.win = display.period, display.refresh, display.win
+        self.active = False
+        self._waited = 0.0
+
+    def wait_for_frame(self):
+        t0 = time.perf_counter()
+        self._display.wait_for_frame()
+        self._waited += time.perf_counter() - t0
+
+    def flip(self):
+        t0 = time.perf_counter()
+        if self.active and self._last is not None:
+            self._sink.append(t0 - self._last - self._waited)
+        out = self._display.flip()
+        self._last, self._waited = time.perf_counter(), 0.0
+        return out
+
+    def close(self):
+        self._display.close()
+
+
+def baselines(n: int = 20000) -> dict[str, np.ndarray]:
+    rec = np.zeros(36)
+    fd, path = tempfile.mkstemp()
+    times = np.empty(n)
+    for k in range(n):
+        t0 = time.perf_counter()
+        os.write(fd, rec)
+        times[k] = time.perf_counter() - t0
+    os.close(fd)
+    os.unlink(path)
+    empty = np.empty(n)
+
+    def nothing(x):
+        return None
+
+    for k in range(n):
+        t0 = time.perf_counter()
+        nothing(rec)
+        empty[k] = time.perf_counter() - t0
+    return {"os.write(288 B)": times, "empty call": empty}
+
+
+def build(seconds: float, size, data: Path):
+    from experiment.paths import protocols_dir
+    from experiment.protocol import load_protocol, make_plan
+    from experiment.protocol.schema import Block, CentreGate
+    from experiment.session import wiring
+    from experiment.session.build import Prepared, RunOptions
+
+    proto = load_protocol(protocols_dir() / "demo.yaml")
+    label = proto.blocks[0].agents[0]
+    proto = replace(proto, blocks=(Block("bench", (label,)),), questions=(),
+                    trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)))
+    plan = make_plan(proto, "bench", 1)
+    opts = RunOptions(protocol=Path("demo.yaml"), participant="bench", input="simulated",
+                      data=data, windowed=True, size=size)
+    root = data / "bench"
+    return wiring.build(opts, Prepared(proto, plan, root)), proto
+
+
+class Gate:
+    """An observer that switches frame timing on during the exploration only."""
+
+    def __init__(self, timer):
+        self.timer = timer
+
+    def trial_started(self, trial, profile):
+        self.timer.active = True
+
+    def event(self, time, trial, kind, detail):
+        if kind == "exploration_end":
+            self.timer.active = False
+
+    def __getattr__(self, name):
+        return lambda *a: None
+
+
+def run(seconds: float, size) -> dict[str, np.ndarray]:
+    from experiment.session.runner import run_session
+
+    sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "CPU per frame")}
+    with tempfile.TemporaryDirectory() as tmp:
+        built, _ = build(seconds, size, Path(tmp))
+        spec, io = built.spec, built.io
+        log = spec.observers[0]
+        timer = FrameTimer(io.display, sinks["CPU per frame"])
+        models_made, base_models, base_renderers = {}, spec.models, io.renderers
+
+        def models(name):
+            if name not in models_made:
+                models_made[name] = Clocked(base_models(name), "step_into", sinks["model step"])
+            return models_made[name]
+
+        renderers = {}
+
+        def renderer(face):
+            if face not in renderers:
+                renderers[face] = Clocked(base_renderers(face), "draw", sinks["draw"])
+            return renderers[face]
+
+        observers = (Clocked(log, "frame", sinks["log write"]), *spec.observers[1:], Gate(timer))
+        spec = replace(spec, models=models, observers=observers)
+        io = replace(io, display=timer, renderers=renderer,
+                     source=Clocked(io.source, "latest", sinks["input read"]))
+        kind = type(built.io.renderers(proto_face(spec))).__name__
+        try:
+            assert run_session(spec, io) == "complete"
+        finally:
+            io.source.stop()
+            built.io.display.close()
+            log.close()
+        import pandas as pd
+
+        frames = pd.read_csv(built.root / "frames.csv")
+        latency = (frames["time"] - frames["input_time"]).to_numpy()
+        n_frames, span = len(frames), frames["time"].iloc[-1] - frames["time"].iloc[0]
+    out = {k: np.array(v) for k, v in sinks.items()}
+    out["input-to-flip latency"] = latency
+    out["_meta"] = (kind, n_frames, span, built.io.display.refresh)
+    return out
+
+
+def proto_face(spec):
+    return spec.plan.trials[0].face
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--size", default="800x600")
+    args = ap.parse_args()
+    size = tuple(int(v) for v in args.size.split("x"))
+    from experiment.cli.demo import virtual_display
+
+    with virtual_display(size):
+        virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
+        results = run(args.seconds, size)
+    base = baselines()
+    kind, n_frames, span, refresh = results.pop("_meta")
+    print(f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
+          f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}")
+    print(f"  {n_frames} frames in {span:.1f} s ({refresh.note or 'vsync'})")
+    print(f"  {'part':<24}{'median':>10}{'p99':>10}   (microseconds)")
+    for name, v in {**results, **base}.items():
+        print(f"  {name:<24}{np.median(v) * 1e6:>10.1f}{np.percentile(v, 99) * 1e6:>10.1f}")
+    cpu = results["CPU per frame"]
+    log = results["log write"]
+    print(f"  log write / bare os.write (medians): "
+          f"{np.median(log) / np.median(base['os.write(288 B)']):.2f}x")
+    print(f"  CPU per frame / frame period (median): {np.median(cpu) / refresh.period:.3f}")
+    ok = np.median(cpu) <= 0.5e-3 and np.percentile(cpu, 99) <= 1.5e-3 and np.median(log) <= 20e-6
+    print(f"  targets (CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
+          f"{'met' if ok else 'NOT met'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
