@@ -25,7 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="add a side panel with the PAD point and the eight C bars")
     p.add_argument("--face", metavar="NAME", help="replay with this face instead")
     p.add_argument("--no-antialias", action="store_true",
-                   help="no multisampling: rougher edges, about 4x faster without a GPU")
+                   help="no multisampling: rougher edges, about twice as fast without a GPU")
     p.add_argument("--overwrite", action="store_true", help="replace existing output")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(handler=run)

@@ -64,7 +64,7 @@ class FaceImageRenderer:
 def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None, ctx=None):
     """A ``(face name, size) -> renderer`` factory for replay.
 
-    ``samples`` is the multisampling (4 = smooth edges, 0 = off and about 4x faster
+    ``samples`` is the multisampling (4 = smooth edges, 0 = off and about twice as fast
     on a software renderer); ``resolution_mm`` the face mesh spacing (None = the
     face's own); ``ctx`` a moderngl context to draw in (None = a new headless one).
     """
