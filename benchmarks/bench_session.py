@@ -84,6 +84,37 @@ class FrameTimer:
         self._display.close()
 
 
+def hot_loop(source, model, n: int = 20000) -> dict[str, np.ndarray]:
+    """The same calls back to back (warm caches): the intrinsic cost of each part."""
+    from types import SimpleNamespace
+
+    from experiment.datalog.journal import FrameJournal
+    from experiment.datalog.records import pack_frame
+
+    out = {k: np.empty(n) for k in ("hot: input read", "hot: model step", "hot: log write")}
+    m, ntc = np.zeros(3), np.zeros((3, 8))
+    with tempfile.TemporaryDirectory() as tmp:
+        journal = FrameJournal(Path(tmp) / "j")
+        for k in range(n):
+            t0 = time.perf_counter()
+            s = source.latest()
+            t1 = time.perf_counter()
+            m[:] = (s.x, s.y, s.z)
+            t2 = time.perf_counter()
+            model.step_into(m, 1 / 60, ntc)
+            t3 = time.perf_counter()
+            rec = pack_frame(1, k, t0, 1 / 60, s.time, SimpleNamespace(
+                x=s.x, y=s.y, z=s.z, buttons=0), m, ntc)
+            t4 = time.perf_counter()
+            journal.append(rec)
+            t5 = time.perf_counter()
+            out["hot: input read"][k] = t1 - t0
+            out["hot: model step"][k] = t3 - t2
+            out["hot: log write"][k] = t5 - t4
+        journal.close()
+    return out
+
+
 def baselines(n: int = 20000) -> dict[str, np.ndarray]:
     rec = np.zeros(36)
     fd, path = tempfile.mkstemp()
@@ -171,6 +202,11 @@ def run(seconds: float, size) -> dict[str, np.ndarray]:
         kind = type(built.io.renderers(proto_face(spec))).__name__
         try:
             assert run_session(spec, io) == "complete"
+            from experiment.devices.synthetic import SyntheticGesture, SyntheticSource
+
+            gesture_source = SyntheticSource(SyntheticGesture(1), clock=time.perf_counter)
+            gesture_source.start()
+            hot = hot_loop(gesture_source, base_models(spec.plan.trials[0].profile))
         finally:
             io.source.stop()
             built.io.display.close()
@@ -182,6 +218,7 @@ def run(seconds: float, size) -> dict[str, np.ndarray]:
         n_frames, span = len(frames), frames["time"].iloc[-1] - frames["time"].iloc[0]
     out = {k: np.array(v) for k, v in sinks.items()}
     out["input-to-flip latency"] = latency
+    out.update(hot)
     out["_meta"] = (kind, n_frames, span, built.io.display.refresh)
     return out
 

@@ -71,9 +71,30 @@ def open_window(opts: WindowOptions, wait_blanking: bool = True) -> Any:
                          checkTiming=False)
 
 
+#: OpenGL renderers that draw in software, without a display's vsync.
+SOFTWARE_GL = ("llvmpipe", "softpipe", "swrast", "software rasterizer")
+
+
+def gl_renderer() -> str:
+    """The OpenGL renderer string of the current context ('' if unknown)."""
+    try:
+        from pyglet.gl import gl_info
+
+        return str(gl_info.get_renderer())
+    except Exception:  # noqa: BLE001 - only informative
+        return ""
+
+
 def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     """Measure the refresh rate; fall back to software pacing (with a warning) if unusable."""
     rate = win.getActualFrameRate(nIdentical=20, nMaxFrames=120, nWarmUpFrames=10, threshold=1)
+    renderer = gl_renderer()
+    if any(name in renderer.lower() for name in SOFTWARE_GL):
+        shown = "unmeasurable" if rate is None else f"{rate:.0f} Hz"
+        note = (f"software OpenGL ({renderer.split('(')[0].strip()}), {shown}: no vsync; "
+                f"pacing frames at {pace_hz:g} Hz in software")
+        warnings.warn(note, SessionWarning, stacklevel=2)
+        return Refresh(None if rate is None else float(rate), 1.0 / pace_hz, True, note)
     if rate is None:
         note = f"refresh rate could not be measured; pacing frames at {pace_hz:g} Hz in software"
         warnings.warn(note, SessionWarning, stacklevel=2)
@@ -92,27 +113,34 @@ PACED_LEAD = 0.004
 
 
 class WindowDisplay:
-    """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip."""
+    """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip.
+
+    With software pacing, flips start on a fixed grid of ``period`` like a
+    vsync would (a frame that misses its slot waits for the next one).
+    """
 
     def __init__(self, win: Any, clock: Any, refresh: Refresh):
         self.win = win
         self.clock = clock
         self.refresh = refresh
         self.period = refresh.period
-        self._last = clock()
+        self._due = clock() + self.period
 
     def wait_for_frame(self) -> None:
         """Paced mode: wait until shortly before the next frame is due (vsync: no wait)."""
         if self.refresh.paced:
-            self.clock.sleep_until(self._last + self.period - PACED_LEAD)
+            self.clock.sleep_until(self._due - PACED_LEAD)
 
     def flip(self) -> float:
         if self.refresh.paced:
-            # start the flip a hair early: the buffer swap itself takes a little time
-            self.clock.sleep_until(self._last + self.period - 0.0005)
+            self.clock.sleep_until(self._due)
         self.win.flip()
-        self._last = self.clock()
-        return self._last
+        now = self.clock()
+        if self.refresh.paced:
+            self._due += self.period
+            if self._due <= now:  # missed one or more slots: the next free one
+                self._due += self.period * (1 + int((now - self._due) / self.period))
+        return now
 
     def close(self) -> None:
         self.win.close()
