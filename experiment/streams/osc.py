@@ -72,7 +72,8 @@ class OscTarget:
     port: int = DEFAULT_PORT
 
     def __str__(self) -> str:
-        return f"{self.host}:{self.port}"
+        host = f"[{self.host}]" if ":" in self.host else self.host
+        return f"{host}:{self.port}"
 
 
 def parse_target(text: str) -> OscTarget:
@@ -105,7 +106,11 @@ class UdpSender:
             raise UsageError(f"OSC: cannot resolve host '{target.host}': {exc}") from None
         self._sock = socket.socket(family, kind, proto)
         self._sock.setblocking(False)
-        self._sock.connect(addr)
+        try:
+            self._sock.connect(addr)  # UDP: only picks the route, sends nothing
+        except OSError as exc:
+            self._sock.close()
+            raise UsageError(f"OSC: cannot send to {target}: {exc.strerror or exc}") from None
         self.sent = 0
         self.refused = 0  # nothing listening (ICMP port unreachable reported by the kernel)
         self.dropped = 0  # the socket's send buffer was full

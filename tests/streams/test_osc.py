@@ -40,6 +40,8 @@ def test_pack_frame_is_byte_identical_to_python_osc(make_record):
 ])
 def test_parse_target(text, host, port):
     assert parse_target(text) == OscTarget(host, port)
+    assert str(parse_target(text)) == (text if ":" in text and text[0] != ":"
+                                       else f"127.0.0.1:{port}")
 
 
 @pytest.mark.parametrize("text", ["abc", "host:", "127.0.0.1:0", "x:70000", "x:9o00"])
