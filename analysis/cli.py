@@ -14,12 +14,12 @@ def run(path: str, out: str, question: str | None = None, alternative: str = "tw
 
     Returns the exit code: 0 on success, 2 on unusable input (message on stderr).
     """
-    from analysis.load import load
+    from analysis.load import ANALYSIS_COLUMNS, load
     from analysis.outputs import recognition_text, write_outputs
     from analysis.pipeline import analyse
 
     try:
-        study = load(path, practice=practice)
+        study = load(path, practice=practice, frame_columns=ANALYSIS_COLUMNS)
         results = analyse(study, question=question, alternative=alternative, fit=fit)
     except DataError as exc:
         print(f"padlab analyse: {exc}", file=sys.stderr)

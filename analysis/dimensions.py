@@ -45,12 +45,16 @@ def _sdt_counts(sub: pd.DataFrame, a: str, b: str) -> tuple[int, int, int, int]:
 
 
 def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
-    out = []
-    for _, g in sub.groupby("participant", sort=True):
-        h, ns, f, nn = _sdt_counts(g, a, b)
-        if ns and nn:
-            out.append(d_prime(h, ns, f, nn))
-    return np.array(out)
+    """d' of each participant who saw both poles answered within the dimension."""
+    both = sub[sub["answer"].isin([a, b])]
+    sig = (both["profile"] == b).to_numpy()
+    yes = (both["answer"] == b).to_numpy()
+    g = pd.DataFrame({"participant": both["participant"].to_numpy(), "h": sig & yes,
+                      "ns": sig, "f": ~sig & yes, "nn": ~sig}).groupby("participant").sum()
+    g = g[(g["ns"] > 0) & (g["nn"] > 0)]
+    h = (g["h"].to_numpy() + 0.5) / (g["ns"].to_numpy() + 1.0)
+    f = (g["f"].to_numpy() + 0.5) / (g["nn"].to_numpy() + 1.0)
+    return stats.norm.ppf(h) - stats.norm.ppf(f)
 
 
 def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.fft import irfft, next_fast_len, rfft
 
 from analysis.contract import EMOTIONS
 from analysis.segments import Segments
@@ -30,8 +31,8 @@ def _block(frames: pd.DataFrame, prefix: str) -> np.ndarray:
     return frames[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float32)
 
 
-def _padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """(trials, max length, 8) copy of the rows of each trial, zero-padded."""
+def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """(trials, max length, k) float64 copy of the rows of each trial, zero-padded."""
     out = np.zeros((len(starts), int(lengths.max()), values.shape[1]))
     rows = np.repeat(np.arange(len(starts)), lengths)
     cols = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
@@ -54,13 +55,12 @@ def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
     for lo in range(0, len(seg.starts), _CHUNK):
         sl = slice(lo, lo + _CHUNK)
         starts, lengths = seg.starts[sl], seg.lengths[sl]
-        a = _centred(_padded(n, starts, lengths), lengths)
-        b = _centred(_padded(c, starts, lengths), lengths)
-        size = 1 << int(np.ceil(np.log2(2 * a.shape[1])))
-        xc = np.fft.irfft(np.conj(np.fft.rfft(a, size, axis=1)) * np.fft.rfft(b, size, axis=1),
-                          size, axis=1)
-        max_lag = np.maximum((max_lag_s / med_dt[sl]).astype(int), 0)
-        usable = np.arange(size)[None, :] <= np.minimum(max_lag, lengths - 1)[:, None]
+        max_lag = np.minimum(np.maximum((max_lag_s / med_dt[sl]).astype(int), 0), lengths - 1)
+        a = _centred(padded(n, starts, lengths), lengths)
+        b = _centred(padded(c, starts, lengths), lengths)
+        size = next_fast_len(a.shape[1] + int(max_lag.max()) + 1, real=True)  # no wrap-around
+        xc = irfft(np.conj(rfft(a, size, axis=1)) * rfft(b, size, axis=1), size, axis=1)
+        usable = np.arange(size)[None, :] <= max_lag[:, None]
         xc = np.where(usable[..., None], xc, -np.inf)
         lag = np.argmax(xc, axis=1).astype(float)
         flat = (np.abs(a).max(axis=1) < 1e-9) | (np.abs(b).max(axis=1) < 1e-9)
@@ -70,17 +70,23 @@ def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
 
 def dynamics_metrics(frames: pd.DataFrame, seg: Segments) -> pd.DataFrame:
     """Peaks, apex gain, response lag and attack/decay estimates, one row per trial."""
-    n, c = _block(frames, "n"), _block(frames, "c")
-    dt = frames["dt"].to_numpy(np.float64)
+    return dynamics_from_arrays(_block(frames, "n"), _block(frames, "c"),
+                                frames["dt"].to_numpy(np.float64), seg)
+
+
+def dynamics_from_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments
+                         ) -> pd.DataFrame:
+    """:func:`dynamics_metrics` on arrays ``n``, ``c`` (rows, 8) and ``dt`` (rows,)."""
     peak_n = np.maximum.reduceat(n, seg.starts, axis=0)
     peak_c = np.maximum.reduceat(c, seg.starts, axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         gain = np.where(peak_n > 1e-6, peak_c / peak_n, np.nan)
-        rate = np.diff(c.astype(np.float64), axis=0, prepend=0.0) / (6.0 * dt[:, None])
+        rate = np.diff(c, axis=0, prepend=c[:1]) / (6.0 * dt[:, None]).astype(np.float32)
     rate[seg.first] = 0.0
     rate[~np.isfinite(rate)] = 0.0
     attack = np.maximum.reduceat(rate, seg.starts, axis=0)
-    decay = np.maximum.reduceat(-rate, seg.starts, axis=0)
+    decay = -np.minimum.reduceat(rate, seg.starts, axis=0)
+    del rate
     lags = response_lags(n, c, seg, dt)
     cols: dict[str, np.ndarray] = {}
     for name, arr in (("peak_n", peak_n), ("peak_c", peak_c), ("gain", gain),

@@ -16,7 +16,7 @@ clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
    [0, 1]^2, x non-decreasing from 0 to 1; see :func:`fit_curve`).
    The curve is identified only for N up to the largest N observed (``n_max``);
 3. as a check, C is re-simulated from the logged N with the fitted values and
-   compared with the logged C (``rmse_c``).
+   compared with the logged C (``rmse_c``, on up to 40 trials spread over the log).
 
 The first frame of each trial is never used as a step (C before it is unknown).
 """
@@ -35,6 +35,8 @@ from analysis.contract import EMOTIONS
 from analysis.segments import Segments
 
 _BINS = 64
+_MAX_SAMPLES = 50_000
+_CHECK_TRIALS = 40
 _T = np.linspace(0.0, 1.0, 513)
 
 
@@ -93,6 +95,9 @@ def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray
 
     Returns the control points (degree + 1, 2) and the RMS error on the binned medians.
     """
+    if len(n) > _MAX_SAMPLES:  # evenly spaced frames: plenty for 64 bin medians
+        keep = np.linspace(0, len(n) - 1, _MAX_SAMPLES).astype(np.int64)
+        n, c = n[keep], c[keep]
     edges = np.linspace(0.0, max(float(n.max()), 1e-6), _BINS + 1)
     which = np.clip(np.searchsorted(edges, n, side="right") - 1, 0, _BINS - 1)
     groups = pd.DataFrame({"bin": which, "n": n, "c": c}).groupby("bin")
@@ -152,25 +157,30 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
                       int(free.sum()), rmse)
 
 
-def simulate_c(fit: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c0: np.ndarray,
+def simulate_c(fits: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c: np.ndarray,
                seg: Segments) -> np.ndarray:
-    """C re-simulated from logged N (rows, 8), starting each trial at its logged C."""
+    """C re-simulated from logged N with the fitted values, as padded (trials, frames, 8).
+
+    Each trial starts at its logged first C; frames past a trial's end are NaN.
+    """
+    from analysis.dynamics import padded
+
+    n_pad = padded(n, seg.starts, seg.lengths)
+    dt_pad = padded(dt[:, None], seg.starts, seg.lengths)[..., 0]
     basis = _basis(3)
-    target = np.column_stack([
-        curve_on(_elevate(np.asarray(f.curve), 3), n[:, i], basis) if f.curve else n[:, i]
-        for i, f in enumerate(fit)])
-    inc = np.array([f.inc if np.isfinite(f.inc) else 1.0 for f in fit]) * 6.0
-    dec = np.array([f.dec if np.isfinite(f.dec) else 1.0 for f in fit]) * 6.0
-    out = np.empty_like(target)
-    rows = np.arange(int(seg.lengths.max()))
-    cur = c0[seg.starts].astype(np.float64)
-    out[seg.starts] = cur
-    for k in rows[1:]:
-        alive = seg.lengths > k
-        idx = seg.starts[alive] + k
-        scale = dt[idx, None]
-        cur[alive] += np.clip(target[idx] - cur[alive], -dec * scale, inc * scale)
-        out[idx] = cur[alive]
+    target = np.stack([
+        curve_on(_elevate(np.asarray(f.curve), 3), n_pad[..., i], basis) if f.curve
+        else n_pad[..., i] for i, f in enumerate(fits)], axis=-1)
+    inc = np.array([f.inc if np.isfinite(f.inc) else 1.0 for f in fits]) * 6.0
+    dec = np.array([f.dec if np.isfinite(f.dec) else 1.0 for f in fits]) * 6.0
+    out = np.full_like(target, np.nan)
+    cur = c[seg.starts].astype(np.float64)
+    out[:, 0] = cur
+    for k in range(1, target.shape[1]):
+        scale = dt_pad[:, k, None]
+        cur = cur + np.clip(target[:, k] - cur, -dec * scale, inc * scale)
+        out[:, k] = cur
+    out[np.arange(target.shape[1])[None, :] >= seg.lengths[:, None]] = np.nan
     return out
 
 
@@ -184,8 +194,35 @@ def _elevate(points: np.ndarray, degree: int) -> np.ndarray:
     return pts
 
 
+def fit_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
+               degree: int = 3) -> pd.DataFrame:
+    """:func:`fit_profile` on arrays: ``n``, ``c`` (rows, 8) and ``dt`` (rows,) of ``seg``."""
+    first = seg.first
+    fits = [fit_emotion(n[:, i], c[:, i], dt, first, e, degree) for i, e in enumerate(EMOTIONS)]
+    sim = logged = None
+    if degree <= 3:  # the check runs on up to _CHECK_TRIALS trials, evenly spread
+        from analysis.dynamics import padded
+        from analysis.segments import take_rows
+
+        which = np.zeros(len(seg.starts), dtype=bool)
+        which[np.linspace(0, len(seg.starts) - 1, _CHECK_TRIALS).astype(int)] = True
+        rows, sub = take_rows(seg, which)
+        sim = simulate_c(fits, n[rows], dt[rows], c[rows], sub)
+        logged = padded(c[rows], sub.starts, sub.lengths)
+    rows = []
+    for i, f in enumerate(fits):
+        rmse_c = (float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))
+                  if sim is not None else np.nan)
+        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached,
+                     " ".join(f"({x:g}, {y:g})" for x, y in f.curve), f.n_max,
+                     f.n_curve_frames, f.rmse_curve, rmse_c))
+    cols = ["emotion", "inc", "inc_reached", "dec", "dec_reached", "curve", "n_max",
+            "n_curve_frames", "rmse_curve", "rmse_c"]
+    return pd.DataFrame(rows, columns=cols)
+
+
 def fit_profile(frames: pd.DataFrame, seg: Segments, degree: int = 3) -> pd.DataFrame:
-    """Fit all eight emotions on the trials in ``seg``.
+    """Fit all eight emotions on the trials in ``seg`` (frames of one profile).
 
     Returns
     -------
@@ -193,19 +230,7 @@ def fit_profile(frames: pd.DataFrame, seg: Segments, degree: int = 3) -> pd.Data
         One row per emotion: ``emotion, inc, inc_reached, dec, dec_reached, curve``
         (control points as text), ``n_max, n_curve_frames, rmse_curve, rmse_c``.
     """
-    first = seg.first
     dt = frames["dt"].to_numpy(np.float64)
-    n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float64)
-    c = frames[[f"c_{e}" for e in EMOTIONS]].to_numpy(np.float64)
-    fits = [fit_emotion(n[:, i], c[:, i], dt, first, e, degree) for i, e in enumerate(EMOTIONS)]
-    sim = simulate_c(fits, n, dt, c, seg) if degree <= 3 else None
-    rows = []
-    for i, f in enumerate(fits):
-        rmse_c = float(np.sqrt(np.mean((sim[:, i] - c[:, i]) ** 2))) if sim is not None \
-            else np.nan
-        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached,
-                     " ".join(f"({x:g}, {y:g})" for x, y in f.curve), f.n_max,
-                     f.n_curve_frames, f.rmse_curve, rmse_c))
-    cols = ["emotion", "inc", "inc_reached", "dec", "dec_reached", "curve", "n_max",
-            "n_curve_frames", "rmse_curve", "rmse_c"]
-    return pd.DataFrame(rows, columns=cols)
+    n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)
+    c = frames[[f"c_{e}" for e in EMOTIONS]].to_numpy(np.float32)
+    return fit_arrays(n, c, dt, seg, degree)

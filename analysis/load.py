@@ -12,7 +12,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 from tqdm import tqdm
 
-from analysis.contract import TRIAL_COLUMNS
+from analysis.contract import AXES, EMOTIONS, FRAME_COLUMNS, TRIAL_COLUMNS
 from analysis.errors import DataError
 from analysis.readers import (
     Question,
@@ -22,6 +22,11 @@ from analysis.readers import (
     read_trials_raw,
     typed_trials,
 )
+
+#: The frames.csv columns that :func:`analysis.analyse` uses.
+ANALYSIS_COLUMNS: tuple[str, ...] = (
+    ("trial", "frame", "time", "dt", *AXES) + tuple(f"n_{e}" for e in EMOTIONS)
+    + tuple(f"c_{e}" for e in EMOTIONS))
 
 
 @dataclass(frozen=True)
@@ -112,7 +117,8 @@ def _check_questions(path: Path, header: list[str], questions: tuple[Question, .
                                        f"column {q.id!r}, found none", 1)
 
 
-def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool):
+def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
+                  columns: tuple[str, ...]):
     meta = read_session_json(folder / "session.json")
     trials_path = folder / "trials.csv"
     if not trials_path.exists():
@@ -130,9 +136,11 @@ def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool):
     table = None
     frames_path = folder / "frames.csv"
     if frames and frames_path.exists():
-        table = read_frames(frames_path, notes)
-        keep = pc.is_in(table["trial"], pa.array(trials["trial"].to_numpy(), pa.int32()))
-        table = table.filter(keep)
+        table = read_frames(frames_path, notes, columns)
+        wanted = set(trials["trial"].tolist())
+        if not set(pc.unique(table["trial"]).to_pylist()) <= wanted:
+            keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
+            table = table.filter(keep)
     return meta, trials, table, questions, proto_path.exists()
 
 
@@ -162,7 +170,7 @@ def _merge_questions(found: list[tuple[Question, ...]], notes: list[str]) -> tup
 
 def _frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.DataFrame:
     lengths = np.array([t.num_rows for t in tables])
-    frames = pa.concat_tables(tables).to_pandas(self_destruct=True)
+    frames = pa.concat_tables(tables).to_pandas(split_blocks=True, self_destruct=True)
     for i, name in enumerate(("participant", "session")):
         labels = [k[i] for k in keys]
         cats = list(dict.fromkeys(labels))
@@ -171,8 +179,17 @@ def _frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.Dat
     return frames
 
 
+def _frame_columns(wanted) -> tuple[str, ...]:
+    if wanted is None:
+        return FRAME_COLUMNS
+    unknown = [c for c in wanted if c not in FRAME_COLUMNS]
+    if unknown:
+        raise ValueError(f"frame_columns: not frames.csv columns: {', '.join(unknown)}")
+    return tuple(c for c in FRAME_COLUMNS if c in set(wanted) | {"trial", "frame"})
+
+
 def load(path: str | Path, *, practice: bool = False, frames: bool = True,
-         progress: bool | None = None) -> Study:
+         frame_columns: tuple[str, ...] | None = None, progress: bool | None = None) -> Study:
     """Load every session folder at or under ``path``.
 
     Parameters
@@ -183,6 +200,10 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
         Keep practice trials (they are dropped by default).
     frames : bool, default True
         Read frames.csv where present (False: recognition and ratings only, faster).
+    frame_columns : tuple of str, optional
+        Keep only these frames.csv columns (``trial`` and ``frame`` always); every
+        column is still checked. :data:`ANALYSIS_COLUMNS` is what :func:`analysis.analyse`
+        needs, and parses about a third faster than all 36.
     progress : bool, optional
         Show a progress bar; by default when there are several sessions and
         stderr is a terminal.
@@ -203,7 +224,8 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     rows, trials, tables, keys, questions = [], [], [], [], []
     seen: dict[tuple[str, str], Path] = {}
     for folder in tqdm(folders, desc="loading sessions", unit="session", disable=not show):
-        meta, tr, table, qs, has_protocol = _load_session(folder, notes, practice, frames)
+        meta, tr, table, qs, has_protocol = _load_session(folder, notes, practice, frames,
+                                                          _frame_columns(frame_columns))
         key = (str(meta["participant"]), str(meta["session"]))
         if key in seen:
             raise DataError(str(folder / "session.json"), f"participant {key[0]} session "

@@ -11,15 +11,15 @@ import pandas as pd
 
 from analysis.contract import EMOTIONS
 from analysis.dimensions import dimension_table
-from analysis.dynamics import dynamics_metrics
+from analysis.dynamics import dynamics_from_arrays
 from analysis.exploration import (
     amplitude_correlation,
     amplitude_vs_accuracy,
     gesture_metrics,
     summary_by_profile,
 )
-from analysis.fit import fit_profile
-from analysis.load import Study, load
+from analysis.fit import fit_arrays
+from analysis.load import ANALYSIS_COLUMNS, Study, load
 from analysis.mixed import mixed_model
 from analysis.question import Choice, resolve_choice
 from analysis.ratings import participant_means, pole_comparisons, rating_questions, rating_summary
@@ -32,7 +32,7 @@ from analysis.recognition import (
     kappa,
     row_percent,
 )
-from analysis.segments import Segments, segment, take
+from analysis.segments import Segments, segment, take, take_rows
 
 ALTERNATIVES = ("two-sided", "greater")
 _SUMMARY_METRICS = ["duration", "path_length", "mean_distance", "max_distance", "time_centre",
@@ -122,7 +122,10 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
     """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits."""
     frames, seg = segment(study.frames)
     keys = ["participant", "session", "trial"]
-    metrics = gesture_metrics(frames, seg).merge(dynamics_metrics(frames, seg), on=keys)
+    n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)
+    c = frames[[f"c_{e}" for e in EMOTIONS]].to_numpy(np.float32)
+    dt = frames["dt"].to_numpy(np.float64)
+    metrics = gesture_metrics(frames, seg).merge(dynamics_from_arrays(n, c, dt, seg), on=keys)
     profile = _trial_profile(seg, study.trials)
     metrics.insert(3, "profile", profile)
     metrics["peak_c_max"] = _per_emotion(metrics, "peak_c").max(axis=1)
@@ -138,7 +141,7 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
         "amplitude_accuracy": amplitude_vs_accuracy(metrics),
     }
     if fit:
-        tables["profile_fits"] = _fits(frames, seg, profile)
+        tables["profile_fits"] = _fits(n, c, dt, seg, profile)
     typical = int((metrics["path_length"] - metrics["path_length"].median()).abs().idxmin())
     ex = take(frames, seg, np.arange(len(seg.starts)) == typical)[0]
     ex.attrs["title"] = (f"participant {metrics.at[typical, 'participant']}, trial "
@@ -147,11 +150,12 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
     return tables, {"amplitude_correlation": amplitude_correlation(metrics)}, ex
 
 
-def _fits(frames: pd.DataFrame, seg: Segments, profile: np.ndarray) -> pd.DataFrame:
+def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
+          ) -> pd.DataFrame:
     parts = []
     for name in pd.unique(profile):
-        sub, sub_seg = take(frames, seg, profile == name)
-        table = fit_profile(sub, sub_seg)
+        rows, sub = take_rows(seg, profile == name)
+        table = fit_arrays(n[rows], c[rows], dt[rows], sub)
         table.insert(0, "profile", name)
         parts.append(table)
     return pd.concat(parts, ignore_index=True)
@@ -179,7 +183,7 @@ def analyse(study: Study | str | Path, question: str | None = None,
     if alternative not in ALTERNATIVES:
         raise ValueError(f"alternative must be one of {ALTERNATIVES}, found {alternative!r}")
     if not isinstance(study, Study):
-        study = load(study)
+        study = load(study, frame_columns=ANALYSIS_COLUMNS)
     choice = resolve_choice(study, question)
     tables, summary, notes, answers = recognition_tables(study, choice, alternative)
     qids = rating_questions(study.questions, study.trials)

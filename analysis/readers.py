@@ -144,8 +144,12 @@ def _tail(path: Path, size: int = 65536) -> bytes:
         return fh.read()
 
 
-def read_frames(path: Path, notes: list[str]) -> pa.Table:
-    """Read ``frames.csv`` with pyarrow: float32 values, float64 times, int32 counters."""
+def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS
+                ) -> pa.Table:
+    """Read ``frames.csv`` with pyarrow: float32 values, float64 times, int32 counters.
+
+    The whole header is checked; only ``columns`` are converted and returned.
+    """
     with open(path, "rb") as fh:
         first = fh.readline().decode("utf-8", "replace").strip()
     header = tuple(h.strip().strip('"') for h in first.split(","))
@@ -164,7 +168,8 @@ def read_frames(path: Path, notes: list[str]) -> pa.Table:
             data = path.read_bytes()
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")
-    convert = pacsv.ConvertOptions(column_types=_FRAME_TYPES, strings_can_be_null=False)
+    convert = pacsv.ConvertOptions(column_types=_FRAME_TYPES, strings_can_be_null=False,
+                                   include_columns=list(columns))
     try:
         stream = pa.BufferReader(source) if isinstance(source, pa.Buffer) else source
         return pacsv.read_csv(stream, convert_options=convert)
@@ -214,8 +219,9 @@ def _question(item, i: int, path: Path) -> Question:
 
 def read_questions(path: Path) -> tuple[Question, ...]:
     """The ``questions:`` of a resolved ``protocol.yaml``."""
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=loader)  # noqa: S506 (safe)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         raise DataError(str(path), f"expected YAML, found a syntax error: {exc}",

@@ -115,19 +115,52 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
     return pd.DataFrame(rows, columns=cols)
 
 
+def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
+                        ) -> tuple[list[str], np.ndarray]:
+    """Participants (sorted) and their confusion counts, shape (participants, rows, cols)."""
+    people = sorted(set(answers["participant"]))
+    p = pd.Categorical(answers["participant"], categories=people).codes
+    r = pd.Categorical(answers["profile"], categories=list(choice.presented)).codes
+    a = pd.Categorical(answers["answer"], categories=cols).codes
+    counts = np.zeros((len(people), len(choice.presented), len(cols)), dtype=np.int64)
+    np.add.at(counts, (p, r, a), 1)
+    return people, counts
+
+
 def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
                    ) -> pd.DataFrame:
     """Per participant and profile: ``participant, profile, n, hits, hit_rate, hu, pc,
-    p_binom`` (Hu from the participant's own confusion matrix)."""
-    k = len(choice.options)
-    parts = []
-    for pid, group in answers.groupby("participant", sort=True):
-        table = hit_table(confusion(group, choice), k, alternative)
-        table.insert(0, "participant", pid)
-        parts.append(table[table["n"] > 0])
-    out = pd.concat(parts, ignore_index=True)
-    cols = ["participant", "profile", "n", "hits", "hit_rate", "hu", "pc", "p_binom"]
-    return out[cols]
+    p_binom`` (Hu and pc from the participant's own confusion matrix, as in
+    :func:`unbiased_hit_rate`; rows only where the participant saw the profile)."""
+    cols = list(confusion(answers.iloc[:0], choice).columns.union(
+        pd.Index(sorted(set(answers["answer"]))), sort=False))
+    people, counts = _participant_counts(answers, choice, cols)
+    n_row = counts.sum(axis=2)                     # (participants, profiles)
+    n_col = counts.sum(axis=1)                     # (participants, answers)
+    total = counts.sum(axis=(1, 2))[:, None]
+    out = []
+    for i, prof in enumerate(choice.presented):
+        j = cols.index(prof) if prof in cols else None
+        hits = counts[:, i, j] if j is not None else np.zeros(len(people), dtype=np.int64)
+        col = n_col[:, j] if j is not None else np.zeros(len(people), dtype=np.int64)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            hu = np.where(col > 0, hits**2 / (n_row[:, i] * col), 0.0)
+            pc = n_row[:, i] * col / total[:, 0] ** 2
+        if j is None:
+            hu, pc = np.full(len(people), np.nan), np.full(len(people), np.nan)
+        for pi, pid in enumerate(people):
+            n = int(n_row[pi, i])
+            if n == 0:
+                continue
+            p = stats.binomtest(int(hits[pi]), n, 1.0 / len(choice.options),
+                                alternative=alternative).pvalue
+            out.append((pid, prof, n, int(hits[pi]), hits[pi] / n, float(hu[pi]),
+                        float(pc[pi]), p))
+    cols_out = ["participant", "profile", "n", "hits", "hit_rate", "hu", "pc", "p_binom"]
+    table = pd.DataFrame(out, columns=cols_out)
+    order = {p: i for i, p in enumerate(choice.presented)}
+    return table.sort_values(["participant", "profile"], key=lambda s: s.map(order)
+                             if s.name == "profile" else s, kind="stable").reset_index(drop=True)
 
 
 def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],

@@ -80,7 +80,7 @@ def methods(results: Results) -> str:
     alt = "two-sided" if s["alternative"] == "two-sided" else "one-sided (above chance)"
     paras = [
         f"Recognition was analysed on the forced-choice question <b>{html.escape(s['question'])}"
-        f"</b> ({html.escape(s['question_chosen'])}), {s['n_trials']} answered non-practice "
+        f"</b> ({html.escape(s['question_chosen'])}), {s['n_trials']} answered "
         f"trials from {s['n_participants']} participants, k = {s['k']} answer options. The "
         "confusion matrix counts, for each presented profile (rows), how often each option "
         "was answered (columns). A profile's raw hit rate is its hits over its presentations, "

@@ -75,11 +75,17 @@ def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
     return frames, Segments(starts, lengths, keys)
 
 
+def take_rows(seg: Segments, which: np.ndarray) -> tuple[np.ndarray, Segments]:
+    """Row indices of the trials selected by the boolean mask ``which``, and their segments
+    renumbered as if those rows were gathered into a new table."""
+    starts, lengths = seg.starts[which], seg.lengths[which]
+    offsets = np.cumsum(lengths) - lengths
+    rows = np.repeat(starts - offsets, lengths) + np.arange(int(lengths.sum()))
+    return rows, Segments(offsets.astype(np.int64), lengths,
+                          seg.keys[which].reset_index(drop=True))
+
+
 def take(frames: pd.DataFrame, seg: Segments, which: np.ndarray) -> tuple[pd.DataFrame, Segments]:
     """The frames and segments of the trials selected by the boolean mask ``which``."""
-    starts, lengths = seg.starts[which], seg.lengths[which]
-    rows = np.repeat(starts, lengths) + (
-        np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths))
-    new_starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
-    sub = frames.iloc[rows].reset_index(drop=True)
-    return sub, Segments(new_starts, lengths, seg.keys[which].reset_index(drop=True))
+    rows, sub = take_rows(seg, which)
+    return frames.iloc[rows].reset_index(drop=True), sub

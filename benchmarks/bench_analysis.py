@@ -78,9 +78,10 @@ def worker_load(data: Path) -> dict:
 
 def worker_full(data: Path) -> dict:
     import analysis
+    from analysis.load import ANALYSIS_COLUMNS
 
     t0 = time.perf_counter()
-    study = analysis.load(data, progress=False)
+    study = analysis.load(data, progress=False, frame_columns=ANALYSIS_COLUMNS)  # as the CLI
     t1 = time.perf_counter()
     results = analysis.analyse(study)
     t2 = time.perf_counter()
