@@ -110,6 +110,11 @@ def _build(data: Any, ck: Checker, source: str) -> Profile | None:
         return None
     ck.keys(top, (), required=("name", "description"), optional=("defaults", "groups", "emotions"))
     name = ck.string(top.get("name"), ("name",)) if "name" in top else None
+    stem = Path(source).stem
+    if name is not None and name != stem:
+        # Protocols and the data refer to a profile by its file name: keep them one.
+        ck.error(("name",), f"expected '{stem}' (the file name, which protocols and the data "
+                            f"use), found '{name}'; rename the file or the profile")
     desc = ck.string(top.get("description"), ("description",)) if "description" in top else None
     layers = _layers(top, ck)
     resolved: dict[str, EmotionProfile] = {}

@@ -54,6 +54,7 @@ def test_timestamps_are_monotonic_and_on_the_session_clock(fake_transport):
             now = clock()
             assert s.time <= now + 1e-6
             times.append(s.time)
+            time.sleep(0.0005)  # a frame loop waits on the flip; spinning starves the reader
         assert clock() - source.latest().time < 0.1
     assert all(b >= a for a, b in zip(times, times[1:], strict=False))
     assert len(set(times)) > 20  # ~100 reports in 0.2 s

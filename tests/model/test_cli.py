@@ -33,7 +33,7 @@ def test_validate_ok_and_bad(tmp_path, capsys):
 
 
 def test_validate_no_traceback_in_subprocess(tmp_path):
-    bad = tmp_path / "curve.yaml"
+    bad = tmp_path / "bad.yaml"
     bad.write_text("name: bad\ndescription: x\ndefaults:\n  inc: 0.3\n  dec: 0.3\n"
                    "  curve: [[0, 0], [0.7, 0.2], [0.5, 0.9], [1, 1]]\n")
     proc = subprocess.run([sys.executable, "-m", "experiment", "validate", str(bad)],

@@ -13,6 +13,7 @@ SIX = ["low_expressivity", "high_expressivity", "slow", "fast", "negative", "pos
 
 def write(tmp_path, text, name="p.yaml"):
     path = tmp_path / name
+    text = text.replace("name: layered", "name: p")
     path.write_text(textwrap.dedent(text).lstrip())
     return path
 
@@ -49,7 +50,7 @@ def test_layers_most_specific_wins(tmp_path):
     assert p.emotions["fear"].curve.points == ((0, 0), (1, 1))
 
 
-BASE = "name: bad\ndescription: test\n"
+BASE = "name: p\ndescription: test\n"
 
 
 @pytest.mark.parametrize("body, expected", [
@@ -95,6 +96,14 @@ def test_bad_profiles(tmp_path, body, expected):
     found = problems(path)
     assert any(line == f"{path}{expected}" or line.startswith(f"{path}{expected}")
                for line in found), found
+
+
+def test_name_must_match_file_name(tmp_path):
+    text = "name: fsat\ndescription: x\ndefaults: {inc: 1, dec: 1, curve: linear}\n"
+    path = write(tmp_path, text, "fast_copy.yaml")
+    assert problems(path) == [f"{path}:1:7: name: expected 'fast_copy' (the file name, which "
+                              "protocols and the data use), found 'fsat'; rename the file or the "
+                              "profile"]
 
 
 def test_missing_name_and_syntax_error(tmp_path):
