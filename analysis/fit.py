@@ -134,7 +134,7 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
 
     ``first`` marks the first frame of each trial; ``dt`` is the frame interval (s).
     A bound counts as reached when at least three frames on it lag the fitted curve
-    by more than 0.002 (C below B(N) on a rise, above it on a fall): a steady ramp
+    by more than 0.0005 (C below B(N) on a rise, above it on a fall): a steady ramp
     that the face simply follows also has a constant rate, but no lag.
     """
     n, c, dt = (np.asarray(a, dtype=np.float64) for a in (n, c, dt))
@@ -147,8 +147,8 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
         return EmotionFit(emotion, inc, False, dec, False, (), float(n.max()), 0, np.nan)
     pts, rmse = fit_curve(n[free], c[free], degree)
     fitted = curve_on(pts, n, _basis(degree))
-    inc_ok = int((up & (fitted - c > 2e-3)).sum()) >= 3
-    dec_ok = int((down & (c - fitted > 2e-3)).sum()) >= 3
+    inc_ok = int((up & (fitted - c > 5e-4)).sum()) >= 3
+    dec_ok = int((down & (c - fitted > 5e-4)).sum()) >= 3
     if not (inc_ok and dec_ok):
         free = valid & ~(up & inc_ok) & ~(down & dec_ok)
         pts, rmse = fit_curve(n[free], c[free], degree)

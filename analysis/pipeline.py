@@ -78,9 +78,10 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     counts = confusion(answers, choice)
     rec = hit_table(counts, k, alternative)
     per = by_participant(answers, choice, alternative)
+    plain = counts.rename_axis(columns=None)
     tables = {
-        "confusion": counts.reset_index(),
-        "confusion_percent": row_percent(counts).round(2).reset_index(),
+        "confusion": plain.reset_index(),
+        "confusion_percent": row_percent(plain).round(2).reset_index(),
         "recognition": rec,
         "recognition_by_participant": per.drop(columns="p_binom"),
         "binomial_by_participant": per[["participant", "profile", "n", "hits", "hit_rate",

@@ -62,8 +62,9 @@ _FIGURES = (
 )
 
 
-def _table_html(df: pd.DataFrame) -> str:
-    body = df.to_html(index=False, float_format=fmt, na_rep="–", border=0, escape=True)
+def _table_html(df: pd.DataFrame, percent: bool = False) -> str:
+    number = "{:.1f}".format if percent else fmt
+    body = df.to_html(index=False, float_format=number, na_rep="–", border=0, escape=True)
     if len(df) > _LONG:
         return f"<details><summary>{len(df)} rows (click to show)</summary>{body}</details>"
     return body
@@ -156,7 +157,7 @@ def render_report(results: Results, pngs: dict[str, Path]) -> str:
         if name in results.tables:
             shown.add(name)
             parts.append(f"<h2>{html.escape(title)}</h2><p>{html.escape(caption)}</p>"
-                         f"{_table_html(results.tables[name])}")
+                         f"{_table_html(results.tables[name], name.endswith('percent'))}")
     for name, table in results.tables.items():
         if name not in shown and name != "trial_metrics":
             parts.append(f"<h2>{html.escape(name)}</h2>{_table_html(table)}")

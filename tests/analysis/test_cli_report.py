@@ -97,3 +97,13 @@ def test_bad_input_exits_2_with_a_message(tmp_path, capsys, frames_study):
                  "--question", "nope"]) == 2
     assert "expected one of the questions (perceived, intensity, naturalness)" in \
         capsys.readouterr().err
+
+
+def test_recognition_report_for_one_session(frames_study):
+    import analysis
+
+    folder = next(frames_study.rglob("session.json")).parent
+    text = analysis.recognition_report(folder)
+    # One participant: 12 trials, the mixed model is skipped and says why.
+    assert text.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
+    assert "mixed model skipped: 1 participant(s), at least 5 needed" in text

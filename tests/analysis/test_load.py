@@ -193,3 +193,24 @@ def test_loads_a_synthetic_study_with_frames(frames_study, tmp_path):
     for f in copy.rglob("frames.csv"):
         f.unlink()
     assert analysis.load(copy).frames is None
+
+
+def test_frame_column_subset(frames_study):
+    study = analysis.load(frames_study, frame_columns=("time", "c_joy"))
+    assert list(study.frames.columns) == ["participant", "session", "trial", "frame", "time",
+                                          "c_joy"]
+    with pytest.raises(ValueError, match="not frames.csv columns: c_happiness"):
+        analysis.load(frames_study, frame_columns=("c_happiness",))
+
+
+def test_aborted_session_contributes_finished_trials(tmp_path):
+    _session(tmp_path / "a", _row(1, "slow", "slow") + _row(2, "fast", "fast"))
+    _session(tmp_path / "b", _row(1, "slow", "fast"), status="aborted", participant="02")
+    study = analysis.load(tmp_path)
+    assert study.trials.groupby("participant").size().to_dict() == {"01": 2, "02": 1}
+    assert study.sessions.set_index("participant")["flagged"].to_dict() == {"01": False,
+                                                                             "02": True}
+    res = analysis.analyse(study)
+    assert res.summary["flagged_sessions"] == [{"participant": "02", "session": "1",
+                                                "status": "aborted"}]
+    assert "no frame data" in " ".join(res.notes)
