@@ -50,14 +50,22 @@ class ShapeRenderer:
         self._disc.draw()
 
 
+#: Where the face goes in ``height`` units: a little smaller than the window and
+#: raised, so the hint line at the bottom stays clear of the chin.
+FACE_SIZE, FACE_POS = 0.86, (0.0, 0.05)
+
+
 class FaceRenderer:
     """The face model drawn by ``FaceStim`` (which restores PsychoPy's GL state)."""
 
-    def __init__(self, win: Any, face_name: str, size: float | None = None):
+    def __init__(self, win: Any, face_name: str):
         from experiment.face import load_face
         from experiment.face.psychopy_stim import FaceStim
 
-        self._stim = FaceStim(win, load_face(face_name), size=size)
+        if getattr(win, "units", None) == "height":
+            self._stim = FaceStim(win, load_face(face_name), size=FACE_SIZE, pos=FACE_POS)
+        else:
+            self._stim = FaceStim(win, load_face(face_name))
 
     def draw(self, c: np.ndarray) -> None:
         self._stim.draw(c)

@@ -3,14 +3,34 @@
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 #: An instruction screen cannot be left before this (a held button does not skip it).
 MIN_READ = 0.3
 
 
+_LIST_ITEM = re.compile(r"^\s*([-*\u2022]|\d+[.)])\s")
+
+
+def reflow(text: str) -> str:
+    """Join the lines of each paragraph (blank lines separate paragraphs; list items stay)."""
+    paragraphs = []
+    for para in re.split(r"\n\s*\n", text.strip()):
+        lines = [ln.strip() for ln in para.splitlines()]
+        out = lines[:1]
+        for ln in lines[1:]:
+            if _LIST_ITEM.match(ln):
+                out.append(ln)
+            else:
+                out[-1] = f"{out[-1]} {ln}"
+        paragraphs.append("\n".join(out))
+    return "\n\n".join(paragraphs)
+
+
 def show_instructions(s: Any, text: str, hint: str | None = None) -> None:
-    """Show ``text`` until the participant continues."""
+    """Show ``text`` (reflowed) until the participant continues."""
+    text = reflow(text)
     s.reader.hold_buttons()
     t0 = s.io.clock()
     while True:

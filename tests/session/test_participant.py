@@ -121,3 +121,10 @@ def test_snap_to_granularity_and_range(value, expected):
 def test_scale_start_places_the_marker():
     q = Question("s", "slider", "?", scale=Scale(0.0, 1.0, (), (), start=0.3))
     assert AnswerState(q).value == 0.3
+
+
+def test_instruction_text_is_reflowed_into_paragraphs():
+    from experiment.session.screens import reflow
+
+    text = "Welcome.\n\nMove the stick\nand watch.\nSteps:\n- tilt\n2) press\n"
+    assert reflow(text) == "Welcome.\n\nMove the stick and watch. Steps:\n- tilt\n2) press"
