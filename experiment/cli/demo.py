@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 PARTICIPANT = "demo"
+VIRTUAL_SIZE = (640, 480)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,7 +26,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
                    help="data folder (default: ./data)")
     p.add_argument("--size", metavar="WxH", default=None,
-                   help="window size (default: the protocol's)")
+                   help="window size (default: the protocol's; 640x480 in a virtual display, "
+                   "where OpenGL runs in software)")
+    p.add_argument("--renderer", choices=("auto", "face", "shape"), default="auto",
+                   help="how the agent is drawn (default: the face when installed)")
     p.add_argument("--noise", type=float, default=None, metavar="X",
                    help="decision noise of the simulated participant (default 0.5)")
     p.add_argument("--fast-forward", action="store_true",
@@ -53,21 +57,44 @@ def run(args: argparse.Namespace) -> int:
     path = protocols_dir() / "demo.yaml"
     protocol = load_protocol(path)
     session = next_session(args.data, protocol.name, PARTICIPANT)
-    opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
-                      input="simulated", data=args.data, windowed=True,
-                      size=_size(args.size) if args.size else None,
-                      fast_forward=args.fast_forward, noise=args.noise,
-                      screenshot=args.screenshot)
     t0 = time.perf_counter()
     print(f"padlab demo: {len(protocol.blocks[0].agents)} profiles, simulated participant, "
           f"session {session}", flush=True)
-    with virtual_display(protocol.display.size):
+    with virtual_display(protocol.display.size) as vd:
+        size = _size(args.size) if args.size else (VIRTUAL_SIZE if vd.started else None)
+        opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
+                          input="simulated", data=args.data, windowed=True, size=size,
+                          fast_forward=args.fast_forward, noise=args.noise,
+                          renderer=args.renderer, screenshot=args.screenshot)
         code = run_command(opts)
     folder = Path(args.data) / protocol.name / f"sub-{PARTICIPANT}" / f"ses-{session}"
-    print(f"ran in {time.perf_counter() - t0:.0f} s\n")
+    print(f"ran in {time.perf_counter() - t0:.0f} s")
     if folder.exists():
+        print(frame_rate_line(folder) + "\n")
         print(recognition_table(folder))
     return code
+
+
+def frame_rate_line(folder: Path) -> str:
+    """How fast the frames came: median rate and dropped refreshes (from the data)."""
+    import numpy as np
+
+    from experiment.datalog.csvfiles import read_rows
+
+    _, rows = read_rows(folder / "frames.csv")
+    _, trials = read_rows(folder / "trials.csv")
+    t = np.array([float(r["time"]) for r in rows])
+    k = np.array([int(r["trial"]) for r in rows])
+    gaps = np.diff(t)[np.diff(k) == 0]
+    dropped = sum(int(r["dropped_frames"]) for r in trials)
+    if not len(gaps):
+        return f"{len(rows)} frames"
+    line = (f"{len(rows)} frames at a median {1 / np.median(gaps):.0f} frames/s, "
+            f"{dropped} refreshes missed")
+    if np.median(gaps) > 0.05:
+        line += (" (the face draws slowly in software OpenGL; try --renderer shape "
+                 "or a smaller --size)")
+    return line
 
 
 class virtual_display:
@@ -76,6 +103,10 @@ class virtual_display:
     def __init__(self, size):
         self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
         self._display = None
+
+    @property
+    def started(self) -> bool:
+        return self._display is not None
 
     def __enter__(self):
         if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):

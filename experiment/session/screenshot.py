@@ -15,14 +15,16 @@ from experiment.session.observers import SessionObserver
 
 
 class Screenshot(SessionObserver):
-    """Saves frame ``at_frame`` of the trial at ``trial_position`` (0 = the first run)."""
+    """Saves the first frame ``at_seconds`` into the trial at ``trial_position`` (0 = first)."""
 
-    def __init__(self, display: Any, path: Path, trial_position: int = 0, at_frame: int = 90):
+    def __init__(self, display: Any, path: Path, trial_position: int = 0,
+                 at_seconds: float = 2.0):
         self.display = display
         self.path = Path(path)
-        self.at_frame = at_frame
+        self.at_seconds = at_seconds
         self.trial_position = trial_position
         self._trials = -1
+        self._start: float | None = None
         self._armed = False
         self.saved = False
 
@@ -56,6 +58,10 @@ class Screenshot(SessionObserver):
     # the observer side
     def trial_started(self, trial: Any, profile_name: str) -> None:
         self._trials += 1
+        self._start = None
 
     def frame(self, record: Any) -> None:
-        self._armed = self._trials == self.trial_position and record.frame == self.at_frame - 1
+        if record.frame == 0:
+            self._start = record.time
+        due = self._start is not None and record.time - self._start >= self.at_seconds
+        self._armed = self._trials == self.trial_position and due
