@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +12,7 @@ import pandas as pd
 from analysis.contract import EMOTIONS
 from analysis.dimensions import dimension_table
 from analysis.dynamics import dynamics_from_arrays
+from analysis.errors import DataError
 from analysis.exploration import (
     amplitude_correlation,
     amplitude_vs_accuracy,
@@ -73,7 +74,10 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed."""
     answers, notes = answer_table(study.trials, choice)
     if answers.empty:
-        raise ValueError(f"no answered trials for question {choice.id!r}")
+        raise DataError("trials.csv", f"expected answered trials for question {choice.id!r}, "
+                        "found none")
+    answered = set(answers["profile"])
+    choice = replace(choice, presented=tuple(p for p in choice.presented if p in answered))
     k = len(choice.options)
     counts = confusion(answers, choice)
     rec = hit_table(counts, k, alternative)
@@ -105,6 +109,7 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "counts": {p: int(counts.loc[p].sum()) for p in counts.index},
         "hu_zero": unused,
     }
+    summary["presented"] = list(choice.presented)
     return tables, summary, notes, answers
 
 
@@ -190,7 +195,7 @@ def analyse(study: Study | str | Path, question: str | None = None,
     qids = rating_questions(study.questions, study.trials)
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
-        tables["ratings"] = rating_summary(study.trials, qids, choice.presented)
+        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]))
         tables["rating_poles"] = pole_comparisons(study.trials, qids)
         summary["scales"] = {q: (study.question(q).low, study.question(q).high) for q in qids}
     example = None

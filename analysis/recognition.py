@@ -186,7 +186,8 @@ def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
 
 
 def kappa(counts: pd.DataFrame) -> dict:
-    """Cohen's kappa between presented and answered category, with its 95 % interval.
+    """Cohen's kappa between presented and answered category, with its 95 % interval
+    (asymptotic, clipped to [-1, 1]).
 
     The table is squared over the union of labels (an option never presented
     gets an empty row) as ``statsmodels.stats.inter_rater.cohens_kappa`` needs.
@@ -196,5 +197,5 @@ def kappa(counts: pd.DataFrame) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # a degenerate table gives NaN
         res = cohens_kappa(square)
-    return {"kappa": float(res.kappa), "ci_low": float(res.kappa_low),
-            "ci_high": float(res.kappa_upp), "se": float(res.std_kappa)}
+    return {"kappa": float(res.kappa), "ci_low": max(float(res.kappa_low), -1.0),
+            "ci_high": min(float(res.kappa_upp), 1.0), "se": float(res.std_kappa)}
