@@ -13,7 +13,7 @@ the data contract (docs/analysis.md). Typical use::
 from analysis.dimensions import d_prime, dimension_table
 from analysis.errors import DataError
 from analysis.fit import fit_emotion, fit_profile
-from analysis.load import Study, find_sessions, load
+from analysis.load import ANALYSIS_COLUMNS, Study, find_sessions, load
 from analysis.outputs import recognition_report, recognition_text, write_outputs
 from analysis.pipeline import Results, analyse
 from analysis.question import Choice, resolve_choice
@@ -30,9 +30,9 @@ from analysis.recognition import (
 )
 
 __all__ = [
-    "Choice", "DataError", "Question", "Results", "Study", "analyse", "answer_table",
-    "by_participant", "confusion", "d_prime", "dimension_table", "find_sessions",
-    "fit_emotion", "fit_profile", "hit_table", "hu_tests", "kappa", "load",
+    "ANALYSIS_COLUMNS", "Choice", "DataError", "Question", "Results", "Study", "analyse",
+    "answer_table", "by_participant", "confusion", "d_prime", "dimension_table",
+    "find_sessions", "fit_emotion", "fit_profile", "hit_table", "hu_tests", "kappa", "load",
     "recognition_report", "recognition_text", "resolve_choice", "row_percent",
     "unbiased_hit_rate", "write_outputs",
 ]

@@ -28,8 +28,18 @@ from analysis.contract import DIMENSIONS
 def d_prime(hits: int, n_signal: int, false_alarms: int, n_noise: int) -> float:
     """Yes/no d' with the log-linear correction (Hautus 1995).
 
-    ``H = (hits + 0.5) / (n_signal + 1)``, ``F = (false_alarms + 0.5) / (n_noise + 1)``,
-    ``d' = Phi^-1(H) - Phi^-1(F)``.
+    Parameters
+    ----------
+    hits, n_signal : int
+        "Yes" answers on signal trials, and the number of signal trials.
+    false_alarms, n_noise : int
+        "Yes" answers on noise trials, and the number of noise trials.
+
+    Returns
+    -------
+    float
+        ``Phi^-1(H) - Phi^-1(F)`` with ``H = (hits + 0.5) / (n_signal + 1)`` and
+        ``F = (false_alarms + 0.5) / (n_noise + 1)`` (finite even at 0 or 100 %).
     """
     h = (hits + 0.5) / (n_signal + 1.0)
     f = (false_alarms + 0.5) / (n_noise + 1.0)
@@ -59,9 +69,21 @@ def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
 
 def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
                     alternative: str = "two-sided") -> pd.DataFrame:
-    """One row per dimension present (both poles presented).
+    """Recognition by dimension and pole d', one row per dimension with both poles shown.
 
-    Columns: ``dimension, pole_a, pole_b, n, within, within_rate, ci_low, ci_high,
+    Parameters
+    ----------
+    answers : pandas.DataFrame
+        From :func:`analysis.answer_table`.
+    options : tuple of str
+        The answer options (k = their number; chance of a dimension is 2/k).
+    alternative : {'two-sided', 'greater'}
+        For the binomial test and the t-test of the participants' d'.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns: ``dimension, pole_a, pole_b, n, within, within_rate, ci_low, ci_high,
     chance, p_binom, hits, signal_n, false_alarms, noise_n, d_prime, n_participants,
     mean_d_prime, t, p_t``.
     """

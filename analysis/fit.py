@@ -130,9 +130,27 @@ def _rate_bound(r: np.ndarray) -> tuple[float, np.ndarray]:
 
 def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
                 emotion: str = "", degree: int = 3) -> EmotionFit:
-    """Fit one emotion from its logged N and C (1-D arrays over all frames of all trials).
+    """Fit one emotion's inc, dec and curve from its logged N and C.
 
-    ``first`` marks the first frame of each trial; ``dt`` is the frame interval (s).
+    Parameters
+    ----------
+    n, c : numpy.ndarray
+        Logged activation and displayed value, 1-D over all frames of all trials.
+    dt : numpy.ndarray
+        Frame intervals (s).
+    first : numpy.ndarray of bool
+        True on the first frame of each trial (never used as a step).
+    emotion : str
+        Name carried into the result.
+    degree : int, default 3
+        Degree of the fitted Bézier curve.
+
+    Returns
+    -------
+    EmotionFit
+
+    Notes
+    -----
     A bound counts as reached when at least three frames on it lag the fitted curve
     by more than 0.0005 (C below B(N) on a rise, above it on a fall): a steady ramp
     that the face simply follows also has a constant rate, but no lag.

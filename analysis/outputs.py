@@ -23,7 +23,19 @@ def fmt(value: float) -> str:
 
 
 def recognition_text(results: Results) -> str:
-    """The recognition table as plain text (what ``padlab analyse`` prints)."""
+    """The recognition table as plain text (what ``padlab analyse`` prints).
+
+    Parameters
+    ----------
+    results : Results
+        From :func:`analysis.analyse`.
+
+    Returns
+    -------
+    str
+        Header, one line per profile (n, hits, hit rate, Wilson CI, binomial p, Hu,
+        pc), accuracy and kappa, then the notes.
+    """
     s = results.summary
     rec = results.tables["recognition"]
     head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
@@ -114,8 +126,25 @@ def write_outputs(results: Results, out: str | Path) -> list[Path]:
 def recognition_report(path: str | Path, question: str | None = None) -> str:
     """Load the session folder(s) at ``path`` and return the recognition table as text.
 
-    Only ``session.json`` and ``trials.csv`` are read (no frames), so it is quick
-    enough to call at the end of a session.
+    Only ``session.json``, ``protocol.yaml`` and ``trials.csv`` are read (no frames),
+    so it is quick enough to call at the end of a session.
+
+    Parameters
+    ----------
+    path : str or Path
+        A session folder or a folder of them.
+    question : str, optional
+        The choice question (default: the one whose options are the profiles).
+
+    Returns
+    -------
+    str
+        As :func:`recognition_text`.
+
+    Raises
+    ------
+    DataError
+        For unusable input.
     """
     from analysis.load import load
     from analysis.pipeline import analyse

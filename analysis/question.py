@@ -60,8 +60,21 @@ def _inferred(study: Study, qid: str, how: str) -> Choice:
 
 
 def resolve_choice(study: Study, qid: str | None = None) -> Choice:
-    """Find the recognition question: ``qid``, or the choice question whose options are the
-    profiles, or (without protocol.yaml) the trials.csv column whose values are profile names.
+    """Find the recognition question and its categories.
+
+    Parameters
+    ----------
+    study : Study
+        The loaded study.
+    qid : str, optional
+        A question id; by default the choice question whose options include every
+        presented profile (or agent label), or, without protocol.yaml, the trials.csv
+        answer column whose values are all profile names.
+
+    Returns
+    -------
+    Choice
+        The question id, the truth column, presented and answer categories, and why.
 
     Raises
     ------

@@ -23,7 +23,21 @@ from analysis.question import Choice
 
 
 def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, list[str]]:
-    """``participant, session, trial, profile, answer, correct`` for the answered trials."""
+    """The answered trials of the recognition question, one row each.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        ``Study.trials``.
+    choice : Choice
+        From :func:`analysis.resolve_choice`.
+
+    Returns
+    -------
+    (pandas.DataFrame, list of str)
+        ``participant, session, trial, profile, answer, correct`` and notes (trials
+        left out for lack of an answer, answers outside the options).
+    """
     notes = []
     df = pd.DataFrame({
         "participant": trials["participant"].astype("str"),
@@ -46,7 +60,21 @@ def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, li
 
 
 def confusion(answers: pd.DataFrame, choice: Choice) -> pd.DataFrame:
-    """Counts: one row per presented profile, one column per answer option (in option order)."""
+    """The confusion matrix of counts.
+
+    Parameters
+    ----------
+    answers : pandas.DataFrame
+        From :func:`answer_table` (needs ``profile`` and ``answer``).
+    choice : Choice
+        Gives the rows (presented profiles) and columns (answer options, in protocol
+        order; answers outside them are appended).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Counts, index ``profile``, one column per answer; unused options are 0 columns.
+    """
     rows = list(choice.presented)
     cols = list(choice.options) + sorted(set(answers["answer"]) - set(choice.options))
     counts = pd.crosstab(answers["profile"], answers["answer"])
@@ -56,7 +84,18 @@ def confusion(answers: pd.DataFrame, choice: Choice) -> pd.DataFrame:
 
 
 def row_percent(counts: pd.DataFrame) -> pd.DataFrame:
-    """Each row of a confusion matrix as percentages of its total (NaN for an empty row)."""
+    """Each row of a confusion matrix as percentages of its total.
+
+    Parameters
+    ----------
+    counts : pandas.DataFrame
+        Confusion counts.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Same shape; NaN for a row with no presentations.
+    """
     totals = counts.sum(axis=1).replace(0, np.nan)
     return counts.div(totals, axis=0) * 100.0
 
@@ -94,10 +133,22 @@ def unbiased_hit_rate(counts: pd.DataFrame) -> pd.DataFrame:
 
 
 def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> pd.DataFrame:
-    """Per profile: ``n, hits, hit_rate, ci_low, ci_high, p_binom, hu, pc``.
+    """Hit rates with Wilson intervals, binomial tests and Hu, one row per presented profile.
 
-    The interval is Wilson's 95 % score interval; ``p_binom`` is the exact binomial
-    test of the hits against chance ``1/k`` (``alternative`` as in scipy.stats.binomtest).
+    Parameters
+    ----------
+    counts : pandas.DataFrame
+        Confusion counts (rows presented, columns answered).
+    k : int
+        Number of answer options; chance is ``1/k``.
+    alternative : {'two-sided', 'greater'}
+        As in ``scipy.stats.binomtest``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``profile, n, hits, hit_rate, ci_low, ci_high, p_binom, hu, pc`` (Wilson 95 %
+        score interval; exact binomial test against 1/k).
     """
     hu = unbiased_hit_rate(counts)
     rows = []
@@ -129,9 +180,24 @@ def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
 
 def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
                    ) -> pd.DataFrame:
-    """Per participant and profile: ``participant, profile, n, hits, hit_rate, hu, pc,
-    p_binom`` (Hu and pc from the participant's own confusion matrix, as in
-    :func:`unbiased_hit_rate`; rows only where the participant saw the profile)."""
+    """Hit rates, Hu and binomial tests per participant and profile.
+
+    Parameters
+    ----------
+    answers : pandas.DataFrame
+        From :func:`answer_table`.
+    choice : Choice
+        The question analysed; chance is ``1 / len(choice.options)``.
+    alternative : {'two-sided', 'greater'}
+        For the binomial tests.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``participant, profile, n, hits, hit_rate, hu, pc, p_binom``; Hu and pc from
+        each participant's own confusion matrix (as :func:`unbiased_hit_rate`), rows
+        only where the participant saw the profile.
+    """
     cols = list(confusion(answers.iloc[:0], choice).columns.union(
         pd.Index(sorted(set(answers["answer"]))), sort=False))
     people, counts = _participant_counts(answers, choice, cols)
@@ -167,8 +233,20 @@ def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
              alternative: str = "two-sided") -> pd.DataFrame:
     """Paired t-test across participants of ``asin(sqrt(Hu))`` against ``asin(sqrt(pc))``.
 
-    Returns ``profile, mean_asin_hu, mean_asin_pc, t, df, p`` (radians; NaN
-    statistics when fewer than two participants saw the profile).
+    Parameters
+    ----------
+    per_participant : pandas.DataFrame
+        From :func:`by_participant` (needs ``profile, hu, pc``).
+    presented : tuple of str
+        Profiles to test, in output order.
+    alternative : {'two-sided', 'greater'}
+        As in ``scipy.stats.ttest_rel`` (``greater``: Hu above chance).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``profile, mean_asin_hu, mean_asin_pc, t, df, p`` (radians; t and p NaN when
+        fewer than two participants saw the profile or the differences are constant).
     """
     rows = []
     for prof in presented:
@@ -186,9 +264,20 @@ def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
 
 
 def kappa(counts: pd.DataFrame) -> dict:
-    """Cohen's kappa between presented and answered category, with its 95 % interval
-    (asymptotic, clipped to [-1, 1]).
+    """Cohen's kappa between presented and answered category, with its 95 % interval.
 
+    Parameters
+    ----------
+    counts : pandas.DataFrame
+        Confusion counts.
+
+    Returns
+    -------
+    dict
+        ``kappa, ci_low, ci_high, se``; the interval is asymptotic, clipped to [-1, 1].
+
+    Notes
+    -----
     The table is squared over the union of labels (an option never presented
     gets an empty row) as ``statsmodels.stats.inter_rater.cohens_kappa`` needs.
     """
