@@ -4,9 +4,12 @@ File layout: a 16-byte header (``b"PADJRNL1"``, then the number of float64
 fields per record as little-endian uint32, then 4 reserved bytes) followed by
 records of :data:`N_FIELDS` little-endian float64 values in
 :data:`~experiment.datalog.records.FRAME_COLUMNS` order (integers are stored
-exactly as floats). Each record is written by one ``os.write`` call, so when
-the process dies the kernel still holds every record written so far; a torn
-record at the end (power loss) is ignored on reading.
+exactly as floats). Records are gathered in a small preallocated buffer and
+written with one ``os.write`` as soon as :data:`BATCH` records or
+:data:`MAX_DELAY` seconds of frames are waiting (whichever comes first), so
+when the process dies the kernel holds every frame but at most the last
+``MAX_DELAY`` seconds; a torn record at the end (power loss) is ignored on
+reading.
 
 The journal is append-only, also across ``--resume``: a trial that was
 restarted appears twice, and :func:`last_attempts` keeps its last attempt.
@@ -27,6 +30,10 @@ N_FIELDS = len(FRAME_COLUMNS)
 RECORD_BYTES = 8 * N_FIELDS
 HEADER = MAGIC + struct.pack("<II", N_FIELDS, 0)
 _SCALARS = 12  # trial .. dominance
+#: At most this many records wait in memory before they are written ...
+BATCH = 8
+#: ... and at most this many seconds of frames (session clock).
+MAX_DELAY = 0.1
 _N, _T, _C = 12, 20, 28
 
 
@@ -35,7 +42,7 @@ class JournalError(Exception):
 
 
 class FrameJournal:
-    """Appends one record per frame; ``offset`` is the file size in bytes."""
+    """Appends one record per frame; ``offset`` is the journal's size in bytes once flushed."""
 
     def __init__(self, path: Path):
         self.path = Path(path)
@@ -51,32 +58,48 @@ class FrameJournal:
                 size -= torn
                 os.truncate(self.path, size)
         self.offset = size
-        self._buf = np.zeros(N_FIELDS, dtype="<f8")
+        self._pending = np.zeros((BATCH, N_FIELDS), dtype="<f8")
+        self._n = 0
+        self._first = 0.0
 
     def append(self, r: FrameRecord) -> None:
-        """Write one frame (one ``os.write`` of :data:`RECORD_BYTES` bytes)."""
+        """Add one frame; written when the batch is full or ``MAX_DELAY`` has passed."""
+        row = self._pending[self._n]
         if r.packed is not None:
-            os.write(self._fd, r.packed)
-            self.offset += RECORD_BYTES
-            return
-        buf = self._buf
-        buf[:_SCALARS] = (r.trial, r.frame, r.time, r.dt, r.input_time, r.x, r.y, r.z,
-                          r.buttons, r.pleasure, r.arousal, r.dominance)
-        buf[_N:_T] = r.n
-        buf[_T:_C] = r.target
-        buf[_C:] = r.c
-        os.write(self._fd, buf)
+            row[:] = r.packed
+        else:
+            row[:_SCALARS] = (r.trial, r.frame, r.time, r.dt, r.input_time, r.x, r.y, r.z,
+                              r.buttons, r.pleasure, r.arousal, r.dominance)
+            row[_N:_T] = r.n
+            row[_T:_C] = r.target
+            row[_C:] = r.c
+        if self._n == 0:
+            self._first = r.time
+        self._n += 1
         self.offset += RECORD_BYTES
+        if self._n == BATCH or r.time - self._first >= MAX_DELAY:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the waiting records (one ``os.write``)."""
+        if self._n:
+            data = memoryview(self._pending[: self._n]).cast("B")
+            while data:
+                data = data[os.write(self._fd, data):]
+            self._n = 0
 
     def read_from(self, offset: int) -> np.ndarray:
-        """The records written since byte ``offset`` as an (n, N_FIELDS) array."""
+        """The records appended since byte ``offset`` as an (n, N_FIELDS) array."""
+        self.flush()
         return _records(self.path, offset)
 
     def sync(self) -> None:
+        self.flush()
         os.fsync(self._fd)
 
     def close(self) -> None:
         if self._fd >= 0:
+            self.flush()
             os.fsync(self._fd)
             os.close(self._fd)
             self._fd = -1

@@ -40,6 +40,7 @@ def test_file_size_is_header_plus_fixed_records(tmp_path):
     j = FrameJournal(tmp_path / "j")
     for k in range(3):
         j.append(record(1, k, k / 60))
+    j.flush()
     assert (tmp_path / "j").stat().st_size == len(HEADER) + 3 * RECORD_BYTES == j.offset
     j.close()
 
@@ -104,3 +105,19 @@ def test_packed_records_are_written_as_they_are(tmp_path):
     j.close()
     a, b = read_journal(tmp_path / "j")
     assert a.tolist() == b.tolist() == [float(v) for v in r.as_row()]
+
+
+def test_records_wait_at_most_a_batch_or_max_delay(tmp_path):
+    from experiment.datalog.journal import BATCH, MAX_DELAY
+
+    path = tmp_path / "j"
+    j = FrameJournal(path)
+    for k in range(BATCH - 1):  # 200 Hz: less than MAX_DELAY apart in all
+        j.append(record(1, k, k / 200))
+    assert len(read_journal(path)) == 0  # still waiting
+    j.append(record(1, BATCH - 1, (BATCH - 1) / 200))
+    assert len(read_journal(path)) == BATCH  # the batch is full: written
+    j.append(record(1, BATCH, 1.0))
+    j.append(record(1, BATCH + 1, 1.0 + MAX_DELAY))  # slow frames: written by age
+    assert len(read_journal(path)) == BATCH + 2
+    j.close()
