@@ -93,6 +93,9 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "hu_tests": hu_tests(per, choice.presented, alternative),
         "dimensions": dimension_table(answers, choice.options, alternative),
     }
+    if tables["dimensions"].empty:
+        notes.append("no dimension has both poles presented (low/high_expressivity, "
+                     "slow/fast, negative/positive): dimension analysis not applicable")
     unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
     if unused:
         notes.append(f"Hu is 0 for {', '.join(unused)}: that answer was never given")

@@ -214,3 +214,12 @@ def test_aborted_session_contributes_finished_trials(tmp_path):
     assert res.summary["flagged_sessions"] == [{"participant": "02", "session": "1",
                                                 "status": "aborted"}]
     assert "no frame data" in " ".join(res.notes)
+
+
+def test_progress_bar_on_request(tmp_path, capsys):
+    _session(tmp_path / "a", _row(1, "slow", "slow"))
+    _session(tmp_path / "b", _row(1, "slow", "fast"), participant="02")
+    analysis.load(tmp_path, progress=True)
+    assert "loading sessions: 100%" in capsys.readouterr().err
+    analysis.load(tmp_path)  # stderr is not a terminal here: no bar by default
+    assert capsys.readouterr().err == ""

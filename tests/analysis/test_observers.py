@@ -45,3 +45,14 @@ def test_biased_observer_hu_exposes_what_hit_rates_hide(biased_study):
     assert rec.loc["fast", "hu"] < 0.2 * rec.loc["fast", "hit_rate"]
     hu_fast = res.tables["hu_tests"].set_index("profile").loc["fast"]
     assert hu_fast["p"] > 0.001
+
+
+def test_profiles_outside_the_paper_skip_the_dimension_analysis(tmp_path):
+    from analysis.synthetic import Observer, StudySpec, write_study
+
+    write_study(tmp_path, StudySpec(participants=2, repeats=2, profiles=("calm", "tense"),
+                                    frames=False, observer=Observer(accuracy=1.0)))
+    res = analysis.analyse(tmp_path, fit=False)
+    assert res.tables["recognition"]["profile"].tolist() == ["calm", "tense"]
+    assert res.tables["dimensions"].empty
+    assert any("dimension analysis not applicable" in n for n in res.notes)
