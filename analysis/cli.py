@@ -24,7 +24,12 @@ def run(path: str, out: str, question: str | None = None, alternative: str = "tw
     except DataError as exc:
         print(f"padlab analyse: {exc}", file=sys.stderr)
         return 2
-    written = write_outputs(results, out)
+    try:
+        written = write_outputs(results, out)
+    except OSError as exc:
+        print(f"padlab analyse: {exc.filename or out}: cannot write the outputs "
+              f"({exc.strerror or exc})", file=sys.stderr)
+        return 2
     print(recognition_text(results))
     print(f"\nwrote {len(written)} files to {Path(out)} (open {Path(out) / 'report.html'})")
     return 0

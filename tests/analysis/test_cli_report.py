@@ -107,3 +107,11 @@ def test_recognition_report_for_one_session(frames_study):
     # One participant: 12 trials, the mixed model is skipped and says why.
     assert text.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
     assert "mixed model skipped: 1 participant(s), at least 5 needed" in text
+
+
+def test_unwritable_output_exits_2(frames_study, tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    assert main(["analyse", str(frames_study), "--out", str(blocker), "--no-fit"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write the outputs" in err and "Traceback" not in err
