@@ -137,7 +137,7 @@ def baselines(n: int = 20000) -> dict[str, np.ndarray]:
     return {"os.write(288 B)": times, "empty call": empty}
 
 
-def build(seconds: float, size, data: Path):
+def build(seconds: float, size, data: Path, renderer: str):
     from experiment.paths import protocols_dir
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.schema import Block, CentreGate
@@ -150,7 +150,7 @@ def build(seconds: float, size, data: Path):
                     trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)))
     plan = make_plan(proto, "bench", 1)
     opts = RunOptions(protocol=Path("demo.yaml"), participant="bench", input="simulated",
-                      data=data, windowed=True, size=size)
+                      data=data, windowed=True, size=size, renderer=renderer)
     root = data / "bench"
     return wiring.build(opts, Prepared(proto, plan, root)), proto
 
@@ -172,12 +172,12 @@ class Gate:
         return lambda *a: None
 
 
-def run(seconds: float, size) -> dict[str, np.ndarray]:
+def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
     sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "CPU per frame")}
     with tempfile.TemporaryDirectory() as tmp:
-        built, _ = build(seconds, size, Path(tmp))
+        built, _ = build(seconds, size, Path(tmp), renderer)
         spec, io = built.spec, built.io
         log = spec.observers[0]
         timer = FrameTimer(io.display, sinks["CPU per frame"])
@@ -231,13 +231,16 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--size", default="800x600")
+    ap.add_argument("--renderer", choices=("auto", "face", "shape"), default="shape",
+                    help="the agent drawing (default: the stand-in disc; the face in "
+                    "software OpenGL costs far more than a frame)")
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     from experiment.cli.demo import virtual_display
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
-        results = run(args.seconds, size)
+        results = run(args.seconds, size, args.renderer)
     base = baselines()
     kind, n_frames, span, refresh = results.pop("_meta")
     print(f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
