@@ -223,3 +223,16 @@ def test_progress_bar_on_request(tmp_path, capsys):
     assert "loading sessions: 100%" in capsys.readouterr().err
     analysis.load(tmp_path)  # stderr is not a terminal here: no bar by default
     assert capsys.readouterr().err == ""
+
+
+def test_frames_of_unfinished_trials_are_left_out(tmp_path):
+    # A crash after trial 2 started: frames.csv has trials 1 and 2, trials.csv only 1.
+    folder = _session(tmp_path / "s", _row(1, "slow", "slow"), status="crashed")
+
+    def line(trial: int, frame: int) -> str:
+        return ",".join([str(trial), str(frame), "0.1", "0.0167", "0.09", "0", "0", "0", "0"]
+                        + ["0.5"] * (len(FRAME_COLUMNS) - 9))
+    (folder / "frames.csv").write_text(",".join(FRAME_COLUMNS) + "\n" + "\n".join(
+        line(t, f) for t in (1, 2) for f in range(3)) + "\n")
+    study = analysis.load(tmp_path)
+    assert study.frames["trial"].tolist() == [1, 1, 1]
