@@ -131,6 +131,7 @@ def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
         _check_questions(trials_path, header, questions)
     kinds, questions = _answer_kinds(header, rows, questions)
     trials = typed_trials(trials_path, header, rows, kinds)
+    finished = set(trials["trial"].tolist())
     if not practice:
         trials = trials[~trials["practice"]].reset_index(drop=True)
     table = None
@@ -138,7 +139,12 @@ def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
     if frames and frames_path.exists():
         table = read_frames(frames_path, notes, columns)
         wanted = set(trials["trial"].tolist())
-        if not set(pc.unique(table["trial"]).to_pylist()) <= wanted:
+        logged = set(pc.unique(table["trial"]).to_pylist())
+        if logged - finished:
+            notes.append(f"{frames_path}: frames of trial(s) "
+                         f"{', '.join(map(str, sorted(logged - finished)))} left out: not in "
+                         "trials.csv (unfinished)")
+        if not logged <= wanted:
             keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
             table = table.filter(keep)
     return meta, trials, table, questions, proto_path.exists()

@@ -236,3 +236,4 @@ def test_frames_of_unfinished_trials_are_left_out(tmp_path):
         line(t, f) for t in (1, 2) for f in range(3)) + "\n")
     study = analysis.load(tmp_path)
     assert study.frames["trial"].tolist() == [1, 1, 1]
+    assert any("frames of trial(s) 2 left out: not in trials.csv" in n for n in study.notes)
