@@ -8,6 +8,7 @@ the frame loop is timed with perf_counter around the collaborator call:
 - model step: ``model.step_into()``
 - log write: the data log's ``frame()`` (journal record with os.write)
 - draw: ``renderer.draw(c)`` (uniform upload + draw submission)
+- keys poll and hint text: ``keys.poll()`` and the hint line under the agent
 - CPU per frame: from the return of one flip to the call of the next (all of
   the above plus the hint text and the loop itself; the GPU/vsync wait and the
   software pacing sleep are inside flip and excluded)
@@ -175,7 +176,8 @@ class Gate:
 def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
-    sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "CPU per frame")}
+    sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "keys poll",
+                             "hint text", "CPU per frame")}
     with tempfile.TemporaryDirectory() as tmp:
         built, _ = build(seconds, size, Path(tmp), renderer)
         spec, io = built.spec, built.io
@@ -198,7 +200,9 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
         observers = (Clocked(log, "frame", sinks["log write"]), *spec.observers[1:], Gate(timer))
         spec = replace(spec, models=models, observers=observers)
         io = replace(io, display=timer, renderers=renderer,
-                     source=Clocked(io.source, "latest", sinks["input read"]))
+                     source=Clocked(io.source, "latest", sinks["input read"]),
+                     keys=Clocked(io.keys, "poll", sinks["keys poll"]),
+                     screen=Clocked(io.screen, "exploration", sinks["hint text"]))
         kind = type(built.io.renderers(proto_face(spec))).__name__
         try:
             assert run_session(spec, io) == "complete"

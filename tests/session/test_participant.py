@@ -128,3 +128,12 @@ def test_instruction_text_is_reflowed_into_paragraphs():
 
     text = "Welcome.\n\nMove the stick\nand watch.\nSteps:\n- tilt\n2) press\n"
     assert reflow(text) == "Welcome.\n\nMove the stick and watch. Steps:\n- tilt\n2) press"
+
+
+@pytest.mark.parametrize("symbol, name", [("ESCAPE", "escape"), ("_1", "1"), ("ENTER", "return"),
+                                          ("RETURN", "return"), ("NUM_ENTER", "num_enter"),
+                                          ("P", "p"), ("UP", "up")])
+def test_key_names_follow_psychopy(symbol, name):
+    from experiment.session.keys import key_name
+
+    assert key_name(symbol) == name

@@ -193,3 +193,64 @@ def test_sigkill_mid_trial_then_recover_then_resume(virtual_display, tmp_path, c
     assert len(frames) == trials["n_frames"].sum()
     assert not frames.duplicated(["trial", "frame"]).any()
     assert json.loads((root / "session.json").read_text())["status"] == "complete"
+
+
+class KeyPresser:
+    """An observer that presses keys through the window's pyglet events at chosen frames."""
+
+    def __init__(self, at: dict[tuple[int, int], str]):
+        self.at, self.win = at, None
+
+    def frame(self, record):
+        name = self.at.get((record.trial, record.frame))
+        if name:
+            from pyglet.window import key
+
+            self.win.winHandle.dispatch_event("on_key_press", getattr(key, name), 0)
+
+    def __getattr__(self, name):
+        return lambda *a: None
+
+
+def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_path, capsys,
+                                                          monkeypatch):
+    from experiment.session.build import RunOptions, run_command
+
+    presser = KeyPresser({(2, 10): "ESCAPE"})
+
+    class Confirm:  # presses Y once the confirm screen is up (events: escape)
+        def event(self, time, trial, kind, detail):
+            if kind == "escape":
+                from pyglet.window import key
+
+                presser.win.winHandle.dispatch_event("on_key_press", key.Y, 0)
+
+        def __getattr__(self, name):
+            return lambda *a: None
+
+    opts = RunOptions(protocol=TINY, participant="1", data=tmp_path, fast_forward=True,
+                      renderer="shape", extra_observers=(presser, Confirm()))
+    import experiment.session.wiring as wiring
+
+    real_build = wiring.build
+
+    def build(o, prep):
+        built = real_build(o, prep)
+        presser.win = built.win
+        return built
+
+    monkeypatch.setattr(wiring, "build", build)
+    assert run_command(opts) == 1
+    root = session_root(tmp_path)
+    info = json.loads((root / "session.json").read_text())
+    assert info["status"] == "aborted"
+    trials = pd.read_csv(root / "trials.csv")
+    assert trials["end_reason"].tolist() == ["time", "aborted"]
+    frames = pd.read_csv(root / "frames.csv")
+    # pyglet queues the event until the window dispatches its events (at the flip of frame
+    # 11), so the poll before frame 12 sees it: frames 0..11 were shown
+    assert (frames["trial"] == 2).sum() == trials["n_frames"][1] == 12
+    events = pd.read_csv(root / "events.csv")
+    keys = events[events["kind"] == "key"]["detail"].tolist()
+    assert keys == ["escape", "y"]
+    assert "session aborted" in capsys.readouterr().out
