@@ -21,6 +21,8 @@ KINDS: tuple[tuple[str, str], ...] = (
     ("profile", "experiment.profiles"),
     ("calibration", "experiment.devices.calibration"),
     ("corners", "experiment.pad"),
+    ("expression", "experiment.face.expressions"),
+    ("face", "experiment.face.params"),
 )
 
 

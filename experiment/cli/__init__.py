@@ -30,6 +30,7 @@ COMMANDS: tuple[str, ...] = (
     "demo",
     "recover",
     "replay",
+    "render",
     "analyse",
 )
 

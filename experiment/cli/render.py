@@ -1,0 +1,109 @@
+"""``padlab render``: headless images of a face (one expression, or the contact sheet)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+from experiment.errors import UsageError, suggest
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "render",
+        help="render the agent's face headless to a PNG (one expression or a contact sheet)",
+        description="Render a face without a window. Without --emotion: the neutral face. "
+        "With --sheet: neutral, the eight emotions at C = 1 and four blends, labelled.",
+    )
+    p.add_argument(
+        "--face",
+        default="default",
+        metavar="FILE",
+        help="face parameter file or name in stimuli/faces (default: default)",
+    )
+    p.add_argument(
+        "--emotion",
+        action="append",
+        default=[],
+        metavar="NAME=C",
+        help="activation of one emotion in [0, 1], e.g. joy=1 (repeatable)",
+    )
+    p.add_argument("--size", type=int, default=512, help="image size in pixels (default 512)")
+    p.add_argument("--view", choices=("front", "three-quarter"), default="front")
+    p.add_argument("--pose", metavar="PITCH,YAW,ROLL", help="head pose in degrees")
+    p.add_argument("--sheet", action="store_true", help="render the labelled contact sheet")
+    p.add_argument("--tile", type=int, default=384, help="tile size of the sheet (default 384)")
+    p.add_argument("--out", required=True, metavar="FILE.png", help="output PNG")
+    p.set_defaults(handler=run)
+
+
+def parse_emotions(items: list[str]):
+    import numpy as np
+
+    from experiment.pad import EMOTIONS
+
+    c = np.zeros(len(EMOTIONS))
+    for item in items:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise UsageError(f"--emotion expects NAME=C (e.g. joy=1), found '{item}'")
+        if name not in EMOTIONS:
+            raise UsageError(
+                f"--emotion: unknown emotion '{name}'{suggest(name, EMOTIONS)}; "
+                f"expected one of {', '.join(EMOTIONS)}"
+            )
+        try:
+            v = float(value)
+        except ValueError:
+            raise UsageError(
+                f"--emotion {name}: expected a number in [0, 1], found '{value}'"
+            ) from None
+        if not (math.isfinite(v) and 0.0 <= v <= 1.0):
+            raise UsageError(f"--emotion {name}: expected a number in [0, 1], found {value}")
+        c[EMOTIONS.index(name)] = v
+    return c
+
+
+def parse_pose(text: str | None):
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        angles = [math.radians(float(x)) for x in parts]
+    except ValueError:
+        angles = []
+    if len(angles) != 3 or not all(math.isfinite(a) for a in angles):
+        raise UsageError(f"--pose expects three angles in degrees PITCH,YAW,ROLL, found '{text}'")
+    return tuple(angles)
+
+
+def run(args: argparse.Namespace) -> int:
+    out = Path(args.out)
+    if out.suffix.lower() != ".png":
+        raise UsageError(f"--out must be a .png file, found '{out}'")
+    if not 16 <= args.size <= 4096 or not 64 <= args.tile <= 2048:
+        raise UsageError("--size must be in [16, 4096] and --tile in [64, 2048]")
+    if args.sheet and (args.emotion or args.pose):
+        raise UsageError("--sheet renders its own expressions; drop --emotion/--pose")
+    c = parse_emotions(args.emotion)
+    pose = parse_pose(args.pose)
+
+    from PIL import Image
+
+    from experiment.face import load_face
+
+    face = load_face(args.face)
+    if args.sheet:
+        from experiment.face.sheet import contact_sheet
+
+        img = contact_sheet(face, tile=args.tile, view=args.view)
+    else:
+        from experiment.face.headless import render_image
+
+        img = render_image(face, c, size=args.size, view=args.view, pose=pose)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(img).save(out)
+    print(f"{out}: {img.shape[1]}x{img.shape[0]}")
+    return 0

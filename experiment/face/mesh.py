@@ -1,0 +1,278 @@
+"""The face mesh: the head surface plus eyes, lids, teeth and tongue, cached on disk.
+
+Generation is deterministic: the same geometry parameters give the same arrays
+(bit for bit) on the same platform. The result is cached in ``cache/`` under
+the project root (git-ignored), keyed by a hash of the geometry block and
+:data:`GENERATOR_VERSION`; bump the version whenever the generator changes.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from experiment.face import surface as SF
+from experiment.face.head import HeadField, Landmarks, landmarks, lip_contours
+from experiment.face.params import FaceParams, Geometry
+from experiment.face.parts import LidShape, Part, dental_arch, ellipsoid_mesh, eyeball, eyelid
+from experiment.paths import project_root
+
+GENERATOR_VERSION = "face-mesh-1"
+
+
+def generator_fingerprint() -> str:
+    """The version plus a hash of the generator's source.
+
+    A code change then never reuses a stale cache file.
+    """
+    import hashlib
+
+    here = Path(__file__).resolve().parent
+    h = hashlib.sha256(GENERATOR_VERSION.encode())
+    for name in ("sdf.py", "head.py", "parts.py", "surface.py", "mesh.py"):
+        h.update((here / name).read_bytes())
+    return h.hexdigest()[:12]
+
+
+#: Material ids (the ``material`` attribute).
+SKIN, EYE, LID, TEETH, TONGUE = 0, 1, 2, 3, 4
+
+#: Parts in vertex order: (name, material).
+PARTS: tuple[tuple[str, int], ...] = (
+    ("head", SKIN),
+    ("eye_l", EYE),
+    ("eye_r", EYE),
+    ("lid_upper_l", LID),
+    ("lid_lower_l", LID),
+    ("lid_upper_r", LID),
+    ("lid_lower_r", LID),
+    ("teeth_upper", TEETH),
+    ("teeth_lower", TEETH),
+    ("tongue", TONGUE),
+)
+
+
+@dataclass(frozen=True)
+class FaceMesh:
+    """Neutral-face arrays. ``masks`` = (hair, lip, interior, ambient occlusion)."""
+
+    positions: np.ndarray  # (n, 3) float32, cm
+    normals: np.ndarray  # (n, 3) float32, unit
+    material: np.ndarray  # (n,) uint8
+    masks: np.ndarray  # (n, 4) float32 in [0, 1]
+    aux: np.ndarray  # (n, 3) float32, per-part data for the shaders
+    faces: np.ndarray  # (m, 3) uint32
+    part_ranges: dict[str, tuple[int, int]]  # name -> (first vertex, count)
+    lid_shape: LidShape
+    landmarks: Landmarks
+    key: str
+
+    def part(self, name: str) -> slice:
+        start, count = self.part_ranges[name]
+        return slice(start, start + count)
+
+
+def cache_dir() -> Path:
+    """``$PADLAB_CACHE`` if set, else ``<project>/cache`` (git-ignored)."""
+    env = os.environ.get("PADLAB_CACHE")
+    return Path(env) if env else project_root() / "cache"
+
+
+def _bounds(g: Geometry) -> tuple[np.ndarray, np.ndarray]:
+    lo = np.array([-8.6 * g.width - 0.8, -20.2, -11.8 * g.depth - 1.0])
+    hi = np.array([8.6 * g.width + 0.8, 11.8 * g.height + 1.6, 13.2 * g.depth + 1.4])
+    return lo, hi
+
+
+def ambient_occlusion(
+    field, p: np.ndarray, n: np.ndarray, step: float = 0.32, count: int = 5, strength: float = 1.1
+) -> np.ndarray:
+    """Distance-field ambient occlusion (1 = open, 0 = fully occluded)."""
+    occ = np.zeros(len(p))
+    for i in range(1, count + 1):
+        h = step * i
+        d = field((p + h * n).astype(np.float32)).astype(np.float64)
+        occ += np.maximum(h - d, 0.0) / (2.0 ** (i - 1))
+    return np.clip(1.0 - strength * occ / step / 2.0, 0.0, 1.0)
+
+
+def _head_surface(field: HeadField, spacing: float):
+    lo, hi = _bounds(field.g)
+    values, origin = SF.sample_grid(field, lo, hi, spacing, align_y=field.lm.mouth_y)
+    v, f = SF.mesh_grid(values, origin, spacing)
+    v, f = SF.largest_component(v, f)
+    v = SF.taubin(v, f, iterations=4)
+    v = SF.project_to_surface(field, v, steps=1)
+    n = SF.gradient(field, v)
+    return v, f, n
+
+
+def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
+    from experiment.face.sdf import smoothstep
+
+    parts = field.parts(v.astype(np.float32))
+    hair = np.zeros(len(v))
+    if parts["hair"] is not None:
+        hair = smoothstep(-0.06, 0.1, parts["skin"] - parts["hair"])
+    up, lo = lip_contours(v[:, 0], field.lm, field.g)
+    y = v[:, 1]
+    front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])
+    lip = smoothstep(0.03, -0.03, y - up) * smoothstep(-0.03, 0.03, y - lo) * front * (1.0 - hair)
+    interior = smoothstep(-0.05, -0.45, parts["before_mouth"])
+    ao = ambient_occlusion(field, v, n)
+    return np.stack([hair, lip, interior, ao], -1)
+
+
+def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
+    """Build the mesh from scratch (seconds at 1.5 mm); see :func:`load_mesh` for the cache."""
+    g = params.geometry
+    spacing = (spacing_mm or g.spacing_mm) / 10.0
+    lm = landmarks(g)
+    field = HeadField(g, lm)
+    hv, hf, hn = _head_surface(field, spacing)
+    masks_head = _head_masks(field, hv, hn)
+
+    shape = LidShape()
+    coarse = spacing > 0.25
+    eye_res = dict(rings=24, segments=32) if coarse else {}
+    lid_res = dict(cols=28, rows_surface=8) if coarse else {}
+    parts: list[tuple[str, Part]] = [
+        ("eye_l", eyeball(lm.eye_left, lm.eye_radius, **eye_res)),
+        ("eye_r", eyeball(lm.eye_right, lm.eye_radius, **eye_res)),
+    ]
+    for side, centre, lat in (("l", lm.eye_left, 1.0), ("r", lm.eye_right, -1.0)):
+        for upper in (True, False):
+            name = f"lid_{'upper' if upper else 'lower'}_{side}"
+            parts.append(
+                (
+                    name,
+                    eyelid(
+                        centre,
+                        lm.lid_inner,
+                        lm.lid_outer,
+                        shape,
+                        upper=upper,
+                        lateral_sign=lat,
+                        **lid_res,
+                    ),
+                )
+            )
+    # the right eye mirrors the left: azimuth is measured towards each ear
+    front = lm.lip_front_z - 1.12
+    my = lm.mouth_y
+    hw = 1.95 * g.mouth_width
+    parts.append(
+        (
+            "teeth_upper",
+            dental_arch(front, my + 0.95, my - 0.06, half_width=hw, depth=1.7, upper=True),
+        )
+    )
+    parts.append(
+        (
+            "teeth_lower",
+            dental_arch(
+                front - 0.14, my - 0.1, my - 1.0, half_width=hw - 0.12, depth=1.6, upper=False
+            ),
+        )
+    )
+    parts.append(
+        (
+            "tongue",
+            ellipsoid_mesh((0.0, my - 0.78, front - 1.55), (1.55 * g.mouth_width, 0.42, 1.45)),
+        )
+    )
+
+    positions = [hv]
+    normals = [hn]
+    material = [np.full(len(hv), SKIN, np.uint8)]
+    masks = [masks_head]
+    aux = [np.zeros_like(hv)]
+    faces = [hf]
+    ranges = {"head": (0, len(hv))}
+    offset = len(hv)
+    mat_of = dict(PARTS)
+    for name, part in parts:
+        pn = SF.vertex_normals(part.verts, part.faces)
+        if name.startswith("eye_"):
+            pn = part.aux.copy()
+        positions.append(part.verts)
+        normals.append(pn)
+        material.append(np.full(len(part.verts), mat_of[name], np.uint8))
+        ao = ambient_occlusion(field, part.verts, pn, step=0.2, strength=0.8)
+        m = np.zeros((len(part.verts), 4))
+        m[:, 3] = ao
+        masks.append(m)
+        aux.append(part.aux)
+        faces.append(part.faces + offset)
+        ranges[name] = (offset, len(part.verts))
+        offset += len(part.verts)
+    return FaceMesh(
+        positions=np.concatenate(positions).astype(np.float32),
+        normals=np.concatenate(normals).astype(np.float32),
+        material=np.concatenate(material),
+        masks=np.concatenate(masks).astype(np.float32),
+        aux=np.concatenate(aux).astype(np.float32),
+        faces=np.concatenate(faces).astype(np.uint32),
+        part_ranges=ranges,
+        lid_shape=shape,
+        landmarks=lm,
+        key=mesh_key(params, spacing_mm),
+    )
+
+
+def mesh_key(params: FaceParams, spacing_mm: float | None) -> str:
+    """Cache key: geometry parameters, generator fingerprint and any resolution override."""
+    key = params.geometry_key(generator_fingerprint())
+    return key + (f"-{spacing_mm:g}mm" if spacing_mm else "")
+
+
+_ARRAYS = ("positions", "normals", "material", "masks", "aux", "faces")
+
+
+def load_mesh(
+    params: FaceParams, spacing_mm: float | None = None, *, cache: bool = True
+) -> FaceMesh:
+    """The mesh for ``params``, from the cache when it is there (else generated and stored)."""
+    key = mesh_key(params, spacing_mm)
+    path = cache_dir() / f"face-{key}.npz"
+    if cache and path.exists():
+        try:
+            with np.load(path) as z:
+                arrays = {k: z[k] for k in _ARRAYS}
+                names = [str(s) for s in z["part_names"]]
+                pairs = zip(names, z["part_ranges"], strict=True)
+                ranges = {n: (int(a), int(b)) for n, (a, b) in pairs}
+            g = params.geometry
+            return FaceMesh(
+                **arrays, part_ranges=ranges, lid_shape=LidShape(), landmarks=landmarks(g), key=key
+            )
+        except (OSError, KeyError, ValueError):
+            pass  # a damaged cache file is regenerated below
+    mesh = generate(params, spacing_mm)
+    if cache:
+        _store(path, mesh)
+    return mesh
+
+
+def _store(path: Path, mesh: FaceMesh) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    names = list(mesh.part_ranges)
+    # write to a temporary file and rename, so a concurrent reader never sees half a file
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
+    os.close(fd)
+    try:
+        with open(tmp, "wb") as fh:
+            np.savez(
+                fh,
+                **{k: getattr(mesh, k) for k in _ARRAYS},
+                part_names=np.array(names),
+                part_ranges=np.array([mesh.part_ranges[n] for n in names]),
+            )
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)

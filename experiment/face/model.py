@@ -1,0 +1,99 @@
+"""``load_face``: a face parameter file becomes an immutable :class:`FaceModel`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from experiment.face.bake import WRINKLES, Baked, bake
+from experiment.face.expressions import ExpressionTable, load_tables
+from experiment.face.features import FAPU
+from experiment.face.mesh import FaceMesh, load_mesh
+from experiment.face.params import FaceParams, load_params, resolve_face
+from experiment.face.rig import Rig, build_rig
+from experiment.pad import EMOTIONS
+
+
+@dataclass(frozen=True)
+class FaceModel:
+    """Everything the renderer needs, read-only: mesh, baked fields, skin parameters."""
+
+    name: str
+    params: FaceParams
+    mesh: FaceMesh
+    rig: Rig
+    tables: dict[str, ExpressionTable]
+    baked: Baked
+
+    @property
+    def fapu(self) -> FAPU:
+        return self.rig.fapu
+
+    @property
+    def feature_points(self) -> dict[str, np.ndarray]:
+        return self.rig.feature_points
+
+    @property
+    def displacements(self) -> np.ndarray:
+        """(8, n, 3): E_i, the displacement of emotion i at C_i = 1 (EMOTIONS order)."""
+        return self.baked.displacements
+
+    @property
+    def vertex_count(self) -> int:
+        return len(self.mesh.positions)
+
+    def fap_values(self, c: np.ndarray) -> dict[int, float]:
+        """The blended FAP values ``sum_i C_i table_i`` (what the face shows for C)."""
+        c = check_c(c)
+        out: dict[int, float] = {}
+        for ci, emotion in zip(c, EMOTIONS, strict=True):
+            for fap_id, v in self.tables[emotion].values.items():
+                out[fap_id] = out.get(fap_id, 0.0) + float(ci) * v
+        return dict(sorted(out.items()))
+
+    def blend_positions(self, c: np.ndarray) -> np.ndarray:
+        """CPU reference of the vertex shader: ``v0 + sum_i C_i E_i`` (float32)."""
+        c = check_c(c).astype(np.float32)
+        out = self.mesh.positions.copy()
+        for ci, e in zip(c, self.baked.displacements, strict=True):
+            if ci != 0.0:
+                out += ci * e
+        return out
+
+    def wrinkle_weights(self, c: np.ndarray) -> dict[str, float]:
+        w = np.clip(check_c(c) @ self.baked.wrinkles, 0.0, 1.0)
+        return dict(zip(WRINKLES, (float(x) for x in w), strict=True))
+
+
+def check_c(c) -> np.ndarray:
+    """C as a float array of shape (8,), finite; raises ValueError otherwise."""
+    arr = np.asarray(c, dtype=np.float64)
+    if arr.shape != (len(EMOTIONS),):
+        raise ValueError(
+            f"C must have shape ({len(EMOTIONS)},) in EMOTIONS order, found {arr.shape}"
+        )
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("C must be finite")
+    return arr
+
+
+def load_face(
+    name_or_path: str | Path = "default",
+    *,
+    resolution_mm: float | None = None,
+    expressions: str | Path | None = None,
+    cache: bool = True,
+) -> FaceModel:
+    """Load ``stimuli/faces/<name>.yaml`` (or a path) into a :class:`FaceModel`.
+
+    ``resolution_mm`` overrides the mesh spacing (tests use a coarse 3-4 mm face);
+    ``expressions`` is a folder of ``<emotion>.xml`` tables (default
+    ``stimuli/expressions``). The mesh is cached on disk by parameter hash.
+    """
+    params = load_params(resolve_face(name_or_path))
+    mesh = load_mesh(params, resolution_mm, cache=cache)
+    rig = build_rig(mesh)
+    tables = load_tables(expressions)
+    return FaceModel(params.name, params, mesh, rig, tables, bake(rig, tables))

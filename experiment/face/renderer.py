@@ -1,0 +1,282 @@
+"""``FaceRenderer``: draws a :class:`FaceModel` with moderngl into the bound framebuffer.
+
+One code path for every target: a PsychoPy window (see :mod:`psychopy_stim`),
+a headless EGL context (:mod:`headless`) or any moderngl framebuffer. At
+construction the mesh, the baked displacement fields (a float texture) and the
+static skin matrices go to the GPU once; :meth:`draw` then uploads only the
+eight C values, the head pose and (when they change) the camera matrices.
+"""
+
+from __future__ import annotations
+
+import math
+
+import moderngl
+import numpy as np
+
+from experiment.face import camera
+from experiment.face.mesh import EYE, PARTS
+from experiment.face.model import FaceModel, check_c
+from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
+from experiment.pad import EMOTIONS
+
+#: The 12 vec4 vertex attributes holding E and dN (see shaders.BLEND_FUNCTIONS).
+BLEND_ATTRIBUTES = tuple(f"a_b{k}" for k in range(12))
+
+
+def srgb_to_linear(c) -> tuple[float, float, float]:
+    c = np.asarray(c, dtype=np.float64)
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    return tuple(float(x) for x in lin)
+
+
+def restore_framebuffer(ctx: moderngl.Context, previous) -> None:
+    """Bind ``previous`` again, or the default framebuffer if it is gone (released or None)."""
+    if isinstance(previous, moderngl.Framebuffer):
+        previous.use()
+    else:
+        ctx.detect_framebuffer(0).use()
+
+
+def face_ranges(mesh) -> list[tuple[int, int]]:
+    """(first index, index count) of each shading group in the index buffer.
+
+    The mesh stores its triangles part after part, in the order of ``shaders.GROUPS``.
+    """
+    tri_part = (
+        np.searchsorted(
+            [mesh.part_ranges[name][0] for name, _ in PARTS], mesh.faces[:, 0], side="right"
+        )
+        - 1
+    )
+    names = [name for name, _ in PARTS]
+    out = []
+    for _, parts in GROUPS:
+        ids = [names.index(p) for p in parts]
+        rows = np.flatnonzero(np.isin(tri_part, ids))
+        if len(rows) == 0 or rows[-1] - rows[0] + 1 != len(rows):
+            raise ValueError(f"the triangles of {parts} are not contiguous")  # pragma: no cover
+        out.append((int(rows[0]) * 3, len(rows) * 3))
+    return out
+
+
+def _mat4_bytes(m: np.ndarray) -> bytes:
+    """A (4, 4) matrix as GLSL expects it (column-major)."""
+    return np.ascontiguousarray(m, dtype="f4").T.tobytes()
+
+
+class FaceRenderer:
+    """Draw one face: ``draw(c, pose, view)`` renders into the bound framebuffer and viewport."""
+
+    def __init__(self, ctx: moderngl.Context, face: FaceModel, *, blend: bool = True):
+        self.ctx = ctx
+        self.face = face
+        self.blend = blend
+        mesh = face.mesh
+        n = len(mesh.positions)
+        self._n = n
+        attrs = np.concatenate(
+            [
+                mesh.positions,
+                mesh.normals,
+                mesh.masks,
+                np.concatenate([mesh.aux, mesh.material[:, None].astype(np.float32)], axis=1),
+            ],
+            axis=1,
+        ).astype("f4")
+        self._vbo = ctx.buffer(attrs.tobytes())
+        self._ibo = ctx.buffer(mesh.faces.astype("u4").tobytes())
+        content = [(self._vbo, "3f 3f 4f 4f", "a_pos", "a_nrm", "a_mask", "a_aux")]
+        self._blend_vbo = None
+        if blend:
+            self._blend_vbo = ctx.buffer(self._blend_data().tobytes())
+            content.append((self._blend_vbo, " ".join(["4f"] * 12), *BLEND_ATTRIBUTES))
+        # one program per shading group, each drawing its own range of the index buffer
+        vs = vertex_source(blend)
+        self._groups: list[tuple[moderngl.Program, moderngl.VertexArray, int, int]] = []
+        ranges = face_ranges(mesh)
+        for material, (first, count) in zip((m for m, _ in GROUPS), ranges, strict=True):
+            prog = ctx.program(vertex_shader=vs, fragment_shader=fragment_source(material))
+            vao = ctx.vertex_array(prog, content, self._ibo, index_element_size=4, skip_errors=True)
+            self._groups.append((prog, vao, first, count))
+        self.programs = [g[0] for g in self._groups]
+        # per draw: the C uniforms (None where the compiler dropped them), vao, range
+        self._draws = [
+            (prog.get("u_c_lo", None), prog.get("u_c_hi", None), vao, first, count)
+            for prog, vao, first, count in self._groups
+        ]
+        self._feedback = None
+        self._set_static_uniforms()
+        self._last_camera: tuple[str, float] | None = None
+        self._last_pose: tuple[float, float, float] | None = None
+
+    # -- setup -------------------------------------------------------------
+    def _blend_data(self) -> np.ndarray:
+        """(n, 48) float32: E_0, dN_0, E_1, dN_1, ... per vertex (the 12 vec4 attributes)."""
+        b = self.face.baked
+        data = np.empty((self._n, len(EMOTIONS), 6), np.float32)
+        data[:, :, :3] = np.transpose(b.displacements, (1, 0, 2))
+        data[:, :, 3:] = np.transpose(b.normal_deltas, (1, 0, 2))
+        return data.reshape(self._n, 48)
+
+    def _set(self, name: str, value) -> None:
+        for prog in self.programs:
+            if name in prog:
+                prog[name].value = value
+
+    def _write(self, name: str, data: bytes) -> None:
+        for prog in self.programs:
+            if name in prog:
+                prog[name].write(data)
+
+    def _set_static_uniforms(self) -> None:
+        face = self.face
+        prm = face.params
+        lm = face.mesh.landmarks
+        self._set("u_skin", srgb_to_linear(prm.skin.tone))
+        self._set("u_lip", srgb_to_linear(prm.skin.lip_tone))
+        self._set("u_iris", srgb_to_linear(prm.eyes.iris))
+        self._set("u_sclera", srgb_to_linear(prm.eyes.sclera))
+        self._set("u_brow", srgb_to_linear(prm.brows.colour))
+        self._set("u_hair", srgb_to_linear(prm.hair.colour))
+        self._set("u_rough", float(prm.skin.roughness))
+        self._set("u_gains", (prm.skin.blush, prm.skin.pallor, prm.skin.wrinkles))
+        self._set("u_eye", (*(float(x) for x in lm.eye_left), float(lm.eye_radius)))
+        self._set(
+            "u_mouth",
+            (
+                float(lm.mouth_y),
+                float(lm.mouth_half_width),
+                float(lm.lip_front_z),
+                float(lm.nose_tip[1]),
+            ),
+        )
+        from experiment.face.head import lip_heights
+
+        self._set("u_lips", lip_heights(prm.geometry))
+        self._set(
+            "u_brows",
+            (
+                prm.brows.thickness,
+                prm.brows.density,
+                float(face.mesh.lid_shape.upper_peak),
+                prm.eyes.iris_size,
+            ),
+        )
+        self._set("u_pivot", tuple(float(x) for x in lm.head_pivot))
+        self._set("u_neck", (lm.neck_base_y + 3.5, -9.0))
+        self._set("u_pose", (0.0, 0.0, 0.0))
+        # the skin drives (fragment shader) are in both programs
+        b = face.baked
+        wr = np.asarray(b.wrinkles, np.float64).T  # channel x emotion
+        self._write("u_wr_a", _mat4_bytes(wr[0:4, 0:4]))
+        self._write("u_wr_b", _mat4_bytes(wr[0:4, 4:8]))
+        self._write("u_wr_c", _mat4_bytes(wr[4:8, 0:4]))
+        self._write("u_wr_d", _mat4_bytes(wr[4:8, 4:8]))
+        sk = np.zeros((4, len(EMOTIONS)))
+        sk[0] = b.blush
+        sk[1] = b.pallor
+        sk[2:4] = self._lid_travel()
+        self._write("u_sk_a", _mat4_bytes(sk[:, 0:4]))
+        self._write("u_sk_b", _mat4_bytes(sk[:, 4:8]))
+        self._set("u_c_lo", (0.0, 0.0, 0.0, 0.0))
+        self._set("u_c_hi", (0.0, 0.0, 0.0, 0.0))
+
+    def _lid_travel(self) -> np.ndarray:
+        """Upper-lid travel (degrees, positive = closing) of each emotion, left and right."""
+        lm = self.face.mesh.landmarks
+        out = np.zeros((2, len(EMOTIONS)))
+        for i, emotion in enumerate(EMOTIONS):
+            values = self.face.tables[emotion].values
+            for row, fap in ((0, 19), (1, 20)):
+                cm = values.get(fap, 0.0) * self.face.fapu.IRISD
+                out[row, i] = math.degrees(cm / lm.lid_outer)
+        return out
+
+    # -- drawing -------------------------------------------------------------
+    def _camera(self, view: str) -> None:
+        vp = self.ctx.viewport
+        aspect = (vp[2] / vp[3]) if vp and vp[3] else 1.0
+        key = (view, round(aspect, 6))
+        if key != self._last_camera:
+            self._write("u_view", _mat4_bytes(camera.view_matrix(view)))
+            self._write("u_proj", _mat4_bytes(camera.projection(aspect)))
+            self._last_camera = key
+
+    def _pose(self, pose: tuple[float, float, float] | None) -> None:
+        key = (0.0, 0.0, 0.0) if pose is None else tuple(float(a) for a in pose)
+        if key != self._last_pose:
+            if not all(math.isfinite(a) for a in key) or len(key) != 3:
+                raise ValueError(f"pose must be three finite angles in radians, found {pose!r}")
+            self._set("u_pose", key)
+            self._last_pose = key
+
+    def draw(
+        self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
+    ) -> None:
+        """Draw the face for activations ``c`` (8 floats, EMOTIONS order) and head ``pose``.
+
+        ``pose`` is (pitch, yaw, roll) in radians: positive pitch looks down, positive
+        yaw turns to the face's left, positive roll tilts towards its right shoulder.
+        """
+        c = check_c(c)
+        if not self.blend and np.any(c != 0.0):
+            raise ValueError("a static renderer draws only the neutral face (C = 0)")
+        lo = (float(c[0]), float(c[1]), float(c[2]), float(c[3]))
+        hi = (float(c[4]), float(c[5]), float(c[6]), float(c[7]))
+        self._pose(pose)
+        self._camera(view)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self.ctx.disable(moderngl.CULL_FACE)
+        for u_lo, u_hi, vao, first, count in self._draws:
+            if u_lo is not None:
+                u_lo.value = lo
+                u_hi.value = hi
+            vao.render(moderngl.TRIANGLES, vertices=count, first=first)
+
+    # -- checking ------------------------------------------------------------
+    def feedback(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The blended (positions, normals) as the GPU computes them (transform feedback)."""
+        c = check_c(c)
+        if self._feedback is None:
+            prog = self.ctx.program(vertex_shader=feedback_source(), varyings=["tf_pos", "tf_nrm"])
+            vao = self.ctx.vertex_array(
+                prog,
+                [
+                    (self._vbo, "3f 3f 32x", "a_pos", "a_nrm"),
+                    (self._blend_vbo, " ".join(["4f"] * 12), *BLEND_ATTRIBUTES),
+                ],
+            )
+            out = self.ctx.buffer(reserve=self._n * 6 * 4)
+            # a complete framebuffer must be bound for the draw call, even with the
+            # rasteriser discarding everything (a headless context has no default one)
+            rb = self.ctx.renderbuffer((1, 1))
+            fbo = self.ctx.framebuffer([rb])
+            self._feedback = (prog, vao, out, fbo, rb)
+        prog, vao, out, fbo, _ = self._feedback
+        prog["u_c_lo"].value = tuple(float(x) for x in c[:4])
+        prog["u_c_hi"].value = tuple(float(x) for x in c[4:])
+        previous = self.ctx.fbo
+        fbo.use()
+        vao.transform(out, moderngl.POINTS, vertices=self._n)
+        restore_framebuffer(self.ctx, previous)
+        data = np.frombuffer(out.read(), dtype="f4").reshape(self._n, 6)
+        return data[:, :3].copy(), data[:, 3:].copy()
+
+    def release(self) -> None:
+        for prog, vao, _, _ in self._groups:
+            vao.release()
+            prog.release()
+        self._groups = []
+        self._draws = []
+        for obj in (self._vbo, self._ibo, self._blend_vbo):
+            if obj is not None:
+                obj.release()
+        if self._feedback is not None:
+            for obj in self._feedback:
+                obj.release()
+        self._feedback = None
+        self._blend_vbo = None
+
+
+__all__ = ["FaceRenderer", "EYE"]

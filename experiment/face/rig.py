@@ -1,0 +1,253 @@
+"""How FAP values move the mesh: region memberships, kernels and the deformation.
+
+A translation FAP moves its feature point by ``value x FAPU`` along its
+direction; every other vertex moves by the same vector times its weight,
+``kernel(distance to the feature point) x membership(region)``. The kernel is
+the biweight ``(1 - t^2)^2`` of the scaled distance t (1 at the feature
+point, 0 beyond the FAP's radii, smooth in between); the memberships are soft
+masks that keep the upper lip out of lower-lip FAPs, the two brows apart, and
+so on. The jaw opens as a rotation of the lower face about the
+temporomandibular axis, the eyelids slide
+over the eyeball sphere, the eyeballs rotate.
+
+The deformation is a sum of one displacement field per FAP, each computed from
+the neutral mesh, so a single FAP is exact (its feature point moves by exactly
+``value x FAPU``) and an expression table is the sum of its FAPs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from experiment.face.faps import BY_ID, FapDef
+from experiment.face.features import FAPU, locate
+from experiment.face.mesh import FaceMesh
+from experiment.face.sdf import smoothstep
+
+REGIONS = (
+    "upper_lip",
+    "lower_lip",
+    "lips",
+    "jaw",
+    "chin",
+    "brow_l",
+    "brow_r",
+    "cheek_l",
+    "cheek_r",
+    "nose",
+    "eye_l",
+    "eye_r",
+    "lid_upper_l",
+    "lid_lower_l",
+    "lid_upper_r",
+    "lid_lower_r",
+)
+
+
+def kernel(t: np.ndarray) -> np.ndarray:
+    """The biweight kernel: 1 at 0, 0 from 1 on, ``(1 - t^2)^2`` between (C1, flat at 0)."""
+    t = np.clip(t, 0.0, 1.0)
+    return (1.0 - t * t) ** 2
+
+
+@dataclass(frozen=True)
+class Rig:
+    """Feature points, FAP units and region memberships of one mesh (read-only arrays)."""
+
+    mesh: FaceMesh
+    fp_index: dict[str, int]
+    fapu: FAPU
+    membership: dict[str, np.ndarray]  # region -> (n,) weights in [0, 1]
+
+    def fp(self, code: str) -> np.ndarray:
+        return self.mesh.positions[self.fp_index[code]].astype(np.float64)
+
+    @property
+    def feature_points(self) -> dict[str, np.ndarray]:
+        return {k: self.fp(k) for k in self.fp_index}
+
+    # -- per-FAP displacement fields -------------------------------------
+    def weights(self, fap: FapDef) -> np.ndarray:
+        """Per-vertex weight of a translation FAP (1 at its feature point)."""
+        p = self.mesh.positions.astype(np.float64)
+        q = p - self.fp(fap.fp)
+        rx, ry_up, ry_down, rz = fap.radii
+        ry = np.where(q[:, 1] > 0, ry_up, ry_down)
+        t = np.sqrt((q[:, 0] / rx) ** 2 + (q[:, 1] / ry) ** 2 + (q[:, 2] / rz) ** 2)
+        w = kernel(t) * self.membership[fap.region]
+        w[self.fp_index[fap.fp]] = (
+            1.0 if self.membership[fap.region][self.fp_index[fap.fp]] > 0 else 0.0
+        )
+        return w
+
+    def displacement(self, fap_id: int, value: float) -> np.ndarray:
+        """The (n, 3) displacement of the neutral mesh for one FAP at ``value``."""
+        fap = BY_ID[fap_id]
+        p = self.mesh.positions.astype(np.float64)
+        out = np.zeros_like(p)
+        if value == 0.0:
+            return out
+        amount = value * self.fapu.of(fap.unit)
+        if fap.kind == "translate":
+            return self.weights(fap)[:, None] * (amount * np.asarray(fap.direction))[None, :]
+        if fap.kind == "jaw":
+            return self._jaw(amount)
+        if fap.kind == "lid":
+            return self._lid(fap, amount)
+        if fap.kind in ("eye_yaw", "eye_pitch"):
+            return self._eye(fap, amount)
+        raise ValueError(f"unknown FAP kind {fap.kind}")  # pragma: no cover
+
+    def deform(self, values: dict[int, float]) -> np.ndarray:
+        """Neutral positions plus the displacement of every FAP in ``values``."""
+        p = self.mesh.positions.astype(np.float64)
+        total = np.zeros_like(p)
+        for fap_id, value in sorted(values.items()):
+            total += self.displacement(fap_id, value)
+        return p + total
+
+    def _jaw(self, drop: float) -> np.ndarray:
+        """Rotate the jaw region about the x axis through the pivot so 2.1 drops by ``drop``."""
+        p = self.mesh.positions.astype(np.float64)
+        pivot = self.mesh.landmarks.jaw_pivot
+        chin = self.fp("2.1") - pivot
+        angle = _angle_for_drop(chin, drop)
+        q = p - pivot
+        c, s = np.cos(angle), np.sin(angle)
+        # positive angle opens the mouth: the chin goes down and back
+        y = c * q[:, 1] - s * q[:, 2]
+        z = s * q[:, 1] + c * q[:, 2]
+        rotated = np.stack([q[:, 0], y, z], -1) + pivot
+        return (rotated - p) * self.membership["jaw"][:, None]
+
+    def _lid(self, fap: FapDef, amount: float) -> np.ndarray:
+        """Slide a lid over the eyeball sphere; ``amount`` (cm) is the margin travel at 3.1/3.3."""
+        mesh = self.mesh
+        upper = "upper" in fap.region
+        side = fap.region[-1]
+        centre = mesh.landmarks.eye_left if side == "l" else mesh.landmarks.eye_right
+        lat = 1.0 if side == "l" else -1.0
+        sl = mesh.part(fap.region)
+        p = mesh.positions[sl].astype(np.float64) - centre
+        r = np.linalg.norm(p, axis=1)
+        el = np.degrees(np.arcsin(np.clip(p[:, 1] / r, -1, 1)))
+        az = np.degrees(np.arctan2(lat * p[:, 0], p[:, 2]))
+        shape = mesh.lid_shape
+        opening = shape.upper(az) - shape.lower(az)
+        centre_opening = float(shape.upper(np.array(0.0)) - shape.lower(np.array(0.0)))
+        # travel in degrees at the centre: the margin ring moves amount/r_out along the sphere
+        deg = np.degrees(amount / mesh.landmarks.lid_outer)
+        travel = deg * np.clip(opening / centre_opening, 0.0, None)
+        new_el = el - travel if upper else el + travel
+        a, e = np.radians(az), np.radians(new_el)
+        q = (
+            np.stack([lat * np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)], -1)
+            * r[:, None]
+        )
+        out = np.zeros_like(mesh.positions, dtype=np.float64)
+        out[sl] = q - p
+        return out
+
+    def _eye(self, fap: FapDef, angle: float) -> np.ndarray:
+        mesh = self.mesh
+        side = fap.region[-1]
+        centre = mesh.landmarks.eye_left if side == "l" else mesh.landmarks.eye_right
+        sl = mesh.part(fap.region)
+        q = mesh.positions[sl].astype(np.float64) - centre
+        c, s = np.cos(angle), np.sin(angle)
+        if fap.kind == "eye_yaw":  # positive: the eyeball turns to its left (+x)
+            x = c * q[:, 0] + s * q[:, 2]
+            z = -s * q[:, 0] + c * q[:, 2]
+            r = np.stack([x, q[:, 1], z], -1)
+        else:  # positive: the eyeball looks down
+            y = c * q[:, 1] - s * q[:, 2]
+            z = s * q[:, 1] + c * q[:, 2]
+            r = np.stack([q[:, 0], y, z], -1)
+        out = np.zeros_like(mesh.positions, dtype=np.float64)
+        out[sl] = r - q
+        return out
+
+
+def _angle_for_drop(chin: np.ndarray, drop: float) -> float:
+    """Rotation angle (rad) about the x axis that lowers the point ``chin`` by ``drop``."""
+    y0, z0 = chin[1], chin[2]
+    a = drop / max(abs(z0), 1e-6)
+    for _ in range(8):  # Newton on f(a) = y(a) - y0 + drop
+        f = np.cos(a) * y0 - np.sin(a) * z0 - y0 + drop
+        df = -np.sin(a) * y0 - np.cos(a) * z0
+        a -= f / df
+    return float(a)
+
+
+def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
+    """Soft region masks for every vertex (1 inside, 0 outside, smooth at the borders)."""
+    lm = mesh.landmarks
+    p = mesh.positions.astype(np.float64)
+    n = len(p)
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    head = np.zeros(n)
+    head[mesh.part("head")] = 1.0
+    my, mw = lm.mouth_y, lm.mouth_half_width
+    ax = np.abs(x)
+
+    # upper/lower of the mouth: a sharp split inside the mouth, widening past the
+    # corners and slanting up towards the jaw joint so the cheeks stretch smoothly
+    beyond = np.maximum(ax - (mw - 0.1), 0.0)
+    pivot = lm.jaw_pivot
+    slope = (pivot[1] + 0.5 - my) / (5.6 - mw)
+    boundary = my + np.clip(beyond, 0, None) * slope * smoothstep(0.0, 1.2, beyond)
+    width = 0.03 + 0.55 * beyond
+    upper = smoothstep(-width, width, y - boundary)
+    # inside the mouth cavity, a vertex belongs to the half it faces
+    lower = 1.0 - upper
+
+    near_mouth = 1.0 - smoothstep(
+        1.2, 3.0, np.hypot(np.maximum(ax - mw, 0.0) * 0.8, np.maximum(np.abs(y - my) - 1.2, 0.0))
+    )
+    behind = smoothstep(pivot[2] - 1.0, pivot[2] + 2.5, z)
+    neck = smoothstep(-15.0, -12.2, y) + (1.0 - smoothstep(-15.0, -12.2, y)) * smoothstep(
+        6.0, 8.5, z
+    )
+    jaw = lower * behind * np.clip(neck, 0, 1) * head
+
+    left = smoothstep(-0.5, 0.5, x)
+    upper_face = smoothstep(lm.eye_left[1] + 0.35, lm.eye_left[1] + 1.0, y)
+    mid_face = (1.0 - smoothstep(lm.eye_left[1] - 0.9, lm.eye_left[1] + 0.2, y)) * upper
+    chin = lower * (1.0 - smoothstep(my - 1.2, my - 0.6, y)) * head
+    nose = (
+        (1.0 - smoothstep(2.0, 2.8, ax))
+        * smoothstep(my + 0.7, my + 1.4, y)
+        * (1.0 - smoothstep(0.6, 1.4, y))
+        * head
+    )
+    out = {
+        "upper_lip": upper * head * near_mouth,
+        "lower_lip": lower * head * near_mouth,
+        "lips": head * near_mouth,
+        "jaw": jaw,
+        "chin": chin,
+        "brow_l": upper_face * left * head,
+        "brow_r": upper_face * (1.0 - left) * head,
+        "cheek_l": mid_face * smoothstep(0.8, 1.6, x) * head,
+        "cheek_r": mid_face * smoothstep(0.8, 1.6, -x) * head,
+        "nose": nose,
+    }
+    for name in ("eye_l", "eye_r", "lid_upper_l", "lid_lower_l", "lid_upper_r", "lid_lower_r"):
+        m = np.zeros(n)
+        m[mesh.part(name)] = 1.0
+        out[name] = m
+    # the lower teeth and the tongue ride on the jaw
+    for name in ("teeth_lower", "tongue"):
+        out["jaw"][mesh.part(name)] = 1.0
+        out["lower_lip"][mesh.part(name)] = 0.0
+    for v in out.values():
+        v.setflags(write=False)
+    return out
+
+
+def build_rig(mesh: FaceMesh) -> Rig:
+    fp_index = locate(mesh)
+    fp = {k: mesh.positions[i].astype(np.float64) for k, i in fp_index.items()}
+    return Rig(mesh, fp_index, FAPU.from_points(fp), memberships(mesh))

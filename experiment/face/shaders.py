@@ -1,0 +1,536 @@
+"""GLSL sources of the face renderer (GLSL 3.30 core).
+
+Vertex stage: ``v = v0 + sum_i C_i E_i`` and ``n = normalize(n0 + sum_i C_i dN_i)``
+with E and dN read from 12 vec4 vertex attributes (48 floats per vertex: E_0,
+dN_0, E_1, dN_1, ...; with the 4 base attributes that is the 16 every OpenGL
+3.3 implementation must offer); an emotion with C_i = 0 is skipped, so C = 0
+gives the neutral vertex exactly. Then the head pose (a rotation about the top of the
+neck, fading out down the neck) and the camera. The wrinkle, blush, pallor and
+lid-shadow drives are ``clamp(M C)`` with matrices uploaded once at load.
+
+Fragment stage: physically inspired skin (wrapped diffuse with a red
+subsurface tint at the terminator, two specular lobes with Fresnel), hair,
+brows, lips, eyes (iris, pupil, limbus, corneal highlight), teeth and the
+mouth interior, plus blush, pallor and normal-perturbing wrinkles.
+"""
+
+from __future__ import annotations
+
+
+def _blend_functions() -> str:
+    """GLSL for the blend, unrolled: emotion k's 6 floats are components 6k..6k+5 of the
+    12 vec4 attributes a_b0..a_b11 (no arrays or loops: cheap when C_k = 0)."""
+    comp = "xyzw"
+
+    def f(j: int) -> str:
+        return f"a_b{j // 4}.{comp[j % 4]}"
+
+    lines = [
+        "// E_k (xyz) then dN_k (xyz) for the 8 emotions: 48 floats in 12 vec4 attributes",
+        "in vec4 " + ", ".join(f"a_b{k}" for k in range(12)) + ";",
+        "uniform vec4 u_c_lo;            // C for emotions 0-3",
+        "uniform vec4 u_c_hi;            // C for emotions 4-7",
+        "",
+        "void blend(in vec3 p0, in vec3 n0, out vec3 p, out vec3 n) {",
+        "    p = p0;",
+        "    vec3 dn = vec3(0.0);",
+        "    bool moved = false;",
+    ]
+    for k in range(8):
+        c = f"u_c_lo.{comp[k]}" if k < 4 else f"u_c_hi.{comp[k - 4]}"
+        j = 6 * k
+        e = ", ".join(f(j + i) for i in range(3))
+        d = ", ".join(f(j + 3 + i) for i in range(3))
+        lines += [
+            f"    if ({c} != 0.0) {{",
+            f"        p += {c} * vec3({e});",
+            f"        dn += {c} * vec3({d});",
+            "        moved = true;",
+            "    }",
+        ]
+    lines += ["    n = moved ? normalize(n0 + dn) : n0;", "}"]
+    return "\n".join(lines) + "\n"
+
+
+BLEND_FUNCTIONS = _blend_functions()
+
+VERTEX = """
+#version 330
+in vec3 a_pos;
+in vec3 a_nrm;
+in vec4 a_mask;    // hair, lip, interior, ambient occlusion
+in vec4 a_aux;     // part data (xyz), material id (w)
+
+uniform mat4 u_view;
+uniform mat4 u_proj;
+uniform vec3 u_pose;        // pitch (down), yaw (left), roll (right), radians
+uniform vec3 u_pivot;       // head rotation centre
+uniform vec2 u_neck;        // pose weight ramps from 0 at u_neck.x to 1 at u_neck.y (rest y)
+out vec3 v_view;
+out vec3 v_nrm;
+out vec3 v_rest;
+out vec4 v_mask;
+out vec4 v_aux;
+
+#if BLEND
+__BLEND__
+#endif
+
+mat3 pose_matrix(vec3 a) {
+    float cp = cos(a.x), sp = sin(a.x);
+    float cy = cos(a.y), sy = sin(a.y);
+    float cr = cos(a.z), sr = sin(a.z);
+    // pitch down = rotation about +x taking +z (forward) towards -y
+    mat3 rx = mat3(1.0, 0.0, 0.0,  0.0, cp, -sp,  0.0, sp, cp);
+    // yaw left = rotation about +y taking +z towards +x
+    mat3 ry = mat3(cy, 0.0, -sy,  0.0, 1.0, 0.0,  sy, 0.0, cy);
+    // roll right = rotation about +z taking +y towards -x (the face's right)
+    mat3 rz = mat3(cr, sr, 0.0,  -sr, cr, 0.0,  0.0, 0.0, 1.0);
+    return ry * rx * rz;
+}
+
+void main() {
+    vec3 p;
+    vec3 n;
+#if BLEND
+    blend(a_pos, a_nrm, p, n);
+#else
+    p = a_pos;
+    n = a_nrm;
+#endif
+    if (u_pose != vec3(0.0)) {
+        float w = smoothstep(u_neck.x, u_neck.y, a_pos.y);
+        mat3 r = pose_matrix(u_pose * w);
+        p = u_pivot + r * (p - u_pivot);
+        n = r * n;
+    }
+    vec4 view = u_view * vec4(p, 1.0);
+    v_view = view.xyz;
+    v_nrm = mat3(u_view) * n;
+    v_rest = a_pos;
+    v_mask = a_mask;
+    v_aux = a_aux;
+    gl_Position = u_proj * view;
+}
+"""
+
+FEEDBACK = """
+#version 330
+in vec3 a_pos;
+in vec3 a_nrm;
+out vec3 tf_pos;
+out vec3 tf_nrm;
+__BLEND__
+void main() {
+    blend(a_pos, a_nrm, tf_pos, tf_nrm);
+}
+"""
+
+FRAGMENT = """
+#version 330
+in vec3 v_view;
+in vec3 v_nrm;
+in vec3 v_rest;
+in vec4 v_mask;
+in vec4 v_aux;
+out vec4 f_colour;
+
+// The skin drives are linear in C (matrices uploaded once at load), clamped to [0, 1].
+// Both programs (blending and static) share this fragment shader: a static draw sets
+// C = 0, so its image is the blending program's at C = 0, bit for bit.
+uniform vec4 u_c_lo;
+uniform vec4 u_c_hi;
+uniform mat4 u_wr_a;        // wrinkle channels 0-3 from emotions 0-3
+uniform mat4 u_wr_b;        // wrinkle channels 0-3 from emotions 4-7
+uniform mat4 u_wr_c;        // wrinkle channels 4-7 from emotions 0-3
+uniform mat4 u_wr_d;        // wrinkle channels 4-7 from emotions 4-7
+uniform mat4 u_sk_a;        // blush, pallor, lid travel l, lid travel r from emotions 0-3
+uniform mat4 u_sk_b;        // ... from emotions 4-7
+vec4 v_wr0;   // forehead l, forehead r, frown, crow l
+vec4 v_wr1;   // crow r, nasolabial l, nasolabial r, chin
+vec4 v_skin;  // blush, pallor, upper-lid travel l, r (degrees)
+void drives() {
+    v_wr0 = clamp(u_wr_a * u_c_lo + u_wr_b * u_c_hi, 0.0, 1.0);
+    v_wr1 = clamp(u_wr_c * u_c_lo + u_wr_d * u_c_hi, 0.0, 1.0);
+    vec4 sk = u_sk_a * u_c_lo + u_sk_b * u_c_hi;
+    v_skin = vec4(clamp(sk.xy, 0.0, 1.0), sk.zw);
+}
+
+uniform vec3 u_skin;        // linear albedo
+uniform vec3 u_lip;
+uniform vec3 u_iris;
+uniform vec3 u_sclera;
+uniform vec3 u_brow;
+uniform vec3 u_hair;
+uniform float u_rough;
+uniform vec3 u_gains;       // blush, pallor, wrinkle depth
+uniform vec4 u_eye;         // eye centre x (left eye), y, z, eyeball radius
+uniform vec4 u_mouth;       // mouth y, half width, lip front z, nose tip y
+uniform vec2 u_lips;        // vermilion height of the upper and lower lip (cm)
+uniform vec4 u_brows;       // thickness, density, upper lid margin (deg), iris size
+
+const vec3 KEY_DIR = vec3(-0.52, 0.55, 0.65);
+const vec3 KEY_COL = vec3(2.55, 2.42, 2.25);
+const vec3 FILL_DIR = vec3(0.75, 0.05, 0.55);
+const vec3 FILL_COL = vec3(0.55, 0.6, 0.72);
+const vec3 RIM_DIR = vec3(0.45, 0.5, -0.75);
+const vec3 RIM_COL = vec3(1.3, 1.25, 1.2);
+const vec3 SKY = vec3(0.36, 0.38, 0.44);
+const vec3 GROUND = vec3(0.2, 0.16, 0.14);
+
+float hash(vec3 p) {
+    p = fract(p * 0.3183099 + vec3(0.1, 0.2, 0.3));
+    p *= 17.0;
+    return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
+}
+
+float noise(vec3 x) {
+    vec3 i = floor(x);
+    vec3 f = fract(x);
+    f = f * f * (3.0 - 2.0 * f);
+    return mix(mix(mix(hash(i), hash(i + vec3(1, 0, 0)), f.x),
+                   mix(hash(i + vec3(0, 1, 0)), hash(i + vec3(1, 1, 0)), f.x), f.y),
+               mix(mix(hash(i + vec3(0, 0, 1)), hash(i + vec3(1, 0, 1)), f.x),
+                   mix(hash(i + vec3(0, 1, 1)), hash(i + vec3(1, 1, 1)), f.x), f.y), f.z);
+}
+
+float gauss2(vec2 d, vec2 r) {
+    vec2 q = d / r;
+    return exp(-dot(q, q));
+}
+
+float wrap(float ndl, float w) {
+    return max((ndl + w) / (1.0 + w), 0.0);
+}
+
+vec3 fresnel(float cosv, vec3 f0) {
+    return f0 + (1.0 - f0) * pow(1.0 - cosv, 5.0);
+}
+
+float ggx(float ndh, float a) {
+    float a2 = a * a;
+    float d = ndh * ndh * (a2 - 1.0) + 1.0;
+    return a2 / (3.14159 * d * d);
+}
+
+// -- lips: the vermilion between the two borders (same formula as head.lip_contours)
+float lip_mask(vec3 p) {
+    float my = u_mouth.x, mw = u_mouth.y;
+    float ax = abs(p.x);
+    float s = clamp(ax / mw, 0.0, 1.0);
+    float base = sqrt(clamp(1.0 - s * s, 0.0, 1.0));
+    float up = my + u_lips.x * (pow(base, 1.1) + 0.1 * exp(-pow((ax - 0.45) / 0.3, 2.0))
+                                 - 0.12 * exp(-pow(ax / 0.2, 2.0)));
+    float lo = my - u_lips.y * base * (1.0 - 0.1 * s * s);
+    float front = smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.1, p.z);
+    float e = 0.025;
+    return smoothstep(e, -e, p.y - up) * smoothstep(-e, e, p.y - lo) * front;
+}
+
+// -- brows: an arched band per side in rest coordinates ---------------------
+float brow_mask(vec3 p) {
+    float ax = abs(p.x);
+    float ex = u_eye.x;
+    float inner = ex - 2.0;
+    float outer = ex + 2.3;
+    float u = (ax - inner) / (outer - inner);
+    if (u < -0.15 || u > 1.1 || p.z < u_eye.z - 0.2 || abs(p.y - u_eye.y - 1.8) > 1.0) return 0.0;
+    float uc = clamp(u, 0.0, 1.0);
+    float centre = u_eye.y + 1.55 + 0.55 * sin(3.14159 * pow(uc, 0.8)) - 0.25 * uc;
+    float half_t = (0.4 - 0.22 * uc) * u_brows.x;
+    float dy = p.y - centre;
+    float band = 1.0 - smoothstep(half_t * 0.45, half_t * 1.1, abs(dy));
+    float ends = smoothstep(-0.1, 0.08, u) * (1.0 - smoothstep(0.9, 1.06, u));
+    // hair strokes: inner hairs point up, the rest sweep outwards
+    float ang = mix(1.3, 0.2, smoothstep(0.0, 0.4, uc));
+    vec2 dir = vec2(cos(ang), sin(ang));
+    vec2 q = vec2(ax, p.y);
+    float along = dot(q, dir);
+    float across = dot(q, vec2(-dir.y, dir.x));
+    float strokes = noise(vec3(across * 55.0, along * 5.0, 0.5)) * 0.6
+                  + noise(vec3(across * 120.0, along * 9.0, 2.5)) * 0.4;
+    float fill = mix(0.55, 1.0, smoothstep(0.25, 0.7, strokes));
+    // density thins towards the edges of the band
+    fill *= mix(0.6, 1.0, 1.0 - smoothstep(0.0, half_t, abs(dy)));
+    return clamp(band * ends * fill * u_brows.y * 1.15, 0.0, 1.0);
+}
+
+// -- wrinkles: height fields in rest coordinates, gradient by differences ----
+float wrinkle_height(vec3 p) {
+    // each term is evaluated only where its drive is on and inside its bounding box,
+    // so the cost follows the wrinkled area, not the whole face
+    float h = 0.0;
+    float ax = abs(p.x);
+    float side_l = step(0.0, p.x);
+    vec3 ey = u_eye.xyz;
+    float my = u_mouth.x, mw = u_mouth.y, ty = u_mouth.w;
+    // forehead: horizontal lines above the brows, gently curved
+    float fw = mix(v_wr0.y, v_wr0.x, smoothstep(-1.0, 1.0, p.x));
+    float fy = p.y - (ey.y + 2.9) + 0.035 * p.x * p.x;
+    if (fw > 0.0 && fy > -0.6 && fy < 3.6 && ax < 5.4 && p.z > ey.z - 0.5) {
+        float fmask = smoothstep(-0.6, 0.2, fy) * (1.0 - smoothstep(2.4, 3.6, fy))
+                      * (1.0 - smoothstep(3.8, 5.4, ax));
+        h += fw * fmask * (0.5 - 0.5 * cos(fy * 7.2 + 0.6 * noise(p * 1.3)));
+    }
+    // frown: two vertical creases between the brows
+    if (v_wr0.z > 0.0 && ax < 1.4 && p.y > ey.y + 0.6 && p.y < ey.y + 3.0) {
+        float gx = ax - 0.5 - 0.1 * (p.y - ey.y - 1.4);
+        float gmask = smoothstep(ey.y + 0.6, ey.y + 1.1, p.y)
+                      * (1.0 - smoothstep(ey.y + 2.3, ey.y + 3.0, p.y));
+        h -= v_wr0.z * gmask * exp(-gx * gx / 0.012) * 1.3;
+        h -= v_wr0.z * gmask * 0.4 * exp(-(ax - 0.05) * (ax - 0.05) / 0.06)
+             * smoothstep(ey.y + 0.8, ey.y + 1.4, p.y);
+    }
+    // crow's feet: radial lines fanning from the outer eye corner
+    float cw = mix(v_wr1.x, v_wr0.w, side_l);
+    vec2 d = vec2(ax, p.y) - vec2(ey.x + 1.55, ey.y + 0.05);
+    if (cw > 0.0 && d.x > -0.3 && abs(d.y) < 1.9 && d.x < 1.9) {
+        float r = length(d);
+        float a = atan(d.y, d.x);
+        float cmask = smoothstep(0.15, 0.45, r) * (1.0 - smoothstep(1.2, 1.9, r))
+                      * smoothstep(-1.4, -0.9, a) * (1.0 - smoothstep(0.9, 1.4, a));
+        h -= cw * cmask * (0.5 + 0.5 * sin(a * 14.0 + 2.0 * noise(p * 2.0))) * 0.9;
+    }
+    // nasolabial fold: a crease from the nose wing to beyond the mouth corner
+    float nw = mix(v_wr1.z, v_wr1.y, side_l);
+    if (nw > 0.0 && p.y < ty + 0.1 && p.y > my - 1.4 && ax > 0.8 && ax < mw + 1.6) {
+        float t = clamp((ty - 0.5 - p.y) / (ty - 0.5 - (my - 0.9)), 0.0, 1.0);
+        float fx = mix(1.45, mw + 0.55, t) + 0.35 * sin(3.14159 * t);
+        float dist = ax - fx;
+        float nmask = smoothstep(ty + 0.1, ty - 0.6, p.y)
+                      * (1.0 - smoothstep(my - 0.4, my - 1.4, p.y));
+        float crease = exp(-dist * dist / 0.02) * 1.4;
+        float bulge = 0.5 * exp(-(dist + 0.35) * (dist + 0.35) / 0.08);
+        h -= nw * nmask * (crease - bulge);
+    }
+    // chin: dimpling of the chin boss
+    float cy = p.y - (my - 3.0);
+    if (v_wr1.w > 0.0 && abs(cy) < 1.5 && ax < 1.9) {
+        float chin = 1.0 - smoothstep(0.8, 1.5, length(vec2(p.x * 0.8, cy)));
+        h -= v_wr1.w * chin * 0.6 * noise(p * 5.0);
+    }
+    return h;
+}
+
+// Bump mapping without tangents (Mikkelsen 2010): the height's screen-space
+// derivatives give its surface gradient; one evaluation per fragment.
+vec3 bump(vec3 n, float h, float k) {
+    vec3 dpdx = dFdx(v_view);
+    vec3 dpdy = dFdy(v_view);
+    float dhdx = dFdx(h);
+    float dhdy = dFdy(h);
+    vec3 r1 = cross(dpdy, n);
+    vec3 r2 = cross(n, dpdx);
+    float det = dot(dpdx, r1);
+    vec3 grad = sign(det) * (dhdx * r1 + dhdy * r2);
+    return normalize(n - k * grad / max(abs(det), 1e-10));
+}
+
+float blush_mask(vec3 p) {
+    float ax = abs(p.x);
+    vec3 ey = u_eye.xyz;
+    float cheeks = gauss2(vec2(ax - ey.x - 0.5, p.y - (ey.y - 2.7)), vec2(1.7, 1.4));
+    float nose = gauss2(vec2(p.x, p.y - (u_mouth.w + 0.2)), vec2(0.9, 0.9)) * 0.6;
+    float forehead = gauss2(vec2(p.x * 0.35, p.y - (ey.y + 3.6)), vec2(1.6, 1.6)) * 0.45;
+    float ears = smoothstep(6.4, 7.2, ax) * (1.0 - smoothstep(-5.5, -4.0, -p.y - 1.0)) * 0.9;
+    float chin = gauss2(vec2(p.x, p.y - (u_mouth.x - 3.2)), vec2(1.4, 1.0)) * 0.25;
+    float neck = smoothstep(-9.0, -12.0, p.y) * 0.35;
+    return clamp(cheeks + nose + forehead + ears + chin + neck, 0.0, 1.0);
+}
+
+vec3 tonemap(vec3 x) {
+    // a gentle filmic curve (Narkowicz's ACES fit), then sRGB gamma
+    x *= 0.45;
+    vec3 y = clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    return pow(y, vec3(1.0 / 2.2));
+}
+
+// MATERIAL is defined at compile time: 0 head skin, 1 eyeballs, 2 eyelids, 3 teeth and
+// tongue. Each part of the mesh is drawn with its own program, so a fragment runs only
+// its own material's code (a software rasteriser runs both sides of a branch).
+void main() {
+    drives();
+    vec3 n = normalize(v_nrm);
+    vec3 v = normalize(-v_view);
+    float ao = v_mask.w;
+    vec3 p = v_rest;
+
+    vec3 albedo;
+    float spec_w = 0.22;
+    float rough = u_rough;
+    float wrap_w = 0.42;
+    vec3 sss = vec3(0.0);
+    vec3 f0 = vec3(0.028);
+
+#if MATERIAL == 0 || MATERIAL == 2
+    // ---- skin (head and eyelids)
+    float mott = 0.65 * noise(p * 2.2) + 0.35 * noise(p * 4.6) - 0.5;
+    albedo = u_skin * (1.0 + 0.12 * mott);
+    float bm = blush_mask(p);
+    albedo *= mix(vec3(1.0), vec3(1.06, 0.9, 0.88), 0.55 * bm);       // natural redness
+    float lower_face = smoothstep(u_mouth.x - 1.0, u_mouth.x - 3.5, p.y);
+    albedo *= mix(vec3(1.0), vec3(0.93, 0.92, 0.95), lower_face * 0.6);
+#if MATERIAL == 0
+    float hair = v_mask.x;
+    float lip = lip_mask(p) * (1.0 - hair);
+    float lipline = 0.92 + 0.08 * sin(p.x * 60.0 + 4.0 * noise(p * 6.0));
+    albedo = mix(albedo, u_lip * lipline, lip);
+    spec_w = mix(spec_w, 0.45, lip);
+    rough = mix(rough, 0.3, lip);
+    float b = brow_mask(p) * (1.0 - hair);
+    albedo = mix(albedo, u_brow, b);
+    spec_w *= 1.0 - 0.8 * b;
+    // hair: strands running back from the hairline
+    float strands = noise(vec3(p.x * 9.0, p.y * 1.2 + p.z * 0.3, p.z * 9.0));
+    float fine_h = noise(vec3(p.x * 31.0, p.y * 3.0, p.z * 31.0));
+    vec3 hc = u_hair * (0.7 + 0.5 * strands) * (0.85 + 0.3 * fine_h);
+    albedo = mix(albedo, hc, hair);
+    spec_w = mix(spec_w, 0.35, hair);
+    rough = mix(rough, 0.38, hair);
+    wrap_w = mix(wrap_w, 0.2, hair);
+    // oilier T-zone
+    spec_w *= 1.0 + 0.5 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair);
+    // mouth interior and the inner sides of the lips
+    albedo = mix(albedo, vec3(0.05, 0.008, 0.01), smoothstep(0.0, 0.6, v_mask.z));
+    spec_w = mix(spec_w, 0.12, v_mask.z);
+#else
+    float hair = 0.0;
+    float lip = 0.0;
+    if (dot(n, v) < 0.0) n = -n;   // thin lid seen from behind
+    // eyelids: lash line along the margin, wet pink margin and inner surface
+    float d = v_aux.x;
+    bool upper = v_aux.z > 0.0;
+    float lash_w = upper ? 0.085 : 0.035;
+    float lash = (1.0 - smoothstep(lash_w * 0.4, lash_w, d)) * step(0.0, d);
+    float az = v_aux.y;
+    float lash_fade = smoothstep(-70.0, -40.0, az) * (1.0 - smoothstep(50.0, 70.0, az))
+                      * (upper ? 1.0 : 0.65);
+    albedo = mix(albedo, vec3(0.025, 0.018, 0.015), lash * lash_fade);
+    albedo = mix(albedo, vec3(0.5, 0.22, 0.2), step(d, 0.0) * (1.0 - lash * lash_fade));
+    spec_w = mix(spec_w, 0.05, lash * lash_fade);
+    ao *= mix(0.5, 1.0, smoothstep(0.0, 0.04, d));
+    // a soft crease shadow high on the upper lid
+    if (upper) albedo *= 1.0 - 0.3 * smoothstep(0.35, 0.7, d);
+#endif
+    // blush (hemoglobin) and pallor
+    float blush = v_skin.x * u_gains.x;
+    float pallor = v_skin.y * u_gains.y;
+    float bmask = bm * (1.0 - hair);
+    albedo = mix(albedo, albedo * vec3(1.12, 0.7, 0.68), clamp(blush * bmask, 0.0, 1.0) * 0.7);
+    float lum = dot(albedo, vec3(0.3, 0.59, 0.11));
+    vec3 pale = vec3(lum) * vec3(1.0, 1.02, 1.07) * 1.18;
+    float pmask = (0.65 + 0.35 * bmask + 0.5 * lip) * (1.0 - hair) * (1.0 - v_mask.z);
+    albedo = mix(albedo, pale, clamp(pallor * pmask, 0.0, 1.0) * 0.5);
+    sss = vec3(0.55, 0.17, 0.1) * (1.0 - hair) * (1.0 - 0.6 * pallor);
+#if MATERIAL == 0
+    // expression wrinkles and fine skin relief, as one height field for the bump
+    float h = 0.0;
+    if (u_gains.z > 0.0 && dot(v_wr0 + v_wr1, vec4(1.0)) > 0.0) {
+        h = wrinkle_height(p) * u_gains.z;
+        albedo *= 1.0 - 0.22 * clamp(-h, 0.0, 1.0);
+    }
+    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair);
+    n = bump(n, 0.05 * h + 0.006 * fine, 1.0);
+#endif
+
+#elif MATERIAL == 1
+    // ---- eyeball: sclera, iris, pupil from the rest direction
+    vec3 d = normalize(v_aux.xyz);
+    float rho = length(d.xy) * step(0.0, d.z) + step(d.z, 0.0);
+    float iris_r = 0.49 * u_brows.w;
+    float pupil_r = 0.19 * u_brows.w;
+    float ang = atan(d.y, d.x);
+    float fibres = 0.75 + 0.25 * noise(vec3(ang * 9.0, rho * 20.0, 0.0)) + 0.15 * sin(ang * 70.0);
+    vec3 iris = u_iris * fibres;
+    iris = mix(iris * 1.35 + vec3(0.03, 0.02, 0.0), iris, smoothstep(pupil_r, pupil_r + 0.12, rho));
+    iris *= 1.0 - 0.75 * smoothstep(iris_r - 0.08, iris_r, rho);
+    vec3 sclera = u_sclera * (1.0 - 0.12 * smoothstep(0.55, 0.95, rho));
+    sclera = mix(sclera, sclera * vec3(1.0, 0.82, 0.8), smoothstep(0.7, 1.0, rho) * 0.6);
+    albedo = mix(iris, sclera, smoothstep(iris_r - 0.01, iris_r + 0.02, rho));
+    albedo = mix(vec3(0.008), albedo, smoothstep(pupil_r - 0.015, pupil_r + 0.01, rho));
+    // the upper lid shades the top of the eyeball
+    float el = degrees(asin(clamp(d.y, -1.0, 1.0)));
+    float travel = v_rest.x > 0.0 ? v_skin.z : v_skin.w;
+    float margin = u_brows.z - travel;
+    ao *= 1.0 - 0.55 * smoothstep(margin - 22.0, margin - 2.0, el);
+    ao *= 1.0 - 0.35 * smoothstep(0.5, 0.95, abs(d.x));
+    spec_w = 1.0;
+    rough = 0.05;
+    f0 = vec3(0.04);
+    wrap_w = 0.1;
+
+#else
+    // ---- teeth (aux.z = +-1) and tongue (aux = 0)
+    if (abs(v_aux.z) > 0.5) {
+        float gap = smoothstep(0.38, 0.5, abs(fract(v_aux.x + 0.5) - 0.5));
+        albedo = vec3(0.72, 0.68, 0.58) * (1.0 - 0.35 * gap);
+        ao *= 0.85;
+        albedo = mix(albedo, vec3(0.55, 0.22, 0.22), smoothstep(0.75, 0.95, v_aux.y));
+        spec_w = 0.4;
+        rough = 0.25;
+        wrap_w = 0.5;
+        sss = vec3(0.1, 0.08, 0.05);
+    } else {
+        albedo = vec3(0.16, 0.04, 0.04) * (0.9 + 0.2 * noise(p * 8.0));
+        ao *= 0.6;
+        spec_w = 0.5;
+        rough = 0.3;
+    }
+    if (dot(n, v) < 0.0) n = -n;
+#endif
+
+    vec3 lit = vec3(0.0);
+    vec3 spec = vec3(0.0);
+    vec3 dirs[3] = vec3[3](normalize(KEY_DIR), normalize(FILL_DIR), normalize(RIM_DIR));
+    vec3 cols[3] = vec3[3](KEY_COL, FILL_COL, RIM_COL);
+    float nv = max(dot(n, v), 1e-3);
+    float a = rough * rough;
+    for (int i = 0; i < 3; ++i) {
+        vec3 l = dirs[i];
+        float ndl = dot(n, l);
+        float dw = wrap(ndl, wrap_w);
+        float term = max(dw - max(ndl, 0.0), 0.0);
+        lit += cols[i] * (dw + sss * term * 1.4);
+        vec3 hv = normalize(l + v);
+        float ndh = max(dot(n, hv), 0.0);
+        vec3 F = fresnel(max(dot(hv, v), 0.0), f0);
+        float lobe = ggx(ndh, a) * 0.6 + ggx(ndh, min(a * 3.0, 1.0)) * 0.4;
+        float rim = i == 2 ? 0.6 : 1.0;
+        spec += cols[i] * F * lobe * max(ndl, 0.0) / (4.0 * nv + 0.5) * spec_w * rim;
+    }
+    vec3 amb = mix(GROUND, SKY, 0.5 + 0.5 * n.y);
+    vec3 colour = albedo * (lit * mix(0.55, 1.0, ao) + amb * ao) + spec * mix(0.3, 1.0, ao);
+#if MATERIAL == 1
+    // a soft catchlight from a window behind the camera, upper left
+    vec3 r = reflect(-v, n);
+    float win = smoothstep(0.955, 0.975, dot(r, normalize(vec3(-0.35, 0.4, 0.85))));
+    colour += vec3(1.3) * win * ao;
+#endif
+    f_colour = vec4(tonemap(colour), 1.0);
+}
+"""
+
+
+def _define_blend(src: str, blend: bool) -> str:
+    return src.replace("#version 330", f"#version 330\n#define BLEND {1 if blend else 0}", 1)
+
+
+def vertex_source(blend: bool) -> str:
+    return _define_blend(VERTEX.replace("__BLEND__", BLEND_FUNCTIONS), blend)
+
+
+#: Shading groups: (material in the shader, mesh parts drawn with it).
+GROUPS: tuple[tuple[int, tuple[str, ...]], ...] = (
+    (0, ("head",)),
+    (1, ("eye_l", "eye_r")),
+    (2, ("lid_upper_l", "lid_lower_l", "lid_upper_r", "lid_lower_r")),
+    (3, ("teeth_upper", "teeth_lower", "tongue")),
+)
+
+
+def fragment_source(material: int) -> str:
+    return FRAGMENT.replace("#version 330", f"#version 330\n#define MATERIAL {material}", 1)
+
+
+def feedback_source() -> str:
+    return FEEDBACK.replace("__BLEND__", BLEND_FUNCTIONS)

@@ -1,0 +1,36 @@
+"""Small helpers shared by the face tests."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from experiment.face import camera
+from experiment.pad import EMOTIONS
+
+#: Mesh spacing of the test face (mm): ~20k vertices, built in about a second.
+COARSE_MM = 4.0
+
+
+def c_of(**weights: float) -> np.ndarray:
+    c = np.zeros(len(EMOTIONS))
+    for name, w in weights.items():
+        c[EMOTIONS.index(name)] = w
+    return c
+
+
+def project(points: np.ndarray, size: int, view: str = "front") -> np.ndarray:
+    """Pixel (column, row from the top) of model-space points in a size x size render."""
+    m = camera.projection(1.0) @ camera.view_matrix(view)
+    h = np.c_[points, np.ones(len(points))] @ m.T
+    ndc = h[:, :2] / h[:, 3:4]
+    col = (ndc[:, 0] * 0.5 + 0.5) * size
+    row = (1.0 - (ndc[:, 1] * 0.5 + 0.5)) * size
+    return np.stack([col, row], -1)
+
+
+def patch(img: np.ndarray, centre, radius: int = 2) -> np.ndarray:
+    """The pixels of a square patch around ``centre`` (column, row) as (n, 3) floats."""
+    c, r = (int(round(v)) for v in centre)
+    return (
+        img[r - radius : r + radius + 1, c - radius : c + radius + 1].reshape(-1, 3).astype(float)
+    )

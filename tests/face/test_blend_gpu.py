@@ -1,0 +1,83 @@
+"""The GPU blend (transform feedback) against the CPU reference deformation of the same mesh."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from face_helpers import c_of
+
+from experiment.face.renderer import FaceRenderer
+from experiment.pad import EMOTIONS
+
+
+@pytest.fixture
+def renderer(gl_ctx, coarse_face):
+    r = FaceRenderer(gl_ctx, coarse_face)
+    yield r
+    r.release()
+
+
+def test_gpu_blend_matches_the_cpu_reference(renderer, coarse_face):
+    rng = np.random.default_rng(7)
+    for c in [c_of(joy=1.0), c_of(fear=0.4, anger=0.9), rng.uniform(0, 1, 8), np.ones(8)]:
+        gpu, _ = renderer.feedback(c)
+        cpu = coarse_face.blend_positions(c)
+        np.testing.assert_allclose(gpu, cpu, atol=2e-5, rtol=0)
+
+
+def test_c_zero_is_exactly_the_neutral_mesh(renderer, coarse_face):
+    pos, nrm = renderer.feedback(np.zeros(8))
+    np.testing.assert_array_equal(pos, coarse_face.mesh.positions)
+    np.testing.assert_array_equal(nrm, coarse_face.mesh.normals)
+
+
+@pytest.mark.parametrize("emotion", EMOTIONS)
+def test_blending_is_linear_half_e_is_halfway(renderer, coarse_face, emotion):
+    v0 = coarse_face.mesh.positions.astype(np.float64)
+    full, _ = renderer.feedback(c_of(**{emotion: 1.0}))
+    half, _ = renderer.feedback(c_of(**{emotion: 0.5}))
+    np.testing.assert_allclose(half, v0 + 0.5 * (full - v0), atol=2e-5)
+    e = coarse_face.displacements[EMOTIONS.index(emotion)]
+    np.testing.assert_allclose(half, v0 + 0.5 * e, atol=2e-5)
+
+
+def test_blended_normals_are_unit_and_follow_the_cpu(renderer, coarse_face):
+    c = c_of(joy=0.7, relief=0.3)
+    _, nrm = renderer.feedback(c)
+    np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0, atol=1e-5)
+    b = coarse_face.baked
+    ref = coarse_face.mesh.normals + np.tensordot(c.astype(np.float32), b.normal_deltas, axes=1)
+    moved = np.abs(ref - coarse_face.mesh.normals).max(axis=1) > 0
+    ref[moved] /= np.linalg.norm(ref[moved], axis=1, keepdims=True)
+    np.testing.assert_allclose(nrm, ref, atol=2e-5)
+
+
+def _fp_y(renderer, face, c, code):
+    pos, _ = renderer.feedback(c)
+    return pos[face.rig.fp_index[code]]
+
+
+def test_each_emotion_moves_the_regions_it_should(renderer, coarse_face):
+    f = coarse_face
+    n = {code: f.mesh.positions[f.rig.fp_index[code]] for code in f.rig.fp_index}
+
+    def moved(emotion, code):
+        return _fp_y(renderer, f, c_of(**{emotion: 1.0}), code) - n[code]
+
+    for corner in ("2.4", "2.5", "8.3", "8.4"):
+        assert moved("joy", corner)[1] > 0.2, f"joy raises the lip corner {corner}"
+        assert moved("distress", corner)[1] < -0.15, f"distress lowers the lip corner {corner}"
+    for brow in ("4.1", "4.2", "4.3", "4.4"):
+        assert moved("fear", brow)[1] > 0.3, f"fear raises the brow {brow}"
+    assert moved("fear", "2.1")[1] < -0.5, "fear opens the jaw"
+    gap0 = n["2.2"][1] - n["2.3"][1]
+    fear_pos, _ = renderer.feedback(c_of(fear=1.0))
+    gap = fear_pos[f.rig.fp_index["2.2"]][1] - fear_pos[f.rig.fp_index["2.3"]][1]
+    assert gap > gap0 + 0.8, "fear parts the lips"
+    for inner, towards in (("4.1", -1), ("4.2", +1)):
+        d = moved("anger", inner)
+        assert d[1] < -0.3, "anger lowers the inner brows"
+        assert d[0] * towards > 0.2, "anger draws the inner brows together"
+    for lid in ("3.1", "3.2"):
+        assert moved("relief", lid)[1] < -0.25, "relief lowers the upper lids"
+        assert moved("fear", lid)[1] > 0.2, "fear raises the upper lids"

@@ -1,0 +1,147 @@
+"""Rendering on tiny framebuffers: exact pixels, determinism, C = 0, skin and wrinkles."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from face_helpers import c_of, patch, project
+
+from experiment.face.headless import BACKGROUND, HeadlessRenderer, render_image
+from experiment.face.renderer import FaceRenderer
+
+SIZE = 32
+
+
+def _render(gl_ctx, face, c, *, size=SIZE, blend=True, **kw):
+    with HeadlessRenderer(face, size, ctx=gl_ctx, samples=0, blend=blend) as r:
+        return r.render(c, **kw)
+
+
+def test_background_and_face_pixels(gl_ctx, coarse_face):
+    img = _render(gl_ctx, coarse_face, np.zeros(8))
+    assert img.shape == (SIZE, SIZE, 3) and img.dtype == np.uint8
+    # the clear colour converts to 8 bits by round(255 x value)
+    expected = tuple(int(round(255 * v)) for v in BACKGROUND)
+    assert tuple(img[0, 0]) == expected and tuple(img[0, -1]) == expected
+    assert tuple(img[SIZE // 2, SIZE // 2]) != expected, "the face covers the centre"
+
+
+def test_rendering_is_deterministic(gl_ctx, coarse_face):
+    c = c_of(joy=0.6, admiration=0.3)
+    a = _render(gl_ctx, coarse_face, c)
+    b = _render(gl_ctx, coarse_face, c)
+    np.testing.assert_array_equal(a, b)
+
+
+def test_c_zero_is_bit_identical_to_the_static_neutral_mesh(gl_ctx, coarse_face):
+    blended = _render(gl_ctx, coarse_face, np.zeros(8))
+    static = _render(gl_ctx, coarse_face, np.zeros(8), blend=False)
+    np.testing.assert_array_equal(blended, static)
+    assert not np.array_equal(_render(gl_ctx, coarse_face, c_of(fear=1.0)), static)
+
+
+def test_render_image_uses_the_given_context_and_restores_its_framebuffer(gl_ctx, coarse_face):
+    fbo = gl_ctx.simple_framebuffer((8, 8))
+    fbo.use()
+    img = render_image(coarse_face, np.zeros(8), size=SIZE, ctx=gl_ctx, samples=0)
+    assert gl_ctx.fbo is fbo
+    np.testing.assert_array_equal(img, _render(gl_ctx, coarse_face, np.zeros(8)))
+    gl_ctx.detect_framebuffer(0).use()
+    fbo.release()
+
+
+def test_pose_none_equals_zero_pose_and_a_pose_turns_the_head(gl_ctx, coarse_face):
+    a = _render(gl_ctx, coarse_face, np.zeros(8))
+    b = _render(gl_ctx, coarse_face, np.zeros(8), pose=(0.0, 0.0, 0.0))
+    np.testing.assert_array_equal(a, b)
+    turned = _render(gl_ctx, coarse_face, np.zeros(8), pose=(0.0, 0.4, 0.0))
+    assert np.abs(turned.astype(int) - a).mean() > 2
+
+
+def test_draw_rejects_bad_input(gl_ctx, coarse_face):
+    r = FaceRenderer(gl_ctx, coarse_face)
+    try:
+        with pytest.raises(ValueError, match="shape"):
+            r.draw(np.zeros(7))
+        with pytest.raises(ValueError, match="finite"):
+            r.draw(np.full(8, np.nan))
+        with pytest.raises(ValueError, match="unknown view"):
+            r.draw(np.zeros(8), view="profile")
+    finally:
+        r.release()
+
+
+def _with_skin(face, **changes):
+    params = dataclasses.replace(face.params, skin=dataclasses.replace(face.params.skin, **changes))
+    return dataclasses.replace(face, params=params)
+
+
+def _cheek_pixels(face, img, size):
+    """Pixels around the centre of both cheeks (where the blush mask peaks)."""
+    m = face.mesh
+    head = m.positions[m.part("head")]
+    lm = m.landmarks
+    out = []
+    for side in (1.0, -1.0):
+        target = np.array([side * (lm.eye_left[0] + 0.4), lm.eye_left[1] - 2.6, 20.0])
+        i = np.argmin(((head - target) * (1, 1, 0.02)) ** 2 @ np.ones(3))
+        out.append(patch(img, project(head[i : i + 1], size)[0], radius=2))
+    return np.concatenate(out)
+
+
+def _saturation(px):
+    mx, mn = px.max(axis=1), px.min(axis=1)
+    return float(np.mean((mx - mn) / np.maximum(mx, 1)))
+
+
+def test_blush_raises_the_red_green_ratio_on_the_cheeks(gl_ctx, coarse_face):
+    size = 96
+    off = _with_skin(coarse_face, blush=0.0)
+    c = c_of(anger=1.0)
+    flushed = _cheek_pixels(coarse_face, _render(gl_ctx, coarse_face, c, size=size), size)
+    plain = _cheek_pixels(off, _render(gl_ctx, off, c, size=size), size)
+    neutral = _cheek_pixels(coarse_face, _render(gl_ctx, coarse_face, np.zeros(8), size=size), size)
+    rg = lambda px: float(np.mean(px[:, 0] / np.maximum(px[:, 1], 1)))  # noqa: E731
+    assert rg(flushed) > rg(plain) + 0.05
+    assert rg(flushed) > rg(neutral) + 0.05
+    reproach = _cheek_pixels(
+        coarse_face, _render(gl_ctx, coarse_face, c_of(reproach=1.0), size=size), size
+    )
+    assert rg(reproach) > rg(neutral) + 0.02
+
+
+def test_pallor_lowers_the_saturation(gl_ctx, coarse_face):
+    size = 96
+    off = _with_skin(coarse_face, pallor=0.0)
+    for emotion in ("fear", "distress"):
+        c = c_of(**{emotion: 1.0})
+        pale = _cheek_pixels(coarse_face, _render(gl_ctx, coarse_face, c, size=size), size)
+        plain = _cheek_pixels(off, _render(gl_ctx, off, c, size=size), size)
+        assert _saturation(pale) < _saturation(plain) - 0.03, emotion
+
+
+def test_wrinkles_follow_the_blended_faps_and_clamp(gl_ctx, coarse_face):
+    flat = _with_skin(coarse_face, wrinkles=0.0)
+    size = 64
+    # at C = 0 every wrinkle weight is 0: the gain changes nothing
+    np.testing.assert_array_equal(
+        _render(gl_ctx, coarse_face, np.zeros(8), size=size),
+        _render(gl_ctx, flat, np.zeros(8), size=size),
+    )
+    for emotion, channel in (
+        ("fear", "forehead_l"),
+        ("anger", "frown"),
+        ("joy", "crow_l"),
+        ("joy", "naso_r"),
+    ):
+        w = coarse_face.wrinkle_weights(c_of(**{emotion: 1.0}))
+        assert w[channel] > 0.3, (emotion, channel)
+    c = c_of(fear=1.0)
+    assert not np.array_equal(
+        _render(gl_ctx, coarse_face, c, size=size), _render(gl_ctx, flat, c, size=size)
+    )
+    w = coarse_face.wrinkle_weights(np.ones(8))
+    assert all(0.0 <= v <= 1.0 for v in w.values())
+    assert max(w.values()) == 1.0, "weights clamp to 1"

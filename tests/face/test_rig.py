@@ -1,0 +1,94 @@
+"""FAPs move their feature points by value x FAPU, and their weights stay in their regions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experiment.face.faps import BY_ID, FAPS
+
+
+@pytest.mark.parametrize("fap", [f for f in FAPS if f.kind == "translate"], ids=lambda f: f.name)
+def test_a_translation_fap_moves_its_feature_point_by_value_times_fapu(coarse_rig, fap):
+    value = 200.0 if fap.low < 0 else 150.0
+    d = coarse_rig.displacement(fap.id, value)
+    moved = d[coarse_rig.fp_index[fap.fp]]
+    expected = value * coarse_rig.fapu.of(fap.unit) * np.asarray(fap.direction)
+    np.testing.assert_allclose(moved, expected, atol=1e-12)
+    # weights: in [0, 1], 1 at the feature point
+    w = coarse_rig.weights(fap)
+    assert w.min() >= 0.0 and w.max() <= 1.0 + 1e-12
+
+
+def test_upper_lip_does_not_follow_lower_lip_faps(coarse_rig):
+    m = coarse_rig.mesh
+    up = coarse_rig.membership["upper_lip"] > 0.99
+    for fap_id in (5, 10, 11, 52, 57, 58, 16):
+        d = coarse_rig.displacement(fap_id, 300.0)
+        assert np.abs(d[up]).max() == 0.0, BY_ID[fap_id].name
+        assert np.abs(d[coarse_rig.fp_index["2.2"]]).max() == 0.0
+    lo = coarse_rig.membership["lower_lip"] > 0.99
+    for fap_id in (4, 8, 9, 51, 55, 56, 17):
+        d = coarse_rig.displacement(fap_id, 300.0)
+        assert np.abs(d[lo]).max() == 0.0, BY_ID[fap_id].name
+    assert m.positions[coarse_rig.fp_index["2.2"]][1] > m.positions[coarse_rig.fp_index["2.3"]][1]
+
+
+def test_left_and_right_brows_are_independent(coarse_rig):
+    x = coarse_rig.mesh.positions[:, 0]
+    for left, right in ((31, 32), (33, 34), (35, 36), (37, 38)):
+        dl = coarse_rig.displacement(left, 200.0)
+        dr = coarse_rig.displacement(right, 200.0)
+        assert np.abs(dl[x < -0.5]).max() == 0.0
+        assert np.abs(dr[x > 0.5]).max() == 0.0
+        assert np.abs(dl[coarse_rig.fp_index["4.2"]]).max() == 0.0
+        assert np.abs(dr[coarse_rig.fp_index["4.1"]]).max() == 0.0
+
+
+def test_the_jaw_opens_as_a_rotation_of_the_lower_face(coarse_rig):
+    mesh = coarse_rig.mesh
+    p = mesh.positions.astype(float)
+    value = 400.0
+    d = coarse_rig.displacement(3, value)
+    drop = value * coarse_rig.fapu.MNS
+    chin = coarse_rig.fp_index["2.1"]
+    assert np.isclose(d[chin][1], -drop)
+    pivot = mesh.landmarks.jaw_pivot
+    full = coarse_rig.membership["jaw"] == 1.0
+    assert full.sum() > 100
+    # rigid: distances to the pivot axis (x) are kept, x does not change
+    r0 = np.hypot(p[full, 1] - pivot[1], p[full, 2] - pivot[2])
+    q = p[full] + d[full]
+    r1 = np.hypot(q[:, 1] - pivot[1], q[:, 2] - pivot[2])
+    np.testing.assert_allclose(r1, r0, rtol=1e-9)
+    np.testing.assert_array_equal(d[full, 0], 0.0)
+    # the upper lip, nose and eyes stay put
+    for code in ("2.2", "8.1", "9.3", "3.5"):
+        assert np.abs(d[coarse_rig.fp_index[code]]).max() == 0.0
+    # the lower teeth ride on the jaw
+    teeth = mesh.part("teeth_lower")
+    assert np.all(d[teeth, 1] < 0)
+
+
+def test_eyelids_and_eyeballs(coarse_rig):
+    mesh = coarse_rig.mesh
+    fp = coarse_rig.fp_index
+    d = coarse_rig.displacement(19, 500.0)  # close the upper left lid
+    assert np.isclose(-d[fp["3.1"]][1], 500.0 * coarse_rig.fapu.IRISD, rtol=0.05)
+    assert np.abs(d[mesh.part("eye_l")]).max() == 0.0
+    assert np.abs(d[mesh.part("lid_upper_r")]).max() == 0.0
+    d = coarse_rig.displacement(23, 20000.0)  # yaw the left eyeball 0.2 rad to its left
+    pupil = d[fp["3.5"]]
+    assert pupil[0] > 0
+    r = mesh.landmarks.eye_radius
+    assert np.isclose(pupil[0], r * np.sin(0.2), rtol=1e-6)
+    assert np.abs(d[mesh.part("eye_r")]).max() == 0.0
+    d = coarse_rig.displacement(25, 20000.0)  # pitch down
+    assert d[fp["3.5"]][1] < 0
+
+
+def test_a_table_is_the_sum_of_its_faps(coarse_rig):
+    values = {12: 100.0, 59: 200.0, 3: 150.0, 31: -80.0}
+    total = coarse_rig.deform(values) - coarse_rig.mesh.positions
+    parts = sum(coarse_rig.displacement(k, v) for k, v in values.items())
+    np.testing.assert_allclose(total, parts, atol=1e-12)
