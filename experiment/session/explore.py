@@ -65,8 +65,6 @@ def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
         s.io.screen.exploration(hint)
         t = s.io.display.flip()
         record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc)
-        for obs in s.spec.observers:
-            obs.frame(record)
         if prev_flip is not None:
             step_dt = t - prev_flip
             progress.dropped += missed_refreshes(step_dt, period)
@@ -74,7 +72,9 @@ def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
             progress.start_time = t
         prev_flip = t
         frame += 1
-        progress.n_frames, progress.end_time = frame, t
+        progress.n_frames, progress.end_time = frame, t  # before the observers: if one
+        for obs in s.spec.observers:  # fails, the row still counts this logged frame
+            obs.frame(record)
         inputs = Inputs(t, sample, pressed, keys, "", None)
         reason = _end_reason(s, settings, t - progress.start_time - excluded, inputs)
         if reason:

@@ -51,10 +51,10 @@ class Session:
             self._close("aborted")
             raise
         except BaseException as exc:
+            self.events.tolerant = True  # every observer hears the end, whoever fails
             self.events.emit("error", f"{type(exc).__name__}: {exc}")
-            try:
-                self._close("crashed")
-            except Exception as inner:  # keep the original error, note the second one
+            self._close("crashed")
+            for inner in self.events.errors:  # keep the original error, note the others
                 exc.add_note(f"padlab: while saving after the crash: {inner!r}")
             raise
         self._close("complete")
@@ -148,8 +148,7 @@ class Session:
         self._notify("session_ended", status)
 
     def _notify(self, method: str, *args: Any) -> None:
-        for obs in self.spec.observers:
-            getattr(obs, method)(*args)
+        self.events.notify(method, *args)
 
 
 def run_session(spec: SessionSpec, io: SessionIO) -> str:

@@ -252,3 +252,52 @@ def test_a_noiseless_simulated_participant_recognises_every_profile(tmp_path):
         duration=4.0), noise=0.0)
     rows = trial_rows(paths)
     assert [r["profile_choice"] for r in rows] == [r["profile"] for r in rows]
+
+
+class FailingStream:
+    """An observer that fails on its 100th frame and again when told the session ended."""
+
+    def __init__(self):
+        self.frames = 0
+
+    def frame(self, record):
+        self.frames += 1
+        if self.frames == 100:
+            raise ConnectionError("stream gone")
+
+    def session_ended(self, status):
+        raise ConnectionError("still gone")
+
+    def __getattr__(self, name):
+        return lambda *a: None
+
+
+def test_a_failing_observer_crashes_the_session_but_the_data_are_saved(tmp_path):
+    spec, io, paths, log = headless_session(tmp_path, extra_observers=(FailingStream(),))
+    with pytest.raises(ConnectionError, match="stream gone") as caught:
+        run_session(spec, io)
+    log.close()
+    assert any("still gone" in note for note in caught.value.__notes__)
+    rows = trial_rows(paths)
+    assert [r["end_reason"] for r in rows] == ["time", "crashed"]
+    n = sum(1 for r in frames(paths) if r["trial"] == "2")
+    assert int(rows[1]["n_frames"]) == n == 100 - 61  # the 100th frame was logged first
+    assert read_session(paths.session_json)["status"] == "crashed"
+
+
+def test_breaks_block_intros_and_countdown_are_shown(tmp_path):
+    from dataclasses import replace
+
+    from experiment.protocol import Instructions
+
+    proto = replace(tiny_protocol(countdown=2.0), instructions=Instructions(
+        start="Hello", block_intro={"main": "Three trials."}, break_every=1,
+        break_text="Break!", end="Bye"))
+    spec, io, paths, log = headless_session(tmp_path, protocol=proto)
+    assert run_session(spec, io) == "complete"
+    log.close()
+    messages = [text for kind, text in io.screen.shown if kind == "message"]
+    assert messages[:2] == ["Hello", "Block main\n\nThree trials."]
+    assert messages.count("Break!") == 2  # after trials 1 and 2, not after the last
+    assert messages[-1] == "Bye"
+    assert messages.count("2") == 3 and messages.count("1") == 3  # one countdown per trial
