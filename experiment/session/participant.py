@@ -2,10 +2,11 @@
 
 The runner asks its participant, once per frame, three kinds of question:
 ``continue_screen`` (leave an instruction screen?), ``end_trial`` (end the
-exploration with the button?) and ``answer`` (update the answer state of a
-question; True once confirmed). :class:`HumanParticipant` reads the stick,
-its buttons, the keyboard and the mouse; the simulated participant
-(``experiment.simulate``) implements the same three methods.
+exploration with the button?) and ``respond`` (update the answer state of a
+question; True once confirmed), announced by ``begin_question``.
+:class:`HumanParticipant` reads the stick, its buttons, the keyboard and the
+mouse; the simulated participant (``experiment.simulate``) implements the
+same methods.
 """
 
 from __future__ import annotations

@@ -15,62 +15,74 @@ FAST_FORWARD_PERIOD = 1 / 60
 
 
 def build(opts: Any, prep: Any):
-    """Open everything ``padlab run`` needs; returns a :class:`~.build.Built`."""
+    """Open everything ``padlab run`` needs; returns a :class:`~.build.Built`.
+
+    The session folder is created last, so a failure on the way leaves none.
+    """
     from experiment.session.build import Built
     from experiment.session.clock import FakeClock, SessionClock
-    from experiment.session.context import SessionIO, SessionSpec
-    from experiment.session.display import (
-        FastForwardDisplay,
-        WindowDisplay,
-        WindowOptions,
-        measure_refresh,
-        open_window,
-    )
-    from experiment.session.inputs import PsychoPyPointer
-    from experiment.session.keys import PsychoPyKeys
-    from experiment.session.screen import PsychoPyScreen
+    from experiment.session.display import WindowOptions, open_window
 
-    protocol, plan = prep.protocol, prep.plan
     resume = _resume_point(opts, prep)
     start = _clock_start(resume, opts.fast_forward)
     clock = FakeClock(start) if opts.fast_forward else SessionClock(start)
     zero_utc = iso_at(utc_now(), -start)  # the UTC time of session-clock zero
-    win = open_window(WindowOptions.from_protocol(protocol.display, opts.windowed, opts.size),
-                      wait_blanking=not opts.fast_forward)
+    win = open_window(WindowOptions.from_protocol(prep.protocol.display, opts.windowed,
+                                                  opts.size), wait_blanking=not opts.fast_forward)
+    source = None
     try:
-        if opts.fast_forward:
-            display = FastForwardDisplay(win, clock, FAST_FORWARD_PERIOD)
-        else:
-            display = WindowDisplay(win, clock, measure_refresh(win))
-        spec_text = opts.input or protocol.input.source
-        participant, source, sim = _input(spec_text, protocol, plan, clock, win, opts)
-        screen = PsychoPyScreen(win, protocol.strings.confirm)
-        models = ModelCache(protocol)
+        display = _display(opts, win, clock)
+        spec_text = opts.input or prep.protocol.input.source
+        participant, source, sim = _input(spec_text, prep.protocol, prep.plan, clock, win, opts)
         observers = ([sim] if sim is not None else [])
-        observers += _streams(protocol, opts) + list(opts.extra_observers)
+        observers += _streams(prep.protocol, opts) + list(opts.extra_observers)
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
 
             display = Screenshot(display, Path(opts.screenshot))
             observers.append(display)
         info = _info(opts, prep, display, source, spec_text, win, resume)
-        if not info.get("start"):
-            info["start"] = zero_utc
-        renderers = _renderers(win, protocol, opts)
-        observers.insert(0, _datalog(_folder(prep, resume), protocol))  # the last step
-        io = SessionIO(display=display, screen=screen, renderers=renderers,
-                       source=source, keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win),
-                       clock=clock)
-        spec = SessionSpec(protocol=protocol, plan=plan, participant=participant, models=models,
-                           axis_map=_axis_map(protocol), observers=tuple(observers), info=info,
-                           first_trial=resume.first_trial if resume else 0)
+        info["start"] = info.get("start") or zero_utc
+        io = _io(win, display, source, clock, prep.protocol, opts)
+        observers.insert(0, _datalog(_folder(prep, resume), prep.protocol))  # the last step
     except BaseException:
+        if source is not None:
+            source.stop()
         win.close()
         raise
+    spec = _spec(prep, participant, observers, info, resume)
     if resume and resume.recovery is not None:
         for line in resume.recovery.lines():
             print(line)
     return Built(spec, io, prep.root, win, tuple(observers))
+
+
+def _display(opts: Any, win: Any, clock: Any):
+    from experiment.session.display import FastForwardDisplay, WindowDisplay, measure_refresh
+
+    if opts.fast_forward:
+        return FastForwardDisplay(win, clock, FAST_FORWARD_PERIOD)
+    return WindowDisplay(win, clock, measure_refresh(win))
+
+
+def _io(win: Any, display: Any, source: Any, clock: Any, protocol: Any, opts: Any):
+    from experiment.session.context import SessionIO
+    from experiment.session.inputs import PsychoPyPointer
+    from experiment.session.keys import PsychoPyKeys
+    from experiment.session.screen import PsychoPyScreen
+
+    return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
+                     renderers=_renderers(win, protocol, opts), source=source,
+                     keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
+
+
+def _spec(prep: Any, participant: Any, observers: list, info: dict, resume: Any):
+    from experiment.session.context import SessionSpec
+
+    return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
+                       models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
+                       observers=tuple(observers), info=info,
+                       first_trial=resume.first_trial if resume else 0)
 
 
 class ModelCache:
