@@ -58,23 +58,27 @@ class HumanParticipant:
         self._last = 0.0
 
     def respond(self, state: AnswerState, inputs: Inputs, elapsed: float) -> bool:
+        """Keys and mouse clicks always work; the stick (moves and its confirm button)
+        only for questions answered with the stick, so that with the mouse as the
+        input device a click on an option does not also confirm it."""
         dt, self._last = max(0.0, elapsed - self._last), elapsed
-        kind = state.question.type
+        kind, stick = state.question.type, state.question.response == "stick"
         if kind == "text":
             return self._text(state, inputs)
         if kind == "choice":
-            self._choice(state, inputs)
+            self._choice(state, inputs, stick)
         else:
-            self._scale(state, inputs, dt)
+            self._scale(state, inputs, dt, stick)
         if not state.ready:
             return False
-        if inputs.button(self.confirm_button) or any(k in CONFIRM_KEYS for k in inputs.keys):
+        if (stick and inputs.button(self.confirm_button)) \
+                or any(k in CONFIRM_KEYS for k in inputs.keys):
             return True
         p = inputs.pointer
         return p is not None and p.clicked and self.layout.on_confirm(p.pos)
 
     # -- per type -----------------------------------------------------------------------
-    def _choice(self, state: AnswerState, inputs: Inputs) -> None:
+    def _choice(self, state: AnswerState, inputs: Inputs, stick: bool) -> None:
         n = len(state.question.options)
         for key in inputs.keys:
             if key == "up":
@@ -83,7 +87,7 @@ class HumanParticipant:
                 state.choice = 0 if state.choice is None else min(n - 1, state.choice + 1)
             elif key.isdigit() and 1 <= int(key) <= n:
                 state.choice = int(key) - 1
-        y = inputs.sample.y if inputs.sample.connected else 0.0
+        y = inputs.sample.y if stick and inputs.sample.connected else 0.0
         if self._armed and abs(y) >= TILT_ON:
             self._armed = False
             if state.choice is None:
@@ -98,7 +102,7 @@ class HumanParticipant:
             if hit is not None:
                 state.choice = hit
 
-    def _scale(self, state: AnswerState, inputs: Inputs, dt: float) -> None:
+    def _scale(self, state: AnswerState, inputs: Inputs, dt: float, stick: bool) -> None:
         s = state.question.scale
         step = s.granularity or (s.max - s.min) / 50
         for key in inputs.keys:
@@ -106,7 +110,7 @@ class HumanParticipant:
                 base = (s.min + s.max) / 2 if state.value is None else state.value
                 state.value = base + (step if key == "right" else -step)
                 state.set_fraction((state.value - s.min) / ((s.max - s.min) or 1.0))
-        x = inputs.sample.x if inputs.sample.connected else 0.0
+        x = inputs.sample.x if stick and inputs.sample.connected else 0.0
         if abs(x) > DEAD_ZONE:
             frac = state.fraction()
             frac = 0.5 if frac is None else frac

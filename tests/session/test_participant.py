@@ -55,10 +55,12 @@ def test_choice_with_stick_tilts_and_the_confirm_button():
 
 def test_choice_with_the_mouse():
     layout = Layout(4 / 3)
-    p, state = HumanParticipant(layout=layout), AnswerState(CHOICE)
+    question = Question("q", "choice", "Which?", response="mouse", options=CHOICE.options)
+    p, state = HumanParticipant(layout=layout), AnswerState(question)
     p.begin_question(state, None)
     where = layout.option_positions(4)[2]
-    p.respond(state, inputs(pointer=PointerState(where, True)), 0.1)
+    # the mouse is also the input device: its button is pressed with the click
+    assert p.respond(state, inputs(pointer=PointerState(where, True), pressed=1), 0.1) is False
     assert state.choice == 2
     assert p.respond(state, inputs(pointer=PointerState((0.0, 0.45), True)), 0.2) is False
     from experiment.session.layout import CONFIRM_POS
@@ -88,11 +90,12 @@ def test_likert_with_keys_snaps_to_points():
 
 def test_slider_with_the_mouse():
     layout = Layout(4 / 3)
-    p, state = HumanParticipant(layout=layout), AnswerState(SLIDER)
+    question = Question("s", "slider", "?", response="mouse", scale=SLIDER.scale)
+    p, state = HumanParticipant(layout=layout), AnswerState(question)
     p.begin_question(state, None)
     x = layout.scale_x(0.2)
-    p.respond(state, inputs(pointer=PointerState((x, 0.0), True)), 0.1)
-    assert state.value == pytest.approx(2.0)
+    p.respond(state, inputs(pointer=PointerState((x, 0.0), True), x=0.9), 0.1)
+    assert state.value == pytest.approx(2.0)  # the device's x does not move the marker
 
 
 def test_text_typing_backspace_and_limit():
