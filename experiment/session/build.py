@@ -132,6 +132,12 @@ def _build(opts: RunOptions, prep: Prepared) -> Built:
 def _run_built(b: Built) -> int:
     from experiment.session.runner import run_session
 
+    plan, keys = b.spec.plan, b.spec.control_keys
+    left = len(plan.trials) - b.spec.first_trial
+    print(f"padlab run: {plan.protocol}, participant {plan.participant}, session "
+          f"{plan.session}: {left} trial(s) -> {b.root}\n"
+          f"  keys: {keys.abort.capitalize()} ends the session (confirm with "
+          f"{keys.yes[0].upper()}), {keys.pause.upper()} pauses and resumes", flush=True)
     old = signal.signal(signal.SIGTERM, _sigterm)
     status = "crashed"
     try:
