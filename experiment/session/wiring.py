@@ -39,7 +39,8 @@ def build(opts: Any, prep: Any):
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
 
-            display = Screenshot(display, Path(opts.screenshot))
+            at = min(2.0, (prep.protocol.trial.duration or 4.0) / 2)
+            display = Screenshot(display, Path(opts.screenshot), at_seconds=at)
             observers.append(display)
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc

@@ -254,3 +254,39 @@ def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_p
     keys = events[events["kind"] == "key"]["detail"].tolist()
     assert keys == ["escape", "y"]
     assert "session aborted" in capsys.readouterr().out
+
+
+FACE_PROTOCOL = """name: faceone
+seed: 1
+display: {fullscreen: false, size: [400, 300], background: [-0.3, -0.3, -0.3]}
+input: {source: simulated}
+agents:
+  A: {profile: fast, face: default}
+blocks:
+  - name: main
+    trials: [A]
+trial: {duration: 0.3, end: time, centre_gate: {enabled: false}}
+"""
+
+
+def test_text_drawn_over_the_face_still_shows(virtual_display, tmp_path):
+    from experiment.session.renderers import face_available
+
+    if not face_available():
+        pytest.skip("the face package is not installed")
+    import imageio.v3 as iio
+
+    path = tmp_path / "faceone.yaml"
+    path.write_text(FACE_PROTOCOL)
+    shot = tmp_path / "shot.png"
+    assert main(["run", str(path), "--participant", "1", "--data", str(tmp_path / "d"),
+                 "--fast-forward", "--renderer", "face", "--screenshot", str(shot)]) == 0
+    img = iio.imread(shot)[..., :3].astype(int)
+    assert img.shape == (300, 400, 3)
+    background = img[5, 5]
+    # the hint line (height units y = -0.45 -> 285 px from the top) has light text pixels
+    hint = img[278:293, 100:300]
+    assert (hint.min(axis=2) > background.max() + 60).sum() > 100
+    # the face is drawn: skin (red > green > blue) in the middle of the window
+    centre = img[140:170, 185:215].reshape(-1, 3)
+    assert ((centre[:, 0] > centre[:, 1]) & (centre[:, 1] > centre[:, 2])).mean() > 0.8
