@@ -301,3 +301,12 @@ def test_breaks_block_intros_and_countdown_are_shown(tmp_path):
     assert messages.count("Break!") == 2  # after trials 1 and 2, not after the last
     assert messages[-1] == "Bye"
     assert messages.count("2") == 3 and messages.count("1") == 3  # one countdown per trial
+
+
+def test_button_ended_trials(tmp_path):
+    proto = tiny_protocol(end="button", duration=None, min_duration=0.5)
+    _, _, paths = run(tmp_path, protocol=proto)
+    rows = trial_rows(paths)
+    assert {r["end_reason"] for r in rows} == {"button"}
+    # the simulated participant presses 3 s after min_duration
+    assert [float(r["duration"]) for r in rows] == pytest.approx([3.5] * 3, abs=0.02)
