@@ -90,7 +90,7 @@ def main(argv=None) -> int:
             pass
 
     draws = blend._draws
-    blend._draws = [(lo, hi, NoDraw(), first, count) for lo, hi, _, first, count in draws]
+    blend._draws = [(lo, hi, NoDraw(), *rest) for lo, hi, _, *rest in draws]
     upload = np.empty(FRAMES_CPU)
     try:
         for k, c in enumerate(cs):

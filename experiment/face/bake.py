@@ -77,6 +77,9 @@ def bake(rig: Rig, tables: dict[str, ExpressionTable]) -> Baked:
     faces = mesh.faces.astype(np.int64)
     n0 = mesh.normals.astype(np.float64)
     nf0 = vertex_normals(p0, faces)
+    # orient the face-based normals like the smooth ones (thin parts may wind either way)
+    flip = np.where(np.einsum("ij,ij->i", nf0, n0) < 0, -1.0, 1.0)[:, None]
+    nf0 = nf0 * flip
     n = len(p0)
     disp = np.zeros((len(EMOTIONS), n, 3), np.float32)
     dnrm = np.zeros((len(EMOTIONS), n, 3), np.float32)
@@ -90,7 +93,7 @@ def bake(rig: Rig, tables: dict[str, ExpressionTable]) -> Baked:
         disp[i] = e
         moved = np.flatnonzero(np.abs(e).max(axis=1) > 0)
         if len(moved):
-            nf1 = vertex_normals(p0 + e.astype(np.float64), faces)
+            nf1 = vertex_normals(p0 + e.astype(np.float64), faces) * flip
             n1 = n0 + (nf1 - nf0)
             n1 /= np.maximum(np.linalg.norm(n1, axis=1, keepdims=True), 1e-12)
             d = (n1 - n0).astype(np.float32)

@@ -111,10 +111,10 @@ class HeadField:
         d = S.smin(cranium, forehead, 2.2)
         brow = S.ellipsoid(p, (0, 1.45, 7.75 * D), (4.8 * W, 1.1, 1.4 * g.brow_ridge))
         d = S.smin(d, brow, 1.5)
-        arch = S.ellipsoid(m, (2.9 * g.eye_spacing, 1.75, 7.7 * D), (2.0, 0.8, 1.3 * g.brow_ridge))
+        arch = S.ellipsoid(m, (2.7 * g.eye_spacing, 1.75, 7.7 * D), (1.8, 0.8, 1.3 * g.brow_ridge))
         d = S.smin(d, arch, 1.0)
-        temple = S.ellipsoid(m, (6.75 * W, 1.6, 4.3 * D), (0.7, 1.6, 1.5))
-        d = S.smax(d, -temple, 1.0)
+        temple = S.ellipsoid(m, (6.95 * W, 1.8, 4.0 * D), (0.5, 1.4, 1.3))
+        d = S.smax(d, -temple, 1.2)
 
         # -- midface and cheeks
         midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.6 * W, 4.0 * L, 4.3 * D))
@@ -199,15 +199,16 @@ class HeadField:
         hair = None
         if g.hair_volume > 0:
             t = g.hair_volume
+            # thicker on top than at the sides, as short hair lies
             shell = S.ellipsoid(
                 p,
-                (0, 2.6 * H + 0.2 * t, -1.0 * D - 0.15 * t),
-                (7.3 * W + 0.55 * t, 9.0 * H + 0.75 * t, 9.7 * D + 0.75 * t),
+                (0, 2.4 * H + 0.35 * t, -1.2 * D - 0.1 * t),
+                (7.2 * W + 0.38 * t, 8.8 * H + 0.8 * t, 9.6 * D + 0.6 * t),
             )
             front = S.ellipsoid(
                 p,
-                (0, 3.9 * H + 0.5 * t, 3.2 * D),
-                (6.0 * W + 0.5 * t, 5.4 * H + 0.5 * t, 5.9 * D + 0.45 * t),
+                (0, 3.6 * H + 0.45 * t, 3.5 * D),
+                (5.8 * W + 0.38 * t, 5.2 * H + 0.5 * t, 5.7 * D + 0.35 * t),
             )
             shell = S.smin(shell, front, 1.5)
             hl = g.hairline

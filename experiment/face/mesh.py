@@ -117,7 +117,7 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     parts = field.parts(v.astype(np.float32))
     hair = np.zeros(len(v))
     if parts["hair"] is not None:
-        hair = smoothstep(-0.06, 0.1, parts["skin"] - parts["hair"])
+        hair = smoothstep(-0.12, 0.22, parts["skin"] - parts["hair"])
     up, lo = lip_contours(v[:, 0], field.lm, field.g)
     y = v[:, 1]
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])

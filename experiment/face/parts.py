@@ -40,9 +40,7 @@ def eyeball(centre: np.ndarray, radius: float, rings: int = 40, segments: int = 
     phi = np.linspace(0.0, 2 * np.pi, segments, endpoint=False)
     t, p = np.meshgrid(theta, phi, indexing="ij")
     d = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
-    faces = grid_faces(rings, segments, wrap=True)
-    # the grid runs from the front pole backwards; flip so triangles face outward
-    faces = faces[:, [0, 2, 1]]
+    faces = grid_faces(rings, segments, wrap=True)  # counter-clockwise seen from outside
     return Part(centre + radius * d, faces, d.copy())
 
 
@@ -57,7 +55,7 @@ class LidShape:
     lateral: float = 64.0
     medial_elev: float = -4.0
     lateral_elev: float = 3.0
-    upper_peak: float = 24.0
+    upper_peak: float = 21.5
     upper_peak_az: float = -6.0
     lower_peak: float = -27.0
     lower_peak_az: float = 8.0

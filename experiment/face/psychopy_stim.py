@@ -5,10 +5,11 @@ depth buffer, e.g. every Linux and Windows driver): a moderngl context is
 created on the window's own GL context and :class:`FaceRenderer` draws straight
 into whatever framebuffer PsychoPy has bound, inside the face's rectangle. The
 OpenGL state PsychoPy relies on is saved before and restored after every draw
-(viewport, scissor, depth/blend/cull switches, depth mask and function, the
-bound program, vertex array, buffers, active texture unit and its 2D texture),
-so ``TextStim`` and the other stimuli drawn before and after, in the same frame
-and later ones, are unaffected.
+(viewport, scissor, depth/blend/cull switches, depth mask and function, cull
+mode and front face, the bound program, vertex array, buffers, active texture
+unit and its 2D texture, framebuffers, pixel alignment), so ``TextStim`` and the
+other stimuli drawn before and after, in the same frame and later ones, are
+unaffected.
 
 Offscreen mode (the fallback for legacy contexts, e.g. macOS's 2.1 context, or
 windows without a depth buffer): the face is rendered in a separate headless
@@ -54,6 +55,8 @@ class GLState:
         s["scissor"] = self._int("GL_SCISSOR_BOX", 4)
         s["depth_mask"] = self._int("GL_DEPTH_WRITEMASK")[0]
         s["depth_func"] = self._int("GL_DEPTH_FUNC")[0]
+        s["cull_mode"] = self._int("GL_CULL_FACE_MODE")[0]
+        s["front_face"] = self._int("GL_FRONT_FACE")[0]
         s["program"] = self._int("GL_CURRENT_PROGRAM")[0]
         s["vao"] = self._int("GL_VERTEX_ARRAY_BINDING")[0]
         s["array_buffer"] = self._int("GL_ARRAY_BUFFER_BINDING")[0]
@@ -83,6 +86,8 @@ class GLState:
         gl.glScissor(*s["scissor"])
         gl.glDepthMask(s["depth_mask"])
         gl.glDepthFunc(s["depth_func"])
+        gl.glCullFace(s["cull_mode"])
+        gl.glFrontFace(s["front_face"])
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, s["unpack_alignment"])
         gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, s["pack_alignment"])
 

@@ -20,6 +20,9 @@ from experiment.face.model import FaceModel, check_c
 from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
 from experiment.pad import EMOTIONS
 
+#: Shading groups whose surfaces are closed (back faces never show): the head, the eyeballs.
+CLOSED = (0, 1)
+
 #: The 12 vec4 vertex attributes holding E and dN (see shaders.BLEND_FUNCTIONS).
 BLEND_ATTRIBUTES = tuple(f"a_b{k}" for k in range(12))
 
@@ -100,10 +103,11 @@ class FaceRenderer:
             vao = ctx.vertex_array(prog, content, self._ibo, index_element_size=4, skip_errors=True)
             self._groups.append((prog, vao, first, count))
         self.programs = [g[0] for g in self._groups]
-        # per draw: the C uniforms (None where the compiler dropped them), vao, range
+        # per draw: the C uniforms (None where the compiler dropped them), vao, range,
+        # and whether back faces may be culled (closed surfaces: the head, the eyeballs)
         self._draws = [
-            (prog.get("u_c_lo", None), prog.get("u_c_hi", None), vao, first, count)
-            for prog, vao, first, count in self._groups
+            (prog.get("u_c_lo", None), prog.get("u_c_hi", None), vao, first, count, mat in CLOSED)
+            for (prog, vao, first, count), (mat, _) in zip(self._groups, GROUPS, strict=True)
         ]
         self._feedback = None
         self._set_static_uniforms()
@@ -226,13 +230,20 @@ class FaceRenderer:
         hi = (float(c[4]), float(c[5]), float(c[6]), float(c[7]))
         self._pose(pose)
         self._camera(view)
-        self.ctx.enable(moderngl.DEPTH_TEST)
-        self.ctx.disable(moderngl.CULL_FACE)
-        for u_lo, u_hi, vao, first, count in self._draws:
+        ctx = self.ctx
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.front_face = "ccw"
+        ctx.cull_face = "back"
+        for u_lo, u_hi, vao, first, count, closed in self._draws:
             if u_lo is not None:
                 u_lo.value = lo
                 u_hi.value = hi
+            if closed:
+                ctx.enable(moderngl.CULL_FACE)
+            else:
+                ctx.disable(moderngl.CULL_FACE)
             vao.render(moderngl.TRIANGLES, vertices=count, first=first)
+        ctx.disable(moderngl.CULL_FACE)
 
     # -- checking ------------------------------------------------------------
     def feedback(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

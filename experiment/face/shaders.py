@@ -277,7 +277,7 @@ float wrinkle_height(vec3 p) {
         float gx = ax - 0.5 - 0.1 * (p.y - ey.y - 1.4);
         float gmask = smoothstep(ey.y + 0.6, ey.y + 1.1, p.y)
                       * (1.0 - smoothstep(ey.y + 2.3, ey.y + 3.0, p.y));
-        h -= v_wr0.z * gmask * exp(-gx * gx / 0.012) * 1.3;
+        h -= v_wr0.z * gmask * exp(-gx * gx / 0.02) * 1.3;
         h -= v_wr0.z * gmask * 0.4 * exp(-(ax - 0.05) * (ax - 0.05) / 0.06)
              * smoothstep(ey.y + 0.8, ey.y + 1.4, p.y);
     }
@@ -295,12 +295,12 @@ float wrinkle_height(vec3 p) {
     float nw = mix(v_wr1.z, v_wr1.y, side_l);
     if (nw > 0.0 && p.y < ty + 0.1 && p.y > my - 1.4 && ax > 0.8 && ax < mw + 1.6) {
         float t = clamp((ty - 0.5 - p.y) / (ty - 0.5 - (my - 0.9)), 0.0, 1.0);
-        float fx = mix(1.45, mw + 0.55, t) + 0.35 * sin(3.14159 * t);
+        float fx = mix(1.5, mw + 0.8, t) + 0.3 * sin(3.14159 * t);
         float dist = ax - fx;
         float nmask = smoothstep(ty + 0.1, ty - 0.6, p.y)
                       * (1.0 - smoothstep(my - 0.4, my - 1.4, p.y));
-        float crease = exp(-dist * dist / 0.02) * 1.4;
-        float bulge = 0.5 * exp(-(dist + 0.35) * (dist + 0.35) / 0.08);
+        float crease = exp(-dist * dist / 0.06) * 1.2;
+        float bulge = 0.45 * exp(-(dist + 0.45) * (dist + 0.45) / 0.12);
         h -= nw * nmask * (crease - bulge);
     }
     // chin: dimpling of the chin boss
@@ -322,8 +322,12 @@ vec3 bump(vec3 n, float h, float k) {
     vec3 r1 = cross(dpdy, n);
     vec3 r2 = cross(n, dpdx);
     float det = dot(dpdx, r1);
-    vec3 grad = sign(det) * (dhdx * r1 + dhdy * r2);
-    return normalize(n - k * grad / max(abs(det), 1e-10));
+    vec3 grad = sign(det) * (dhdx * r1 + dhdy * r2) / max(abs(det), 1e-10);
+    // cap the slope: where skin is squeezed on screen, a crease narrower than a
+    // pixel would otherwise flip normals from one 2x2 block to the next
+    float m = length(grad) * k;
+    vec3 g = m > 0.35 ? grad * (0.35 / m) : grad * k;
+    return normalize(n - g);
 }
 
 float blush_mask(vec3 p) {
@@ -371,7 +375,8 @@ void main() {
     float lower_face = smoothstep(u_mouth.x - 1.0, u_mouth.x - 3.5, p.y);
     albedo *= mix(vec3(1.0), vec3(0.93, 0.92, 0.95), lower_face * 0.6);
 #if MATERIAL == 0
-    float hair = v_mask.x;
+    // a soft, uneven hairline: the mesh's hair mask broken up by noise
+    float hair = smoothstep(0.2, 0.8, v_mask.x + 0.5 * (noise(p * 3.5) - 0.5) * v_mask.x);
     float lip = lip_mask(p) * (1.0 - hair);
     float lipline = 0.92 + 0.08 * sin(p.x * 60.0 + 4.0 * noise(p * 6.0));
     albedo = mix(albedo, u_lip * lipline, lip);

@@ -63,9 +63,9 @@ def mesh_grid(
         values, level=0.0, spacing=(spacing,) * 3, allow_degenerate=False, method="lewiner"
     )
     verts = verts.astype(np.float64) + origin
-    # outward-facing triangles: skimage orders them for increasing values inward
-    faces = faces[:, ::-1].astype(np.int32)
-    return verts, faces
+    # skimage winds the triangles counter-clockwise seen from the side of higher
+    # values, i.e. from outside a field that is negative inside: OpenGL's front faces
+    return verts, faces.astype(np.int32)
 
 
 def largest_component(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

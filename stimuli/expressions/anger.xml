@@ -13,14 +13,14 @@
   <fap id="20" name="close_t_r_eyelid" value="-140"/>
   <fap id="21" name="close_b_l_eyelid" value="300"/>
   <fap id="22" name="close_b_r_eyelid" value="300"/>
-  <fap id="31" name="raise_l_i_eyebrow" value="-120"/>
-  <fap id="32" name="raise_r_i_eyebrow" value="-120"/>
-  <fap id="33" name="raise_l_m_eyebrow" value="-90"/>
-  <fap id="34" name="raise_r_m_eyebrow" value="-90"/>
+  <fap id="31" name="raise_l_i_eyebrow" value="-160"/>
+  <fap id="32" name="raise_r_i_eyebrow" value="-160"/>
+  <fap id="33" name="raise_l_m_eyebrow" value="-130"/>
+  <fap id="34" name="raise_r_m_eyebrow" value="-130"/>
   <fap id="35" name="raise_l_o_eyebrow" value="-20"/>
   <fap id="36" name="raise_r_o_eyebrow" value="-20"/>
-  <fap id="37" name="squeeze_l_eyebrow" value="60"/>
-  <fap id="38" name="squeeze_r_eyebrow" value="60"/>
+  <fap id="37" name="squeeze_l_eyebrow" value="75"/>
+  <fap id="38" name="squeeze_r_eyebrow" value="75"/>
   <fap id="52" name="raise_b_midlip_o" value="150"/>
   <fap id="53" name="stretch_l_cornerlip_o" value="-30"/>
   <fap id="54" name="stretch_r_cornerlip_o" value="-30"/>
