@@ -310,3 +310,11 @@ def test_button_ended_trials(tmp_path):
     assert {r["end_reason"] for r in rows} == {"button"}
     # the simulated participant presses 3 s after min_duration
     assert [float(r["duration"]) for r in rows] == pytest.approx([3.5] * 3, abs=0.02)
+
+
+def test_escape_on_the_welcome_screen(tmp_path):
+    status, _, paths = run(tmp_path, keys=[(0.1, "escape"), (0.2, "y")])
+    assert status == "aborted"
+    assert trial_rows(paths) == [] and frames(paths) == []
+    assert read_session(paths.session_json)["status"] == "aborted"
+    assert kinds(paths) == ["session_start", "key", "escape", "key", "abort", "session_end"]
