@@ -12,6 +12,7 @@ import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -56,6 +57,10 @@ PARTS: tuple[tuple[str, int], ...] = (
 )
 
 
+#: The array fields of :class:`FaceMesh` (also the cache file's entries).
+_ARRAYS = ("positions", "normals", "material", "masks", "aux", "faces")
+
+
 @dataclass(frozen=True)
 class FaceMesh:
     """Neutral-face arrays. ``masks`` = (hair, lip, interior, ambient occlusion)."""
@@ -70,6 +75,11 @@ class FaceMesh:
     lid_shape: LidShape
     landmarks: Landmarks
     key: str
+
+    def __post_init__(self) -> None:
+        for name in _ARRAYS:
+            getattr(self, name).setflags(write=False)
+        object.__setattr__(self, "part_ranges", MappingProxyType(dict(self.part_ranges)))
 
     def part(self, name: str) -> slice:
         start, count = self.part_ranges[name]
@@ -230,7 +240,6 @@ def mesh_key(params: FaceParams, spacing_mm: float | None) -> str:
     return key + (f"-{spacing_mm:g}mm" if spacing_mm else "")
 
 
-_ARRAYS = ("positions", "normals", "material", "masks", "aux", "faces")
 
 
 def load_mesh(

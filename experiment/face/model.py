@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -24,8 +26,11 @@ class FaceModel:
     params: FaceParams
     mesh: FaceMesh
     rig: Rig
-    tables: dict[str, ExpressionTable]
+    tables: Mapping[str, ExpressionTable]
     baked: Baked
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "tables", MappingProxyType(dict(self.tables)))
 
     @property
     def fapu(self) -> FAPU:
