@@ -16,7 +16,7 @@ face:
     neck_width: 1.1
     hair_volume: 0.6
     hairline: 1.05
-    spacing_mm: 2.0
+    spacing_mm: 3.0
   skin:
     tone: [0.58, 0.40, 0.29]
     lip_tone: [0.46, 0.26, 0.24]

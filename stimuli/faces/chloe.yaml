@@ -19,7 +19,7 @@ face:
     neck_width: 0.9
     hair_volume: 1.4
     hairline: 0.95
-    spacing_mm: 2.0
+    spacing_mm: 3.0
   skin:
     tone: [0.86, 0.68, 0.59]
     lip_tone: [0.72, 0.37, 0.40]

@@ -16,7 +16,7 @@ face:
     eye_size: 1.0
     hair_volume: 0.3
     hairline: 1.0
-    spacing_mm: 2.0
+    spacing_mm: 3.0
   skin:
     tone: [0.36, 0.23, 0.16]
     lip_tone: [0.30, 0.17, 0.16]

@@ -13,7 +13,7 @@ face:
     mouth_width: 1.0
     lip_fullness: 1.0
     eye_size: 1.0
-    spacing_mm: 2.0
+    spacing_mm: 3.0
   skin:
     tone: [0.80, 0.60, 0.49]
     lip_tone: [0.66, 0.36, 0.36]
