@@ -2,21 +2,21 @@
 
 ``parse_gesture(spec)`` understands ``corner:<emotion>`` (held at that corner
 from t = 0), ``center``, ``sweep`` (a smooth tour of all eight corners in
-canonical order) and a CSV file with columns ``time,x,y,z`` (linear
-interpolation, first/last sample held outside the recorded span).
+canonical order) and a CSV file with columns ``time,x,y,z`` read by the
+scripted input source (linear interpolation, first/last sample held outside
+the recorded span).
 """
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from experiment.errors import InputError, Problem, UsageError, suggest
+from experiment.devices import scripted
+from experiment.errors import UsageError, suggest
 from experiment.pad import EMOTIONS, Corners, load_corners
 
 Trajectory = Callable[[float], np.ndarray]
@@ -55,55 +55,12 @@ class Sweep:
 
 @dataclass(frozen=True)
 class Recorded:
-    """A recorded trajectory, linearly interpolated."""
+    """A recorded trajectory (the scripted input source's CSV), linearly interpolated."""
 
-    times: np.ndarray
-    points: np.ndarray  # (n, 3)
+    trajectory: scripted.Trajectory
 
     def __call__(self, t: float) -> np.ndarray:
-        return np.array([np.interp(t, self.times, self.points[:, k]) for k in range(3)])
-
-
-def read_trajectory_csv(path: str | Path) -> Recorded:
-    """Read ``time,x,y,z`` (header required; time strictly increasing; values in [-1, 1])."""
-    path = Path(path)
-    name = str(path)
-    try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            rows = list(csv.reader(fh))
-    except OSError as exc:
-        raise InputError([Problem(name, 0, 0, f"cannot read the file: {exc}")]) from None
-    need = ["time", "x", "y", "z"]
-    if not rows or [h.strip() for h in rows[0][:4]] != need:
-        found = ",".join(rows[0]) if rows else "an empty file"
-        raise InputError([Problem(name, 1, 1, f"expected the header time,x,y,z; found {found}")])
-    times, points, problems = [], [], []
-    for line_no, row in enumerate(rows[1:], start=2):
-        if not row or not "".join(row).strip():
-            continue
-        try:
-            values = [float(v) for v in row[:4]]
-            if len(values) < 4:
-                raise ValueError
-        except ValueError:
-            problems.append(Problem(name, line_no, 1, f"expected 4 numbers, found {row!r}"))
-            continue
-        if times and values[0] <= times[-1]:
-            problems.append(Problem(name, line_no, 1, f"time must increase: {values[0]:g} "
-                                                      f"after {times[-1]:g}"))
-        col = 1 + len(row[0]) + 1
-        for k, v in enumerate(values[1:]):
-            if not -1.0 <= v <= 1.0:
-                problems.append(Problem(name, line_no, col, f"{need[k + 1]}: expected a value "
-                                                            f"in [-1, 1], found {v:g}"))
-            col += len(row[k + 1]) + 1
-        times.append(values[0])
-        points.append(values[1:])
-    if not times and not problems:
-        problems.append(Problem(name, 2, 1, "expected at least one sample after the header"))
-    if problems:
-        raise InputError(problems)
-    return Recorded(np.array(times), np.array(points))
+        return self.trajectory.at(t)[0]
 
 
 def parse_gesture(spec: str, duration: float, corners: Corners | None = None) -> Trajectory:
@@ -120,6 +77,6 @@ def parse_gesture(spec: str, duration: float, corners: Corners | None = None) ->
                              f"; expected one of: {', '.join(EMOTIONS)}")
         return Constant(tuple(corners.vectors[EMOTIONS.index(emotion)]))
     if spec.lower().endswith(".csv"):
-        return read_trajectory_csv(spec)
+        return Recorded(scripted.load_trajectory(spec))
     raise UsageError(f"unknown gesture '{spec}'{suggest(spec, ('center', 'sweep'))}; "
                      f"expected one of: {', '.join(KINDS)}")

@@ -71,20 +71,27 @@ def load_trajectory(path: str | Path) -> Trajectory:
     bcol = header.index("buttons") if "buttons" in header else None
     problems: list[Problem] = []
     data: list[tuple[int, tuple[float, ...]]] = []  # (line, values)
+    time_cols: dict[int, int] = {}  # line -> character column of its time cell
     for n, row in enumerate(rows[1:], start=2):
         values = _row(path, n, row, cols, bcol, problems) if any(c.strip() for c in row) else None
         if values is not None:
             data.append((n, values))
+            time_cols[n] = _char_col(row, cols[0])
     if not problems and not data:
         problems.append(Problem(str(path), 2, 1, "expected at least one data row"))
     for (_, prev), (line, cur) in zip(data, data[1:], strict=False):
         if cur[0] <= prev[0]:
-            problems.append(Problem(str(path), line, cols[0] + 1,
+            problems.append(Problem(str(path), line, time_cols[line],
                                     f"time: expected a time after {prev[0]!r}, found {cur[0]!r}"))
     if problems:
         raise InputError(problems)
     arr = np.array([values for _, values in data], dtype=np.float64)
     return Trajectory(arr[:, 0], arr[:, 1:4], arr[:, 4].astype(np.int64), str(path))
+
+
+def _char_col(row: list[str], index: int) -> int:
+    """1-based character column where cell ``index`` starts (unquoted CSV)."""
+    return 1 + sum(len(cell) + 1 for cell in row[:index])
 
 
 def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | None,
@@ -106,8 +113,8 @@ def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | Non
             ok = False
             want = {"time": "a number", "buttons": "a non-negative integer"}.get(
                 name, "a number in [-1, 1]")
-            problems.append(Problem(str(path), line, c + 1, f"{name}: expected {want}, "
-                                                           f"found {cell!r}"))
+            problems.append(Problem(str(path), line, _char_col(row, c),
+                                    f"{name}: expected {want}, found {cell!r}"))
             continue
         out.append(v)
     return tuple(out) if ok else None

@@ -64,11 +64,11 @@ def test_scripted_without_buttons_column(tmp_path):
 
 @pytest.mark.parametrize(("text", "problem"), [
     ("t,x,y,z\n0,0,0,0\n", ":1:1: expected columns time,x,y,z[,buttons]; missing time"),
-    ("time,x,y,z\n0,0,0,0\n1,2,0,0\n", ":3:2: x: expected a number in [-1, 1], found '2'"),
+    ("time,x,y,z\n0,0,0,0\n1,2,0,0\n", ":3:3: x: expected a number in [-1, 1], found '2'"),
     ("time,x,y,z\n0,0,0,0\n0,0,0,0\n", ":3:1: time: expected a time after 0.0, found 0.0"),
-    ("time,x,y,z,buttons\n0,0,0,0,-1\n", ":2:5: buttons: expected a non-negative integer, "
+    ("time,x,y,z,buttons\n0,0,0,0,-1\n", ":2:9: buttons: expected a non-negative integer, "
                                           "found '-1'"),
-    ("time,x,y,z\n0,0,zz\n", ":2:3: y: expected a number in [-1, 1], found 'zz'"),
+    ("time,x,y,z\n0,0,zz\n", ":2:5: y: expected a number in [-1, 1], found 'zz'"),
     ("", ":1:1: the file is empty"),
 ])
 def test_scripted_file_problems(tmp_path, text, problem):

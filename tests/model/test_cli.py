@@ -128,4 +128,4 @@ def test_simulate_errors(tmp_path, capsys):
     traj.write_text("time,x,y,z\n0,0,0,0\n0.5,2,0,0\n")
     assert main(["simulate", "--profile", "fast", "--gesture", str(traj), "--duration", "1",
                  "--out", str(tmp_path / "y.csv")]) == 2
-    assert f"{traj}:3:5: x: expected a value in [-1, 1], found 2" in capsys.readouterr().err
+    assert f"{traj}:3:5: x: expected a number in [-1, 1], found '2'" in capsys.readouterr().err
