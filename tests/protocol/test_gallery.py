@@ -256,7 +256,7 @@ def test_invalid_calibration_file_is_checked_by_the_devices_loader(home: Path):
 
 def test_invalid_scripted_input_is_checked_by_the_devices_loader(home: Path):
     assert _messages(GALLERY / "invalid_script.yaml", home) == [
-        "{gallery}/files/bad_moves.csv:3:2: x: expected a number in [-1, 1], found '2'",
+        "{gallery}/files/bad_moves.csv:3:5: x: expected a number in [-1, 1], found '2'",
         "3:11: input.source: the scripted input file {gallery}/files/bad_moves.csv is invalid "
         "(problems listed under its name)",
     ]
