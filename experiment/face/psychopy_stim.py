@@ -118,7 +118,9 @@ class FaceStim:
 
     ``size`` is the side of the face's square in the window's units (default: the
     window height); ``pos`` its centre (default: the window centre). ``mode`` is
-    ``"auto"`` (direct when possible), ``"direct"`` or ``"offscreen"``.
+    ``"auto"`` (direct when possible), ``"direct"`` or ``"offscreen"``. ``fade``
+    is the fraction of the square, at its bottom, over which the neck fades into
+    the window's background colour (0: the neck ends at a hard edge).
     """
 
     def __init__(
@@ -129,9 +131,12 @@ class FaceStim:
         size: float | None = None,
         pos: tuple[float, float] | None = None,
         mode: str = "auto",
+        fade: float = 0.15,
     ):
         if mode not in ("auto", "direct", "offscreen"):
             raise ValueError(f"mode must be auto, direct or offscreen, found {mode!r}")
+        if not 0.0 <= fade <= 0.5:
+            raise ValueError(f"fade must be in [0, 0.5], found {fade!r}")
         self.win = win
         self.face = face
         self.size = size
@@ -151,6 +156,7 @@ class FaceStim:
             self.reason = reason
             self._open_offscreen()
         self.mode = "direct" if self._offscreen is None else "offscreen"
+        self._fade = self._make_fade(fade) if fade > 0 else None
 
     # -- setup -------------------------------------------------------------
     def _try_direct(self) -> str:
@@ -220,6 +226,25 @@ class FaceStim:
             interpolate=False,
         )
 
+    def _make_fade(self, fraction: float) -> Any:
+        """A band over the bottom of the square, from transparent to the background.
+
+        Drawn by PsychoPy in the window's own colour and colour space (a plain
+        texture whose mask ramps the opacity), so it matches the background exactly.
+        """
+        from psychopy import visual
+
+        x, y, w, h = self.rect
+        band = max(int(round(h * fraction)), 2)
+        s = np.linspace(0.0, 1.0, 64)  # texture rows (a power of two) run bottom -> top
+        opacity = 1.0 - s * s * (3.0 - 2.0 * s)  # smoothstep: 1 at the edge, 0 at the top
+        mask = np.repeat((opacity * 2.0 - 1.0)[:, None], 64, axis=1)  # PsychoPy masks: [-1, 1]
+        fw, fh = (int(v) for v in self.win.size)
+        return visual.ImageStim(
+            self.win, image=np.ones((64, 64)), mask=mask, units="pix", size=(w, band),
+            pos=(x + w / 2 - fw / 2, y + band / 2 - fh / 2), color=self.win.color,
+            colorSpace=self.win.colorSpace, interpolate=False)
+
     # -- drawing -------------------------------------------------------------
     def draw(
         self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
@@ -232,8 +257,10 @@ class FaceStim:
             self._activate_window()
             from PIL import Image
 
-            self._image.image = Image.fromarray(rgba, "RGBA")
+            self._image.image = Image.fromarray(rgba)
             self._image.draw()
+            if self._fade is not None:
+                self._fade.draw()
             return
         gl = self._state.gl
         saved = self._state.save()
@@ -250,6 +277,8 @@ class FaceStim:
             self.renderer.draw(c, pose=pose, view=view)
         finally:
             self._state.restore(saved)
+        if self._fade is not None:
+            self._fade.draw()
 
     def release(self) -> None:
         if self.renderer is not None:

@@ -110,3 +110,29 @@ def test_face_stim_accepts_a_pose(window, coarse_face):
             stim.draw(np.zeros(3))
     finally:
         stim.release()
+
+
+@pytest.mark.parametrize("mode", ["direct", "offscreen"])
+def test_neck_fades_into_the_background(window, coarse_face, mode):
+    from experiment.face.psychopy_stim import FaceStim
+
+    # The square is 90 px tall, centred in the 160 px window: image rows 35..124.
+    bottom, above = 124, 124 - 20  # the square's last row; a row above the 15 % band (14 px)
+    rows = {}
+    for fade in (0.0, 0.15):
+        stim = FaceStim(window, coarse_face, size=90, pos=(0, 0), mode=mode, fade=fade)
+        try:
+            stim.draw(np.zeros(8))
+            img = np.asarray(window.getMovieFrame(buffer="back")).astype(int)
+            window.movieFrames.clear()
+            window.flip()
+        finally:
+            stim.release()
+        rows[fade] = (img[bottom, 70:90], img[above, 70:90])
+    # Without the fade the neck reaches the square's edge; with it the edge row is
+    # the window's background (black here) and the rows above the band are unchanged.
+    assert rows[0.0][0].max() > 60
+    assert rows[0.15][0].max() <= 3
+    assert np.array_equal(rows[0.15][1], rows[0.0][1])
+    with pytest.raises(ValueError, match="fade must be in"):
+        FaceStim(window, coarse_face, size=90, fade=0.9)
