@@ -40,32 +40,40 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
         return None
 
 
+#: What a protocol can refer to by name: (folder, validating module, its loader).
+_KINDS = {
+    "profile": (profiles_dir, "experiment.profiles", "load_profile"),
+    "face": (faces_dir, "experiment.face.params", "load_params"),
+}
+
+
+def check_reference(
+    ck: Checker, what: str, value: Any, path: Key, base: Path, seen: dict
+) -> tuple[str, Path | None]:
+    """(name, resolved file) for a ``what`` reference; validates the file once."""
+    folder, module, loader = _KINDS[what]
+    name = ck.string(value, path)
+    if name is None:
+        return str(value), None
+    found = _resolve(ck, name, path, base, folder(), what)
+    if found is None:
+        return Path(name).stem, None
+    report_once(ck, path, found, seen, what, module, loader)
+    return found.stem, found
+
+
 def check_profile(
     ck: Checker, value: Any, path: Key, base: Path, seen: dict
 ) -> tuple[str, Path | None]:
     """(profile name, resolved file) for a profile reference; validates the file once."""
-    name = ck.string(value, path)
-    if name is None:
-        return str(value), None
-    found = _resolve(ck, name, path, base, profiles_dir(), "profile")
-    if found is None:
-        return Path(name).stem, None
-    report_once(ck, path, found, seen, "profile", "experiment.profiles", "load_profile")
-    return found.stem, found
+    return check_reference(ck, "profile", value, path, base, seen)
 
 
 def check_face(
     ck: Checker, value: Any, path: Key, base: Path, seen: dict
 ) -> tuple[str, Path | None]:
     """(face name, resolved file) for a face reference; validates the file once."""
-    name = ck.string(value, path)
-    if name is None:
-        return str(value), None
-    found = _resolve(ck, name, path, base, faces_dir(), "face")
-    if found is None:
-        return Path(name).stem, None
-    report_once(ck, path, found, seen, "face", "experiment.face.params", "load_params")
-    return found.stem, found
+    return check_reference(ck, "face", value, path, base, seen)
 
 
 def report_once(
