@@ -7,7 +7,7 @@ dt*60, +inc/10 * dt*60)``); after each trial an :class:`Observer` answers the
 recognition question and two rating questions.
 
 Profile parameters come from ``profiles/<name>.yaml`` through
-:func:`experiment.profiles.load_profile` (imported lazily, and pure); a name
+:func:`experiment.model.profiles.load_profile` (imported lazily, and pure); a name
 that is not a profile file gets the neutral dynamics (linear, 30 %).
 """
 
@@ -87,7 +87,7 @@ class StudySpec:
 
 def load_dynamics(name: str) -> Dynamics:
     """The dynamics of ``profiles/<name>.yaml`` (neutral dynamics for unknown names)."""
-    from experiment.profiles import available_profiles, load_profile
+    from experiment.model.profiles import available_profiles, load_profile
 
     if name not in {p.stem for p in available_profiles()}:
         line = ((0.0, 0.0), (1.0, 1.0))

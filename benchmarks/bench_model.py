@@ -15,10 +15,10 @@ from math import comb
 
 import numpy as np
 
-from experiment.curves import power_coefficients
-from experiment.model import ExpressiveModel
-from experiment.pad import load_corners
-from experiment.profiles import load_profile
+from experiment.model.curves import power_coefficients
+from experiment.model.pad import load_corners
+from experiment.model.profiles import load_profile
+from experiment.model.step import ExpressiveModel
 
 STEPS = 100_000
 

@@ -139,7 +139,7 @@ def baselines(n: int = 20000) -> dict[str, np.ndarray]:
 
 
 def build(seconds: float, size, data: Path, renderer: str):
-    from experiment.paths import protocols_dir
+    from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.schema import Block, CentreGate
     from experiment.session import wiring

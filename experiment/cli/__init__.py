@@ -15,7 +15,7 @@ import sys
 from collections.abc import Sequence
 
 from experiment import __version__
-from experiment.errors import InputError, UsageError
+from experiment.files.errors import InputError, UsageError
 
 #: Command modules under ``experiment.cli``, in the order ``padlab --help`` lists them.
 COMMANDS: tuple[str, ...] = (

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 STEPS = (
     ("rest", "Let go of the stick so that it rests at its centre, then press Enter."),

@@ -50,7 +50,7 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 
 def run(args: argparse.Namespace) -> int:
     from experiment.cli.run import _size
-    from experiment.paths import protocols_dir
+    from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
     from experiment.session.build import RunOptions, run_command
 

@@ -7,7 +7,7 @@ import sys
 import time
 from typing import Any
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def register(sub: argparse._SubParsersAction) -> None:

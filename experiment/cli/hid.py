@@ -8,7 +8,7 @@ import re
 import sys
 from pathlib import Path
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 _COMMENTS = re.compile(r"/\*.*?\*/|(//|#)[^\n]*", re.DOTALL)
 

@@ -25,7 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.paths import protocols_dir, resolve_named
+    from experiment.files.paths import protocols_dir, resolve_named
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.table import format_plan
 

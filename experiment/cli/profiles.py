@@ -17,7 +17,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.profiles import available_profiles, load_profile
+    from experiment.model.profiles import available_profiles, load_profile
 
     if args.action != "show":
         paths = available_profiles()
@@ -29,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
     profile = load_profile(args.profile)
     print(format_table(profile))
     if args.plot:
-        from experiment.profile_plot import plot_profile
+        from experiment.model.plots import plot_profile
 
         print(f"wrote {plot_profile(profile, args.plot)}")
     return 0
@@ -37,8 +37,8 @@ def run(args: argparse.Namespace) -> int:
 
 def format_table(profile) -> str:
     """The profile as a text table: one row per emotion."""
-    from experiment.dynamics import frames_to_apex
-    from experiment.pad import EMOTIONS
+    from experiment.model.dynamics import frames_to_apex
+    from experiment.model.pad import EMOTIONS
 
     lines = [f"{profile.name}: {profile.description}", f"  ({profile.source})", "",
              f"{'emotion':<13}{'inc':>6}{'dec':>6}{'rise s':>8}{'fall s':>8}  "

@@ -21,7 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from experiment.datalog.journal import JournalError
     from experiment.datalog.recover import recover
-    from experiment.errors import UsageError
+    from experiment.files.errors import UsageError
 
     try:
         report = recover(args.folder, force=args.force)

@@ -6,7 +6,7 @@ import argparse
 import math
 from pathlib import Path
 
-from experiment.errors import UsageError, suggest
+from experiment.files.errors import UsageError, suggest
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -41,7 +41,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def parse_emotions(items: list[str]):
     import numpy as np
 
-    from experiment.pad import EMOTIONS
+    from experiment.model.pad import EMOTIONS
 
     c = np.zeros(len(EMOTIONS))
     for item in items:

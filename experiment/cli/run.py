@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -66,7 +66,7 @@ def options(args: argparse.Namespace):
 
 
 def _protocol_path(name: str) -> Path:
-    from experiment.paths import protocols_dir, resolve_named
+    from experiment.files.paths import protocols_dir, resolve_named
 
     return resolve_named(name, protocols_dir(), ".yaml", "protocol")
 

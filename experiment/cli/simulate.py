@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,10 +25,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from experiment.gestures import parse_gesture
-    from experiment.model import ExpressiveModel
-    from experiment.offline import simulate, write_frames_csv
-    from experiment.profiles import load_profile
+    from experiment.model.profiles import load_profile
+    from experiment.model.step import ExpressiveModel
+    from experiment.offline.gestures import parse_gesture
+    from experiment.offline.simulate import simulate, write_frames_csv
 
     if not args.duration > 0:
         raise UsageError(f"--duration must be positive, got {args.duration:g}")

@@ -5,11 +5,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-from experiment.errors import InputError
+from experiment.files.errors import InputError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from experiment.validate import kind_names
+    from experiment.files.validate import kind_names
 
     p = sub.add_parser(
         "validate",
@@ -23,7 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.validate import validate_path
+    from experiment.files.validate import validate_path
 
     failed = 0
     for name in args.files:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from experiment.datalog.csvfiles import create_csv
 from experiment.datalog.records import FRAME_COLUMNS, trial_columns
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 _LABEL = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 

@@ -18,7 +18,7 @@ from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import last_attempts, read_journal
 from experiment.datalog.records import FRAME_COLUMNS
 from experiment.datalog.sessionfile import read_session, write_text_atomic
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 UNFINISHED = ("aborted", "crashed")
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from experiment.pad import AXES, EMOTIONS
+from experiment.model.pad import AXES, EMOTIONS
 
 #: ``frames.csv`` columns, in contract order.
 FRAME_COLUMNS: tuple[str, ...] = (

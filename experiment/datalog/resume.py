@@ -17,7 +17,7 @@ from typing import Any
 from experiment.datalog.rebuild import last_time, read_folder, rewrite_frames, rewrite_trials
 from experiment.datalog.recover import RecoveryReport, recover
 from experiment.datalog.sessionfile import utc_now
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 @dataclass(frozen=True)

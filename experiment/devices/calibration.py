@@ -26,11 +26,11 @@ from typing import Any
 import numpy as np
 import yaml
 
-from experiment.checks import Checker
 from experiment.devices.hid_report import AXIS_NAMES
 from experiment.devices.sample import Sample
-from experiment.errors import UsageError
-from experiment.yamlio import load_located
+from experiment.files.checks import Checker
+from experiment.files.errors import UsageError
+from experiment.files.yamlio import load_located
 
 FORMAT = "padlab-calibration"
 STICK_AXES = ("x", "y", "z")

@@ -15,7 +15,7 @@ from typing import Any
 from experiment.devices.calibration import Calibration, parse_vid_pid
 from experiment.devices.hid_transport import DOCS, DeviceInfo, HidTransport, controllers
 from experiment.devices.sample import AxisSource, Clock, LossPolicy
-from experiment.errors import UsageError, suggest
+from experiment.files.errors import UsageError, suggest
 
 KINDS = ("hid", "joystick", "mouse", "scripted", "simulated")
 SPECS = ("hid", "hid:VID:PID", "joystick", "joystick:N", "mouse", "scripted:FILE.csv",

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 MAX_REPORT_BITS = 8 * 4096  # longer than any report the OS hands over
 MAIN_KINDS = {0x8: "input", 0x9: "output", 0xB: "feature"}

@@ -28,7 +28,7 @@ from experiment.devices.hid_transport import (
     PermissionDenied,
 )
 from experiment.devices.sample import AxisSource, Clock, LossPolicy, Sample, centre_sample
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 @dataclass(frozen=True)

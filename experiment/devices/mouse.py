@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from experiment.devices.sample import AxisSource, Clock, Sample
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from experiment.devices.sample import (
     Outages,
     Sample,
 )
-from experiment.errors import InputError, Problem
+from experiment.files.errors import InputError, Problem
 
 COLUMNS = ("time", "x", "y", "z")
 

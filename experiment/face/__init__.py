@@ -6,7 +6,7 @@ Public entry points::
     img = render_image(face, c, size=512)       # headless, (H, W, 3) uint8
     r = FaceRenderer(ctx, face); r.draw(c, pose, view="front")
 
-``c`` is the (8,) activation vector in :data:`experiment.pad.EMOTIONS` order.
+``c`` is the (8,) activation vector in :data:`experiment.model.pad.EMOTIONS` order.
 Heavy modules (moderngl) load on first use, so importing this package is cheap.
 """
 

@@ -26,10 +26,10 @@ from pathlib import Path
 from typing import Any
 from xml.parsers import expat
 
-from experiment.errors import InputError, Problem, suggest
 from experiment.face.faps import BY_ID, BY_NAME, NOT_EXPRESSION
-from experiment.pad import EMOTIONS
-from experiment.paths import stimuli_dir
+from experiment.files.errors import InputError, Problem, suggest
+from experiment.files.paths import stimuli_dir
+from experiment.model.pad import EMOTIONS
 
 FORMAT_VERSION = "1"
 

@@ -20,7 +20,7 @@ from experiment.face import surface as SF
 from experiment.face.head import HeadField, Landmarks, landmarks, lip_contours
 from experiment.face.params import FaceParams, Geometry
 from experiment.face.parts import LidShape, Part, dental_arch, ellipsoid_mesh, eyeball, eyelid
-from experiment.paths import project_root
+from experiment.files.paths import project_root
 
 GENERATOR_VERSION = "face-mesh-1"
 

@@ -15,7 +15,7 @@ from experiment.face.features import FAPU
 from experiment.face.mesh import FaceMesh, load_mesh
 from experiment.face.params import FaceParams, load_params, resolve_face
 from experiment.face.rig import Rig, build_rig
-from experiment.pad import EMOTIONS
+from experiment.model.pad import EMOTIONS
 
 
 @dataclass(frozen=True)

@@ -14,9 +14,9 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from experiment.checks import Checker
-from experiment.paths import resolve_named, stimuli_dir
-from experiment.yamlio import load_located
+from experiment.files.checks import Checker
+from experiment.files.paths import resolve_named, stimuli_dir
+from experiment.files.yamlio import load_located
 
 Colour = tuple[float, float, float]
 

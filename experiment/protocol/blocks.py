@@ -10,12 +10,12 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from experiment.checks import Checker, describe
-from experiment.errors import suggest
+from experiment.files.checks import Checker, describe
+from experiment.files.errors import suggest
+from experiment.files.yamlio import Key
 from experiment.protocol.fields import Section
 from experiment.protocol.references import check_face, check_profile
 from experiment.protocol.schema import ORDERS, Agent, Block, Constraints
-from experiment.yamlio import Key
 
 DEFAULT_FACE = "default"
 BLOCK_KEYS = ("name", "practice", "trials", "profiles", "repetitions", "order", "constraints")

@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-from experiment.paths import profiles_dir
+from experiment.files.paths import profiles_dir
 from experiment.protocol.references import faces_dir
 from experiment.protocol.schema import Agent, Block, Protocol, Question, TrialSettings
 

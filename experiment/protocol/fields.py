@@ -1,4 +1,4 @@
-"""Reading one mapping of a protocol with defaults, on top of :class:`~experiment.checks.Checker`.
+"""Reading one mapping of a protocol with defaults, on top of the files Checker.
 
 Every reader returns the default when the key is absent and records a problem
 (returning the default) when the value is wrong, so that a whole file is
@@ -11,8 +11,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from experiment.checks import Checker, describe
-from experiment.yamlio import Key
+from experiment.files.checks import Checker, describe
+from experiment.files.yamlio import Key
 
 
 @dataclass

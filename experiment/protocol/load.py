@@ -1,7 +1,7 @@
 """``load_protocol``: the one boundary from a protocol YAML file to a :class:`Protocol`.
 
 Every problem in the file (and in the profile and calibration files it names)
-is collected and raised as one :class:`~experiment.errors.InputError`.
+is collected and raised as one :class:`~experiment.files.errors.InputError`.
 """
 
 from __future__ import annotations
@@ -14,8 +14,9 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-from experiment.checks import Checker, describe
-from experiment.errors import InputError, Problem, suggest
+from experiment.files.checks import Checker, describe
+from experiment.files.errors import InputError, Problem, suggest
+from experiment.files.yamlio import parse_located
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
 from experiment.protocol.questions import read_questions
@@ -28,7 +29,6 @@ from experiment.protocol.settings import (
     read_trial,
 )
 from experiment.protocol.strings import Strings
-from experiment.yamlio import parse_located
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
             "trial", "questions", "instructions", "strings", "streams")

@@ -21,7 +21,7 @@ from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.protocol.latin import square_for
 from experiment.protocol.schema import Block, Protocol
 

@@ -6,8 +6,9 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from experiment.checks import Checker, describe
-from experiment.errors import suggest
+from experiment.files.checks import Checker, describe
+from experiment.files.errors import suggest
+from experiment.files.yamlio import Key
 from experiment.protocol.fields import Section, number_list, string_list, text
 from experiment.protocol.schema import (
     QUESTION_TYPES,
@@ -17,7 +18,6 @@ from experiment.protocol.schema import (
     Question,
     Scale,
 )
-from experiment.yamlio import Key
 
 _ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 #: trials.csv columns a question id must not shadow (DESIGN.md, data contract).

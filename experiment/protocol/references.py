@@ -11,10 +11,10 @@ import importlib
 from pathlib import Path
 from typing import Any
 
-from experiment.checks import Checker
-from experiment.errors import InputError, UsageError
-from experiment.paths import profiles_dir, resolve_named, stimuli_dir
-from experiment.yamlio import Key
+from experiment.files.checks import Checker
+from experiment.files.errors import InputError, UsageError
+from experiment.files.paths import profiles_dir, resolve_named, stimuli_dir
+from experiment.files.yamlio import Key
 
 
 def faces_dir() -> Path:
@@ -42,7 +42,7 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
 
 #: What a protocol can refer to by name: (folder, validating module, its loader).
 _KINDS = {
-    "profile": (profiles_dir, "experiment.profiles", "load_profile"),
+    "profile": (profiles_dir, "experiment.model.profiles", "load_profile"),
     "face": (faces_dir, "experiment.face.params", "load_params"),
 }
 

@@ -6,9 +6,10 @@ import re
 from pathlib import Path
 from typing import Any
 
-from experiment.checks import Checker, describe
 from experiment.devices.calibration import parse_vid_pid
-from experiment.errors import UsageError, suggest
+from experiment.files.checks import Checker, describe
+from experiment.files.errors import UsageError, suggest
+from experiment.files.yamlio import Key
 from experiment.protocol.fields import Section, number_list
 from experiment.protocol.references import check_calibration, report_once
 from experiment.protocol.schema import (
@@ -25,7 +26,6 @@ from experiment.protocol.schema import (
     TrialSettings,
 )
 from experiment.protocol.strings import PLACEHOLDERS, Strings, placeholders_in, string_keys
-from experiment.yamlio import Key
 
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from experiment.pad import EMOTIONS
+from experiment.model.pad import EMOTIONS
 
 BACKGROUND = (28, 29, 33)
 INK = (225, 225, 230)

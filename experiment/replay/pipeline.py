@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.replay.panel import Panel
 from experiment.replay.render import CachedRenderer, FrameRenderer
 from experiment.replay.session import TrialFrames, load_trial, session_label

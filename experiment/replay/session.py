@@ -17,8 +17,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from experiment.errors import UsageError
-from experiment.pad import AXES, EMOTIONS
+from experiment.files.errors import UsageError
+from experiment.model.pad import AXES, EMOTIONS
 
 C_COLUMNS = tuple(f"c_{e}" for e in EMOTIONS)
 N_COLUMNS = tuple(f"n_{e}" for e in EMOTIONS)

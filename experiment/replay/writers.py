@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 KINDS = ("mp4", "gif", "dir")
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.session.context import SessionWarning
 
 

@@ -9,7 +9,7 @@ from typing import Any
 
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 FAST_FORWARD_PERIOD = 1 / 60
 
@@ -96,8 +96,8 @@ class ModelCache:
     def __call__(self, name: str) -> Any:
         model = self._made.get(name)
         if model is None:
-            from experiment.model import ExpressiveModel
-            from experiment.profiles import load_profile
+            from experiment.model.profiles import load_profile
+            from experiment.model.step import ExpressiveModel
 
             model = ExpressiveModel(load_profile(self._paths.get(name) or name))
             self._made[name] = model

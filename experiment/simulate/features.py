@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from experiment.pad import EMOTIONS, POSITIVE
+from experiment.model.pad import EMOTIONS, POSITIVE
 
 FEATURES: tuple[str, ...] = ("expressivity", "speed", "valence")
 _EPS = 1e-6

@@ -38,7 +38,7 @@ def make_observers(protocol: Any, osc: str | None = None,
 
     ``osc`` is ``HOST:PORT`` (or ``PORT``) from the command line, ``lsl`` the
     ``--lsl`` flag; either enables its stream on top of ``protocol.streams``.
-    Raises :class:`~experiment.errors.UsageError` for a bad target.
+    Raises :class:`~experiment.files.errors.UsageError` for a bad target.
     """
     observers: list[SessionObserver] = []
     target = osc_target_for(protocol, osc)

@@ -16,7 +16,7 @@ from typing import Any
 import pylsl
 
 from experiment import __version__
-from experiment.pad import AXES, EMOTIONS
+from experiment.model.pad import AXES, EMOTIONS
 from experiment.session.observers import FrameRecord, SessionObserver
 
 #: Channels of the frame stream, in order.

@@ -20,7 +20,7 @@ from typing import Any
 
 from pythonosc.osc_message_builder import OscMessageBuilder
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.session.observers import FrameRecord, SessionObserver
 
 #: Where the stream goes when it is enabled without a host.

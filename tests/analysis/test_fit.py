@@ -82,9 +82,9 @@ def test_fit_flags_a_rate_that_was_never_reached():
 
 
 def test_fit_on_a_log_from_the_runtime_model():
-    """The fit inverts experiment.model (the code that runs sessions), not only our simulator."""
-    model_mod = pytest.importorskip("experiment.model")
-    from experiment.profiles import load_profile
+    """The fit inverts experiment.model.step (the code that runs sessions), not our simulator."""
+    model_mod = pytest.importorskip("experiment.model.step")
+    from experiment.model.profiles import load_profile
 
     profile = load_profile("negative")
     model = model_mod.ExpressiveModel(profile)

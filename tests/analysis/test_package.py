@@ -21,7 +21,7 @@ def test_import_analysis_loads_no_psychopy_moderngl_or_hid():
 
 def test_contract_constants_agree_with_the_runtime():
     from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
-    from experiment.pad import EMOTIONS, load_corners
+    from experiment.model.pad import EMOTIONS, load_corners
 
     assert contract.FRAME_COLUMNS == FRAME_COLUMNS
     assert contract.TRIAL_COLUMNS == TRIAL_COLUMNS

@@ -9,7 +9,7 @@ import pytest
 
 from experiment.datalog.folder import create_session_folder, session_dir
 from experiment.datalog.sessionfile import read_session, utc_now, write_json_atomic
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def test_session_dir_follows_the_contract(tmp_path):

@@ -7,12 +7,12 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from experiment.checks import Checker
 from experiment.devices import AxisMap, Calibration, Sample, load_calibration, save_calibration
 from experiment.devices.calibration import AxisCalibration
-from experiment.errors import InputError, UsageError
-from experiment.validate import validate_path
-from experiment.yamlio import parse_located
+from experiment.files.checks import Checker
+from experiment.files.errors import InputError, UsageError
+from experiment.files.validate import validate_path
+from experiment.files.yamlio import parse_located
 
 # an asymmetric axis: centre 600 in 0..1000, dead zone 10 %
 AX = AxisCalibration("x", centre=600, minimum=0, maximum=1000, dead_zone=0.1)

@@ -15,7 +15,7 @@ from experiment.cli.devices import list_devices, watch
 from experiment.devices import load_calibration
 from experiment.devices.calibration import AxisCalibration
 from experiment.devices.hid_fake import FakeStick, FakeTransport
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def decode_cli(capsys, *args):

@@ -32,7 +32,7 @@ from hidgen import (
 
 from experiment.devices.hid_descriptor import parse_descriptor
 from experiment.devices.hid_report import ReportDecoder, pressed, to_json_values
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 
 def decode(descriptor: bytes, report: bytes) -> dict:

@@ -114,7 +114,7 @@ def test_random_descriptors_round_trip(case):
 @settings(max_examples=100, deadline=None)
 @given(st.binary(max_size=64))
 def test_arbitrary_bytes_never_crash_the_parser(data):
-    from experiment.errors import UsageError
+    from experiment.files.errors import UsageError
 
     try:
         desc = parse_descriptor(data)

@@ -12,7 +12,7 @@ from experiment.devices import Calibration, open_source
 from experiment.devices.calibration import AxisCalibration
 from experiment.devices.hid_fake import FakeStick, FakeTransport
 from experiment.devices.hid_transport import DeviceInfo, HidapiDevice, PermissionDenied
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 
 CAL = Calibration().for_ranges({"x": (0, 16383), "y": (0, 16383), "rz": (0, 255)})
 

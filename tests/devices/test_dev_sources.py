@@ -16,7 +16,7 @@ from experiment.devices.synthetic import (
     SyntheticSource,
     min_jerk,
 )
-from experiment.errors import InputError, UsageError
+from experiment.files.errors import InputError, UsageError
 
 
 class FakeClock:

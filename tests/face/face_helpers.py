@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from experiment.face import camera
-from experiment.pad import EMOTIONS
+from experiment.model.pad import EMOTIONS
 
 #: Mesh spacing of the test face (mm): ~20k vertices, built in about a second.
 COARSE_MM = 4.0

@@ -7,7 +7,7 @@ import pytest
 from face_helpers import c_of
 
 from experiment.face.renderer import FaceRenderer
-from experiment.pad import EMOTIONS
+from experiment.model.pad import EMOTIONS
 
 
 @pytest.fixture

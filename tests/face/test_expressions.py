@@ -9,7 +9,6 @@ from pathlib import Path
 import pytest
 
 from experiment.cli import main
-from experiment.errors import InputError
 from experiment.face.expressions import (
     ExpressionTable,
     expressions_dir,
@@ -17,7 +16,8 @@ from experiment.face.expressions import (
     load_tables,
     write_table,
 )
-from experiment.pad import EMOTIONS
+from experiment.files.errors import InputError
+from experiment.model.pad import EMOTIONS
 
 
 def test_one_valid_table_per_emotion():

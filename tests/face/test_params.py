@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from experiment.errors import InputError
 from experiment.face.params import load_params, looks_like, resolve_face
-from experiment.validate import validate_path
+from experiment.files.errors import InputError
+from experiment.files.validate import validate_path
 
 SHIPPED = ("default", "ben", "chloe", "dara")
 

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from experiment.curves import BezierCurve
+from experiment.model.curves import BezierCurve
 
 
 def de_casteljau(coef, t):

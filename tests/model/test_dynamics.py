@@ -5,12 +5,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from experiment.curves import BezierCurve
-from experiment.dynamics import approach_array
-from experiment.gestures import Sweep
-from experiment.model import ExpressiveModel
-from experiment.pad import EMOTIONS, load_corners
-from experiment.profiles import EmotionProfile, Profile, load_profile
+from experiment.model.curves import BezierCurve
+from experiment.model.dynamics import approach_array
+from experiment.model.pad import EMOTIONS, load_corners
+from experiment.model.profiles import EmotionProfile, Profile, load_profile
+from experiment.model.step import ExpressiveModel
+from experiment.offline.gestures import Sweep
 
 CORNERS = load_corners()
 rate = st.floats(0.001, 1.0)
@@ -123,7 +123,7 @@ def test_reset_returns_to_neutral_and_no_hidden_state():
 
 
 def test_step_n_and_target_match_reference():
-    from experiment.pad import activation
+    from experiment.model.pad import activation
 
     profile = load_profile("high_expressivity")
     model = ExpressiveModel(profile)

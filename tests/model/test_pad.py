@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from experiment.errors import InputError
-from experiment.pad import EMOTIONS, activation, load_corners
+from experiment.files.errors import InputError
+from experiment.model.pad import EMOTIONS, activation, load_corners
 
 CORNERS = load_corners()
 coord = st.floats(-1.5, 1.5, allow_nan=False)

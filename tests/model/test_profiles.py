@@ -4,9 +4,9 @@ import textwrap
 
 import pytest
 
-from experiment.errors import InputError
-from experiment.pad import EMOTIONS
-from experiment.profiles import available_profiles, load_profile
+from experiment.files.errors import InputError
+from experiment.model.pad import EMOTIONS
+from experiment.model.profiles import available_profiles, load_profile
 
 SIX = ["low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive"]
 
@@ -114,7 +114,7 @@ def test_missing_name_and_syntax_error(tmp_path):
 
 
 def test_unknown_profile_name_suggests():
-    from experiment.errors import UsageError
+    from experiment.files.errors import UsageError
 
     with pytest.raises(UsageError, match="no profile 'fsat' \\(did you mean 'fast'\\?\\)"):
         load_profile("fsat")

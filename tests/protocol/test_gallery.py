@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from experiment.cli import main
-from experiment.errors import InputError
+from experiment.files.errors import InputError
 from experiment.protocol import load_protocol
 from experiment.protocol.strings import string_keys
 

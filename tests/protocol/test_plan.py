@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.protocol import load_protocol, make_plan
 from experiment.protocol.plan import derive_seed, participant_number, shuffle, spread_shuffle
 

@@ -10,7 +10,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from experiment.errors import InputError
+from experiment.files.errors import InputError
 from experiment.protocol import load_protocol, make_plan
 from tests.protocol.test_load import FULL
 

@@ -9,7 +9,7 @@ import imageio.v3 as iio
 import numpy as np
 import pytest
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.replay import ReplayOptions, load_trial, replay_trial
 
 QUIET = ReplayOptions(size=32, progress=False)

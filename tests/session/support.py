@@ -8,8 +8,8 @@ from types import MappingProxyType
 
 from experiment.datalog.folder import SessionPaths, create_session_folder
 from experiment.datalog.logger import DataLog
-from experiment.model import ExpressiveModel
-from experiment.profiles import load_profile, resolve_profile_path
+from experiment.model.profiles import load_profile, resolve_profile_path
+from experiment.model.step import ExpressiveModel
 from experiment.protocol import (
     Agent,
     Block,

@@ -219,7 +219,7 @@ def test_resume_continues_at_the_first_unfinished_trial_with_the_same_plan(tmp_p
 
 
 def test_resume_refuses_a_complete_session(tmp_path):
-    from experiment.errors import UsageError
+    from experiment.files.errors import UsageError
 
     status, spec, paths = run(tmp_path)
     with pytest.raises(UsageError, match="the session is complete; there is nothing to resume"):
@@ -227,7 +227,7 @@ def test_resume_refuses_a_complete_session(tmp_path):
 
 
 def test_resume_refuses_another_plan(tmp_path):
-    from experiment.errors import UsageError
+    from experiment.files.errors import UsageError
     from experiment.protocol import make_plan
 
     t = start_of(tmp_path, 2) + 0.5

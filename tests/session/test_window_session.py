@@ -18,7 +18,7 @@ import pytest
 
 from experiment.cli import main
 from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS, trial_columns
-from experiment.paths import profiles_dir
+from experiment.files.paths import profiles_dir
 from experiment.protocol import load_protocol, make_plan
 from experiment.session.events import KINDS
 

@@ -6,7 +6,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.protocol.schema import OscSettings, StreamSettings
 from experiment.streams import make_observers, osc_target_for
 from experiment.streams.lsl import LslStreams

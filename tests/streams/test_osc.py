@@ -10,7 +10,7 @@ import pytest
 from pythonosc.osc_message import OscMessage
 from pythonosc.osc_message_builder import OscMessageBuilder
 
-from experiment.errors import UsageError
+from experiment.files.errors import UsageError
 from experiment.streams.osc import (
     FRAME_ADDRESS,
     OscStream,

@@ -12,9 +12,9 @@ from pythonosc.osc_message import OscMessage
 
 from experiment.datalog.folder import create_session_folder
 from experiment.datalog.logger import DataLog
-from experiment.model import ExpressiveModel
-from experiment.pad import EMOTIONS
-from experiment.profiles import load_profile, resolve_profile_path
+from experiment.model.pad import EMOTIONS
+from experiment.model.profiles import load_profile, resolve_profile_path
+from experiment.model.step import ExpressiveModel
 from experiment.protocol import Agent, Block, Protocol, TrialSettings, make_plan
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionIO, SessionSpec

@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from experiment.curves import evaluate
-from experiment.dynamics import approach
-from experiment.pad import Corners, load_corners
-from experiment.profiles import Profile
+from experiment.model.curves import evaluate
+from experiment.model.dynamics import approach
+from experiment.model.pad import Corners, load_corners
+from experiment.model.profiles import Profile
 
 # Column layout of the packed parameter table (one row per emotion).
 _A, _NORM2, _INC, _DEC, _DEG, _PTS = 0, 3, 4, 5, 6, 7
@@ -36,7 +36,7 @@ def pack_parameters(profile: Profile, corners: Corners) -> np.ndarray:
     """The (8, 7 + 2(d+1)) table the kernel reads: A, |A|^2, inc, dec, degree, x(t), ys.
 
     x(t) is stored as power-basis coefficients, y as the control points' ys
-    (see :mod:`experiment.curves`).
+    (see :mod:`experiment.model.curves`).
     """
     settings = profile.ordered()
     max_deg = max(s.curve.degree for s in settings)

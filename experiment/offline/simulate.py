@@ -8,8 +8,8 @@ import numpy as np
 
 from experiment.datalog.csvfiles import append_frames, create_csv
 from experiment.datalog.records import FRAME_COLUMNS
-from experiment.gestures import Trajectory
-from experiment.model import ExpressiveModel
+from experiment.model.step import ExpressiveModel
+from experiment.offline.gestures import Trajectory
 
 
 def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,

@@ -2,7 +2,7 @@
 
 Each file kind names a module that provides ``looks_like(path, data) -> bool``
 (``data`` is the parsed YAML mapping, or ``None`` for a non-YAML file) and
-``validate_file(path) -> None`` (raises :class:`~experiment.errors.InputError`).
+``validate_file(path) -> None`` (raises :class:`~experiment.files.errors.InputError`).
 The first kind whose ``looks_like`` answers true validates the file.
 """
 
@@ -12,15 +12,15 @@ import importlib
 from pathlib import Path
 from typing import Any
 
-from experiment.errors import InputError, Problem
-from experiment.yamlio import load_located
+from experiment.files.errors import InputError, Problem
+from experiment.files.yamlio import load_located
 
 #: (kind, module) in detection order.
 KINDS: tuple[tuple[str, str], ...] = (
     ("protocol", "experiment.protocol.load"),
-    ("profile", "experiment.profiles"),
+    ("profile", "experiment.model.profiles"),
     ("calibration", "experiment.devices.calibration"),
-    ("corners", "experiment.pad"),
+    ("corners", "experiment.model.pad"),
     ("expression", "experiment.face.expressions"),
     ("face", "experiment.face.params"),
 )

@@ -12,9 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from experiment.checks import Checker
-from experiment.paths import stimuli_dir
-from experiment.yamlio import load_located
+from experiment.files.checks import Checker
+from experiment.files.paths import stimuli_dir
+from experiment.files.yamlio import load_located
 
 #: The canonical order of every table, column set and array in PADlab.
 EMOTIONS: tuple[str, ...] = (

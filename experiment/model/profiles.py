@@ -23,12 +23,12 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-from experiment.checks import Checker
-from experiment.curves import LINEAR, BezierCurve, control_point_problems
-from experiment.errors import suggest
-from experiment.pad import EMOTIONS, NEGATIVE, POSITIVE
-from experiment.paths import profiles_dir, resolve_named
-from experiment.yamlio import Key, load_located
+from experiment.files.checks import Checker
+from experiment.files.errors import suggest
+from experiment.files.paths import profiles_dir, resolve_named
+from experiment.files.yamlio import Key, load_located
+from experiment.model.curves import LINEAR, BezierCurve, control_point_problems
+from experiment.model.pad import EMOTIONS, NEGATIVE, POSITIVE
 
 FIELDS = ("inc", "dec", "curve")
 GROUPS: Mapping[str, tuple[str, ...]] = MappingProxyType(

@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from experiment.errors import InputError, Problem
+from experiment.files.errors import InputError, Problem
 
 Key = tuple[str | int, ...]
 

@@ -1,7 +1,7 @@
 """Small validation helpers shared by every file format (MNE-style checks).
 
-A :class:`Checker` walks plain data loaded by :mod:`experiment.yamlio`,
-records a :class:`~experiment.errors.Problem` for everything wrong (with the
+A :class:`Checker` walks plain data loaded by :mod:`experiment.files.yamlio`,
+records a :class:`~experiment.files.errors.Problem` for everything wrong (with the
 key path, what was expected and what was found) and raises them together.
 """
 
@@ -11,8 +11,8 @@ import math
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
-from experiment.errors import InputError, Problem, format_path, suggest
-from experiment.yamlio import Key, Locator
+from experiment.files.errors import InputError, Problem, format_path, suggest
+from experiment.files.yamlio import Key, Locator
 
 _MISSING = object()
 

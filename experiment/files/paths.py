@@ -5,13 +5,13 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from experiment.errors import UsageError, suggest
+from experiment.files.errors import UsageError, suggest
 
 
 def project_root() -> Path:
     """The PADlab folder (``$PADLAB_HOME`` if set, else the source checkout)."""
     env = os.environ.get("PADLAB_HOME")
-    return Path(env) if env else Path(__file__).resolve().parent.parent
+    return Path(env) if env else Path(__file__).resolve().parents[2]
 
 
 def stimuli_dir() -> Path:

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from experiment.devices import scripted
-from experiment.errors import UsageError, suggest
-from experiment.pad import EMOTIONS, Corners, load_corners
+from experiment.files.errors import UsageError, suggest
+from experiment.model.pad import EMOTIONS, Corners, load_corners
 
 Trajectory = Callable[[float], np.ndarray]
 KINDS = ("corner:<emotion>", "center", "sweep", "FILE.csv")

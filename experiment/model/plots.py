@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
-from experiment.model import ExpressiveModel
-from experiment.pad import EMOTIONS, Corners, load_corners
-from experiment.profiles import Profile
+from experiment.model.pad import EMOTIONS, Corners, load_corners
+from experiment.model.profiles import Profile
+from experiment.model.step import ExpressiveModel
 
 COLOURS = ("#7b2cbf", "#3a0ca3", "#d00000", "#9d4edd", "#f48c06", "#2a9d8f", "#52b788", "#e9c46a")
 

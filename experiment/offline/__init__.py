@@ -1,0 +1,2 @@
+"""Display-free tools: gesture trajectories and the model run behind
+``padlab simulate``."""
