@@ -90,7 +90,7 @@ def hot_loop(source, model, n: int = 20000) -> dict[str, np.ndarray]:
     from types import SimpleNamespace
 
     from experiment.datalog.journal import FrameJournal
-    from experiment.datalog.records import pack_frame
+    from experiment.record import pack_frame
 
     out = {k: np.empty(n) for k in ("hot: input read", "hot: model step", "hot: log write")}
     m, ntc = np.zeros(3), np.zeros((3, 8))
@@ -139,11 +139,11 @@ def baselines(n: int = 20000) -> dict[str, np.ndarray]:
 
 
 def build(seconds: float, size, data: Path, renderer: str):
+    from experiment.app import wiring
+    from experiment.app.options import Prepared, RunOptions
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.schema import Block, CentreGate
-    from experiment.session import wiring
-    from experiment.session.build import Prepared, RunOptions
 
     proto = load_protocol(protocols_dir() / "demo.yaml")
     label = proto.blocks[0].agents[0]

@@ -18,9 +18,8 @@ from datetime import datetime, timezone
 import numpy as np
 import pylsl
 
-from experiment.datalog.records import FrameRecord
+from experiment.record import FrameRecord, SessionObserver
 from experiment.replay.panel import Panel
-from experiment.session.observers import SessionObserver
 from experiment.streams.lsl import LslStreams
 from experiment.streams.osc import OscStream, OscTarget
 

@@ -49,10 +49,11 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    from experiment.app.options import RunOptions
+    from experiment.app.run import run_command
     from experiment.cli.run import _size
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
-    from experiment.session.build import RunOptions, run_command
 
     path = protocols_dir() / "demo.yaml"
     protocol = load_protocol(path)

@@ -52,7 +52,7 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def options(args: argparse.Namespace):
-    from experiment.session.build import RunOptions
+    from experiment.app.options import RunOptions
 
     if args.noise is not None and args.noise < 0:
         raise UsageError(f"--noise must be >= 0, found {args.noise}")
@@ -72,6 +72,6 @@ def _protocol_path(name: str) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.session.build import run_command
+    from experiment.app.run import run_command
 
     return run_command(options(args))

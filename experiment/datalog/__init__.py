@@ -1,6 +1,6 @@
 """Crash-safe session data: frame journal, CSV files, session.json, recovery."""
 
-from experiment.datalog.records import (
+from experiment.record import (
     EVENT_COLUMNS,
     FRAME_COLUMNS,
     TRIAL_COLUMNS,

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS
+from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS
 
 #: Columns of frames.csv written as integers; the rest as ``%.10g`` floats.
 INT_FRAME_COLUMNS = frozenset({"trial", "frame", "buttons"})

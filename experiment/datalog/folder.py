@@ -13,8 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from experiment.datalog.csvfiles import create_csv
-from experiment.datalog.records import FRAME_COLUMNS, trial_columns
 from experiment.files.errors import UsageError
+from experiment.record import FRAME_COLUMNS, trial_columns
 
 _LABEL = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 

@@ -3,7 +3,7 @@
 File layout: a 16-byte header (``b"PADJRNL1"``, then the number of float64
 fields per record as little-endian uint32, then 4 reserved bytes) followed by
 records of :data:`N_FIELDS` little-endian float64 values in
-:data:`~experiment.datalog.records.FRAME_COLUMNS` order (integers are stored
+:data:`~experiment.record.FRAME_COLUMNS` order (integers are stored
 exactly as floats). Records are gathered in a small preallocated buffer and
 written with one ``os.write`` as soon as :data:`BATCH` records or
 :data:`MAX_DELAY` seconds of frames are waiting (whichever comes first), so
@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiment.datalog.records import FRAME_COLUMNS, FrameRecord
+from experiment.record import FRAME_COLUMNS, FrameRecord
 
 MAGIC = b"PADJRNL1"
 N_FIELDS = len(FRAME_COLUMNS)

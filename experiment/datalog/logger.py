@@ -15,9 +15,8 @@ from typing import Any
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import FrameJournal
-from experiment.datalog.records import FrameRecord, trial_columns
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
-from experiment.session.observers import SessionObserver
+from experiment.record import FrameRecord, SessionObserver, trial_columns
 
 #: end_reason values of a trial that did not finish.
 UNFINISHED = ("aborted", "crashed")

@@ -16,9 +16,9 @@ import numpy as np
 from experiment.datalog.csvfiles import csv_line, frames_text, read_rows
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import last_attempts, read_journal
-from experiment.datalog.records import FRAME_COLUMNS
 from experiment.datalog.sessionfile import read_session, write_text_atomic
 from experiment.files.errors import UsageError
+from experiment.record import FRAME_COLUMNS
 
 UNFINISHED = ("aborted", "crashed")
 

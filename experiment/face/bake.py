@@ -17,7 +17,7 @@ import numpy as np
 from experiment.face.expressions import ExpressionTable
 from experiment.face.rig import Rig
 from experiment.face.surface import vertex_normals
-from experiment.model.pad import EMOTIONS
+from experiment.vocabulary import EMOTIONS
 
 #: Wrinkle channels, in the order of the shader's two vec4 uniforms.
 WRINKLES: tuple[str, ...] = (

@@ -29,7 +29,7 @@ from xml.parsers import expat
 from experiment.face.faps import BY_ID, BY_NAME, NOT_EXPRESSION
 from experiment.files.errors import InputError, Problem, suggest
 from experiment.files.paths import stimuli_dir
-from experiment.model.pad import EMOTIONS
+from experiment.vocabulary import EMOTIONS
 
 FORMAT_VERSION = "1"
 

@@ -15,7 +15,7 @@ from experiment.face.features import FAPU
 from experiment.face.mesh import FaceMesh, load_mesh
 from experiment.face.params import FaceParams, load_params, resolve_face
 from experiment.face.rig import Rig, build_rig
-from experiment.model.pad import EMOTIONS
+from experiment.vocabulary import EMOTIONS
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ from experiment.face import camera
 from experiment.face.mesh import EYE, PARTS
 from experiment.face.model import FaceModel, check_c
 from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
-from experiment.model.pad import EMOTIONS
+from experiment.vocabulary import EMOTIONS
 
 #: Shading groups whose surfaces are closed (back faces never show): the head, the eyeballs.
 CLOSED = (0, 1)

@@ -9,7 +9,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from experiment.face.headless import HeadlessRenderer
 from experiment.face.model import FaceModel
-from experiment.model.pad import EMOTIONS
+from experiment.vocabulary import EMOTIONS
 
 #: The activation a PAD point halfway between two adjacent corners gives each of them
 #: (M = A_i + A_j over 2 has M.A_i / |A_i|^2 = 2/3 for corners differing in one sign).

@@ -15,15 +15,10 @@ import numpy as np
 from experiment.files.checks import Checker
 from experiment.files.paths import stimuli_dir
 from experiment.files.yamlio import load_located
+from experiment.vocabulary import AXES, EMOTIONS, NEGATIVE, POSITIVE
 
-#: The canonical order of every table, column set and array in PADlab.
-EMOTIONS: tuple[str, ...] = (
-    "fear", "distress", "anger", "reproach", "joy", "relief", "satisfaction", "admiration",
-)
-#: Emotions on the negative-pleasure face of the default cube (valence group).
-NEGATIVE: tuple[str, ...] = EMOTIONS[:4]
-POSITIVE: tuple[str, ...] = EMOTIONS[4:]
-AXES: tuple[str, ...] = ("pleasure", "arousal", "dominance")
+__all__ = ["AXES", "EMOTIONS", "NEGATIVE", "POSITIVE", "Corners", "activation",
+           "default_corners_path", "load_corners", "looks_like", "validate_file"]
 
 
 @dataclass(frozen=True)

@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 
 from experiment.datalog.csvfiles import append_frames, create_csv
-from experiment.datalog.records import FRAME_COLUMNS
 from experiment.model.step import ExpressiveModel
 from experiment.offline.gestures import Trajectory
+from experiment.record import FRAME_COLUMNS
 
 
 def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,

@@ -3,6 +3,7 @@
 See ``docs/protocols.md`` for the file format.
 """
 
+from experiment.protocol.dump import protocol_to_yaml
 from experiment.protocol.load import load_protocol
 from experiment.protocol.plan import Plan, PlannedBlock, PlannedTrial, make_plan
 from experiment.protocol.schema import (
@@ -29,5 +30,5 @@ __all__ = [
     "Agent", "AxisMap", "Block", "CentreGate", "Constraints", "DisplaySettings",
     "InputSettings", "Instructions", "Monitor", "Option", "OscSettings", "Protocol",
     "Plan", "PlannedBlock", "PlannedTrial", "Question", "Scale", "StreamSettings", "Strings",
-    "TrialSettings", "load_protocol", "make_plan",
+    "TrialSettings", "load_protocol", "make_plan", "protocol_to_yaml",
 ]

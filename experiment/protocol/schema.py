@@ -229,9 +229,3 @@ class Protocol:
     @property
     def n_trials(self) -> int:
         return sum(b.n_trials for b in self.blocks)
-
-    def to_yaml(self) -> str:
-        """The resolved protocol as YAML, loadable again by ``load_protocol``."""
-        from experiment.protocol.dump import protocol_to_yaml
-
-        return protocol_to_yaml(self)

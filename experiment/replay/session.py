@@ -77,7 +77,7 @@ def read_frames(folder: Path) -> pd.DataFrame:
 def read_journal_frames(folder: Path) -> pd.DataFrame:
     """frames.journal (the crash-safe frame log) as a frames table; empty if unreadable."""
     from experiment.datalog.journal import JournalError, read_journal
-    from experiment.datalog.records import FRAME_COLUMNS
+    from experiment.record import FRAME_COLUMNS
 
     path = folder / "frames.journal"
     try:

@@ -1,28 +1,13 @@
-"""Discrete session events (the rows of events.csv), sent to every observer."""
+"""Discrete session events (the rows of events.csv), and the one path to the observers.
+
+The kinds are :data:`experiment.record.EVENT_KINDS`.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-from experiment.session.observers import SessionObserver
-
-#: Event kinds the runner writes (``detail`` in brackets).
-KINDS: tuple[str, ...] = (
-    "session_start",  # [mode, first trial]
-    "resume",  # [first trial run now]
-    "instructions",  # [which]
-    "trial_start",  # [JSON: block, practice, agent, profile, face]
-    "exploration_end",  # [end reason]
-    "question_onset",  # [question id]
-    "answer",  # [JSON: question, value, rt]
-    "trial_end",  # [end reason]
-    "key",  # [key name]
-    "pause", "resume_pause",  # [experimenter key]
-    "device_lost", "device_found",
-    "escape", "escape_cancelled", "abort",
-    "error",  # [exception]
-    "session_end",  # [status]
-)
+from experiment.record import SessionObserver
 
 
 class EventLog:

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from experiment.datalog.records import pack_frame
+from experiment.record import pack_frame
 from experiment.session.inputs import Inputs
 
 

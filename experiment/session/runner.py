@@ -15,14 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from experiment.datalog.records import trial_columns
+from experiment.record import trial_columns
 from experiment.session.context import SessionAborted, SessionIO, SessionSpec
 from experiment.session.control import Controls
 from experiment.session.events import EventLog
 from experiment.session.explore import TrialProgress, explore
 from experiment.session.inputs import InputReader
+from experiment.session.interludes import centre_gate, countdown, show_instructions
 from experiment.session.questions import ask
-from experiment.session.screens import centre_gate, countdown, show_instructions
 
 
 class Session:

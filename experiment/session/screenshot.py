@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from experiment.session.observers import SessionObserver
+from experiment.record import SessionObserver
 
 
 class Screenshot(SessionObserver):

@@ -17,7 +17,7 @@ import numpy as np
 
 from experiment.devices.sample import ClockDrivenSource, Outages, Sample
 from experiment.devices.synthetic import SyntheticGesture
-from experiment.session.observers import SessionObserver
+from experiment.record import SessionObserver
 from experiment.simulate.decide import Judgement, feature_of, judge
 from experiment.simulate.features import observe, replay
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from experiment.session.observers import SessionObserver
+from experiment.record import SessionObserver
 
 __all__ = ["make_observers", "osc_target_for"]
 

@@ -17,7 +17,7 @@ import pylsl
 
 from experiment import __version__
 from experiment.model.pad import AXES, EMOTIONS
-from experiment.session.observers import FrameRecord, SessionObserver
+from experiment.record import FrameRecord, SessionObserver
 
 #: Channels of the frame stream, in order.
 FRAME_CHANNELS: tuple[str, ...] = (

@@ -21,7 +21,7 @@ from typing import Any
 from pythonosc.osc_message_builder import OscMessageBuilder
 
 from experiment.files.errors import UsageError
-from experiment.session.observers import FrameRecord, SessionObserver
+from experiment.record import FrameRecord, SessionObserver
 
 #: Where the stream goes when it is enabled without a host.
 DEFAULT_HOST = "127.0.0.1"

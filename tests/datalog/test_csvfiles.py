@@ -13,7 +13,7 @@ from experiment.datalog.csvfiles import (
     frames_text,
     read_rows,
 )
-from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS
+from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS
 
 
 @pytest.mark.parametrize("value, text", [

@@ -14,7 +14,7 @@ from experiment.datalog.journal import (
     last_attempts,
     read_journal,
 )
-from experiment.datalog.records import FRAME_COLUMNS, FrameRecord
+from experiment.record import FRAME_COLUMNS, FrameRecord
 
 
 def record(trial: int, frame: int, t: float) -> FrameRecord:
@@ -93,7 +93,7 @@ def test_last_attempt_of_each_trial_is_kept(tmp_path):
 def test_packed_records_are_written_as_they_are(tmp_path):
     from types import SimpleNamespace
 
-    from experiment.datalog.records import pack_frame
+    from experiment.record import pack_frame
 
     ntc = np.arange(24, dtype=float).reshape(3, 8) / 24
     sample = SimpleNamespace(x=0.5, y=-0.5, z=0.25, buttons=3)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from experiment.cli import main
-from experiment.datalog.records import FRAME_COLUMNS
+from experiment.record import FRAME_COLUMNS
 
 
 def test_version(capsys):

@@ -8,7 +8,7 @@ import hashlib
 import pytest
 import yaml
 
-from experiment.protocol import Option, load_protocol
+from experiment.protocol import Option, load_protocol, protocol_to_yaml
 from experiment.protocol.strings import DEFAULT_END, DEFAULT_START, Strings
 
 MINIMAL = """\
@@ -175,7 +175,7 @@ def test_relative_paths_are_resolved_from_the_protocol_folder(write):
 @pytest.mark.parametrize("text", [MINIMAL, FULL])
 def test_to_yaml_loads_again_to_the_same_protocol(write, text):
     p = load_protocol(write(text))
-    again = load_protocol(write(p.to_yaml(), "resolved.yaml"))
+    again = load_protocol(write(protocol_to_yaml(p), "resolved.yaml"))
     strip = {"source_path": None, "sha256": ""}
     # shorthand options come back as explicit lists: only options_from differs
     questions = tuple(dataclasses.replace(q, options_from=None) for q in p.questions)
@@ -188,13 +188,13 @@ def test_resolved_protocol_gives_the_same_plan(write, order):
     from experiment.protocol import make_plan
 
     p = load_protocol(write(FULL.replace("order: random", f"order: {order}")))
-    again = load_protocol(write(p.to_yaml(), "resolved.yaml"))
+    again = load_protocol(write(protocol_to_yaml(p), "resolved.yaml"))
     for participant in ("1", "2", "P03"):
         assert make_plan(again, participant, 2).trials == make_plan(p, participant, 2).trials
 
 
 def test_resolved_questions_list_ids_types_and_expanded_options(write):
-    data = yaml.safe_load(load_protocol(write(FULL)).to_yaml())
+    data = yaml.safe_load(protocol_to_yaml(load_protocol(write(FULL))))
     which = data["questions"][0]
     assert (which["id"], which["type"]) == ("which", "choice")
     assert which["options"] == [{"id": "fast", "label": "fast"}, {"id": "slow", "label": "slow"}]

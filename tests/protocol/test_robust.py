@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from experiment.files.errors import InputError
-from experiment.protocol import load_protocol, make_plan
+from experiment.protocol import load_protocol, make_plan, protocol_to_yaml
 from tests.protocol.test_load import FULL
 
 IMPLICIT = """\
@@ -77,7 +77,7 @@ def test_any_value_anywhere_is_reported_not_crashed(write, case, value):
         return
     # a protocol that loads can be planned and written out again
     plan = make_plan(protocol, "3")
-    again = load_protocol(write(protocol.to_yaml(), "again.yaml"))
+    again = load_protocol(write(protocol_to_yaml(protocol), "again.yaml"))
     assert make_plan(again, "3").trials == plan.trials
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from experiment.cli import main
-from experiment.protocol import load_protocol, make_plan
+from experiment.protocol import load_protocol, make_plan, protocol_to_yaml
 
 PROTOCOLS = Path(__file__).resolve().parents[2] / "protocols"
 SIX = {"low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive"}
@@ -28,9 +28,9 @@ def test_validate_accepts_every_shipped_protocol(capsys):
 @pytest.mark.parametrize("name", ["demo", "courgeon2008", "mouse_pilot"])
 def test_resolved_yaml_loads_again(name, tmp_path):
     p = load_protocol(PROTOCOLS / f"{name}.yaml")
-    (tmp_path / "protocol.yaml").write_text(p.to_yaml())
+    (tmp_path / "protocol.yaml").write_text(protocol_to_yaml(p))
     again = load_protocol(tmp_path / "protocol.yaml")
-    assert again.to_yaml().split("\n", 2)[2] == p.to_yaml().split("\n", 2)[2]
+    assert protocol_to_yaml(again).split("\n", 2)[2] == protocol_to_yaml(p).split("\n", 2)[2]
 
 
 def test_demo_shows_each_profile_once_in_short_trials():

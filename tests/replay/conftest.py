@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiment.datalog.records import FRAME_COLUMNS, TRIAL_COLUMNS
+from experiment.record import FRAME_COLUMNS, TRIAL_COLUMNS
 
 PROTOCOL_YAML = """\
 name: tiny

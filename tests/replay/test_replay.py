@@ -107,7 +107,7 @@ def test_bad_inputs_are_usage_errors(session, tmp_path, band_renderers):
 def test_killed_session_not_recovered_reads_the_journal(tmp_path, band_renderers,
                                                         make_session, frames_for):
     from experiment.datalog.journal import FrameJournal
-    from experiment.datalog.records import FrameRecord
+    from experiment.record import FrameRecord
 
     # Killed during trial 2: frames.csv has trial 1 only, the journal has both; the face
     # comes from trial 2's trial_start event (no trials.csv row).

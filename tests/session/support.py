@@ -6,6 +6,7 @@ from dataclasses import replace
 from pathlib import Path
 from types import MappingProxyType
 
+from experiment.app.renderers import NullRenderer
 from experiment.datalog.folder import SessionPaths, create_session_folder
 from experiment.datalog.logger import DataLog
 from experiment.model.profiles import load_profile, resolve_profile_path
@@ -24,10 +25,9 @@ from experiment.protocol import (
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionIO, SessionSpec
 from experiment.session.display import HeadlessDisplay
+from experiment.session.drawing import RecordingScreen
 from experiment.session.inputs import NoPointer
 from experiment.session.keys import ScriptedKeys
-from experiment.session.renderers import NullRenderer
-from experiment.session.screen import RecordingScreen
 from experiment.simulate import SimulatedParticipant, SimulatedStick
 
 PROFILES = ("low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive")

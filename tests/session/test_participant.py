@@ -127,7 +127,7 @@ def test_scale_start_places_the_marker():
 
 
 def test_instruction_text_is_reflowed_into_paragraphs():
-    from experiment.session.screens import reflow
+    from experiment.session.interludes import reflow
 
     text = "Welcome.\n\nMove the stick\nand watch.\nSteps:\n- tilt\n2) press\n"
     assert reflow(text) == "Welcome.\n\nMove the stick and watch. Steps:\n- tilt\n2) press"

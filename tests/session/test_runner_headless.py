@@ -10,10 +10,10 @@ from support import headless_session, tiny_protocol
 
 from experiment.datalog.csvfiles import read_rows
 from experiment.datalog.journal import read_journal
-from experiment.datalog.records import FRAME_COLUMNS, trial_columns
 from experiment.datalog.resume import prepare_resume
 from experiment.datalog.sessionfile import read_session
 from experiment.devices.sample import Outages
+from experiment.record import FRAME_COLUMNS, trial_columns
 from experiment.session.runner import run_session
 
 PERIOD = 1 / 60

@@ -17,10 +17,9 @@ import pandas as pd
 import pytest
 
 from experiment.cli import main
-from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS, trial_columns
 from experiment.files.paths import profiles_dir
-from experiment.protocol import load_protocol, make_plan
-from experiment.session.events import KINDS
+from experiment.protocol import load_protocol, make_plan, protocol_to_yaml
+from experiment.record import EVENT_COLUMNS, EVENT_KINDS, FRAME_COLUMNS, trial_columns
 
 TINY = Path(__file__).parent / "data" / "tiny.yaml"
 ISO = r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z"
@@ -70,7 +69,7 @@ def test_session_json(finished):
 
 
 def test_protocol_yaml_is_the_resolved_protocol(finished):
-    assert (finished / "protocol.yaml").read_text() == load_protocol(TINY).to_yaml()
+    assert (finished / "protocol.yaml").read_text() == protocol_to_yaml(load_protocol(TINY))
     again = load_protocol(finished / "protocol.yaml")
     assert [q.id for q in again.questions] == ["agent_choice", "speed"]
 
@@ -120,7 +119,7 @@ def test_frames_csv_columns_rows_and_types(finished):
 def test_events_csv(finished):
     df = pd.read_csv(finished / "events.csv")
     assert list(df.columns) == list(EVENT_COLUMNS)
-    assert set(df["kind"]) <= set(KINDS)
+    assert set(df["kind"]) <= set(EVENT_KINDS)
     assert df["kind"].iloc[0] == "session_start" and df["kind"].iloc[-1] == "session_end"
     assert (df["kind"] == "trial_start").sum() == 4
 
@@ -214,7 +213,8 @@ class KeyPresser:
 
 def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_path, capsys,
                                                           monkeypatch):
-    from experiment.session.build import RunOptions, run_command
+    from experiment.app.options import RunOptions
+    from experiment.app.run import run_command
 
     presser = KeyPresser({(2, 10): "ESCAPE"})
 
@@ -230,7 +230,7 @@ def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_p
 
     opts = RunOptions(protocol=TINY, participant="1", data=tmp_path, fast_forward=True,
                       renderer="shape", extra_observers=(presser, Confirm()))
-    import experiment.session.wiring as wiring
+    import experiment.app.wiring as wiring
 
     real_build = wiring.build
 
@@ -270,10 +270,6 @@ trial: {duration: 0.3, end: time, centre_gate: {enabled: false}}
 
 
 def test_text_drawn_over_the_face_still_shows(virtual_display, tmp_path):
-    from experiment.session.renderers import face_available
-
-    if not face_available():
-        pytest.skip("the face package is not installed")
     import imageio.v3 as iio
 
     path = tmp_path / "faceone.yaml"

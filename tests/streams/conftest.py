@@ -7,7 +7,7 @@ import socket
 import numpy as np
 import pytest
 
-from experiment.datalog.records import FrameRecord
+from experiment.record import FrameRecord
 
 
 def _make_record(trial: int, frame: int, time: float) -> FrameRecord:

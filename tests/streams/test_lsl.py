@@ -26,7 +26,7 @@ def test_pylsl_loads_its_bundled_liblsl():
 
 
 def test_identity_and_rate_from_session_json():
-    # The shape session.json has at start (experiment/session/wiring.py).
+    # The shape session.json has at start (experiment/app/wiring.py).
     info = {"status": "running", "participant": "p01", "session": 2, "seed": 7,
             "protocol": {"name": "demo", "version": "1", "sha256": "abc", "file": "x.yaml"},
             "counterbalancing": {"cell": 3, "n_cells": 6}, "start": None,

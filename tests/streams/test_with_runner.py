@@ -10,20 +10,20 @@ import numpy as np
 import pandas as pd
 from pythonosc.osc_message import OscMessage
 
+from experiment.app.renderers import NullRenderer
 from experiment.datalog.folder import create_session_folder
 from experiment.datalog.logger import DataLog
 from experiment.model.pad import EMOTIONS
 from experiment.model.profiles import load_profile, resolve_profile_path
 from experiment.model.step import ExpressiveModel
-from experiment.protocol import Agent, Block, Protocol, TrialSettings, make_plan
+from experiment.protocol import Agent, Block, Protocol, TrialSettings, make_plan, protocol_to_yaml
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionIO, SessionSpec
 from experiment.session.display import HeadlessDisplay
+from experiment.session.drawing import RecordingScreen
 from experiment.session.inputs import NoPointer
 from experiment.session.keys import ScriptedKeys
-from experiment.session.renderers import NullRenderer
 from experiment.session.runner import run_session
-from experiment.session.screen import RecordingScreen
 from experiment.simulate import SimulatedParticipant, SimulatedStick
 from experiment.streams.osc import OscStream, OscTarget
 
@@ -42,7 +42,7 @@ def _run(tmp_path, observers) -> pd.DataFrame:
     """Run the session; return its frames.csv."""
     protocol = _protocol()
     plan = make_plan(protocol, "p1", 1)
-    paths = create_session_folder(tmp_path / "ses-1", protocol.to_yaml(), {}, [])
+    paths = create_session_folder(tmp_path / "ses-1", protocol_to_yaml(protocol), {}, [])
     clock = FakeClock(0.0)
     models = {p: ExpressiveModel(load_profile(p)) for p in PROFILES}
     sim = SimulatedParticipant(protocol, models.get, clock, seed=plan.seed, noise=0.0)

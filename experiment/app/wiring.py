@@ -1,25 +1,32 @@
-"""Wiring the real collaborators of a session (window, input, renderer, observers)."""
+"""Wiring the real collaborators of a session (window, input, renderer, observers).
+
+:func:`build` is the only place that knows the concrete classes: PsychoPy's
+window, the device factory, the simulated participant, the models, the data
+log and the streams. The session runner sees them only through the interfaces
+of :mod:`experiment.session.context`.
+"""
 
 from __future__ import annotations
 
 import os
 import platform
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
-from experiment.files.errors import UsageError
+from experiment.record import SessionObserver
 
 FAST_FORWARD_PERIOD = 1 / 60
 
 
-def build(opts: Any, prep: Any):
-    """Open everything ``padlab run`` needs; returns a :class:`~.build.Built`.
+def build(opts: RunOptions, prep: Prepared) -> Built:
+    """Open everything ``padlab run`` needs.
 
     The session folder is created last, so a failure on the way leaves none.
     """
-    from experiment.session.build import Built
     from experiment.session.clock import FakeClock, SessionClock
     from experiment.session.display import WindowOptions, open_window
 
@@ -68,9 +75,9 @@ def _display(opts: Any, win: Any, clock: Any):
 
 def _io(win: Any, display: Any, source: Any, clock: Any, protocol: Any, opts: Any):
     from experiment.session.context import SessionIO
+    from experiment.session.drawing import PsychoPyScreen
     from experiment.session.inputs import PsychoPyPointer
     from experiment.session.keys import PsychoPyKeys
-    from experiment.session.screen import PsychoPyScreen
 
     return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
                      renderers=_renderers(win, protocol, opts), source=source,
@@ -150,42 +157,31 @@ def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any)
     return human, source, None
 
 
-def _axis_map(protocol: Any):
-    axis_map = protocol.input.axis_map
-    if hasattr(axis_map, "apply"):
-        return axis_map.apply
-    from experiment.devices.calibration import AxisMap
-
-    return AxisMap(**axis_map.as_dict()).apply
+def _axis_map(protocol: Any) -> Callable[[Any], Any]:
+    return protocol.input.axis_map.apply
 
 
 def _renderers(win: Any, protocol: Any, opts: Any):
-    from experiment.session.renderers import RendererCache, face_available
+    from experiment.app.renderers import RendererCache
 
     kind = opts.renderer
     if protocol.streams.external_face:
         kind = "none"
     elif kind == "auto":
-        kind = "face" if face_available() else "shape"
-        if kind == "shape":
-            import warnings
-
-            from experiment.session.context import SessionWarning
-
-            warnings.warn("the face renderer is not installed; drawing a stand-in disc",
-                          SessionWarning, stacklevel=2)
+        kind = "face"
     return RendererCache(win, kind)
 
 
 def _folder(prep: Any, resume: Any):
     from experiment.datalog.folder import SessionPaths, create_session_folder
+    from experiment.protocol import protocol_to_yaml
 
     if resume:
         return SessionPaths(prep.root)
     protocol = prep.protocol
     files = {a.profile: a.profile_path for a in protocol.agents.values()
              if a.profile_path is not None and a.profile in protocol.profiles_used}
-    return create_session_folder(prep.root, protocol.to_yaml(), files,
+    return create_session_folder(prep.root, protocol_to_yaml(protocol), files,
                                  [q.id for q in protocol.questions])
 
 
@@ -195,22 +191,17 @@ def _datalog(paths: Any, protocol: Any):
     return DataLog(paths, [q.id for q in protocol.questions])
 
 
-def _streams(protocol: Any, opts: Any) -> list:
+def _streams(protocol: Any, opts: RunOptions) -> list[SessionObserver]:
     wanted = opts.osc or opts.lsl or protocol.streams.osc or protocol.streams.lsl \
         or protocol.streams.external_face
     if not wanted:
         return []
-    try:
-        from experiment.streams import make_observers
-    except ImportError:
-        raise UsageError("streams were asked for but experiment.streams is not installed") \
-            from None
+    from experiment.streams import make_observers
+
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
 
 
 def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, resume: Any):
-    from experiment.session.build import versions
-
     if resume:
         return resume.info
     protocol, plan = prep.protocol, prep.plan
@@ -227,7 +218,7 @@ def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, 
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
         "start": None, "end": None,
         "versions": versions(), "os": platform.platform(),
-        "screen": [int(v) for v in win.size], "fullscreen": bool(win._isFullScr),
+        "screen": [int(v) for v in win.size], "fullscreen": bool(win.fullscr),
         "refresh_rate": refresh.measured_hz, "frame_interval": refresh.period,
         "frame_pacing": "software" if refresh.paced else (
             "fast-forward" if opts.fast_forward else "vsync"),
@@ -243,3 +234,19 @@ def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, 
 
 def _axis_names(axis_map: Any) -> dict[str, str]:
     return {k: getattr(axis_map, k) for k in ("pleasure", "arousal", "dominance")}
+
+
+def versions() -> dict[str, str | None]:
+    """Software versions for session.json."""
+    from experiment import __version__
+
+    try:
+        import psychopy
+
+        pp = psychopy.__version__
+    except Exception:  # noqa: BLE001
+        pp = None
+    import numpy
+
+    return {"padlab": __version__, "psychopy": pp, "python": platform.python_version(),
+            "numpy": numpy.__version__}

@@ -1,6 +1,6 @@
 """Drawing the agent from its displayed values C (8 numbers): ``renderer.draw(c)``.
 
-- :class:`FaceRenderer` - the animated face (``experiment.face.psychopy_stim.FaceStim``).
+- :class:`FaceStimRenderer` - the animated face (``experiment.face.psychopy_stim.FaceStim``).
 - :class:`ShapeRenderer` - a stand-in without the face: a disc whose size
   follows the overall activation and whose colour mixes one colour per emotion.
 - :class:`NullRenderer` - draws nothing (the face is shown by an external
@@ -59,7 +59,7 @@ class ShapeRenderer:
 FACE_SIZE, FACE_POS = 0.86, (0.0, 0.05)
 
 
-class FaceRenderer:
+class FaceStimRenderer:
     """The face model drawn by ``FaceStim`` (which restores PsychoPy's GL state)."""
 
     def __init__(self, win: Any, face_name: str):
@@ -75,16 +75,6 @@ class FaceRenderer:
         self._stim.draw(c)
 
 
-def face_available() -> bool:
-    """Whether the face package (loader and PsychoPy stimulus) is installed."""
-    try:
-        from experiment.face import load_face  # noqa: F401
-        from experiment.face.psychopy_stim import FaceStim  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 class RendererCache:
     """One renderer per face name, made on first use (``kind``: face, shape or none)."""
 
@@ -97,7 +87,7 @@ class RendererCache:
         r = self._made.get(face)
         if r is None:
             if self.kind == "face":
-                r = FaceRenderer(self.win, face)
+                r = FaceStimRenderer(self.win, face)
             elif self.kind == "shape":
                 r = ShapeRenderer(self.win)
             else:

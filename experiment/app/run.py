@@ -1,0 +1,93 @@
+"""From ``padlab run`` options to a finished session: the whole command.
+
+:func:`run_command` loads and plans, prepares the folder (new, or
+``--resume``), opens the window and the input, runs, closes and reports.
+Every failure before the first trial leaves no folder behind (or an untouched
+one); every failure after it is saved by the data log.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import traceback
+import warnings
+from types import FrameType
+
+from experiment.app import wiring
+from experiment.app.options import Built, RunOptions
+from experiment.app.prepare import prepare
+from experiment.files.errors import UsageError
+from experiment.session.context import SessionWarning
+
+
+def run_command(opts: RunOptions) -> int:
+    """``padlab run``: exit 0 when complete, 1 when aborted or crashed."""
+    prep = prepare(opts)
+    _need_display()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        built = wiring.build(opts, prep)
+    for w in caught:
+        if issubclass(w.category, SessionWarning):
+            print(f"padlab: warning: {w.message}", file=sys.stderr)
+    return _run_built(built)
+
+
+def _need_display() -> None:
+    if sys.platform.startswith("linux") and not os.environ.get("DISPLAY") \
+            and not os.environ.get("WAYLAND_DISPLAY"):
+        raise UsageError("no display (DISPLAY is not set): run on a machine with a screen, "
+                         "or try 'padlab demo', which starts a virtual one")
+
+
+def _run_built(b: Built) -> int:
+    from experiment.session.runner import run_session
+
+    _announce(b)
+    old = signal.signal(signal.SIGTERM, _sigterm)
+    status = "crashed"
+    try:
+        status = run_session(b.spec, b.io)
+    except KeyboardInterrupt:
+        status = "aborted"
+        print("padlab: interrupted; the session was saved as aborted", file=sys.stderr)
+    except Exception:  # noqa: BLE001 - saved by the runner; now show the error
+        traceback.print_exc()
+        print(f"padlab: the session crashed; everything recorded is saved in {b.root} "
+              "(status crashed)", file=sys.stderr)
+    finally:
+        signal.signal(signal.SIGTERM, old)
+        _close(b)
+    if status == "complete":
+        print(f"session complete: {b.root}")
+    elif status == "aborted":
+        print(f"session aborted: {b.root} (padlab run --resume continues it)")
+    return 0 if status == "complete" else 1
+
+
+def _announce(b: Built) -> None:
+    plan, keys = b.spec.plan, b.spec.control_keys
+    left = len(plan.trials) - b.spec.first_trial
+    print(f"padlab run: {plan.protocol}, participant {plan.participant}, session "
+          f"{plan.session}: {left} trial(s) -> {b.root}\n"
+          f"  keys: {keys.abort.capitalize()} ends the session (confirm with "
+          f"{keys.yes[0].upper()}), {keys.pause.upper()} pauses and resumes", flush=True)
+
+
+def _close(b: Built) -> None:
+    display = getattr(b.io.display, "display", b.io.display)  # unwrap a Screenshot
+    for closer in (b.io.source.stop, display.close):
+        try:
+            closer()
+        except Exception as exc:  # noqa: BLE001 - closing must not hide the session's end
+            print(f"padlab: warning: while closing: {exc}", file=sys.stderr)
+    for obs in b.observers:
+        line = obs.close()
+        if line:
+            print(line)
+
+
+def _sigterm(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt("terminated (SIGTERM)")

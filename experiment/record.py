@@ -1,0 +1,255 @@
+"""The data contract of a running session: what it tells its observers, and the columns.
+
+This module sits below every room that produces or consumes session data
+(the session runner, the data log, the streams, the simulated participant,
+the replay): it imports only :mod:`experiment.vocabulary` and numpy.
+
+- :class:`FrameRecord` (built by :func:`pack_frame`) is what the frame loop
+  hands to every observer once per displayed frame; its fields are exactly the
+  ``frames.csv`` columns (:data:`FRAME_COLUMNS`), with the three
+  eight-emotion groups kept as arrays (canonical ``EMOTIONS`` order).
+- :class:`SessionObserver` is the interface of everyone who listens.
+- :data:`EVENT_KINDS` are the ``kind`` values of ``events.csv``.
+
+Rules for observers:
+
+- ``frame`` is called once per displayed frame, right after the flip, inside
+  the frame loop: it must return in microseconds (no blocking I/O, no
+  allocation-heavy work). Queue and send elsewhere if needed.
+- ``trial`` arguments are the plan's ``PlannedTrial`` (fields ``index``,
+  ``block``, ``block_index``, ``practice``, ``agent``, ``profile``, ``face``).
+- Times are seconds on the session clock (the same clock as ``frames.csv``).
+- An observer that raises stops the session as ``crashed`` (after the data
+  is saved), so observers that talk to the network should catch their own
+  transport errors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from experiment.vocabulary import AXES, EMOTIONS
+
+__all__ = [
+    "EVENT_COLUMNS",
+    "EVENT_KINDS",
+    "FRAME_COLUMNS",
+    "TRIAL_COLUMNS",
+    "FrameRecord",
+    "SessionObserver",
+    "pack_frame",
+    "trial_columns",
+]
+
+#: ``frames.csv`` columns, in contract order.
+FRAME_COLUMNS: tuple[str, ...] = (
+    ("trial", "frame", "time", "dt", "input_time", "x", "y", "z", "buttons")
+    + AXES
+    + tuple(f"n_{e}" for e in EMOTIONS)
+    + tuple(f"target_{e}" for e in EMOTIONS)
+    + tuple(f"c_{e}" for e in EMOTIONS)
+)
+
+#: ``trials.csv`` columns before the per-question ``<q>, <q>_rt`` pairs.
+TRIAL_COLUMNS: tuple[str, ...] = (
+    "trial",
+    "block",
+    "practice",
+    "profile",
+    "agent",
+    "start_time",
+    "end_time",
+    "duration",
+    "n_frames",
+    "dropped_frames",
+    "end_reason",
+)
+
+#: ``events.csv`` columns.
+EVENT_COLUMNS: tuple[str, ...] = ("time", "trial", "kind", "detail")
+
+#: Event kinds written to ``events.csv`` (``detail`` in brackets): by the runner,
+#: except ``recover``, which ``padlab recover`` appends to a rebuilt session.
+EVENT_KINDS: tuple[str, ...] = (
+    "session_start",  # [mode, first trial]
+    "resume",  # [first trial run now]
+    "trial_start",  # [JSON: block, practice, agent, profile, face]
+    "exploration_end",  # [end reason]
+    "question_onset",  # [question id]
+    "answer",  # [JSON: question, value, rt]
+    "trial_end",  # [end reason]
+    "key",  # [key name]
+    "pause",
+    "resume_pause",  # [experimenter key]
+    "device_lost",
+    "device_found",  # [device description]
+    "escape",
+    "escape_cancelled",
+    "abort",  # [abort: why]
+    "error",  # [exception]
+    "session_end",  # [status]
+    "recover",  # [what was rebuilt]
+)
+
+
+def trial_columns(question_ids: tuple[str, ...] | list[str]) -> tuple[str, ...]:
+    """All ``trials.csv`` columns for a protocol with these question ids."""
+    extra: list[str] = []
+    for q in question_ids:
+        extra += [q, f"{q}_rt"]
+    return TRIAL_COLUMNS + tuple(extra)
+
+
+class StickReading(Protocol):
+    """The part of a device sample a frame record keeps."""
+
+    x: float
+    y: float
+    z: float
+    buttons: int
+
+
+def pack_frame(
+    trial: int,
+    frame: int,
+    time: float,
+    dt: float,
+    input_time: float,
+    sample: StickReading,
+    m: np.ndarray,
+    ntc: np.ndarray,
+) -> FrameRecord:
+    """A :class:`FrameRecord` built on one packed array (the frame loop's fast path).
+
+    ``sample`` has ``x, y, z, buttons``; ``m`` is the PAD point (3,) and ``ntc``
+    the (3, 8) rows N, T, C.
+    """
+    packed = np.empty(len(FRAME_COLUMNS))
+    packed[:12] = (
+        trial,
+        frame,
+        time,
+        dt,
+        input_time,
+        sample.x,
+        sample.y,
+        sample.z,
+        sample.buttons,
+        m[0],
+        m[1],
+        m[2],
+    )
+    packed[12:] = ntc.reshape(24)
+    return FrameRecord(
+        trial,
+        frame,
+        time,
+        dt,
+        input_time,
+        sample.x,
+        sample.y,
+        sample.z,
+        int(sample.buttons),
+        float(m[0]),
+        float(m[1]),
+        float(m[2]),
+        packed[12:20],
+        packed[20:28],
+        packed[28:36],
+        packed,
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class FrameRecord:
+    """One displayed frame, as logged (the ``frames.csv`` row).
+
+    ``time`` is the flip time and ``input_time`` the time the input sample
+    was taken, both in seconds on the session clock; ``dt`` is the frame
+    interval the model was stepped with; ``x, y, z`` are the calibrated stick
+    axes in [-1, 1] before the axis map; ``buttons`` is a bit mask (bit i =
+    button i pressed, buttons counted from 0); ``pleasure, arousal, dominance``
+    is the PAD point after the axis map; ``n``, ``target`` and ``c`` are (8,)
+    float64 arrays (Act, profile targets and displayed values) in EMOTIONS
+    order. The arrays belong to the record: observers may keep them (and must
+    not change them).
+
+    ``packed``, when given, is the whole record as one (36,) float64 array in
+    :data:`FRAME_COLUMNS` order (``n``, ``target`` and ``c`` are then views
+    into it): the frame journal writes it as it is, without copying.
+    """
+
+    trial: int
+    frame: int
+    time: float
+    dt: float
+    input_time: float
+    x: float
+    y: float
+    z: float
+    buttons: int
+    pleasure: float
+    arousal: float
+    dominance: float
+    n: np.ndarray
+    target: np.ndarray
+    c: np.ndarray
+    packed: np.ndarray | None = None
+
+    def as_row(self) -> tuple:
+        """The values in :data:`FRAME_COLUMNS` order."""
+        return (
+            self.trial,
+            self.frame,
+            self.time,
+            self.dt,
+            self.input_time,
+            self.x,
+            self.y,
+            self.z,
+            self.buttons,
+            self.pleasure,
+            self.arousal,
+            self.dominance,
+            *self.n.tolist(),
+            *self.target.tolist(),
+            *self.c.tolist(),
+        )
+
+
+class SessionObserver:
+    """Base class of everyone who listens to a session: every hook is a no-op.
+
+    Subclass and override what you need (the rules are in the module's docstring).
+    """
+
+    def session_started(self, info: dict[str, Any]) -> None:
+        """The session begins; ``info`` is the content of session.json at start."""
+
+    def trial_started(self, trial: Any, profile_name: str) -> None:
+        """A trial's exploration begins (after the centre gate)."""
+
+    def frame(self, record: FrameRecord) -> None:
+        """One frame was displayed (called right after the flip)."""
+
+    def event(self, time: float, trial: int, kind: str, detail: str) -> None:
+        """A discrete event (an ``events.csv`` row); ``trial`` is 0 outside trials."""
+
+    def question_onset(self, trial: Any, question_id: str) -> None:
+        """A question appears on screen."""
+
+    def answer(self, trial: Any, question_id: str, value: Any, rt: float) -> None:
+        """The participant answered ``question_id`` with ``value`` after ``rt`` seconds."""
+
+    def trial_ended(self, row: dict[str, Any]) -> None:
+        """A trial is finished; ``row`` is its ``trials.csv`` row (column → value)."""
+
+    def session_ended(self, status: str) -> None:
+        """The session ends: ``complete``, ``aborted`` or ``crashed``."""
+
+    def close(self) -> str | None:
+        """Release resources; return a one-line summary to print, or None."""
+        return None
