@@ -8,6 +8,22 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from experiment.protocol.plan import Plan
+from experiment.protocol.schema import Protocol
+from experiment.record import SessionObserver
+from experiment.session.interfaces import (
+    Clock,
+    Display,
+    KeySource,
+    Model,
+    Pointer,
+    Renderer,
+    Screen,
+    StickSample,
+    StickSource,
+)
+from experiment.session.participant import Participant
+
 
 class SessionWarning(UserWarning):
     """Something the experimenter should know before the session starts (printed by run)."""
@@ -31,20 +47,21 @@ class ControlKeys:
 class SessionIO:
     """The collaborators that touch hardware (or stand in for it).
 
+    Each field is typed with its interface (:mod:`experiment.session.interfaces`):
     ``display.flip() -> float`` shows a frame and returns its time; ``screen``
-    draws texts and questions; ``renderers(face_name)`` gives an object with
-    ``draw(c)``; ``source.latest()`` the stick sample; ``keys.poll()`` /
+    draws texts and questions; ``renderers(face_name)`` gives the agent's
+    :class:`Renderer`; ``source.latest()`` the stick sample; ``keys.poll()`` /
     ``keys.text()`` the keyboard; ``pointer.state()`` the mouse; ``clock()`` the
     session clock.
     """
 
-    display: Any
-    screen: Any
-    renderers: Callable[[str], Any]
-    source: Any
-    keys: Any
-    pointer: Any
-    clock: Any
+    display: Display
+    screen: Screen
+    renderers: Callable[[str], Renderer]
+    source: StickSource
+    keys: KeySource
+    pointer: Pointer
+    clock: Clock
 
 
 @dataclass(frozen=True)
@@ -57,12 +74,12 @@ class SessionSpec:
     in ``plan.trials`` to start at (``--resume``).
     """
 
-    protocol: Any
-    plan: Any
-    participant: Any
-    models: Callable[[str], Any]
-    axis_map: Callable[[Any], Any]
-    observers: tuple = ()
-    info: dict = field(default_factory=dict)
+    protocol: Protocol
+    plan: Plan
+    participant: Participant
+    models: Callable[[str], Model]
+    axis_map: Callable[[StickSample], Any]
+    observers: tuple[SessionObserver, ...] = ()
+    info: dict[str, Any] = field(default_factory=dict)
     first_trial: int = 0
     control_keys: ControlKeys = field(default_factory=ControlKeys)

@@ -1,21 +1,27 @@
 """Experimenter control at any moment: Escape (confirm, then abort), pause, lost device.
 
-Each method runs its own small screen loop (draw, flip, poll) and returns the
-seconds it took, so the exploration can leave that time out.
+Each screen here is its own small loop (draw and flip a message, then poll the
+keys) and returns the seconds it took, so the exploration can leave that time
+out. The screen loop (:mod:`experiment.session.loop`) calls :meth:`Controls.check`
+and :meth:`Controls.wait_for_device` on every frame of every screen.
 """
 
 from __future__ import annotations
 
-from typing import Any
-
+from experiment.protocol.strings import Strings
 from experiment.session.context import ControlKeys, SessionAborted
+from experiment.session.frame import Frame
+from experiment.session.interfaces import StickSource
 
 
 class Controls:
-    def __init__(self, io: Any, reader: Any, events: Any, strings: Any, keys: ControlKeys):
-        self.io = io
-        self.reader = reader
-        self.events = events
+    """The Escape, pause and lost-device screens, drawn through ``frame``."""
+
+    def __init__(self, frame: Frame, source: StickSource, strings: Strings, keys: ControlKeys):
+        self.frame = frame
+        self.events = frame.events
+        self.clock = frame.clock
+        self.source = source
         self.strings = strings
         self.keys = keys
 
@@ -32,16 +38,12 @@ class Controls:
         return spent
 
     def _screen(self, text: str) -> tuple[str, ...]:
-        self.io.screen.message(text)
-        self.io.display.flip()
-        keys, _ = self.reader.poll_keys()
-        for k in keys:
-            self.events.emit("key", k)
-        return keys
+        self.frame.message(text)
+        return self.frame.keys()
 
     def confirm_abort(self) -> float:
         """Ask to confirm ending the session: raises SessionAborted on yes."""
-        t0 = self.io.clock()
+        t0 = self.clock()
         self.events.emit("escape")
         while True:
             keys = self._screen(self.strings.escape_confirm)
@@ -51,12 +53,12 @@ class Controls:
             if any(k in self.keys.no for k in keys):
                 self.events.emit("escape_cancelled")
                 break
-        self.reader.hold_buttons()
-        return self.io.clock() - t0
+        self.frame.reader.hold_buttons()
+        return self.clock() - t0
 
     def pause(self) -> float:
         """Pause until the pause key is pressed again (Escape still works)."""
-        t0 = self.io.clock()
+        t0 = self.clock()
         self.events.emit("pause", self.keys.pause)
         while True:
             keys = self._screen(self.strings.pause)
@@ -65,25 +67,25 @@ class Controls:
             if self.keys.pause in keys:
                 break
         self.events.emit("resume_pause", self.keys.pause)
-        self.reader.hold_buttons()
-        return self.io.clock() - t0
+        self.frame.reader.hold_buttons()
+        return self.clock() - t0
 
     def wait_for_device(self) -> float:
         """The stick is gone: show a message until it is back (Escape still works)."""
-        t0 = self.io.clock()
-        self.events.emit("device_lost", _describe(self.io.source))
+        t0 = self.clock()
+        self.events.emit("device_lost", _describe(self.source))
         while True:
             keys = self._screen(self.strings.device_lost)
             if self.keys.abort in keys:
                 self.confirm_abort()
-            if self.io.source.latest().connected:
+            if self.source.latest().connected:
                 break
-        self.events.emit("device_found", _describe(self.io.source))
-        self.reader.hold_buttons()
-        return self.io.clock() - t0
+        self.events.emit("device_found", _describe(self.source))
+        self.frame.reader.hold_buttons()
+        return self.clock() - t0
 
 
-def _describe(source: Any) -> str:
+def _describe(source: StickSource) -> str:
     try:
         d = source.describe()
     except Exception:  # noqa: BLE001 - a description is only informative

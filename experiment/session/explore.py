@@ -1,29 +1,36 @@
 """The exploration loop: one iteration per displayed frame.
 
-Per frame: keys (Escape / pause) first, then the latest stick sample - taken
-as late as possible before drawing - the model step with the measured frame
-interval, the agent drawn, the flip, and the frame record sent to every
-observer (the data log writes it to the journal). The model is stepped with
+Per frame, on the screen loop: keys (Escape / pause) first, then the latest
+stick sample - taken as late as possible before drawing - the model step with
+the measured frame interval, the agent drawn, the flip, and the frame record
+sent to every observer through the event log's one path (the data log writes
+it to the journal). The model is stepped with
 ``dt`` = the interval between the two previous flips (the nominal frame
 period for the first frame and after a pause); that ``dt`` is what is logged.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from experiment.protocol.plan import PlannedTrial
+from experiment.protocol.schema import TrialSettings
 from experiment.record import pack_frame
 from experiment.session.inputs import Inputs
+from experiment.session.interfaces import Model, Renderer, StickSample
+from experiment.session.loop import ScreenLoop
+from experiment.session.participant import Participant
 
 
 @dataclass
 class TrialProgress:
     """What is known about the running trial (enough to write its row at any moment)."""
 
-    trial: Any  # PlannedTrial
+    trial: PlannedTrial
     start_time: float | None = None
     end_time: float | None = None
     n_frames: int = 0
@@ -38,32 +45,28 @@ def missed_refreshes(interval: float, period: float) -> int:
     return max(0, int(round(interval / period)) - 1)
 
 
-def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
+def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
+            axis_map: Callable[[StickSample], Any], progress: TrialProgress, model: Model,
+            renderer: Renderer) -> None:
     """Run the exploration of ``progress.trial`` until its end condition; fills ``progress``."""
-    settings = s.spec.protocol.trial
-    period = s.io.display.period
-    hint = s.strings.end_trial_hint if settings.end != "time" else s.strings.explore_hint
+    period = loop.display.period
     trial_no = progress.trial.index
     m = np.zeros(3)
     ntc = np.zeros((3, 8))
     step_dt, prev_flip, excluded, frame = period, None, 0.0, 0
-    s.reader.hold_buttons()
+    loop.reader.hold_buttons()
     while True:
-        s.io.display.wait_for_frame()
-        keys, _ = s.reader.poll_keys()
-        spent = s.controls.check(keys)
-        sample, pressed = s.reader.sample()
-        if not sample.connected:
-            spent += s.controls.wait_for_device()
-            sample, pressed = s.reader.sample()
-        if spent:
-            excluded += spent
+        loop.display.wait_for_frame()
+        step = loop.read()
+        if step.spent:
+            excluded += step.spent
             step_dt, prev_flip = period, None
-        m[:] = s.spec.axis_map(sample)
+        sample = step.inputs.sample
+        m[:] = axis_map(sample)
         model.step_into(m, step_dt, ntc)
         renderer.draw(ntc[2])
-        s.io.screen.exploration(hint)
-        t = s.io.display.flip()
+        loop.screen.exploration(hint)
+        t = loop.flip()
         record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc)
         if prev_flip is not None:
             step_dt = t - prev_flip
@@ -73,21 +76,23 @@ def explore(s: Any, progress: TrialProgress, model: Any, renderer: Any) -> None:
         prev_flip = t
         frame += 1
         progress.n_frames, progress.end_time = frame, t  # before the observers: if one
-        for obs in s.spec.observers:  # fails, the row still counts this logged frame
-            obs.frame(record)
-        inputs = Inputs(t, sample, pressed, keys, "", None)
-        reason = _end_reason(s, settings, t - progress.start_time - excluded, inputs)
+        loop.events.notify("frame", record)  # fails, the row still counts this logged frame
+        i = step.inputs
+        inputs = Inputs(t, sample, i.pressed, i.keys, i.text, i.pointer)
+        reason = _end_reason(loop.participant, settings, t - progress.start_time - excluded,
+                             inputs)
         if reason:
             progress.end_reason = reason
-            s.events.emit("exploration_end", reason, time=t)
+            loop.events.emit("exploration_end", reason, time=t)
             return
 
 
-def _end_reason(s: Any, settings: Any, explored: float, inputs: Inputs) -> str:
+def _end_reason(participant: Participant, settings: TrialSettings, explored: float,
+                inputs: Inputs) -> str:
     if settings.end in ("time", "either") and settings.duration is not None \
             and explored >= settings.duration - 1e-9:
         return "time"
     if settings.end in ("button", "either") and explored >= settings.min_duration:
-        if s.spec.participant.end_trial(inputs, explored):
+        if participant.end_trial(inputs, explored):
             return "button"
     return ""

@@ -6,23 +6,27 @@ buttons *newly* pressed since the previous read (a held button counts once).
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from experiment.session.interfaces import (
+    Clock,
+    KeySource,
+    Pointer,
+    PointerState,
+    StickSample,
+    StickSource,
+)
 
-@dataclass(frozen=True, slots=True)
-class PointerState:
-    """Mouse position in ``height`` units and whether the left button was just clicked."""
-
-    pos: tuple[float, float]
-    clicked: bool
+__all__ = ["InputReader", "Inputs", "NoPointer", "PointerState", "PsychoPyPointer"]
 
 
 @dataclass(frozen=True, slots=True)
 class Inputs:
+    """What the participant did, read once for a frame (``now`` on the session clock)."""
+
     now: float
-    sample: Any  # experiment.devices.Sample
+    sample: StickSample
     pressed: int  # bit mask of the buttons pressed since the previous read
     keys: tuple[str, ...]
     text: str
@@ -51,10 +55,10 @@ class PsychoPyPointer:
         w, h = self._size
         return ((x - w / 2) / h, (y - h / 2) / h)
 
-    def _motion(self, x, y, dx, dy) -> None:
+    def _motion(self, x: float, y: float, dx: float, dy: float) -> None:
         self._pos = self._to_height(x, y)
 
-    def _press(self, x, y, button, modifiers) -> None:
+    def _press(self, x: float, y: float, button: int, modifiers: int) -> None:
         self._pos = self._to_height(x, y)
         if button == 1:  # pyglet.window.mouse.LEFT
             self._clicked = True
@@ -68,7 +72,7 @@ class PsychoPyPointer:
 class InputReader:
     """One place that reads the stick, keys, text and mouse (button edges tracked here)."""
 
-    def __init__(self, source: Any, keys: Any, pointer: Any, clock: Callable[[], float]):
+    def __init__(self, source: StickSource, keys: KeySource, pointer: Pointer, clock: Clock):
         self.source = source
         self.keys = keys
         self.pointer = pointer
@@ -78,7 +82,7 @@ class InputReader:
     def poll_keys(self) -> tuple[tuple[str, ...], str]:
         return tuple(k.key for k in self.keys.poll()), self.keys.text()
 
-    def sample(self) -> tuple[Any, int]:
+    def sample(self) -> tuple[StickSample, int]:
         """The latest stick sample and the bit mask of buttons newly pressed."""
         s = self.source.latest()
         mask = int(s.buttons) if s.connected else 0

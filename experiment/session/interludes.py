@@ -1,10 +1,15 @@
-"""The screens around the exploration: instructions, the centre gate, the countdown."""
+"""The screens between explorations: instructions, the centre gate, the countdown.
+
+Each runs on the screen loop (:class:`~experiment.session.loop.ScreenLoop`).
+"""
 
 from __future__ import annotations
 
 import math
 import re
-from typing import Any
+
+from experiment.protocol.schema import CentreGate
+from experiment.session.loop import ScreenLoop
 
 #: An instruction screen cannot be left before this (a held button does not skip it).
 MIN_READ = 0.3
@@ -28,41 +33,30 @@ def reflow(text: str) -> str:
     return "\n\n".join(paragraphs)
 
 
-def show_instructions(s: Any, text: str, hint: str | None = None) -> None:
+def show_instructions(loop: ScreenLoop, text: str, hint: str | None = None) -> None:
     """Show ``text`` (reflowed) until the participant continues."""
     text = reflow(text)
-    s.reader.hold_buttons()
-    t0 = s.io.clock()
+    loop.reader.hold_buttons()
+    t0 = loop.clock()
     while True:
-        inputs = s.reader.read()
-        s.controls.check(inputs.keys)
-        if not inputs.sample.connected:
-            s.controls.wait_for_device()
-            continue
+        inputs = loop.read().inputs
         elapsed = inputs.now - t0
-        if elapsed >= MIN_READ and s.spec.participant.continue_screen(inputs, elapsed):
+        if elapsed >= MIN_READ and loop.participant.continue_screen(inputs, elapsed):
             return
-        s.io.screen.message(text, hint)
-        s.io.display.flip()
+        loop.screen.message(text, hint)
+        loop.flip()
 
 
-def centre_gate(s: Any, title: str) -> None:
+def centre_gate(loop: ScreenLoop, gate: CentreGate, text: str) -> None:
     """Wait until the stick has stayed within the gate radius of the centre for ``hold`` s."""
-    gate = s.spec.protocol.trial.centre_gate
     if not gate.enabled:
         return
-    text = f"{title}\n\n{s.strings.centre_gate}" if title else s.strings.centre_gate
-    inside_since = None
+    inside_since: float | None = None
     while True:
-        keys, _ = s.reader.poll_keys()
-        if s.controls.check(keys):
+        step = loop.read()
+        if step.spent:  # a pause, Escape or a lost stick: hold again from the start
             inside_since = None
-        sample, _ = s.reader.sample()
-        if not sample.connected:
-            s.controls.wait_for_device()
-            inside_since = None
-            continue
-        now = s.io.clock()
+        sample, now = step.inputs.sample, step.inputs.now
         inside = math.sqrt(sample.x**2 + sample.y**2 + sample.z**2) <= gate.radius
         if inside:
             inside_since = now if inside_since is None else inside_since
@@ -70,21 +64,20 @@ def centre_gate(s: Any, title: str) -> None:
                 return
         else:
             inside_since = None
-        s.io.screen.gate(text, (sample.x, sample.y), gate.radius, inside)
-        s.io.display.flip()
+        loop.screen.gate(text, (sample.x, sample.y), gate.radius, inside)
+        loop.flip()
 
 
-def countdown(s: Any) -> None:
-    """Show the seconds left before the exploration starts (protocol ``trial.countdown``)."""
-    seconds = s.spec.protocol.trial.countdown
+def countdown(loop: ScreenLoop, seconds: float, label: str) -> None:
+    """Show the seconds left (``label`` formats ``{seconds}``) before the exploration starts."""
     if seconds <= 0:
         return
-    end = s.io.clock() + seconds
+    end = loop.clock() + seconds
     while True:
-        keys, _ = s.reader.poll_keys()
-        end += s.controls.check(keys)
-        left = end - s.io.clock()
+        step = loop.read()
+        end += step.spent
+        left = end - step.inputs.now
         if left <= 0:
             return
-        s.io.screen.message(s.strings.countdown.format(seconds=math.ceil(left)))
-        s.io.display.flip()
+        loop.screen.message(label.format(seconds=math.ceil(left)))
+        loop.flip()

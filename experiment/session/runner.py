@@ -15,14 +15,18 @@ from typing import Any
 
 import numpy as np
 
+from experiment.protocol.plan import PlannedTrial
+from experiment.protocol.strings import Strings
 from experiment.record import trial_columns
 from experiment.session.context import SessionAborted, SessionIO, SessionSpec
 from experiment.session.control import Controls
 from experiment.session.events import EventLog
 from experiment.session.explore import TrialProgress, explore
+from experiment.session.frame import Frame
 from experiment.session.inputs import InputReader
 from experiment.session.interludes import centre_gate, countdown, show_instructions
-from experiment.session.questions import ask
+from experiment.session.loop import ScreenLoop
+from experiment.session.questions import ask, hint_for
 
 
 class Session:
@@ -33,8 +37,10 @@ class Session:
         self.io = io
         self.strings = spec.protocol.strings
         self.events = EventLog(spec.observers, io.clock)
-        self.reader = InputReader(io.source, io.keys, io.pointer, io.clock)
-        self.controls = Controls(io, self.reader, self.events, self.strings, spec.control_keys)
+        reader = InputReader(io.source, io.keys, io.pointer, io.clock)
+        frame = Frame(io.display, io.screen, reader, self.events, io.clock)
+        controls = Controls(frame, io.source, self.strings, spec.control_keys)
+        self.loop = ScreenLoop(frame, controls, spec.participant)
         self.columns = trial_columns([q.id for q in spec.protocol.questions])
         self.current: TrialProgress | None = None
 
@@ -67,7 +73,7 @@ class Session:
         mode = "resume" if self.spec.first_trial else "session_start"
         self.events.emit(mode, f"first trial {trials[0].index}" if trials else "no trials left")
         if not self.spec.first_trial:
-            show_instructions(self, proto.instructions.start or self.strings.start,
+            show_instructions(self.loop, proto.instructions.start or self.strings.start,
                               self.strings.continue_hint)
         previous_block = None if not self.spec.first_trial else trials[0].block
         for trial in trials:
@@ -76,10 +82,11 @@ class Session:
                 previous_block = trial.block
             self.run_trial(trial)
             if plan.break_after(trial.index) and trial is not trials[-1]:
-                show_instructions(self, proto.instructions.break_text or self.strings.break_text)
-        show_instructions(self, proto.instructions.end or self.strings.end)
+                show_instructions(self.loop,
+                                  proto.instructions.break_text or self.strings.break_text)
+        show_instructions(self.loop, proto.instructions.end or self.strings.end)
 
-    def _warm_up(self, trials: Any) -> None:
+    def _warm_up(self, trials: tuple[PlannedTrial, ...]) -> None:
         """Load every model and renderer now, so no trial's first frames pay for it."""
         m, out = np.zeros(3), np.zeros((3, 8))
         for t in trials:
@@ -92,16 +99,16 @@ class Session:
         text = self.spec.protocol.instructions.block_intro.get(block)
         if text:
             title = self.strings.block_intro.format(block=block)
-            show_instructions(self, f"{title}\n\n{text}", self.strings.continue_hint)
+            show_instructions(self.loop, f"{title}\n\n{text}", self.strings.continue_hint)
 
     # -- one trial ---------------------------------------------------------------------
-    def run_trial(self, trial: Any) -> None:
+    def run_trial(self, trial: PlannedTrial) -> None:
         """Centre gate, exploration, questions, then the trial's row to every observer."""
-        total = len(self.spec.plan.trials)
-        title = self.strings.trial_title.format(trial=trial.index, total=total)
-        agent = self.strings.agent_intro.format(agent=trial.agent)
-        centre_gate(self, f"{title}\n{agent}")
-        countdown(self)
+        settings, strings = self.spec.protocol.trial, self.strings
+        title = strings.trial_title.format(trial=trial.index, total=len(self.spec.plan.trials))
+        agent = strings.agent_intro.format(agent=trial.agent)
+        centre_gate(self.loop, settings.centre_gate, _gate_text(f"{title}\n{agent}", strings))
+        countdown(self.loop, settings.countdown, strings.countdown)
         progress = self.current = TrialProgress(trial)
         self.events.trial = trial.index
         model = self.spec.models(trial.profile)
@@ -111,9 +118,10 @@ class Session:
             "block": trial.block, "practice": int(trial.practice), "agent": trial.agent,
             "profile": trial.profile, "face": trial.face}))
         self._notify("trial_started", trial, trial.profile)
-        explore(self, progress, model, renderer)
+        hint = strings.end_trial_hint if settings.end != "time" else strings.explore_hint
+        explore(self.loop, settings, hint, self.spec.axis_map, progress, model, renderer)
         for q in self.spec.protocol.questions:
-            progress.answers[q.id] = ask(self, progress, q)
+            progress.answers[q.id] = ask(self.loop, q, hint_for(q, strings), progress)
         self._send_row(progress, progress.end_reason)
 
     def trial_row(self, p: TrialProgress, end_reason: str) -> dict[str, Any]:
@@ -149,6 +157,10 @@ class Session:
 
     def _notify(self, method: str, *args: Any) -> None:
         self.events.notify(method, *args)
+
+
+def _gate_text(title: str, strings: Strings) -> str:
+    return f"{title}\n\n{strings.centre_gate}" if title else strings.centre_gate
 
 
 def run_session(spec: SessionSpec, io: SessionIO) -> str:

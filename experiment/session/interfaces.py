@@ -1,0 +1,117 @@
+"""The narrow interfaces the session runs with: what it calls on each collaborator.
+
+The runner never imports a concrete window, device, model or renderer; it
+calls these methods only. ``padlab run`` passes PsychoPy- and device-backed
+objects (``experiment.app.wiring``), tests pass fakes (``tests/session/support.py``).
+Every interface is a :class:`typing.Protocol`: anything with the methods fits.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Protocol
+
+import numpy as np
+
+from experiment.session.keys import KeyPress
+
+if TYPE_CHECKING:
+    from experiment.session.answers import AnswerState
+
+
+class Clock(Protocol):
+    """The session clock: ``clock()`` is seconds since the session's zero."""
+
+    def __call__(self) -> float: ...
+
+
+class Display(Protocol):
+    """The window's frames: ``flip()`` shows one and returns its time on the session clock."""
+
+    @property
+    def period(self) -> float:
+        """The nominal frame interval (s)."""
+        ...
+
+    def wait_for_frame(self) -> None:
+        """Called before the input is read for a frame (software pacing waits here)."""
+
+    def flip(self) -> float: ...
+
+    def close(self) -> None: ...
+
+
+class Screen(Protocol):
+    """Everything drawn around the agent: texts, the centre gate, questions, hints."""
+
+    def message(self, text: str, hint: str | None = None) -> None: ...
+
+    def gate(self, text: str, xy: tuple[float, float], radius: float, inside: bool) -> None: ...
+
+    def exploration(self, hint: str | None) -> None: ...
+
+    def question(self, state: AnswerState, hint: str | None) -> None: ...
+
+
+class KeySource(Protocol):
+    """Key presses since the last ``poll()``, characters typed since the last ``text()``."""
+
+    def poll(self) -> Sequence[KeyPress]: ...
+
+    def text(self) -> str: ...
+
+
+@dataclass(frozen=True, slots=True)
+class PointerState:
+    """Mouse position in ``height`` units and whether the left button was just clicked."""
+
+    pos: tuple[float, float]
+    clicked: bool
+
+
+class Pointer(Protocol):
+    """The mouse (``None`` when there is none)."""
+
+    def state(self) -> PointerState | None: ...
+
+
+class Renderer(Protocol):
+    """Draws the agent from its eight displayed values C."""
+
+    def draw(self, c: np.ndarray) -> None: ...
+
+
+class StickSample(Protocol):
+    """One stick reading (``experiment.devices.sample.Sample`` is one)."""
+
+    @property
+    def time(self) -> float: ...
+    @property
+    def x(self) -> float: ...
+    @property
+    def y(self) -> float: ...
+    @property
+    def z(self) -> float: ...
+    @property
+    def buttons(self) -> int: ...
+    @property
+    def connected(self) -> bool: ...
+
+
+class StickSource(Protocol):
+    """The stick: the latest sample, never blocking (``experiment.devices.AxisSource`` is one)."""
+
+    def latest(self) -> StickSample: ...
+
+    def describe(self) -> dict[str, Any]: ...
+
+    def stop(self) -> None: ...
+
+
+class Model(Protocol):
+    """The expressive model of one profile (``experiment.model.step.ExpressiveModel``)."""
+
+    def reset(self) -> None: ...
+
+    def step_into(self, m: np.ndarray, dt: float, out: np.ndarray) -> None: ...
