@@ -318,3 +318,30 @@ def test_escape_on_the_welcome_screen(tmp_path):
     assert trial_rows(paths) == [] and frames(paths) == []
     assert read_session(paths.session_json)["status"] == "aborted"
     assert kinds(paths) == ["session_start", "key", "escape", "key", "abort", "session_end"]
+
+
+def test_a_stick_lost_during_the_countdown_pauses_the_countdown(tmp_path):
+    proto = tiny_protocol(countdown=2.0)
+    start = start_of_protocol(tmp_path / "probe", proto, trial=1)
+    t = start - 1.0  # one second into the two-second countdown of trial 1
+    spec, io, paths, log = headless_session(tmp_path / "s", protocol=proto,
+                                            outages=Outages(((t, t + 1.5),)))
+    assert run_session(spec, io) == "complete"
+    log.close()
+    rows = read_rows(paths.events_csv)[1]
+    names = [r["kind"] for r in rows]
+    # lost and found before trial 1's exploration starts (trial 0: outside the trial)
+    assert names.index("device_lost") < names.index("device_found") < names.index("trial_start")
+    assert [int(r["trial"]) for r in rows if r["kind"].startswith("device")] == [0, 0]
+    messages = [text for kind, text in io.screen.shown if kind == "message"]
+    assert proto.strings.device_lost in messages
+    # the countdown keeps its two seconds: the exploration starts 1.5 s (the outage) later
+    later = float(trial_rows(paths)[0]["start_time"])
+    assert later - start == pytest.approx(1.5, abs=2 * PERIOD)
+
+
+def start_of_protocol(tmp_path, protocol, trial):
+    spec, io, paths, log = headless_session(tmp_path, protocol=protocol)
+    assert run_session(spec, io) == "complete"
+    log.close()
+    return float(trial_rows(paths)[trial - 1]["start_time"])
