@@ -16,7 +16,6 @@ is set to the target itself, so it never overshoots (the literal rule's
 from __future__ import annotations
 
 import numba
-import numpy as np
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -31,16 +30,6 @@ def approach(c: float, target: float, inc: float, dec: float, dt: float) -> floa
     if delta < -down:
         return c - down
     return target
-
-
-def approach_array(c: np.ndarray, target: np.ndarray, inc: np.ndarray, dec: np.ndarray,
-                   dt: float) -> np.ndarray:
-    """Vectorised :func:`approach` for arrays of emotions (a new array)."""
-    frames = dt * 60.0
-    up = inc / 10.0 * frames
-    down = dec / 10.0 * frames
-    delta = target - c
-    return np.where(delta > up, c + up, np.where(delta < -down, c - down, target))
 
 
 def frames_to_apex(rate: float) -> float:

@@ -20,7 +20,7 @@ from experiment.protocol.schema import (
 )
 
 _ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-#: trials.csv columns a question id must not shadow (DESIGN.md, data contract).
+#: trials.csv columns a question id must not shadow (the data contract, docs/data-format.md).
 RESERVED_IDS = ("trial", "block", "practice", "profile", "agent", "start_time", "end_time",
                 "duration", "n_frames", "dropped_frames", "end_reason")
 COMMON_KEYS = ("id", "type", "prompt", "response")

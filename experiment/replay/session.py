@@ -1,6 +1,6 @@
 """Read one trial of a session folder for replay: its frames and the face it used.
 
-Works on any folder that follows the data contract (DESIGN.md §4), including a
+Works on any folder that follows the data contract (docs/data-format.md), including a
 crashed session that was recovered: a torn last line is ignored, a trial that
 was restarted keeps its last attempt (a new attempt starts at ``frame == 0``),
 and a trial missing from ``trials.csv`` is still found in ``frames.csv``.

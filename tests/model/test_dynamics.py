@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from experiment.model.curves import BezierCurve
-from experiment.model.dynamics import approach_array
+from experiment.model.dynamics import approach
 from experiment.model.pad import EMOTIONS, load_corners
 from experiment.model.profiles import EmotionProfile, Profile, load_profile
 from experiment.model.step import ExpressiveModel
@@ -51,14 +51,38 @@ def test_equals_per_frame_rule_at_60hz(incs, decs, seed):
         c_prev = r.c
 
 
-@given(st.lists(rate, min_size=8, max_size=8), st.lists(rate, min_size=8, max_size=8),
-       st.lists(st.floats(0, 1), min_size=8, max_size=8),
-       st.lists(st.floats(0, 1), min_size=8, max_size=8), st.floats(1e-4, 0.5))
-def test_never_overshoots(incs, decs, c0, targets, dt):
-    c0, targets = np.array(c0), np.array(targets)
-    c1 = approach_array(c0, targets, np.array(incs), np.array(decs), dt)
-    lo, hi = np.minimum(c0, targets), np.maximum(c0, targets)
-    assert np.all((c1 >= lo) & (c1 <= hi))
+@given(rate, rate, st.floats(0, 1), st.floats(0, 1), st.floats(1e-4, 0.5))
+def test_never_overshoots(inc, dec, c0, target, dt):
+    # the numba kernel the model's step calls, at any frame interval
+    c1 = approach(c0, target, inc, dec, dt)
+    assert min(c0, target) <= c1 <= max(c0, target)
+
+
+#: Frame intervals of common refresh rates (30 to 240 Hz) and of a long dropped frame.
+DTS = (1 / 30, 1 / 60, 1 / 75, 1 / 120, 1 / 144, 1 / 240, 0.1)
+
+
+@pytest.mark.parametrize("dt", DTS)
+def test_approach_step_is_rate_over_ten_per_sixtieth_of_a_second(dt):
+    # docs/profiles.md: the limit is inc/10 * (dt * 60) rising, dec/10 * (dt * 60) falling
+    inc, dec = 0.3, 0.2
+    assert approach(0.0, 1.0, inc, dec, dt) == pytest.approx(inc / 10 * dt * 60, rel=1e-15)
+    assert approach(1.0, 0.0, inc, dec, dt) == pytest.approx(1 - dec / 10 * dt * 60, rel=1e-15)
+    # within reach: exactly the target
+    near = inc / 10 * dt * 60 / 2
+    assert approach(0.5, 0.5 + near, inc, dec, dt) == 0.5 + near
+
+
+@pytest.mark.parametrize("dt", DTS)
+def test_the_model_rises_at_the_same_speed_in_seconds_at_any_dt(dt):
+    # inc = 0.5, linear curve, the stick at joy: C rises 0.05 per 1/60 s, i.e. 3.0 per second,
+    # and reaches 1 after 1/3 s whatever the frame interval
+    model = ExpressiveModel(make_profile([0.5] * 8, [0.5] * 8))
+    joy = CORNERS.vectors[EMOTIONS.index("joy")]
+    k = EMOTIONS.index("joy")
+    for step in range(1, int(0.5 / dt) + 1):
+        c = model.step(joy, dt).c[k]
+        assert c == pytest.approx(min(1.0, 3.0 * dt * step), rel=1e-12, abs=1e-12)
 
 
 def test_inc_half_rises_by_exactly_a_twentieth():

@@ -1,4 +1,4 @@
-"""Act: N_i = clamp(max(0, M . A_i) / |A_i|^2, 0, 1) (DESIGN.md §1)."""
+"""Act: N_i = clamp(max(0, M . A_i) / |A_i|^2, 0, 1) (docs/profiles.md, "From stick to face")."""
 
 import numpy as np
 import pytest
@@ -16,7 +16,7 @@ point = st.tuples(coord, coord, coord)
 def test_canonical_order_and_signs():
     assert EMOTIONS == ("fear", "distress", "anger", "reproach", "joy", "relief",
                         "satisfaction", "admiration")
-    # DESIGN.md §1 table, row by row.
+    # the corner table of docs/profiles.md ("The PAD corners"), row by row.
     expected = [[-1, 1, -1], [-1, -1, -1], [-1, 1, 1], [-1, -1, 1],
                 [1, 1, 1], [1, -1, 1], [1, -1, -1], [1, 1, -1]]
     assert CORNERS.vectors.tolist() == expected
