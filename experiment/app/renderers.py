@@ -24,7 +24,9 @@ EMOTION_COLOURS = np.array([
     (0.9, 0.4, -0.2),   # satisfaction: orange
     (0.8, 0.2, 0.8),    # admiration: pink
 ])
+EMOTION_COLOURS.setflags(write=False)
 NEUTRAL_COLOUR = np.array((0.1, 0.1, 0.1))
+NEUTRAL_COLOUR.setflags(write=False)
 
 
 class NullRenderer:

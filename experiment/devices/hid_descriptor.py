@@ -12,21 +12,23 @@ says. Long items are skipped.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from types import MappingProxyType
 
 from experiment.files.errors import UsageError
 
 MAX_REPORT_BITS = 8 * 4096  # longer than any report the OS hands over
-MAIN_KINDS = {0x8: "input", 0x9: "output", 0xB: "feature"}
+MAIN_KINDS = MappingProxyType({0x8: "input", 0x9: "output", 0xB: "feature"})
 
 #: Generic Desktop (page 0x01) usages with a name PADlab reports.
-GENERIC_DESKTOP = {
+GENERIC_DESKTOP = MappingProxyType({
     0x04: "joystick", 0x05: "gamepad", 0x08: "multi-axis",
     0x30: "x", 0x31: "y", 0x32: "z", 0x33: "rx", 0x34: "ry", 0x35: "rz",
     0x36: "slider", 0x37: "dial", 0x38: "wheel", 0x39: "hat",
-}
+})
 #: Simulation Controls (page 0x02): flight sticks often report these.
-SIMULATION = {0xBA: "rudder", 0xBB: "throttle"}
-PAGES = {0x01: "generic desktop", 0x02: "simulation", 0x09: "button", 0x0C: "consumer"}
+SIMULATION = MappingProxyType({0xBA: "rudder", 0xBB: "throttle"})
+PAGES = MappingProxyType({0x01: "generic desktop", 0x02: "simulation", 0x09: "button",
+                          0x0C: "consumer"})
 
 
 def usage_name(page: int, usage: int) -> str:

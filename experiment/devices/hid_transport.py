@@ -13,10 +13,11 @@ from __future__ import annotations
 import os
 import sys
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any, Protocol
 
 #: Generic Desktop application usages of game controllers.
-CONTROLLER_USAGES = {0x04: "joystick", 0x05: "gamepad", 0x08: "multi-axis"}
+CONTROLLER_USAGES = MappingProxyType({0x04: "joystick", 0x05: "gamepad", 0x08: "multi-axis"})
 DOCS = "docs/devices.md"
 
 

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import replace
+from types import MappingProxyType
 from typing import Any
 
 from experiment.files.checks import Checker, describe
@@ -24,12 +26,12 @@ _ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 RESERVED_IDS = ("trial", "block", "practice", "profile", "agent", "start_time", "end_time",
                 "duration", "n_frames", "dropped_frames", "end_reason")
 COMMON_KEYS = ("id", "type", "prompt", "response")
-TYPE_KEYS: dict[str, tuple[str, ...]] = {
+TYPE_KEYS: Mapping[str, tuple[str, ...]] = MappingProxyType({
     "choice": ("options",),
     "slider": ("min", "max", "ticks", "labels", "start", "granularity"),
     "likert": ("points", "labels", "start"),
     "text": ("max_length",),
-}
+})
 SHORTHANDS = ("profiles", "agents")
 
 

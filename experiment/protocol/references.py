@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 from experiment.files.checks import Checker
@@ -41,10 +42,10 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
 
 
 #: What a protocol can refer to by name: (folder, validating module, its loader).
-_KINDS = {
+_KINDS = MappingProxyType({
     "profile": (profiles_dir, "experiment.model.profiles", "load_profile"),
     "face": (faces_dir, "experiment.face.params", "load_params"),
-}
+})
 
 
 def check_reference(

@@ -11,7 +11,9 @@ use only the placeholders listed in :data:`PLACEHOLDERS`.
 from __future__ import annotations
 
 import string
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
+from types import MappingProxyType
 
 #: Instruction texts used when a protocol's ``instructions`` section omits them.
 DEFAULT_START = "Welcome, and thank you for taking part.\n\nPress the button to begin."
@@ -49,12 +51,12 @@ class Strings:
 
 
 #: Placeholders each string may contain (strings not listed take none).
-PLACEHOLDERS: dict[str, frozenset[str]] = {
+PLACEHOLDERS: Mapping[str, frozenset[str]] = MappingProxyType({
     "countdown": frozenset({"seconds"}),
     "trial_title": frozenset({"trial", "total"}),
     "agent_intro": frozenset({"agent"}),
     "block_intro": frozenset({"block"}),
-}
+})
 
 
 def string_keys() -> tuple[str, ...]:

@@ -22,6 +22,7 @@ COLOURS = (
 )
 #: Screen directions of the P, A and D axes (oblique projection; y grows downwards).
 AXIS_DIRS = np.array([[1.0, 0.0], [0.0, -1.0], [0.45, -0.32]])
+AXIS_DIRS.setflags(write=False)
 
 
 def _font(size: float) -> ImageFont.FreeTypeFont:

@@ -8,18 +8,20 @@ candidates, after adding decision noise ``noise`` (in those units).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 
 from experiment.simulate.features import FEATURES, Observation
 
 #: Words in a question's id or prompt that say which feature a scale asks about.
-FEATURE_WORDS: dict[str, tuple[str, ...]] = {
+FEATURE_WORDS: Mapping[str, tuple[str, ...]] = MappingProxyType({
     "expressivity": ("express", "intens", "amplitude", "how far", "strong"),
     "speed": ("speed", "fast", "slow", "quick", "reactiv", "rapid"),
     "valence": ("valence", "positive", "negative", "pleasant", "mood"),
-}
+})
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from experiment.model.pad import EMOTIONS, POSITIVE
 FEATURES: tuple[str, ...] = ("expressivity", "speed", "valence")
 _EPS = 1e-6
 _POS = np.array([e in POSITIVE for e in EMOTIONS])
+_POS.setflags(write=False)
 
 
 @dataclass(frozen=True)
