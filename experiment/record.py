@@ -106,10 +106,14 @@ def trial_columns(question_ids: tuple[str, ...] | list[str]) -> tuple[str, ...]:
 class StickReading(Protocol):
     """The part of a device sample a frame record keeps."""
 
-    x: float
-    y: float
-    z: float
-    buttons: int
+    @property
+    def x(self) -> float: ...
+    @property
+    def y(self) -> float: ...
+    @property
+    def z(self) -> float: ...
+    @property
+    def buttons(self) -> int: ...
 
 
 def pack_frame(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 from experiment.app.options import Prepared, RunOptions
 from experiment.files.errors import UsageError
@@ -44,7 +45,7 @@ def _dialog(session: int | None) -> tuple[str | None, int | None]:
         raise UsageError(
             f"--participant is required (the dialog is not available: {exc})"
         ) from None
-    info = {"participant": "", "session": session or 1}
+    info: dict[str, Any] = {"participant": "", "session": session or 1}
     dlg = gui.DlgFromDict(info, title="PADlab session", sortKeys=False)
     if not dlg.OK:
         raise UsageError("cancelled in the dialog")

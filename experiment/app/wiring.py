@@ -139,9 +139,9 @@ def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any)
 
         sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
                                    noise=opts.noise)
-        source = SimulatedStick(sim, clock)
-        source.start()
-        return sim, source, sim
+        stick = SimulatedStick(sim, clock)
+        stick.start()
+        return sim, stick, sim
     from experiment.devices.factory import open_source
 
     calibration = None

@@ -12,6 +12,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 PARTICIPANT = "demo"
 VIRTUAL_SIZE = (640, 480)
@@ -101,15 +102,15 @@ def frame_rate_line(folder: Path) -> str:
 class virtual_display:
     """A context that starts Xvfb (pyvirtualdisplay) when there is no display."""
 
-    def __init__(self, size):
+    def __init__(self, size: tuple[int, int]):
         self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
-        self._display = None
+        self._display: Any = None  # a pyvirtualdisplay Display once started
 
     @property
     def started(self) -> bool:
         return self._display is not None
 
-    def __enter__(self):
+    def __enter__(self) -> virtual_display:
         if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
             from pyvirtualdisplay import Display
 
@@ -118,7 +119,7 @@ class virtual_display:
             print("(no display: running in a virtual one)", flush=True)
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         if self._display is not None:
             self._display.stop()
             os.environ.pop("DISPLAY", None)

@@ -7,6 +7,7 @@ import json
 import re
 import sys
 from pathlib import Path
+from typing import Any
 
 from experiment.files.errors import UsageError
 
@@ -103,7 +104,7 @@ def run_decode(args: argparse.Namespace) -> int:
     return 0
 
 
-def _warn_length(desc, report: bytes) -> None:
+def _warn_length(desc: Any, report: bytes) -> None:
     rid = report[0] if desc.numbered else 0
     want = desc.report_bytes(rid) + (1 if desc.numbered else 0)
     if len(report) < want:

@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from experiment.model.profiles import Profile
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def format_table(profile) -> str:
+def format_table(profile: Profile) -> str:
     """The profile as a text table: one row per emotion."""
     from experiment.model.dynamics import frames_to_apex
     from experiment.model.pad import EMOTIONS

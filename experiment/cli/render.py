@@ -5,8 +5,12 @@ from __future__ import annotations
 import argparse
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from experiment.files.errors import UsageError, suggest
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -38,7 +42,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
-def parse_emotions(items: list[str]):
+def parse_emotions(items: list[str]) -> np.ndarray:
     import numpy as np
 
     from experiment.model.pad import EMOTIONS
@@ -66,7 +70,7 @@ def parse_emotions(items: list[str]):
     return c
 
 
-def parse_pose(text: str | None):
+def parse_pose(text: str | None) -> tuple[float, float, float] | None:
     if text is None:
         return None
     parts = text.split(",")
@@ -76,7 +80,7 @@ def parse_pose(text: str | None):
         angles = []
     if len(angles) != 3 or not all(math.isfinite(a) for a in angles):
         raise UsageError(f"--pose expects three angles in degrees PITCH,YAW,ROLL, found '{text}'")
-    return tuple(angles)
+    return angles[0], angles[1], angles[2]
 
 
 def run(args: argparse.Namespace) -> int:

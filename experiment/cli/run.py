@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from experiment.files.errors import UsageError
+
+if TYPE_CHECKING:
+    from experiment.app.options import RunOptions
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -51,7 +55,7 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def options(args: argparse.Namespace):
+def options(args: argparse.Namespace) -> RunOptions:
     from experiment.app.options import RunOptions
 
     if args.noise is not None and args.noise < 0:

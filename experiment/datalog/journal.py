@@ -83,7 +83,7 @@ class FrameJournal:
     def flush(self) -> None:
         """Write the waiting records (one ``os.write``)."""
         if self._n:
-            data = memoryview(self._pending[: self._n]).cast("B")
+            data = memoryview(self._pending[: self._n].data).cast("B")
             while data:
                 data = data[os.write(self._fd, data):]
             self._n = 0

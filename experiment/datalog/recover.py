@@ -101,7 +101,7 @@ def _partial_row(f: Folder, trial: int) -> tuple[dict[str, Any], PartialTrial]:
     row: dict[str, Any] = {
         "trial": trial, "block": meta.get("block"), "practice": meta.get("practice"),
         "profile": meta.get("profile"), "agent": meta.get("agent"), "start_time": start,
-        "end_time": end, "duration": None if start is None else end - start,
+        "end_time": end, "duration": None if start is None or end is None else end - start,
         "n_frames": len(frames), "dropped_frames": dropped, "end_reason": "crashed",
     }
     answers = trial_answers(f, trial)
@@ -132,7 +132,8 @@ def _append_event(f: Folder, detail: str) -> None:
 
 
 def _ranges(values: tuple[int, ...]) -> str:
-    out, run = [], []
+    out: list[str] = []
+    run: list[int] = []
     for v in values:
         if run and v == run[-1] + 1:
             run.append(v)

@@ -65,7 +65,7 @@ def prepare_resume(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     return ResumePoint(positions[0], info, last_time(f) or 0.0, restarted, report)
 
 
-def _check_same_plan(f, protocol: Any, plan: Any, root: Path) -> None:
+def _check_same_plan(f: Any, protocol: Any, plan: Any, root: Path) -> None:
     recorded = f.info.get("protocol") or {}
     sha = recorded.get("sha256") if isinstance(recorded, dict) else None
     if sha and protocol.sha256 and sha != protocol.sha256:

@@ -18,10 +18,10 @@ that pushing the stick forward gives +y. A calibration file is YAML::
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import yaml
@@ -59,7 +59,7 @@ class AxisCalibration:
 
     def apply(self, raw: float) -> float:
         """Calibrated value in [-1, 1] of a raw value (call :meth:`resolved` first)."""
-        c, lo, hi = self.centre, self.minimum, self.maximum
+        c, lo, hi = cast(float, self.centre), cast(float, self.minimum), cast(float, self.maximum)
         span = (hi - c) if raw >= c else (c - lo)
         u = (raw - c) / span if span > 0 else 0.0
         u = 1.0 if u > 1.0 else (-1.0 if u < -1.0 else u)
@@ -106,7 +106,8 @@ class Calibration:
     def apply(self, raw: Mapping[str, float | None]) -> tuple[float, float, float]:
         """(x, y, z) from a dict of raw values by usage (missing values read as the centre)."""
         return tuple(  # type: ignore[return-value]
-            a.apply(a.centre if raw.get(a.usage) is None else raw[a.usage]) for a in self.axes()
+            a.apply(cast(float, a.centre if raw.get(a.usage) is None else raw[a.usage]))
+            for a in self.axes()
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -114,7 +115,7 @@ class Calibration:
         axes = {}
         for name, a in zip(STICK_AXES, self.axes(), strict=True):
             d = asdict(a)
-            entry = {"usage": a.usage}
+            entry: dict[str, Any] = {"usage": a.usage}
             for key, out_key in (("centre", "centre"), ("minimum", "min"), ("maximum", "max")):
                 if d[key] is not None:
                     entry[out_key] = d[key]
@@ -145,6 +146,7 @@ def load_calibration(path: str | Path) -> Calibration:
     top = ck.mapping(data, ())
     if top is None:
         ck.done()
+    assert top is not None  # ck.done() raised: mapping() recorded the problem
     ck.keys(top, (), required=("format", "axes"), optional=("device", "name", "created"))
     if "format" in top:
         ck.choice(top["format"], ("format",), (FORMAT,))
@@ -157,7 +159,9 @@ def load_calibration(path: str | Path) -> Calibration:
     ck.keys(axes_map, ("axes",), required=STICK_AXES)
     axes = {n: _axis(ck, axes_map[n], ("axes", n), n) for n in STICK_AXES if n in axes_map}
     ck.done()
-    return Calibration(axes["x"], axes["y"], axes["z"], device=device, explicit=True)
+    x, y, z = (axes[n] for n in STICK_AXES)
+    assert x is not None and y is not None and z is not None  # else ck.done() raised
+    return Calibration(x, y, z, device=device, explicit=True)
 
 
 def _axis(ck: Checker, value: Any, path: tuple, stick: str) -> AxisCalibration | None:
@@ -246,25 +250,4 @@ class AxisMap:
 
     def to_dict(self) -> dict[str, str]:
         return {"pleasure": self.pleasure, "arousal": self.arousal, "dominance": self.dominance}
-
-    @classmethod
-    def from_yaml(cls, value: Any, checker: Checker, path: Sequence[str | int]) -> AxisMap | None:
-        """Validate ``{pleasure: x, arousal: y, dominance: z}``; problems go to ``checker``."""
-        path = tuple(path)
-        m = checker.mapping(value, path)
-        if m is None:
-            return None
-        checker.keys(m, path, required=PAD)
-        got = {k: checker.choice(m[k], (*path, k), SIGNED_AXES) for k in PAD if k in m}
-        if len(got) != 3 or None in got.values():
-            return None
-        seen: dict[str, str] = {}
-        for k in PAD:
-            letter = got[k].lstrip("-")
-            if letter in seen:
-                checker.error((*path, k), f"expected each of x, y, z once; '{letter}' already "
-                                          f"drives {seen[letter]}")
-                return None
-            seen[letter] = k
-        return cls(got["pleasure"], got["arousal"], got["dominance"])
 

@@ -60,7 +60,7 @@ class Outages:
 
     @classmethod
     def between(cls, window: tuple[float, float] | None) -> Outages:
-        return cls(() if window is None else (tuple(window),))
+        return cls(() if window is None else ((float(window[0]), float(window[1])),))
 
 
 HOLD_LAST = LossPolicy()  # the default: keep the last sample while the device is gone

@@ -42,7 +42,7 @@ def control_point_problems(points: Sequence[Sequence[float]]) -> list[tuple[int 
     return problems
 
 
-def power_coefficients(bernstein: Sequence[float]) -> np.ndarray:
+def power_coefficients(bernstein: Sequence[float] | np.ndarray) -> np.ndarray:
     """Power-basis coefficients ``a_j`` of a Bézier polynomial (``sum a_j t^j``).
 
     ``a_j = C(n, j) * sum_{k<=j} (-1)^(j-k) C(j, k) b_k``; evaluated by Horner's

@@ -181,9 +181,9 @@ def _curve(value: Any, path: Key, ck: Checker) -> BezierCurve | None:
         if not (isinstance(item, list) and len(item) == 2):
             ck.error((*path, i), f"expected a control point [x, y], found {item!r}")
             continue
-        xy = [ck.number(v, (*path, i, j)) for j, v in enumerate(item)]
-        if None not in xy:
-            points.append((float(xy[0]), float(xy[1])))
+        x, y = (ck.number(v, (*path, i, j)) for j, v in enumerate(item))
+        if x is not None and y is not None:
+            points.append((float(x), float(y)))
     if len(points) != len(items):
         return None
     problems = control_point_problems(points)

@@ -9,6 +9,7 @@ arithmetic runs in one compiled kernel so a step costs a few microseconds.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numba
@@ -97,7 +98,7 @@ class ExpressiveModel:
         """A copy of the current displayed values C."""
         return self._state[2].copy()
 
-    def step(self, m, dt: float) -> StepResult:
+    def step(self, m: Sequence[float] | np.ndarray, dt: float) -> StepResult:
         """Advance by ``dt`` seconds with the stick at PAD point ``m`` (3 numbers)."""
         self._m[0], self._m[1], self._m[2] = m[0], m[1], m[2]
         _step(self._m, float(dt), self._params, self._state)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, overload
 
 from experiment.files.checks import Checker, describe
 from experiment.files.yamlio import Key
@@ -53,7 +53,13 @@ class Section:
         return Section.of(self.ck, self.data.get(key), self.at(key),
                           required=required, optional=optional)
 
+    @overload
+    def number(self, key: str, default: float, **bounds: Any) -> float: ...
+    @overload
+    def number(self, key: str, default: None, **bounds: Any) -> float | None: ...
+
     def number(self, key: str, default: float | None, **bounds: Any) -> float | None:
+        """The number at ``key`` (checked against ``bounds``), or ``default``."""
         if key not in self.data:
             return default
         value = self.ck.number(self.data[key], self.at(key), **bounds)
@@ -120,7 +126,8 @@ def number_list(
         ck.error(path, f"expected a list of {length} numbers, found {describe(items)}")
         return None
     out = [ck.number(x, (*path, i), **bounds) for i, x in enumerate(items)]
-    return None if any(v is None for v in out) else [float(v) for v in out]
+    numbers = [float(v) for v in out if v is not None]
+    return None if len(numbers) != len(out) else numbers
 
 
 def string_list(ck: Checker, value: Any, path: Key) -> list[str] | None:
@@ -129,4 +136,5 @@ def string_list(ck: Checker, value: Any, path: Key) -> list[str] | None:
     if items is None:
         return None
     out = [text(ck, x, (*path, i)) for i, x in enumerate(items)]
-    return None if any(v is None for v in out) else out
+    strings = [v for v in out if v is not None]
+    return None if len(strings) != len(out) else strings

@@ -112,7 +112,8 @@ def make_plan(protocol: Protocol, participant: str, session: int = 1) -> Plan:
     sizes = [len(_square(b)) for b in protocol.blocks if b.order in LATIN]
     n_cells = math.lcm(*sizes) if sizes else None
     cell = (participant_number(participant) - 1) % n_cells + 1 if n_cells else None
-    planned, trials = [], []
+    planned: list[PlannedBlock] = []
+    trials: list[PlannedTrial] = []
     for k, block in enumerate(protocol.blocks, start=1):
         order, row, n_rows = _order_block(block, seed, k, cell)
         planned.append(PlannedBlock(block.name, k, block.order, len(order), row, n_rows))
@@ -134,6 +135,7 @@ def _order_block(
     """[(agent label, repetition)] in order, and the Latin row used (1-based) and row count."""
     reps = range(1, block.repetitions + 1)
     if block.order in LATIN:
+        assert cell is not None  # a protocol with a Latin block always has cells
         square = _square(block)
         row = (cell - 1) % len(square)
         sequence = [block.agents[i] for i in square[row]]

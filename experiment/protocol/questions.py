@@ -128,17 +128,17 @@ def _choice(s: Section, base: Question, used: list[Agent]) -> Question:
                                "least 2: list the options")
         return replace(base, options=options, options_from=value)
     items = s.ck.sequence(value, s.at("options"), min_len=2)
-    options = [_option(s.ck, x, (*s.at("options"), j)) for j, x in enumerate(items or [])]
-    options = [o for o in options if o is not None]
+    read = [_option(s.ck, x, (*s.at("options"), j)) for j, x in enumerate(items or [])]
+    found = [o for o in read if o is not None]
     for attr in ("id", "label"):
         seen: dict[str, int] = {}
-        for j, o in enumerate(options):
+        for j, o in enumerate(found):
             key = getattr(o, attr)
             if key in seen:
                 s.error("options", f"duplicate option {attr} '{key}' (options[{seen[key]}] "
                                    f"and options[{j}]); each option needs its own {attr}")
             seen.setdefault(key, j)
-    return replace(base, options=tuple(options))
+    return replace(base, options=tuple(found))
 
 
 def shorthand_options(kind: str, used: list[Agent]) -> tuple[Option, ...]:
@@ -171,7 +171,7 @@ def _slider(s: Section) -> Scale:
     if high <= low:
         s.error("max", f"expected more than min ({low:g}), found {high:g}")
         high = low + 1
-    ticks = (low, high)
+    ticks: tuple[float, ...] = (low, high)
     if s.has("ticks"):
         got = number_list(s.ck, s.data["ticks"], s.at("ticks"), low=low, high=high)
         if got is not None and (len(got) < 2 or got != sorted(set(got))):

@@ -25,7 +25,7 @@ AXIS_DIRS = np.array([[1.0, 0.0], [0.0, -1.0], [0.45, -0.32]])
 AXIS_DIRS.setflags(write=False)
 
 
-def _font(size: float) -> ImageFont.FreeTypeFont:
+def _font(size: float) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
     return ImageFont.load_default(size=max(8, round(size)))
 
 

@@ -6,7 +6,8 @@ before (an agent at rest, a held frame), which is most frames of many trials.
 
 from __future__ import annotations
 
-from typing import Protocol
+from collections.abc import Callable
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -37,6 +38,7 @@ class CachedRenderer:
             self._last_image = self.inner.render(c)
             self._last_c = c.copy()
             self.draws += 1
+        assert self._last_image is not None  # set on the first call
         return self._last_image
 
     def close(self) -> None:
@@ -46,7 +48,7 @@ class CachedRenderer:
 class FaceImageRenderer:
     """The agent's face drawn offscreen by :class:`experiment.face.HeadlessRenderer`."""
 
-    def __init__(self, face, size: int, samples: int = 4, ctx=None):
+    def __init__(self, face: Any, size: int, samples: int = 4, ctx: Any = None):
         from experiment.face import HeadlessRenderer
 
         self._inner = HeadlessRenderer(face, size, ctx=ctx, samples=samples)
@@ -61,7 +63,8 @@ class FaceImageRenderer:
         self._inner.release()
 
 
-def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None, ctx=None):
+def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None,
+                          ctx: Any = None) -> Callable[[str, int], FaceImageRenderer]:
     """A ``(face name, size) -> renderer`` factory for replay.
 
     ``samples`` is the multisampling (4 = smooth edges, 0 = off and about twice as fast

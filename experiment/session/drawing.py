@@ -21,7 +21,10 @@ from experiment.session.layout import (
     Layout,
 )
 
-TEXT_COLOUR = (0.9, 0.9, 0.9)
+Colour = tuple[float, float, float]
+XY = tuple[float, float]
+
+TEXT_COLOUR: Colour = (0.9, 0.9, 0.9)
 HIGHLIGHT = (0.2, 0.45, 0.8)
 DIM = (-0.4, -0.4, -0.4)
 
@@ -65,7 +68,7 @@ class PsychoPyScreen:
 
     # -- stimuli ----------------------------------------------------------------------
     def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
-              colour=TEXT_COLOUR, wrap: float | None = None) -> None:
+              colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.TextStim(
@@ -81,7 +84,8 @@ class PsychoPyScreen:
                 stim.color = colour
         stim.draw()
 
-    def _rect(self, role: str, pos, size, fill, line=None) -> None:
+    def _rect(self, role: str, pos: XY, size: XY, fill: Colour,
+              line: Colour | None = None) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.Rect(self.win, width=size[0], height=size[1], pos=pos,
@@ -92,7 +96,8 @@ class PsychoPyScreen:
             stim.fillColor, stim.lineColor = fill, line or fill
         stim.draw()
 
-    def _circle(self, role: str, pos, radius, fill=None, line=TEXT_COLOUR) -> None:
+    def _circle(self, role: str, pos: XY, radius: float, fill: Colour | None = None,
+                line: Colour = TEXT_COLOUR) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.Circle(self.win, radius=radius, pos=pos, units="height",
@@ -161,11 +166,11 @@ class PsychoPyScreen:
                 frac = 0.5 if n == 1 else k / (n - 1)
                 self._text(f"scale_label{k}", label, (lay.scale_x(frac), SCALE_Y - 0.06), 0.028,
                            wrap=0.3)
-        frac = state.fraction()
-        if frac is not None:
-            self._circle("marker", (lay.scale_x(frac), SCALE_Y), 0.018, fill=HIGHLIGHT,
+        marker = state.fraction()
+        if marker is not None:
+            self._circle("marker", (lay.scale_x(marker), SCALE_Y), 0.018, fill=HIGHLIGHT,
                          line=HIGHLIGHT)
             shown = state.result()
             label = f"{shown:g}" if isinstance(shown, float) else str(shown)
-            self._text("marker_value", label, (lay.scale_x(frac), SCALE_Y + 0.05), 0.028)
+            self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)
 

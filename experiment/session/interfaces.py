@@ -14,10 +14,16 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from experiment.session.keys import KeyPress
-
 if TYPE_CHECKING:
     from experiment.session.answers import AnswerState
+
+
+@dataclass(frozen=True)
+class KeyPress:
+    """One key press: its name (pyglet's, as PsychoPy reports it) and session-clock time."""
+
+    key: str
+    time: float
 
 
 class Clock(Protocol):

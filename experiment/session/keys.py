@@ -17,13 +17,11 @@ swap instead of ~0.1 ms per frame.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from typing import Any
 
+from experiment.session.interfaces import KeyPress, KeySource
 
-@dataclass(frozen=True)
-class KeyPress:
-    key: str
-    time: float
+__all__ = ["KeyPress", "MergedKeys", "NoKeys", "PsychoPyKeys", "ScriptedKeys", "key_name"]
 
 
 class NoKeys:
@@ -73,7 +71,7 @@ class PsychoPyKeys:
     dispatches window events at each flip, so ``poll()`` just drains a list.
     """
 
-    def __init__(self, win, clock: Callable[[], float]):
+    def __init__(self, win: Any, clock: Callable[[], float]):
         from pyglet.event import EVENT_HANDLED
         from pyglet.window import key
 
@@ -84,11 +82,11 @@ class PsychoPyKeys:
         self._typed: list[str] = []
         win.winHandle.push_handlers(on_key_press=self._on_key, on_text=self._on_text)
 
-    def _on_key(self, symbol, modifiers):
+    def _on_key(self, symbol: int, modifiers: int) -> bool:
         self._pressed.append(KeyPress(key_name(self._symbol_string(symbol)), self._clock()))
         return self._handled
 
-    def _on_text(self, text):
+    def _on_text(self, text: str) -> bool:
         self._typed.append(text)
         return self._handled
 
@@ -111,7 +109,7 @@ def key_name(symbol_string: str) -> str:
 class MergedKeys:
     """Several key sources read as one (e.g. the keyboard plus a test script)."""
 
-    def __init__(self, sources: Sequence):
+    def __init__(self, sources: Sequence[KeySource]):
         self._sources = tuple(sources)
 
     def poll(self) -> list[KeyPress]:

@@ -60,8 +60,10 @@ class Session:
             self.events.tolerant = True  # every observer hears the end, whoever fails
             self.events.emit("error", f"{type(exc).__name__}: {exc}")
             self._close("crashed")
+            add_note = getattr(exc, "add_note", None)  # Python 3.11+
             for inner in self.events.errors:  # keep the original error, note the others
-                exc.add_note(f"padlab: while saving after the crash: {inner!r}")
+                if add_note is not None:
+                    add_note(f"padlab: while saving after the crash: {inner!r}")
             raise
         self._close("complete")
         return "complete"
@@ -131,8 +133,8 @@ class Session:
         row: dict[str, Any] = {
             "trial": t.index, "block": t.block, "practice": int(t.practice),
             "profile": t.profile, "agent": t.agent, "start_time": start, "end_time": end,
-            "duration": None if start is None else end - start, "n_frames": p.n_frames,
-            "dropped_frames": p.dropped, "end_reason": end_reason,
+            "duration": None if start is None or end is None else end - start,
+            "n_frames": p.n_frames, "dropped_frames": p.dropped, "end_reason": end_reason,
         }
         for q in self.spec.protocol.questions:
             value, rt = p.answers.get(q.id, (None, None))

@@ -14,6 +14,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from experiment.protocol.schema import Question
 from experiment.simulate.features import FEATURES, Observation
 
 #: Words in a question's id or prompt that say which feature a scale asks about.
@@ -68,7 +69,7 @@ def judge(obs: Observation, prototypes: dict[str, Observation], noise: float,
     return Judgement(seen, names, protos)
 
 
-def feature_of(question) -> str | None:
+def feature_of(question: Question) -> str | None:
     """The feature a scale question asks about, from words in its id and prompt."""
     text = f"{question.id} {question.prompt}".lower()
     for feature, words in FEATURE_WORDS.items():

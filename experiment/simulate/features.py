@@ -14,10 +14,14 @@ for) and the displayed values ``C`` (what the face does), both (frames, 8):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from experiment.model.pad import EMOTIONS, POSITIVE
+
+if TYPE_CHECKING:
+    from experiment.model.step import ExpressiveModel
 
 FEATURES: tuple[str, ...] = ("expressivity", "speed", "valence")
 _EPS = 1e-6
@@ -52,7 +56,8 @@ def observe(n: np.ndarray, c: np.ndarray) -> Observation:
     return Observation(float(expressivity), float(speed), float(pos - neg))
 
 
-def replay(model, m: np.ndarray, dt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def replay(model: ExpressiveModel, m: np.ndarray,
+           dt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """N and C that ``model`` (reset first) gives for the PAD points ``m`` and steps ``dt``."""
     model.reset()
     out = np.zeros((3, 8))

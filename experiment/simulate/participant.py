@@ -96,6 +96,7 @@ class SimulatedParticipant(SessionObserver):
         self._plan = (value, max(0.2, rt))
 
     def respond(self, state: Any, inputs: Any, elapsed: float) -> bool:
+        assert self._plan is not None, "respond() before begin_question()"
         value, rt = self._plan
         if elapsed < 0.6 * rt:
             return False

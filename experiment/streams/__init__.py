@@ -6,14 +6,17 @@ command-line overrides into the session observers that do the sending.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from experiment.record import SessionObserver
+
+if TYPE_CHECKING:
+    from experiment.streams.osc import OscTarget
 
 __all__ = ["make_observers", "osc_target_for"]
 
 
-def osc_target_for(protocol: Any, osc: str | None = None):
+def osc_target_for(protocol: Any, osc: str | None = None) -> OscTarget | None:
     """The OSC target to use, or None when OSC is off.
 
     ``--osc`` (``osc``) wins over the protocol's ``streams.osc``; the external

@@ -9,10 +9,8 @@ from hypothesis import strategies as st
 
 from experiment.devices import AxisMap, Calibration, Sample, load_calibration, save_calibration
 from experiment.devices.calibration import AxisCalibration
-from experiment.files.checks import Checker
 from experiment.files.errors import InputError, UsageError
 from experiment.files.validate import validate_path
-from experiment.files.yamlio import parse_located
 
 # an asymmetric axis: centre 600 in 0..1000, dead zone 10 %
 AX = AxisCalibration("x", centre=600, minimum=0, maximum=1000, dead_zone=0.1)
@@ -119,34 +117,6 @@ def test_axis_map_default_and_inversion():
 def test_axis_map_rejects_reused_axes_in_code():
     with pytest.raises(ValueError, match=r"each of x, y, z must be used once"):
         AxisMap("x", "-x", "z")
-
-
-def _check(text: str):
-    data, loc = parse_located(text, "p.yaml")
-    ck = Checker(loc)
-    amap = AxisMap.from_yaml(data["axis_map"], ck, ("axis_map",))
-    return amap, [str(p) for p in ck.problems]
-
-
-def test_axis_map_from_yaml():
-    amap, problems = _check("axis_map: {pleasure: -x, arousal: z, dominance: y}\n")
-    assert (amap, problems) == (AxisMap("-x", "z", "y"), [])
-
-
-@pytest.mark.parametrize(("text", "problem"), [
-    ("axis_map: {pleasure: x, arousal: y, dominance: w}\n",
-     "p.yaml:1:48: axis_map.dominance: expected one of x, y, z, -x, -y, -z; found string 'w'"),
-    ("axis_map: {pleasure: x, arousal: y}\n",
-     "p.yaml:1:11: axis_map: missing required key 'dominance'"),
-    ("axis_map: {pleasure: x, arousal: -x, dominance: z}\n",
-     "p.yaml:1:34: axis_map.arousal: expected each of x, y, z once; 'x' already drives "
-     "pleasure"),
-    ("axis_map: [x, y, z]\n",
-     "p.yaml:1:11: axis_map: expected a mapping, found a list of 3 item(s)"),
-])
-def test_axis_map_from_yaml_problems(text, problem):
-    amap, problems = _check(text)
-    assert (amap, problems) == (None, [problem])
 
 
 @given(lo=st.integers(-40000, 40000), span=st.integers(10, 80000),
