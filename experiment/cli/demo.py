@@ -126,39 +126,7 @@ class virtual_display:
 
 
 def recognition_table(folder: Path) -> str:
-    """The analysis package's recognition table, or a plain count of right answers."""
-    try:
-        import analysis
+    """The analysis package's recognition table of the session in ``folder``."""
+    import analysis
 
-        text_of = analysis.recognition_text
-        results = analysis.analyse(analysis.load(folder, progress=False))
-    except ImportError:
-        return plain_counts(folder)
-    return text_of(results)
-
-
-def plain_counts(folder: Path) -> str:
-    """Right answers per profile from trials.csv (the first choice question)."""
-    from experiment.datalog.csvfiles import read_rows
-    from experiment.protocol import load_protocol
-
-    protocol = load_protocol(folder / "protocol.yaml")
-    choice = next((q for q in protocol.questions if q.type == "choice"), None)
-    if choice is None:
-        return "no choice question: nothing to count"
-    to_profile = {label: a.profile for label, a in protocol.agents.items()}
-    _, rows = read_rows(folder / "trials.csv")
-    counts: dict[str, list[int]] = {}
-    for r in rows:
-        if r["practice"] == "1":
-            continue
-        right = to_profile.get(r[choice.id], r[choice.id]) == r["profile"]
-        c = counts.setdefault(r["profile"], [0, 0])
-        c[0] += int(right)
-        c[1] += 1
-    width = max([len(p) for p in counts] + [7])
-    lines = [f"{'profile':<{width}}  right / trials", "-" * (width + 16)]
-    lines += [f"{p:<{width}}  {c[0]:>5} / {c[1]}" for p, c in counts.items()]
-    total = [sum(c[0] for c in counts.values()), sum(c[1] for c in counts.values())]
-    lines.append(f"{'all':<{width}}  {total[0]:>5} / {total[1]}")
-    return "\n".join(lines)
+    return analysis.recognition_text(analysis.analyse(analysis.load(folder, progress=False)))

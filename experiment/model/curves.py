@@ -57,15 +57,6 @@ def power_coefficients(bernstein: Sequence[float] | np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True, nogil=True)
-def horner(coef: np.ndarray, deg: int, t: float) -> float:
-    """``sum_j coef[j] t^j`` for ``j <= deg``."""
-    val = coef[deg]
-    for j in range(deg - 1, -1, -1):
-        val = val * t + coef[j]
-    return val
-
-
-@numba.njit(cache=True, nogil=True)
 def bernstein(coef: np.ndarray, deg: int, t: float) -> float:
     """A Bézier polynomial in Bernstein form at ``t`` without scratch memory.
 

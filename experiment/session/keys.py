@@ -16,22 +16,12 @@ swap instead of ~0.1 ms per frame.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable
 from typing import Any
 
-from experiment.session.interfaces import KeyPress, KeySource
+from experiment.session.interfaces import KeyPress
 
-__all__ = ["KeyPress", "MergedKeys", "NoKeys", "PsychoPyKeys", "ScriptedKeys", "key_name"]
-
-
-class NoKeys:
-    """A key source that never reports anything."""
-
-    def poll(self) -> list[KeyPress]:
-        return []
-
-    def text(self) -> str:
-        return ""
+__all__ = ["KeyPress", "PsychoPyKeys", "ScriptedKeys", "key_name"]
 
 
 class ScriptedKeys:
@@ -104,19 +94,3 @@ def key_name(symbol_string: str) -> str:
     """PsychoPy's name for a pyglet key symbol string (``_1`` -> ``1``, ``ENTER`` -> ``return``)."""
     name = symbol_string.lower().lstrip("_")
     return "return" if name == "enter" else name
-
-
-class MergedKeys:
-    """Several key sources read as one (e.g. the keyboard plus a test script)."""
-
-    def __init__(self, sources: Sequence[KeySource]):
-        self._sources = tuple(sources)
-
-    def poll(self) -> list[KeyPress]:
-        out: list[KeyPress] = []
-        for s in self._sources:
-            out += s.poll()
-        return out
-
-    def text(self) -> str:
-        return "".join(s.text() for s in self._sources)

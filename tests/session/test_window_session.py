@@ -286,16 +286,3 @@ def test_text_drawn_over_the_face_still_shows(virtual_display, tmp_path):
     # the face is drawn: skin (red > green > blue) in the middle of the window
     centre = img[140:170, 185:215].reshape(-1, 3)
     assert ((centre[:, 0] > centre[:, 1]) & (centre[:, 1] > centre[:, 2])).mean() > 0.8
-
-
-def test_demo_fallback_table_counts_right_answers(finished):
-    from experiment.cli.demo import plain_counts
-
-    trials = pd.read_csv(finished / "trials.csv")
-    main_trials = trials[trials["practice"] == 0]
-    to_profile = {"A": "low_expressivity", "B": "fast", "C": "positive"}
-    right = (main_trials["agent_choice"].map(to_profile) == main_trials["profile"]).sum()
-    lines = plain_counts(finished).splitlines()
-    assert lines[0].split() == ["profile", "right", "/", "trials"]
-    assert lines[-1].split() == ["all", str(right), "/", str(len(main_trials))]
-    assert sorted(line.split()[0] for line in lines[2:-1]) == sorted(set(main_trials["profile"]))
