@@ -44,6 +44,10 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("experiment.streams", ("experiment.session", "experiment.app")),
     ("experiment.simulate", ("experiment.session", "experiment.app")),
     ("experiment.protocol", ("experiment.session", "experiment.app")),
+    # the question kinds: pure rules; the screen and the participants pass themselves in
+    ("experiment.protocol.kinds", ("experiment.session", "experiment.app", "experiment.simulate",
+                                   "experiment.devices", "experiment.face",
+                                   "experiment.datalog")),
     # the session sees interfaces, protocol types and the record type only
     (
         "experiment.session",

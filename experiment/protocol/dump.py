@@ -14,6 +14,7 @@ from typing import Any
 import yaml
 
 from experiment.files.paths import profiles_dir
+from experiment.protocol.kinds import kind_of
 from experiment.protocol.references import faces_dir
 from experiment.protocol.schema import Agent, Block, Protocol, Question, TrialSettings
 
@@ -104,14 +105,5 @@ def _trial(t: TrialSettings) -> dict[str, Any]:
 
 def _question(q: Question) -> dict[str, Any]:
     out: dict[str, Any] = {"id": q.id, "type": q.type, "prompt": q.prompt, "response": q.response}
-    if q.type == "choice":
-        out["options"] = [{"id": o.id, "label": o.label} for o in q.options]
-    elif q.type == "slider" and q.scale:
-        s = q.scale
-        out.update(min=s.min, max=s.max, ticks=list(s.ticks), labels=list(s.labels),
-                   start=s.start, granularity=s.granularity)
-    elif q.type == "likert" and q.scale:
-        out.update(points=int(q.scale.max), labels=list(q.scale.labels), start=q.scale.start)
-    elif q.type == "text":
-        out["max_length"] = q.max_length
+    out.update(kind_of(q).to_yaml(q))
     return out

@@ -18,7 +18,6 @@ from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_STAR
 #: Allowed values, shared by the loader, the docs and the tests.
 ORDERS: tuple[str, ...] = ("fixed", "random", "latin_square", "balanced_latin_square")
 TRIAL_ENDS: tuple[str, ...] = ("time", "button", "either")
-QUESTION_TYPES: tuple[str, ...] = ("choice", "slider", "likert", "text")
 RESPONSE_DEVICES: tuple[str, ...] = ("stick", "keyboard", "mouse")
 UNITS: tuple[str, ...] = ("height", "norm", "pix", "deg", "cm")
 AXIS_NAMES: tuple[str, ...] = ("x", "y", "z", "-x", "-y", "-z")

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+
+from experiment.protocol.kinds import kind_of
+from experiment.protocol.schema import Question, Scale
 
 
 @dataclass
@@ -15,7 +17,7 @@ class AnswerState:
     and ``text`` the typed answer (text questions).
     """
 
-    question: Any  # experiment.protocol.Question
+    question: Question
     choice: int | None = None
     value: float | None = None
     text: str = ""
@@ -27,38 +29,35 @@ class AnswerState:
 
     @property
     def ready(self) -> bool:
-        """Whether there is something to confirm."""
-        kind = self.question.type
-        if kind == "choice":
-            return self.choice is not None
-        if kind in ("slider", "likert"):
-            return self.value is not None
-        return True
+        """Whether there is something to confirm (the question kind's rule)."""
+        return kind_of(self.question).ready(self)
+
+    @property
+    def scale(self) -> Scale:
+        """The question's scale (slider and Likert questions only)."""
+        s = self.question.scale
+        if s is None:
+            raise ValueError(f"question '{self.question.id}' has no scale")
+        return s
 
     def set_fraction(self, fraction: float) -> None:
         """Place the scale marker at ``fraction`` (0..1) of the range, snapped."""
-        s = self.question.scale
+        s = self.scale
         self.value = snap(s.min + (s.max - s.min) * min(1.0, max(0.0, fraction)), s)
 
     def fraction(self) -> float | None:
-        s = self.question.scale
+        """Where the marker is, as a fraction of the scale (None: not placed)."""
+        s = self.scale
         if self.value is None or s.max == s.min:
             return None
         return (self.value - s.min) / (s.max - s.min)
 
     def result(self) -> str | float | int | None:
-        """The logged answer: option id, number (int for Likert), or text."""
-        kind = self.question.type
-        if kind == "choice":
-            return None if self.choice is None else self.question.options[self.choice].id
-        if kind == "likert":
-            return None if self.value is None else int(round(self.value))
-        if kind == "slider":
-            return self.value
-        return self.text
+        """The logged answer: option id, number (int for Likert), or text (the kind's rule)."""
+        return kind_of(self.question).result(self)
 
 
-def snap(value: float, scale: Any) -> float:
+def snap(value: float, scale: Scale) -> float:
     """Clamp ``value`` to the scale and round it to its granularity (0 = continuous)."""
     value = min(scale.max, max(scale.min, value))
     g = scale.granularity

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from experiment.protocol.kinds import kind_of
 from experiment.session.answers import AnswerState
 from experiment.session.layout import (
     CONFIRM_POS,
@@ -129,20 +130,20 @@ class PsychoPyScreen:
 
     def question(self, state: AnswerState, hint: str | None) -> None:
         q = state.question
+        kind = kind_of(q)
         self._text("prompt", q.prompt, (0.0, PROMPT_Y), 0.04)
-        if q.type == "choice":
-            self._choice(state)
-        elif q.type in ("slider", "likert"):
-            self._scale(state)
-        else:
-            self._text("typed", state.text + "|", (0.0, 0.0), 0.04)
-        if q.response == "mouse" and q.type != "text":
+        kind.draw(self, state)
+        if kind.confirm_box(q):
             fill = HIGHLIGHT if state.ready else DIM
             self._rect("confirm_box", CONFIRM_POS, CONFIRM_SIZE, fill)
             self._text("confirm_label", self.confirm_label, CONFIRM_POS, 0.03)
         self._hint(hint)
 
-    def _choice(self, state: AnswerState) -> None:
+    # -- the question widgets (experiment.protocol.kinds.base.Canvas) ----------------------------
+    def text_field(self, state: AnswerState) -> None:
+        self._text("typed", state.text + "|", (0.0, 0.0), 0.04)
+
+    def option_list(self, state: AnswerState) -> None:
         opts = state.question.options
         size = self.layout.option_size(len(opts))
         for i, (opt, pos) in enumerate(zip(opts, self.layout.option_positions(len(opts)),
@@ -151,8 +152,8 @@ class PsychoPyScreen:
                 self._rect("option_box", pos, size, HIGHLIGHT)
             self._text(f"option{i}", opt.label, pos, min(0.035, size[1] * 0.6))
 
-    def _scale(self, state: AnswerState) -> None:
-        s = state.question.scale
+    def scale_bar(self, state: AnswerState) -> None:
+        s = state.scale
         lay = self.layout
         w = lay.scale_half_width
         self._rect("scale_line", (0.0, SCALE_Y), (2 * w, 0.006), TEXT_COLOUR)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any, Protocol
 
+from experiment.protocol.kinds import kind_of
 from experiment.session.answers import AnswerState
 from experiment.session.inputs import Inputs
 from experiment.session.layout import Layout
@@ -62,13 +63,10 @@ class HumanParticipant:
         only for questions answered with the stick, so that with the mouse as the
         input device a click on an option does not also confirm it."""
         dt, self._last = max(0.0, elapsed - self._last), elapsed
-        kind, stick = state.question.type, state.question.response == "stick"
-        if kind == "text":
-            return self._text(state, inputs)
-        if kind == "choice":
-            self._choice(state, inputs, stick)
-        else:
-            self._scale(state, inputs, dt, stick)
+        kind, stick = kind_of(state.question), state.question.response == "stick"
+        kind.edit(self, state, inputs, dt, stick)
+        if kind.text_entry:  # typed answers: only Enter confirms
+            return any(k in CONFIRM_KEYS for k in inputs.keys)
         if not state.ready:
             return False
         if (stick and inputs.button(self.confirm_button)) \
@@ -77,8 +75,8 @@ class HumanParticipant:
         p = inputs.pointer
         return p is not None and p.clicked and self.layout.on_confirm(p.pos)
 
-    # -- per type -----------------------------------------------------------------------
-    def _choice(self, state: AnswerState, inputs: Inputs, stick: bool) -> None:
+    # -- the input rules of the question widgets (experiment.protocol.kinds.base.Hands) -----------
+    def pick_option(self, state: AnswerState, inputs: Inputs, stick: bool) -> None:
         n = len(state.question.options)
         for key in inputs.keys:
             if key == "up":
@@ -102,8 +100,8 @@ class HumanParticipant:
             if hit is not None:
                 state.choice = hit
 
-    def _scale(self, state: AnswerState, inputs: Inputs, dt: float, stick: bool) -> None:
-        s = state.question.scale
+    def move_marker(self, state: AnswerState, inputs: Inputs, dt: float, stick: bool) -> None:
+        s = state.scale
         step = s.granularity or (s.max - s.min) / 50
         for key in inputs.keys:
             if key in ("left", "right"):
@@ -121,11 +119,10 @@ class HumanParticipant:
             if frac is not None:
                 state.set_fraction(frac)
 
-    def _text(self, state: AnswerState, inputs: Inputs) -> bool:
+    def type_text(self, state: AnswerState, inputs: Inputs) -> None:
         typed = "".join(ch for ch in inputs.text if ch.isprintable())
         state.text = (state.text + typed)[: state.question.max_length]
         for key in inputs.keys:
             if key == "backspace":
                 state.text = state.text[:-1]
-        return any(k in CONFIRM_KEYS for k in inputs.keys)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from experiment.protocol.kinds import kind_of
 from experiment.protocol.schema import Question
 from experiment.protocol.strings import Strings
 from experiment.session.answers import AnswerState
@@ -13,11 +14,8 @@ from experiment.session.loop import ScreenLoop
 
 
 def hint_for(question: Question, strings: Strings) -> str:
-    """The instruction line under a question, for its type and response device."""
-    if question.type == "text":
-        return strings.text_hint
-    kind = "choice" if question.type == "choice" else "scale"
-    return getattr(strings, f"{kind}_hint_{question.response}")
+    """The instruction line under a question, for its kind and response device."""
+    return kind_of(question).hint(question, strings)
 
 
 def ask(loop: ScreenLoop, question: Question, hint: str,
@@ -28,7 +26,7 @@ def ask(loop: ScreenLoop, question: Question, hint: str,
     the confirming input (time spent on experimenter screens left out).
     """
     state = AnswerState(question)
-    text_entry = question.type == "text"
+    text_entry = kind_of(question).text_entry
     loop.participant.begin_question(state, progress.trial)
     loop.reader.hold_buttons()
     loop.screen.question(state, hint)

@@ -17,6 +17,7 @@ import numpy as np
 
 from experiment.devices.sample import ClockDrivenSource, Outages, Sample
 from experiment.devices.synthetic import SyntheticGesture
+from experiment.protocol.kinds import kind_of
 from experiment.record import SessionObserver
 from experiment.simulate.decide import Judgement, feature_of, judge
 from experiment.simulate.features import observe, replay
@@ -100,13 +101,7 @@ class SimulatedParticipant(SessionObserver):
         value, rt = self._plan
         if elapsed < 0.6 * rt:
             return False
-        q = state.question
-        if q.type == "choice":
-            state.choice = value
-        elif q.type in ("slider", "likert"):
-            state.set_fraction(value)
-        else:
-            state.text = value
+        kind_of(state.question).enter(state, value)
         return elapsed >= rt
 
     # -- judging ------------------------------------------------------------------------
@@ -137,16 +132,22 @@ class SimulatedParticipant(SessionObserver):
         return judge(observe(n, c), protos, self.settings.noise, rng)
 
     def _decide(self, question: Any, j: Judgement, rng: np.random.Generator) -> Any:
-        if question.type == "choice":
-            return self._choose(question, j, rng)
-        if question.type in ("slider", "likert"):
-            feature = feature_of(question)
-            if feature is None or not j.names:
-                return float(np.clip(0.5 + 0.15 * rng.standard_normal(), 0, 1))
-            return j.fraction(feature)
+        return kind_of(question).simulate(self, question, j, rng)
+
+    # -- the answers of each kind (experiment.protocol.kinds.base.Responder) ---------------------
+    def rate(self, question: Any, j: Judgement, rng: np.random.Generator) -> float:
+        """A scale answer as a fraction: the judged feature, or around the middle."""
+        feature = feature_of(question)
+        if feature is None or not j.names:
+            return float(np.clip(0.5 + 0.15 * rng.standard_normal(), 0, 1))
+        return j.fraction(feature)
+
+    def describe(self, question: Any, j: Judgement) -> str:
+        """A text answer: the judgement in words, cut to the question's length."""
         return j.describe()[: question.max_length]
 
-    def _choose(self, question: Any, j: Judgement, rng: np.random.Generator) -> int:
+    def choose(self, question: Any, j: Judgement, rng: np.random.Generator) -> int:
+        """The option index of the profile judged closest (at random if none is known)."""
         to_profile = self.candidates()
         ids = [o.id for o in question.options]
         mapped = [i for i, oid in enumerate(ids) if oid in to_profile]

@@ -1,0 +1,57 @@
+"""What the two scale kinds (slider, Likert) share: a marker on a numeric scale."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from experiment.protocol.fields import Section, string_list
+from experiment.protocol.kinds.base import Answer, Canvas, Hands, QuestionKind, Responder
+from experiment.protocol.schema import Question
+from experiment.protocol.strings import Strings
+
+
+class ScaleKind(QuestionKind):
+    """A marker on a scale: ready once placed; the simulated participant gives a fraction."""
+
+    reading = "numeric"
+
+    def ready(self, state: Answer) -> bool:
+        return state.value is not None
+
+    def hint(self, q: Question, strings: Strings) -> str:
+        return str(getattr(strings, f"scale_hint_{q.response}"))
+
+    def draw(self, canvas: Canvas, state: Answer) -> None:
+        canvas.scale_bar(state)
+
+    def edit(self, hands: Hands, state: Answer, inputs: Any, dt: float, stick: bool) -> None:
+        hands.move_marker(state, inputs, dt, stick)
+
+    def simulate(self, responder: Responder, q: Question, judgement: Any,
+                 rng: np.random.Generator) -> float:
+        return responder.rate(q, judgement, rng)
+
+    def enter(self, state: Answer, planned: Any) -> None:
+        state.set_fraction(planned)
+
+
+def labels(s: Section, n_ticks: int) -> tuple[str, ...]:
+    """``labels``: none, the two ends, or one per tick."""
+    if not s.has("labels"):
+        return ()
+    got = string_list(s.ck, s.data["labels"], s.at("labels"))
+    if got is None:
+        return ()
+    if len(got) not in (0, 2, n_ticks):
+        s.error("labels", f"expected 2 end labels or one per tick ({n_ticks}), found {len(got)}")
+        return ()
+    return tuple(got)
+
+
+def start(s: Section, low: float, high: float) -> float | None:
+    """``start``: where the marker starts (None: no marker until it is moved)."""
+    if s.data.get("start") is None:
+        return None
+    return s.number("start", None, low=low, high=high)
