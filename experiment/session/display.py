@@ -20,7 +20,10 @@ import warnings
 from dataclasses import dataclass
 from typing import Any
 
+from experiment.protocol.schema import DisplaySettings
+from experiment.session.clock import FakeClock
 from experiment.session.context import SessionWarning
+from experiment.session.interfaces import PacedClock
 
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
@@ -39,10 +42,12 @@ class WindowOptions:
     monitor_distance_cm: float = 60.0
 
     @classmethod
-    def from_protocol(cls, display: Any, windowed: bool = False,
+    def from_protocol(cls, display: DisplaySettings, windowed: bool = False,
                       size: tuple[int, int] | None = None) -> WindowOptions:
-        return cls(size=tuple(size or display.size), fullscreen=display.fullscreen and not windowed,
-                   screen=display.screen, background=tuple(display.background),
+        w, h = size or display.size
+        r, g, b = display.background
+        return cls(size=(w, h), fullscreen=display.fullscreen and not windowed,
+                   screen=display.screen, background=(r, g, b),
                    units=display.units, monitor_width_cm=display.monitor.width_cm,
                    monitor_distance_cm=display.monitor.distance_cm)
 
@@ -119,7 +124,7 @@ class WindowDisplay:
     vsync would (a frame that misses its slot waits for the next one).
     """
 
-    def __init__(self, win: Any, clock: Any, refresh: Refresh):
+    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh):
         self.win = win
         self.clock = clock
         self.refresh = refresh
@@ -149,7 +154,7 @@ class WindowDisplay:
 class FastForwardDisplay:
     """A PsychoPy window flipped without waiting; the fake clock moves ``period`` per flip."""
 
-    def __init__(self, win: Any, clock: Any, period: float):
+    def __init__(self, win: Any, clock: FakeClock, period: float):
         self.win = win
         self.clock = clock
         self.period = period
@@ -172,7 +177,7 @@ class HeadlessDisplay:
 
     win = None
 
-    def __init__(self, clock: Any, period: float = 1 / 60):
+    def __init__(self, clock: FakeClock, period: float = 1 / 60):
         self.clock = clock
         self.period = period
         self.refresh = Refresh(None, period, False, "headless")

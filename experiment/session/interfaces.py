@@ -32,6 +32,12 @@ class Clock(Protocol):
     def __call__(self) -> float: ...
 
 
+class PacedClock(Clock, Protocol):
+    """A clock that can also wait (``SessionClock``, ``FakeClock``)."""
+
+    def sleep_until(self, t: float) -> None: ...
+
+
 class Display(Protocol):
     """The window's frames: ``flip()`` shows one and returns its time on the session clock."""
 

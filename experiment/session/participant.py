@@ -11,9 +11,10 @@ same methods.
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Protocol
 
 from experiment.protocol.kinds import kind_of
+from experiment.protocol.plan import PlannedTrial
 from experiment.session.answers import AnswerState
 from experiment.session.inputs import Inputs
 from experiment.session.layout import Layout
@@ -30,7 +31,7 @@ class Participant(Protocol):
 
     def end_trial(self, inputs: Inputs, explored: float) -> bool: ...
 
-    def begin_question(self, state: AnswerState, trial: Any) -> None: ...
+    def begin_question(self, state: AnswerState, trial: PlannedTrial) -> None: ...
 
     def respond(self, state: AnswerState, inputs: Inputs, elapsed: float) -> bool: ...
 
@@ -54,7 +55,7 @@ class HumanParticipant:
     def end_trial(self, inputs: Inputs, explored: float) -> bool:
         return inputs.button(self.end_button) or "space" in inputs.keys
 
-    def begin_question(self, state: AnswerState, trial: Any) -> None:
+    def begin_question(self, state: AnswerState, trial: PlannedTrial) -> None:
         self._armed = True
         self._last = 0.0
 

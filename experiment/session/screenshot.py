@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from experiment.record import SessionObserver
+from experiment.protocol.plan import PlannedTrial
+from experiment.record import FrameRecord, SessionObserver
 
 
 class Screenshot(SessionObserver):
@@ -56,11 +57,11 @@ class Screenshot(SessionObserver):
         return f"screenshot: {self.path}" if self.saved else None
 
     # the observer side
-    def trial_started(self, trial: Any, profile_name: str) -> None:
+    def trial_started(self, trial: PlannedTrial, profile_name: str) -> None:
         self._trials += 1
         self._start = None
 
-    def frame(self, record: Any) -> None:
+    def frame(self, record: FrameRecord) -> None:
         if record.frame == 0:
             self._start = record.time
         due = self._start is not None and record.time - self._start >= self.at_seconds
