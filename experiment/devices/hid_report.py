@@ -3,8 +3,9 @@
 ``ReportDecoder(descriptor).decode(data)`` returns ``{"x": 8191, ..., "hat": 2 | None,
 "buttons": bitmask}`` for the named axes of Generic Desktop (x, y, z, rx, ry, rz, slider,
 dial, wheel, hat) and Simulation Controls (rudder, throttle), and the buttons (bit 0 =
-button 1), from variable or array items. Fields are packed least-significant bit
-first; values are sign-extended only when the logical minimum is negative.
+HID usage Button 1, which PADlab calls button 0), from variable or array items. Fields
+are packed least-significant bit first; values are sign-extended only when the logical
+minimum is negative.
 """
 
 from __future__ import annotations

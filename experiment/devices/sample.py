@@ -24,7 +24,7 @@ class Sample:
     x: float
     y: float
     z: float
-    buttons: int = 0  # bit 0 = button 1
+    buttons: int = 0  # bit i = button i, from 0 (bit 0 is HID usage Button 1)
     connected: bool = True
 
 
