@@ -12,12 +12,24 @@ import os
 import platform
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
+from experiment.protocol.plan import Plan
+from experiment.protocol.schema import Protocol
 from experiment.record import SessionObserver
+from experiment.session.context import SessionIO, SessionSpec
+from experiment.session.interfaces import Clock, Display, StickSource
+from experiment.session.participant import Participant
+
+if TYPE_CHECKING:
+    from experiment.app.renderers import RendererCache
+    from experiment.datalog.folder import SessionPaths
+    from experiment.datalog.logger import DataLog
+    from experiment.datalog.resume import ResumePoint
+    from experiment.model.step import ExpressiveModel
 
 FAST_FORWARD_PERIOD = 1 / 60
 
@@ -47,8 +59,9 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
             from experiment.session.screenshot import Screenshot
 
             at = min(2.0, (prep.protocol.trial.duration or 4.0) / 2)
-            display = Screenshot(display, Path(opts.screenshot), at_seconds=at)
-            observers.append(display)
+            shot = Screenshot(display, Path(opts.screenshot), at_seconds=at)
+            display = shot
+            observers.append(shot)
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc
         io = _io(win, display, source, clock, prep.protocol, opts)
@@ -65,7 +78,7 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
     return Built(spec, io, prep.root, win, tuple(observers))
 
 
-def _display(opts: Any, win: Any, clock: Any):
+def _display(opts: RunOptions, win: Any, clock: Any) -> Display:
     from experiment.session.display import FastForwardDisplay, WindowDisplay, measure_refresh
 
     if opts.fast_forward:
@@ -73,7 +86,8 @@ def _display(opts: Any, win: Any, clock: Any):
     return WindowDisplay(win, clock, measure_refresh(win))
 
 
-def _io(win: Any, display: Any, source: Any, clock: Any, protocol: Any, opts: Any):
+def _io(win: Any, display: Display, source: StickSource, clock: Clock, protocol: Protocol,
+        opts: RunOptions) -> SessionIO:
     from experiment.session.context import SessionIO
     from experiment.session.drawing import PsychoPyScreen
     from experiment.session.inputs import PsychoPyPointer
@@ -84,7 +98,8 @@ def _io(win: Any, display: Any, source: Any, clock: Any, protocol: Any, opts: An
                      keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
 
 
-def _spec(prep: Any, participant: Any, observers: list, info: dict, resume: Any):
+def _spec(prep: Prepared, participant: Participant, observers: list[SessionObserver],
+          info: dict[str, Any], resume: ResumePoint | None) -> SessionSpec:
     from experiment.session.context import SessionSpec
 
     return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
@@ -96,11 +111,11 @@ def _spec(prep: Any, participant: Any, observers: list, info: dict, resume: Any)
 class ModelCache:
     """One ExpressiveModel per profile name (the protocol's profile files)."""
 
-    def __init__(self, protocol: Any):
+    def __init__(self, protocol: Protocol):
         self._paths = {a.profile: a.profile_path for a in protocol.agents.values()}
         self._made: dict[str, Any] = {}
 
-    def __call__(self, name: str) -> Any:
+    def __call__(self, name: str) -> ExpressiveModel:
         model = self._made.get(name)
         if model is None:
             from experiment.model.profiles import load_profile
@@ -111,7 +126,7 @@ class ModelCache:
         return model
 
 
-def _clock_start(resume: Any, fast_forward: bool) -> float:
+def _clock_start(resume: ResumePoint | None, fast_forward: bool) -> float:
     """Session-clock time to start at: 0, or on resume the time since the session began."""
     if resume is None:
         return 0.0
@@ -121,7 +136,7 @@ def _clock_start(resume: Any, fast_forward: bool) -> float:
     return since
 
 
-def _resume_point(opts: Any, prep: Any):
+def _resume_point(opts: RunOptions, prep: Prepared) -> ResumePoint | None:
     if not opts.resume:
         return None
     from experiment.datalog.resume import prepare_resume
@@ -129,7 +144,8 @@ def _resume_point(opts: Any, prep: Any):
     return prepare_resume(prep.root, prep.protocol, prep.plan)
 
 
-def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any):
+def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
+           opts: RunOptions) -> tuple[Participant, StickSource, SessionObserver | None]:
     """(participant driver, AxisSource, simulated participant or None)."""
     from experiment.session.layout import Layout
     from experiment.session.participant import HumanParticipant
@@ -157,11 +173,11 @@ def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any)
     return human, source, None
 
 
-def _axis_map(protocol: Any) -> Callable[[Any], Any]:
+def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
     return protocol.input.axis_map.apply
 
 
-def _renderers(win: Any, protocol: Any, opts: Any):
+def _renderers(win: Any, protocol: Protocol, opts: RunOptions) -> RendererCache:
     from experiment.app.renderers import RendererCache
 
     kind = opts.renderer
@@ -172,7 +188,7 @@ def _renderers(win: Any, protocol: Any, opts: Any):
     return RendererCache(win, kind)
 
 
-def _folder(prep: Any, resume: Any):
+def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:
     from experiment.datalog.folder import SessionPaths, create_session_folder
     from experiment.protocol import protocol_to_yaml
 
@@ -185,13 +201,13 @@ def _folder(prep: Any, resume: Any):
                                  [q.id for q in protocol.questions])
 
 
-def _datalog(paths: Any, protocol: Any):
+def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
     from experiment.datalog.logger import DataLog
 
     return DataLog(paths, [q.id for q in protocol.questions])
 
 
-def _streams(protocol: Any, opts: RunOptions) -> list[SessionObserver]:
+def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     wanted = opts.osc or opts.lsl or protocol.streams.osc or protocol.streams.lsl \
         or protocol.streams.external_face
     if not wanted:
@@ -201,7 +217,8 @@ def _streams(protocol: Any, opts: RunOptions) -> list[SessionObserver]:
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
 
 
-def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, resume: Any):
+def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, spec: str,
+          win: Any, resume: ResumePoint | None) -> dict[str, Any]:
     if resume:
         return resume.info
     protocol, plan = prep.protocol, prep.plan

@@ -51,7 +51,8 @@ class Display(Protocol):
 
     def flip(self) -> float: ...
 
-    def close(self) -> None: ...
+    def close(self) -> object:
+        """Close the window (what it returns is not used)."""
 
 
 class Screen(Protocol):
