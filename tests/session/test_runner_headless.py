@@ -345,3 +345,19 @@ def start_of_protocol(tmp_path, protocol, trial):
     assert run_session(spec, io) == "complete"
     log.close()
     return float(trial_rows(paths)[trial - 1]["start_time"])
+
+
+def test_a_stick_lost_on_a_question_screen_is_left_out_of_the_reaction_time(tmp_path):
+    # the same session twice; the second loses the stick for 0.5 s on the first question
+    _, _, probe = run(tmp_path / "probe")
+    ev = read_rows(probe.events_csv)[1]
+    onset = next(float(e["time"]) for e in ev if e["kind"] == "question_onset")
+    rt = json.loads(next(e["detail"] for e in ev if e["kind"] == "answer"))["rt"]
+    status, _, paths = run(tmp_path / "s", outages=Outages(((onset + 0.1, onset + 0.6),)))
+    assert status == "complete"
+    ev = read_rows(paths.events_csv)[1]
+    names = [e["kind"] for e in ev]
+    assert names.index("question_onset") < names.index("device_lost") < names.index("answer")
+    answer = json.loads(next(e["detail"] for e in ev if e["kind"] == "answer"))
+    # the simulated participant needs the same time to answer; the outage is not counted
+    assert answer["rt"] == pytest.approx(rt, abs=2 * PERIOD)
