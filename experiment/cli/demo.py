@@ -12,6 +12,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 PARTICIPANT = "demo"
 VIRTUAL_SIZE = (640, 480)
@@ -49,10 +50,11 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    from experiment.app.options import RunOptions
+    from experiment.app.run import run_command
     from experiment.cli.run import _size
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
-    from experiment.session.build import RunOptions, run_command
 
     path = protocols_dir() / "demo.yaml"
     protocol = load_protocol(path)
@@ -100,15 +102,15 @@ def frame_rate_line(folder: Path) -> str:
 class virtual_display:
     """A context that starts Xvfb (pyvirtualdisplay) when there is no display."""
 
-    def __init__(self, size):
+    def __init__(self, size: tuple[int, int]):
         self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
-        self._display = None
+        self._display: Any = None  # a pyvirtualdisplay Display once started
 
     @property
     def started(self) -> bool:
         return self._display is not None
 
-    def __enter__(self):
+    def __enter__(self) -> virtual_display:
         if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
             from pyvirtualdisplay import Display
 
@@ -117,46 +119,14 @@ class virtual_display:
             print("(no display: running in a virtual one)", flush=True)
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         if self._display is not None:
             self._display.stop()
             os.environ.pop("DISPLAY", None)
 
 
 def recognition_table(folder: Path) -> str:
-    """The analysis package's recognition table, or a plain count of right answers."""
-    try:
-        import analysis
+    """The analysis package's recognition table of the session in ``folder``."""
+    import analysis
 
-        text_of = analysis.recognition_text
-        results = analysis.analyse(analysis.load(folder, progress=False))
-    except ImportError:
-        return plain_counts(folder)
-    return text_of(results)
-
-
-def plain_counts(folder: Path) -> str:
-    """Right answers per profile from trials.csv (the first choice question)."""
-    from experiment.datalog.csvfiles import read_rows
-    from experiment.protocol import load_protocol
-
-    protocol = load_protocol(folder / "protocol.yaml")
-    choice = next((q for q in protocol.questions if q.type == "choice"), None)
-    if choice is None:
-        return "no choice question: nothing to count"
-    to_profile = {label: a.profile for label, a in protocol.agents.items()}
-    _, rows = read_rows(folder / "trials.csv")
-    counts: dict[str, list[int]] = {}
-    for r in rows:
-        if r["practice"] == "1":
-            continue
-        right = to_profile.get(r[choice.id], r[choice.id]) == r["profile"]
-        c = counts.setdefault(r["profile"], [0, 0])
-        c[0] += int(right)
-        c[1] += 1
-    width = max([len(p) for p in counts] + [7])
-    lines = [f"{'profile':<{width}}  right / trials", "-" * (width + 16)]
-    lines += [f"{p:<{width}}  {c[0]:>5} / {c[1]}" for p, c in counts.items()]
-    total = [sum(c[0] for c in counts.values()), sum(c[1] for c in counts.values())]
-    lines.append(f"{'all':<{width}}  {total[0]:>5} / {total[1]}")
-    return "\n".join(lines)
+    return analysis.recognition_text(analysis.analyse(analysis.load(folder, progress=False)))

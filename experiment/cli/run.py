@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from experiment.files.errors import UsageError
+
+if TYPE_CHECKING:
+    from experiment.app.options import RunOptions
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -51,8 +55,8 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def options(args: argparse.Namespace):
-    from experiment.session.build import RunOptions
+def options(args: argparse.Namespace) -> RunOptions:
+    from experiment.app.options import RunOptions
 
     if args.noise is not None and args.noise < 0:
         raise UsageError(f"--noise must be >= 0, found {args.noise}")
@@ -72,6 +76,6 @@ def _protocol_path(name: str) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.session.build import run_command
+    from experiment.app.run import run_command
 
     return run_command(options(args))

@@ -24,7 +24,7 @@ class Sample:
     x: float
     y: float
     z: float
-    buttons: int = 0  # bit 0 = button 1
+    buttons: int = 0  # bit i = button i, from 0 (bit 0 is HID usage Button 1)
     connected: bool = True
 
 
@@ -60,7 +60,7 @@ class Outages:
 
     @classmethod
     def between(cls, window: tuple[float, float] | None) -> Outages:
-        return cls(() if window is None else (tuple(window),))
+        return cls(() if window is None else ((float(window[0]), float(window[1])),))
 
 
 HOLD_LAST = LossPolicy()  # the default: keep the last sample while the device is gone

@@ -42,7 +42,7 @@ def control_point_problems(points: Sequence[Sequence[float]]) -> list[tuple[int 
     return problems
 
 
-def power_coefficients(bernstein: Sequence[float]) -> np.ndarray:
+def power_coefficients(bernstein: Sequence[float] | np.ndarray) -> np.ndarray:
     """Power-basis coefficients ``a_j`` of a Bézier polynomial (``sum a_j t^j``).
 
     ``a_j = C(n, j) * sum_{k<=j} (-1)^(j-k) C(j, k) b_k``; evaluated by Horner's
@@ -54,15 +54,6 @@ def power_coefficients(bernstein: Sequence[float]) -> np.ndarray:
     for j in range(n + 1):
         a[j] = comb(n, j) * sum((-1) ** (j - k) * comb(j, k) * b[k] for k in range(j + 1))
     return a
-
-
-@numba.njit(cache=True, nogil=True)
-def horner(coef: np.ndarray, deg: int, t: float) -> float:
-    """``sum_j coef[j] t^j`` for ``j <= deg``."""
-    val = coef[deg]
-    for j in range(deg - 1, -1, -1):
-        val = val * t + coef[j]
-    return val
 
 
 @numba.njit(cache=True, nogil=True)

@@ -22,9 +22,10 @@ COLOURS = (
 )
 #: Screen directions of the P, A and D axes (oblique projection; y grows downwards).
 AXIS_DIRS = np.array([[1.0, 0.0], [0.0, -1.0], [0.45, -0.32]])
+AXIS_DIRS.setflags(write=False)
 
 
-def _font(size: float) -> ImageFont.FreeTypeFont:
+def _font(size: float) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
     return ImageFont.load_default(size=max(8, round(size)))
 
 

@@ -1,25 +1,44 @@
-"""Wiring the real collaborators of a session (window, input, renderer, observers)."""
+"""Wiring the real collaborators of a session (window, input, renderer, observers).
+
+:func:`build` is the only place that knows the concrete classes: PsychoPy's
+window, the device factory, the simulated participant, the models, the data
+log and the streams. The session runner sees them only through the interfaces
+of :mod:`experiment.session.context`.
+"""
 
 from __future__ import annotations
 
 import os
 import platform
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
-from experiment.files.errors import UsageError
+from experiment.protocol.plan import Plan
+from experiment.protocol.schema import Protocol
+from experiment.record import SessionObserver
+from experiment.session.context import SessionIO, SessionSpec
+from experiment.session.interfaces import Clock, Display, StickSource
+from experiment.session.participant import Participant
+
+if TYPE_CHECKING:
+    from experiment.app.renderers import RendererCache
+    from experiment.datalog.folder import SessionPaths
+    from experiment.datalog.logger import DataLog
+    from experiment.datalog.resume import ResumePoint
+    from experiment.model.step import ExpressiveModel
 
 FAST_FORWARD_PERIOD = 1 / 60
 
 
-def build(opts: Any, prep: Any):
-    """Open everything ``padlab run`` needs; returns a :class:`~.build.Built`.
+def build(opts: RunOptions, prep: Prepared) -> Built:
+    """Open everything ``padlab run`` needs.
 
     The session folder is created last, so a failure on the way leaves none.
     """
-    from experiment.session.build import Built
     from experiment.session.clock import FakeClock, SessionClock
     from experiment.session.display import WindowOptions, open_window
 
@@ -40,8 +59,9 @@ def build(opts: Any, prep: Any):
             from experiment.session.screenshot import Screenshot
 
             at = min(2.0, (prep.protocol.trial.duration or 4.0) / 2)
-            display = Screenshot(display, Path(opts.screenshot), at_seconds=at)
-            observers.append(display)
+            shot = Screenshot(display, Path(opts.screenshot), at_seconds=at)
+            display = shot
+            observers.append(shot)
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc
         io = _io(win, display, source, clock, prep.protocol, opts)
@@ -58,7 +78,7 @@ def build(opts: Any, prep: Any):
     return Built(spec, io, prep.root, win, tuple(observers))
 
 
-def _display(opts: Any, win: Any, clock: Any):
+def _display(opts: RunOptions, win: Any, clock: Any) -> Display:
     from experiment.session.display import FastForwardDisplay, WindowDisplay, measure_refresh
 
     if opts.fast_forward:
@@ -66,18 +86,20 @@ def _display(opts: Any, win: Any, clock: Any):
     return WindowDisplay(win, clock, measure_refresh(win))
 
 
-def _io(win: Any, display: Any, source: Any, clock: Any, protocol: Any, opts: Any):
+def _io(win: Any, display: Display, source: StickSource, clock: Clock, protocol: Protocol,
+        opts: RunOptions) -> SessionIO:
     from experiment.session.context import SessionIO
+    from experiment.session.drawing import PsychoPyScreen
     from experiment.session.inputs import PsychoPyPointer
     from experiment.session.keys import PsychoPyKeys
-    from experiment.session.screen import PsychoPyScreen
 
     return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
                      renderers=_renderers(win, protocol, opts), source=source,
                      keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
 
 
-def _spec(prep: Any, participant: Any, observers: list, info: dict, resume: Any):
+def _spec(prep: Prepared, participant: Participant, observers: list[SessionObserver],
+          info: dict[str, Any], resume: ResumePoint | None) -> SessionSpec:
     from experiment.session.context import SessionSpec
 
     return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
@@ -89,11 +111,11 @@ def _spec(prep: Any, participant: Any, observers: list, info: dict, resume: Any)
 class ModelCache:
     """One ExpressiveModel per profile name (the protocol's profile files)."""
 
-    def __init__(self, protocol: Any):
+    def __init__(self, protocol: Protocol):
         self._paths = {a.profile: a.profile_path for a in protocol.agents.values()}
         self._made: dict[str, Any] = {}
 
-    def __call__(self, name: str) -> Any:
+    def __call__(self, name: str) -> ExpressiveModel:
         model = self._made.get(name)
         if model is None:
             from experiment.model.profiles import load_profile
@@ -104,7 +126,7 @@ class ModelCache:
         return model
 
 
-def _clock_start(resume: Any, fast_forward: bool) -> float:
+def _clock_start(resume: ResumePoint | None, fast_forward: bool) -> float:
     """Session-clock time to start at: 0, or on resume the time since the session began."""
     if resume is None:
         return 0.0
@@ -114,7 +136,7 @@ def _clock_start(resume: Any, fast_forward: bool) -> float:
     return since
 
 
-def _resume_point(opts: Any, prep: Any):
+def _resume_point(opts: RunOptions, prep: Prepared) -> ResumePoint | None:
     if not opts.resume:
         return None
     from experiment.datalog.resume import prepare_resume
@@ -122,7 +144,8 @@ def _resume_point(opts: Any, prep: Any):
     return prepare_resume(prep.root, prep.protocol, prep.plan)
 
 
-def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any):
+def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
+           opts: RunOptions) -> tuple[Participant, StickSource, SessionObserver | None]:
     """(participant driver, AxisSource, simulated participant or None)."""
     from experiment.session.layout import Layout
     from experiment.session.participant import HumanParticipant
@@ -132,9 +155,9 @@ def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any)
 
         sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
                                    noise=opts.noise)
-        source = SimulatedStick(sim, clock)
-        source.start()
-        return sim, source, sim
+        stick = SimulatedStick(sim, clock)
+        stick.start()
+        return sim, stick, sim
     from experiment.devices.factory import open_source
 
     calibration = None
@@ -150,67 +173,52 @@ def _input(spec: str, protocol: Any, plan: Any, clock: Any, win: Any, opts: Any)
     return human, source, None
 
 
-def _axis_map(protocol: Any):
-    axis_map = protocol.input.axis_map
-    if hasattr(axis_map, "apply"):
-        return axis_map.apply
-    from experiment.devices.calibration import AxisMap
-
-    return AxisMap(**axis_map.as_dict()).apply
+def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
+    return protocol.input.axis_map.apply
 
 
-def _renderers(win: Any, protocol: Any, opts: Any):
-    from experiment.session.renderers import RendererCache, face_available
+def _renderers(win: Any, protocol: Protocol, opts: RunOptions) -> RendererCache:
+    from experiment.app.renderers import RendererCache
 
     kind = opts.renderer
     if protocol.streams.external_face:
         kind = "none"
     elif kind == "auto":
-        kind = "face" if face_available() else "shape"
-        if kind == "shape":
-            import warnings
-
-            from experiment.session.context import SessionWarning
-
-            warnings.warn("the face renderer is not installed; drawing a stand-in disc",
-                          SessionWarning, stacklevel=2)
+        kind = "face"
     return RendererCache(win, kind)
 
 
-def _folder(prep: Any, resume: Any):
+def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:
     from experiment.datalog.folder import SessionPaths, create_session_folder
+    from experiment.protocol import protocol_to_yaml
 
     if resume:
         return SessionPaths(prep.root)
     protocol = prep.protocol
     files = {a.profile: a.profile_path for a in protocol.agents.values()
              if a.profile_path is not None and a.profile in protocol.profiles_used}
-    return create_session_folder(prep.root, protocol.to_yaml(), files,
+    return create_session_folder(prep.root, protocol_to_yaml(protocol), files,
                                  [q.id for q in protocol.questions])
 
 
-def _datalog(paths: Any, protocol: Any):
+def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
     from experiment.datalog.logger import DataLog
 
     return DataLog(paths, [q.id for q in protocol.questions])
 
 
-def _streams(protocol: Any, opts: Any) -> list:
+def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     wanted = opts.osc or opts.lsl or protocol.streams.osc or protocol.streams.lsl \
         or protocol.streams.external_face
     if not wanted:
         return []
-    try:
-        from experiment.streams import make_observers
-    except ImportError:
-        raise UsageError("streams were asked for but experiment.streams is not installed") \
-            from None
+    from experiment.streams import make_observers
+
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
 
 
-def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, resume: Any):
-    from experiment.session.build import versions
-
+def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, spec: str,
+          win: Any, resume: ResumePoint | None) -> dict[str, Any]:
     if resume:
         return resume.info
     protocol, plan = prep.protocol, prep.plan
@@ -227,7 +235,7 @@ def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, 
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
         "start": None, "end": None,
         "versions": versions(), "os": platform.platform(),
-        "screen": [int(v) for v in win.size], "fullscreen": bool(win._isFullScr),
+        "screen": [int(v) for v in win.size], "fullscreen": bool(win.fullscr),
         "refresh_rate": refresh.measured_hz, "frame_interval": refresh.period,
         "frame_pacing": "software" if refresh.paced else (
             "fast-forward" if opts.fast_forward else "vsync"),
@@ -243,3 +251,19 @@ def _info(opts: Any, prep: Any, display: Any, source: Any, spec: str, win: Any, 
 
 def _axis_names(axis_map: Any) -> dict[str, str]:
     return {k: getattr(axis_map, k) for k in ("pleasure", "arousal", "dominance")}
+
+
+def versions() -> dict[str, str | None]:
+    """Software versions for session.json."""
+    from experiment import __version__
+
+    try:
+        import psychopy
+
+        pp = psychopy.__version__
+    except Exception:  # noqa: BLE001
+        pp = None
+    import numpy
+
+    return {"padlab": __version__, "psychopy": pp, "python": platform.python_version(),
+            "numpy": numpy.__version__}

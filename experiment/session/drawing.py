@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from experiment.protocol.kinds import kind_of
 from experiment.session.answers import AnswerState
 from experiment.session.layout import (
     CONFIRM_POS,
@@ -21,7 +22,10 @@ from experiment.session.layout import (
     Layout,
 )
 
-TEXT_COLOUR = (0.9, 0.9, 0.9)
+Colour = tuple[float, float, float]
+XY = tuple[float, float]
+
+TEXT_COLOUR: Colour = (0.9, 0.9, 0.9)
 HIGHLIGHT = (0.2, 0.45, 0.8)
 DIM = (-0.4, -0.4, -0.4)
 
@@ -65,7 +69,7 @@ class PsychoPyScreen:
 
     # -- stimuli ----------------------------------------------------------------------
     def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
-              colour=TEXT_COLOUR, wrap: float | None = None) -> None:
+              colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.TextStim(
@@ -81,7 +85,8 @@ class PsychoPyScreen:
                 stim.color = colour
         stim.draw()
 
-    def _rect(self, role: str, pos, size, fill, line=None) -> None:
+    def _rect(self, role: str, pos: XY, size: XY, fill: Colour,
+              line: Colour | None = None) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.Rect(self.win, width=size[0], height=size[1], pos=pos,
@@ -92,7 +97,8 @@ class PsychoPyScreen:
             stim.fillColor, stim.lineColor = fill, line or fill
         stim.draw()
 
-    def _circle(self, role: str, pos, radius, fill=None, line=TEXT_COLOUR) -> None:
+    def _circle(self, role: str, pos: XY, radius: float, fill: Colour | None = None,
+                line: Colour = TEXT_COLOUR) -> None:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.Circle(self.win, radius=radius, pos=pos, units="height",
@@ -124,20 +130,20 @@ class PsychoPyScreen:
 
     def question(self, state: AnswerState, hint: str | None) -> None:
         q = state.question
+        kind = kind_of(q)
         self._text("prompt", q.prompt, (0.0, PROMPT_Y), 0.04)
-        if q.type == "choice":
-            self._choice(state)
-        elif q.type in ("slider", "likert"):
-            self._scale(state)
-        else:
-            self._text("typed", state.text + "|", (0.0, 0.0), 0.04)
-        if q.response == "mouse" and q.type != "text":
+        kind.draw(self, state)
+        if kind.confirm_box(q):
             fill = HIGHLIGHT if state.ready else DIM
             self._rect("confirm_box", CONFIRM_POS, CONFIRM_SIZE, fill)
             self._text("confirm_label", self.confirm_label, CONFIRM_POS, 0.03)
         self._hint(hint)
 
-    def _choice(self, state: AnswerState) -> None:
+    # -- the question widgets (experiment.protocol.kinds.base.Canvas) ----------------------------
+    def text_field(self, state: AnswerState) -> None:
+        self._text("typed", state.text + "|", (0.0, 0.0), 0.04)
+
+    def option_list(self, state: AnswerState) -> None:
         opts = state.question.options
         size = self.layout.option_size(len(opts))
         for i, (opt, pos) in enumerate(zip(opts, self.layout.option_positions(len(opts)),
@@ -146,8 +152,8 @@ class PsychoPyScreen:
                 self._rect("option_box", pos, size, HIGHLIGHT)
             self._text(f"option{i}", opt.label, pos, min(0.035, size[1] * 0.6))
 
-    def _scale(self, state: AnswerState) -> None:
-        s = state.question.scale
+    def scale_bar(self, state: AnswerState) -> None:
+        s = state.scale
         lay = self.layout
         w = lay.scale_half_width
         self._rect("scale_line", (0.0, SCALE_Y), (2 * w, 0.006), TEXT_COLOUR)
@@ -161,11 +167,11 @@ class PsychoPyScreen:
                 frac = 0.5 if n == 1 else k / (n - 1)
                 self._text(f"scale_label{k}", label, (lay.scale_x(frac), SCALE_Y - 0.06), 0.028,
                            wrap=0.3)
-        frac = state.fraction()
-        if frac is not None:
-            self._circle("marker", (lay.scale_x(frac), SCALE_Y), 0.018, fill=HIGHLIGHT,
+        marker = state.fraction()
+        if marker is not None:
+            self._circle("marker", (lay.scale_x(marker), SCALE_Y), 0.018, fill=HIGHLIGHT,
                          line=HIGHLIGHT)
             shown = state.result()
             label = f"{shown:g}" if isinstance(shown, float) else str(shown)
-            self._text("marker_value", label, (lay.scale_x(frac), SCALE_Y + 0.05), 0.028)
+            self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)
 
