@@ -11,7 +11,7 @@ import math
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
-from experiment.files.errors import InputError, Problem, format_path, suggest
+from experiment.files.errors import InputError, Problem, abbreviate, format_path, suggest
 from experiment.files.yamlio import Key, Locator
 
 _MISSING = object()
@@ -24,9 +24,9 @@ def describe(value: Any) -> str:
     if isinstance(value, bool):
         return f"boolean {value!r}"
     if isinstance(value, (int, float)):
-        return f"number {value!r}"
+        return f"number {abbreviate(repr(value))}"
     if isinstance(value, str):
-        return f"string {value!r}"
+        return f"string {abbreviate(value)!r}"
     if isinstance(value, Mapping):
         return "a mapping"
     if isinstance(value, list):
@@ -73,7 +73,8 @@ class Checker:
             if k not in allowed:
                 self.error(
                     (*path, k),
-                    f"unknown key '{k}'{suggest(k, allowed)}; allowed keys: {', '.join(allowed)}",
+                    f"unknown key '{abbreviate(str(k))}'{suggest(k, allowed)}; "
+                    f"allowed keys: {', '.join(allowed)}",
                     key=True,
                 )
         for k in required:

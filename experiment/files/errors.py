@@ -25,6 +25,18 @@ class Problem:
         return f"{self.file}:{self.line}:{self.col}: {self.message}"
 
 
+#: Longest text quoted from a user's file in a message; longer values are cut (see abbreviate).
+MAX_QUOTE = 60
+
+
+def abbreviate(text: str, limit: int = MAX_QUOTE) -> str:
+    """``text`` itself if short, else its start and how long it was (messages stay one line)."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    return f"{text[: limit - 20]}... ({len(text)} characters)"
+
+
 class InputError(Exception):
     """Bad user input: one or more problems, each with its location."""
 
@@ -39,6 +51,8 @@ class UsageError(Exception):
 
 def suggest(word: str, choices: Iterable[str]) -> str:
     """Return ``" (did you mean 'x'?)"`` for the closest choice, or ``""``."""
+    if len(str(word)) > 2 * MAX_QUOTE:  # a pasted blob is no typo
+        return ""
     matches = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
     return f" (did you mean '{matches[0]}'?)" if matches else ""
 
@@ -50,5 +64,5 @@ def format_path(path: Sequence[str | int]) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         else:
-            out += ("." if out else "") + str(part)
+            out += ("." if out else "") + abbreviate(str(part))
     return out or "(top level)"

@@ -15,8 +15,8 @@ from types import MappingProxyType
 from typing import Any
 
 from experiment.files.checks import Checker, describe
-from experiment.files.errors import InputError, Problem, suggest
-from experiment.files.yamlio import parse_located
+from experiment.files.errors import suggest
+from experiment.files.yamlio import decode_utf8, parse_located, read_bytes
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
 from experiment.protocol.questions import read_questions
@@ -56,26 +56,13 @@ def validate_file(path: Path) -> None:
 def load_protocol(path: str | Path) -> Protocol:
     """Read, validate and resolve a protocol file; raises InputError listing every problem."""
     path = Path(path)
-    raw = _read_bytes(path)
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError([Problem(str(path), 0, 0, f"not UTF-8 text: {exc}")]) from None
-    data, loc = parse_located(text, str(path))
+    raw = read_bytes(path)
+    data, loc = parse_located(decode_utf8(raw, str(path)), str(path))
     ck = Checker(loc)
     protocol = build_protocol(ck, data, path.resolve().parent)
     ck.done()
     assert protocol is not None  # done() raised otherwise
     return replace(protocol, source_path=path.resolve(), sha256=hashlib.sha256(raw).hexdigest())
-
-
-def _read_bytes(path: Path) -> bytes:
-    try:
-        return path.read_bytes()
-    except FileNotFoundError:
-        raise InputError([Problem(str(path), 0, 0, "no such file")]) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), 0, 0, f"cannot read the file: {exc}")]) from None
 
 
 def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
