@@ -29,6 +29,7 @@ from xml.parsers import expat
 from experiment.face.faps import BY_ID, BY_NAME, NOT_EXPRESSION
 from experiment.files.errors import InputError, Problem, suggest
 from experiment.files.paths import stimuli_dir
+from experiment.files.xmlio import parse_xml
 from experiment.model.pad import EMOTIONS
 
 FORMAT_VERSION = "1"
@@ -118,7 +119,7 @@ def _fap_hint() -> str:
 def load_table(path: str | Path) -> ExpressionTable:
     """Read and validate one expression table; raises InputError listing every problem."""
     path = Path(path)
-    root = _parse(path)
+    root = parse_xml(path)  # bounded, located (experiment.files.xmlio)
     f = str(path)
     problems: list[Problem] = []
 
