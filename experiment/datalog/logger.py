@@ -15,6 +15,7 @@ from typing import Any
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import FrameJournal
+from experiment.datalog.lock import SessionLock
 from experiment.datalog.records import FrameRecord, trial_columns
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
 from experiment.session.observers import SessionObserver
@@ -29,8 +30,14 @@ class DataLog(SessionObserver):
     def __init__(self, paths: SessionPaths, question_ids: list[str]):
         self.paths = paths
         self.columns = trial_columns(question_ids)
-        self.journal = FrameJournal(paths.journal)
-        self.events = EventWriter(paths.events_csv)
+        # one writer per folder, held until close(); UsageError names the holder
+        self.lock = SessionLock.acquire(paths.root, "running this session")
+        try:
+            self.journal = FrameJournal(paths.journal)
+            self.events = EventWriter(paths.events_csv)
+        except BaseException:
+            self.lock.release()
+            raise
         self.info: dict[str, Any] = {}
         self._offset = self.journal.offset
         self._trials_written = 0
@@ -73,8 +80,11 @@ class DataLog(SessionObserver):
         self._save()
 
     def close(self) -> str | None:
-        self.journal.close()
-        self.events.close()
+        try:
+            self.journal.close()
+            self.events.close()
+        finally:
+            self.lock.release()
         return (f"data: {self.paths.root} ({self.info.get('trials_completed', 0)} trials "
                 f"completed, status {self.info.get('status', 'unknown')})")
 

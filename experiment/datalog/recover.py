@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from experiment.datalog.csvfiles import csv_line
+from experiment.datalog.lock import SessionLock
 from experiment.datalog.rebuild import (
     UNFINISHED,
     Folder,
@@ -67,7 +68,18 @@ class RecoveryReport:
 
 
 def recover(root: Path, force: bool = False) -> RecoveryReport:
-    """Recover the session folder ``root`` (a no-op for complete/aborted sessions unless forced)."""
+    """Recover the session folder ``root`` (a no-op for complete/aborted sessions unless forced).
+
+    Takes the folder's lock first: a live session (or another recovery) is a UsageError that
+    names the process holding it.
+    """
+    read_folder(root)  # not a session folder: say so before creating a lock file in it
+    with SessionLock.acquire(Path(root), "recovering it"):
+        return recover_held(root, force)
+
+
+def recover_held(root: Path, force: bool = False) -> RecoveryReport:
+    """:func:`recover` for a caller that already holds the folder's lock."""
     f = read_folder(root)
     before = str(f.info.get("status", "running"))
     if before in ("complete", "aborted") and not force:

@@ -14,8 +14,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from experiment.datalog.lock import SessionLock
 from experiment.datalog.rebuild import last_time, read_folder, rewrite_frames, rewrite_trials
-from experiment.datalog.recover import RecoveryReport, recover
+from experiment.datalog.recover import RecoveryReport, recover_held
 from experiment.datalog.sessionfile import utc_now
 from experiment.files.errors import UsageError
 
@@ -30,12 +31,23 @@ class ResumePoint:
 
 
 def prepare_resume(root: Path, protocol: Any, plan: Any) -> ResumePoint:
-    """Check the folder against the plan and set it up for the remaining trials."""
+    """Check the folder against the plan and set it up for the remaining trials.
+
+    Holds the folder's lock while it reads and rewrites it: resuming a session that is still
+    running (or being recovered) is a UsageError naming the holder. The data log takes the
+    lock again for the rest of the session.
+    """
+    read_folder(root)  # not a session folder: say so before creating a lock file in it
+    with SessionLock.acquire(Path(root), "resuming it"):
+        return _prepare(root, protocol, plan)
+
+
+def _prepare(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     f = read_folder(root)
     status = f.info.get("status")
     if status == "complete":
         raise UsageError(f"{root}: the session is complete; there is nothing to resume")
-    report = recover(root) if status == "running" else None
+    report = recover_held(root) if status == "running" else None
     if report is not None:
         f = read_folder(root)
     _check_same_plan(f, protocol, plan, root)
