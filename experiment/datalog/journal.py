@@ -6,10 +6,12 @@ records of :data:`N_FIELDS` little-endian float64 values in
 :data:`~experiment.datalog.records.FRAME_COLUMNS` order (integers are stored
 exactly as floats). Records are gathered in a small preallocated buffer and
 written with one ``os.write`` as soon as :data:`BATCH` records or
-:data:`MAX_DELAY` seconds of frames are waiting (whichever comes first), so
-when the process dies the kernel holds every frame but at most the last
-``MAX_DELAY`` seconds; a torn record at the end (power loss) is ignored on
-reading.
+:data:`MAX_DELAY` seconds of frames are waiting (whichever comes first); when
+no frame comes (exploration ended, a pause, a lost stick, a blocking screen)
+the data log flushes on the event and its flusher thread writes whatever waits
+longer than :data:`FLUSH_AGE` (wall clock), so when the process dies the kernel
+holds every frame but at most the last ``MAX_DELAY`` seconds; a torn record at
+the end (power loss) is ignored on reading.
 
 The journal is append-only, also across ``--resume``: a trial that was
 restarted appears twice, and :func:`last_attempts` keeps its last attempt.
@@ -19,6 +21,8 @@ from __future__ import annotations
 
 import os
 import struct
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +38,10 @@ _SCALARS = 12  # trial .. dominance
 BATCH = 8
 #: ... and at most this many seconds of frames (session clock).
 MAX_DELAY = 0.1
+#: The flusher thread writes records that waited this long (seconds, wall clock) ...
+FLUSH_AGE = 0.05
+#: ... looking this often, so a record is written at most FLUSH_AGE + FLUSH_PERIOD after it came.
+FLUSH_PERIOD = 0.025
 _N, _T, _C = 12, 20, 28
 
 
@@ -61,9 +69,15 @@ class FrameJournal:
         self._pending = np.zeros((BATCH, N_FIELDS), dtype="<f8")
         self._n = 0
         self._first = 0.0
+        self._first_wall = 0.0  # time.monotonic() when the oldest waiting record came
+        self._mutex = threading.Lock()  # append/flush from the frame loop and the flusher
 
     def append(self, r: FrameRecord) -> None:
         """Add one frame; written when the batch is full or ``MAX_DELAY`` has passed."""
+        with self._mutex:
+            self._append(r)
+
+    def _append(self, r: FrameRecord) -> None:
         row = self._pending[self._n]
         if r.packed is not None:
             row[:] = r.packed
@@ -75,14 +89,35 @@ class FrameJournal:
             row[_C:] = r.c
         if self._n == 0:
             self._first = r.time
+            self._first_wall = time.monotonic()
         self._n += 1
         self.offset += RECORD_BYTES
         if self._n == BATCH or r.time - self._first >= MAX_DELAY:
-            self.flush()
+            self._flush()
 
     def flush(self) -> None:
         """Write the waiting records (one ``os.write``)."""
-        if self._n:
+        with self._mutex:
+            self._flush()
+
+    def flush_older(self, age: float) -> bool:
+        """Write the waiting records if the oldest came ``age`` seconds ago (wall clock) or more.
+
+        Returns whether anything was written (the data log's flusher thread calls this).
+        """
+        with self._mutex:
+            if self._n and self._fd >= 0 and time.monotonic() - self._first_wall >= age:
+                self._flush()
+                return True
+        return False
+
+    @property
+    def waiting(self) -> int:
+        """Records appended but not yet written."""
+        return self._n
+
+    def _flush(self) -> None:
+        if self._n and self._fd >= 0:
             data = memoryview(self._pending[: self._n]).cast("B")
             while data:
                 data = data[os.write(self._fd, data):]
@@ -98,11 +133,12 @@ class FrameJournal:
         os.fsync(self._fd)
 
     def close(self) -> None:
-        if self._fd >= 0:
-            self.flush()
-            os.fsync(self._fd)
-            os.close(self._fd)
-            self._fd = -1
+        with self._mutex:
+            if self._fd >= 0:
+                self._flush()
+                os.fsync(self._fd)
+                os.close(self._fd)
+                self._fd = -1
 
 
 def _check_header(path: Path) -> None:

@@ -1,7 +1,9 @@
 """The data log: a session observer that writes the session folder as the session runs.
 
-- every frame: one journal record (``os.write``, nothing else);
-- every event: one events.csv line (``os.write``);
+- every frame: one journal record (written in small batches, see the journal);
+- every event: the waiting frames written first (events mark exploration end,
+  pauses, a lost stick and every blocking screen), then one events.csv line;
+- in between, a flusher thread writes frames that waited more than 0.05 s;
 - every trial end: the trial's frames (read back from the journal) appended
   to frames.csv, its row appended to trials.csv with ``fsync``, then
   session.json replaced atomically;
@@ -13,6 +15,7 @@ from __future__ import annotations
 from typing import Any
 
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
+from experiment.datalog.flusher import JournalFlusher
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import FrameJournal
 from experiment.datalog.lock import SessionLock
@@ -35,6 +38,7 @@ class DataLog(SessionObserver):
         try:
             self.journal = FrameJournal(paths.journal)
             self.events = EventWriter(paths.events_csv)
+            self.flusher = JournalFlusher(self.journal)
         except BaseException:
             self.lock.release()
             raise
@@ -57,7 +61,11 @@ class DataLog(SessionObserver):
         self.journal.append(record)
 
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
+        self.journal.flush()  # before a pause, a question, a lost stick: frames on disk first
         self.events.write(time, trial, kind, detail)
+
+    def question_onset(self, trial: Any, question_id: str) -> None:
+        self.journal.flush()
 
     def trial_ended(self, row: dict[str, Any]) -> None:
         records = self.journal.read_from(self._offset)
@@ -81,6 +89,7 @@ class DataLog(SessionObserver):
 
     def close(self) -> str | None:
         try:
+            self.flusher.stop()
             self.journal.close()
             self.events.close()
         finally:
