@@ -20,8 +20,10 @@ from experiment.datalog.lock import SessionLock
 from experiment.datalog.rebuild import (
     UNFINISHED,
     Folder,
+    ensure_events_header,
     iso_at,
     last_time,
+    number,
     read_folder,
     rewrite_frames,
     rewrite_trials,
@@ -82,10 +84,12 @@ def recover_held(root: Path, force: bool = False) -> RecoveryReport:
     """:func:`recover` for a caller that already holds the folder's lock."""
     f = read_folder(root)
     before = str(f.info.get("status", "running"))
-    if before in ("complete", "aborted") and not force:
-        return RecoveryReport(Path(root), before, before, tuple(sorted(f.finished)), (), 0, False)
     have_row = {int(r["trial"]) for r in f.rows}
     missing = sorted(started_trials(f) - have_row)
+    intact = not missing and f.paths.trials_csv.exists() and f.paths.events_csv.exists()
+    if before in ("complete", "aborted") and intact and not force:
+        return RecoveryReport(Path(root), before, before, tuple(sorted(f.finished)), (), 0, False)
+    ensure_events_header(f)
     new_rows, partial = [], []
     for t in missing:
         row, p = _partial_row(f, t)
@@ -94,18 +98,29 @@ def recover_held(root: Path, force: bool = False) -> RecoveryReport:
     rows = sorted(f.rows + new_rows, key=lambda r: int(r["trial"]))
     rewrite_trials(f, rows)
     n_frames = rewrite_frames(f, [int(r["trial"]) for r in rows])
-    status = "crashed" if before in ("running", "crashed") else before
+    status = _status_after(f, before, rows, partial)
     _update_info(f, status, rows, partial)
     _append_event(f, f"recovered: {len(partial)} partial trial(s), {n_frames} frame(s)")
     return RecoveryReport(Path(root), before, status, tuple(sorted(f.finished)), tuple(partial),
                           n_frames, True)
 
 
+def _status_after(f: Folder, before: str, rows: list[dict], partial: list) -> str:
+    """``complete`` only for a session with a finished row for each planned trial."""
+    if partial or before not in ("complete", "aborted"):
+        return "crashed"
+    if before == "complete":
+        finished = sum(1 for r in rows if r.get("end_reason") not in UNFINISHED)
+        planned = number(f.info.get("n_trials"), default=-1)
+        return "complete" if finished == planned or (planned < 0 and finished) else "crashed"
+    return before
+
+
 def _partial_row(f: Folder, trial: int) -> tuple[dict[str, Any], PartialTrial]:
     meta = trial_meta(f, trial)
     frames = f.attempts.get(trial, np.zeros((0, 36)))
-    period = float(f.info.get("frame_interval") or 0) or (
-        float(np.median(frames[:, 3])) if len(frames) else 1 / 60)
+    period = number(f.info.get("frame_interval")) or (
+        number(np.median(frames[:, 3])) if len(frames) else 0.0) or 1 / 60
     times = frames[:, 2]
     start = float(times[0]) if len(times) else None
     end = float(times[-1]) if len(times) else None
@@ -128,10 +143,12 @@ def _update_info(f: Folder, status: str, rows: list[dict], partial: list[Partial
     info = f.info
     info["status"] = status
     info["trials_completed"] = sum(1 for r in rows if r.get("end_reason") not in UNFINISHED)
-    info["dropped_frames"] = sum(int(float(r.get("dropped_frames") or 0)) for r in rows)
-    if not info.get("end"):
+    info["dropped_frames"] = sum(int(number(r.get("dropped_frames"))) for r in rows)
+    if not isinstance(info.get("end"), str) or not info.get("end"):
         info["end"] = iso_at(info.get("start"), last_time(f)) or utc_now()
-    info.setdefault("recovered", []).append({
+    if not isinstance(info.get("recovered"), list):
+        info["recovered"] = []
+    info["recovered"].append({
         "at": utc_now(), "partial_trials": [p.trial for p in partial],
         "frames": {str(p.trial): p.n_frames for p in partial}})
     write_json_atomic(f.paths.session_json, info)

@@ -15,7 +15,13 @@ from pathlib import Path
 from typing import Any
 
 from experiment.datalog.lock import SessionLock
-from experiment.datalog.rebuild import last_time, read_folder, rewrite_frames, rewrite_trials
+from experiment.datalog.rebuild import (
+    last_time,
+    number,
+    read_folder,
+    rewrite_frames,
+    rewrite_trials,
+)
 from experiment.datalog.recover import RecoveryReport, recover_held
 from experiment.datalog.sessionfile import utc_now
 from experiment.files.errors import UsageError
@@ -70,8 +76,10 @@ def _prepare(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     info["status"] = "running"
     info["end"] = None
     info["trials_completed"] = len(keep)
-    info["dropped_frames"] = sum(int(float(r.get("dropped_frames") or 0)) for r in keep)
-    info.setdefault("resumed", []).append({"at": utc_now(), "first_trial":
+    info["dropped_frames"] = sum(int(number(r.get("dropped_frames"))) for r in keep)
+    if not isinstance(info.get("resumed"), list):
+        info["resumed"] = []
+    info["resumed"].append({"at": utc_now(), "first_trial":
                                            plan.trials[positions[0]].index,
                                            "restarted": list(restarted)})
     return ResumePoint(positions[0], info, last_time(f) or 0.0, restarted, report)
@@ -85,6 +93,6 @@ def _check_same_plan(f, protocol: Any, plan: Any, root: Path) -> None:
                          f"(sha256 {sha[:12]}... then, {protocol.sha256[:12]}... now); "
                          "resume with the protocol it was run with")
     seed = f.info.get("seed")
-    if seed is not None and int(seed) != int(plan.seed):
+    if seed is not None and number(seed, default=-1) != int(plan.seed):
         raise UsageError(f"{root}: the plan's seed is {plan.seed} but the session ran with "
                          f"{seed} (another participant or session number?)")
