@@ -28,7 +28,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from analysis.cli import run as analyse
+    from pathlib import Path
 
+    from analysis.cli import run as analyse
+    from experiment.cli.args import check_output
+
+    check_output(Path(args.out), "--out", folder_ok=True)
     return analyse(args.path, args.out, question=args.question, alternative=args.alternative,
                    practice=args.practice, fit=args.fit)

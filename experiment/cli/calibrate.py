@@ -117,14 +117,15 @@ def run(args: argparse.Namespace, transport: Any = None,
         ask: Callable[[str], Any] = input) -> int:
     from pathlib import Path
 
+    from experiment.cli.args import check_input_spec, check_output
     from experiment.devices import open_source, save_calibration
 
-    out = Path(args.out)
+    out = check_output(Path(args.out), "--out")
     if out.exists() and not args.force:
         raise UsageError(f"{out} already exists; choose another --out or pass --force")
     if not 0.0 <= args.dead_zone < 1.0:
         raise UsageError(f"--dead-zone: expected a number in [0, 1), found {args.dead_zone}")
-    spec = f"hid:{args.device}" if args.device else "hid"
+    spec = check_input_spec(f"hid:{args.device}" if args.device else "hid")
     source = open_source(spec, clock=time.perf_counter, transport=transport)
     with source:
         print(f"Calibrating {source.describe()['name']} ({source.describe()['vid_pid']}).")

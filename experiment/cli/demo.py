@@ -13,6 +13,9 @@ import sys
 import time
 from pathlib import Path
 
+from experiment.cli.args import check_output, data_folder, window_size
+from experiment.cli.run import NOISE
+
 PARTICIPANT = "demo"
 VIRTUAL_SIZE = (640, 480)
 
@@ -23,14 +26,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Run protocols/demo.yaml with the simulated participant in a PsychoPy "
         "window (a virtual display is started when there is no screen), then print the "
         "recognition table. Each run records a new session (participant 'demo').")
-    p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
+    p.add_argument("--data", metavar="DIR", type=data_folder, default=Path("data"),
                    help="data folder (default: ./data)")
-    p.add_argument("--size", metavar="WxH", default=None,
+    p.add_argument("--size", metavar="WxH", default=None, type=window_size,
                    help="window size (default: the protocol's; 640x480 in a virtual display, "
                    "where OpenGL runs in software)")
     p.add_argument("--renderer", choices=("auto", "face", "shape"), default="auto",
                    help="how the agent is drawn (default: the face when installed)")
-    p.add_argument("--noise", type=float, default=None, metavar="X",
+    p.add_argument("--noise", type=NOISE, default=None, metavar="X",
                    help="decision noise of the simulated participant (default 0.5)")
     p.add_argument("--fast-forward", action="store_true",
                    help="simulated time instead of real time (finishes in seconds)")
@@ -49,11 +52,12 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.cli.run import _size
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
     from experiment.session.build import RunOptions, run_command
 
+    if args.screenshot is not None:
+        check_output(args.screenshot, "--screenshot")
     path = protocols_dir() / "demo.yaml"
     protocol = load_protocol(path)
     session = next_session(args.data, protocol.name, PARTICIPANT)
@@ -61,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"padlab demo: {len(protocol.blocks[0].agents)} profiles, simulated participant, "
           f"session {session}", flush=True)
     with virtual_display(protocol.display.size) as vd:
-        size = _size(args.size) if args.size else (VIRTUAL_SIZE if vd.started else None)
+        size = args.size or (VIRTUAL_SIZE if vd.started else None)
         opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
                           input="simulated", data=args.data, windowed=True, size=size,
                           fast_forward=args.fast_forward, noise=args.noise,

@@ -120,8 +120,10 @@ def _line(sample: Any, raw: dict | None) -> str:
 
 def watch(spec: str, calibration_path: str | None, seconds: float | None,
           transport: Any = None, rate_hz: float = 20.0) -> int:
+    from experiment.cli.args import check_input_spec
     from experiment.devices import load_calibration, open_source
 
+    check_input_spec(spec)
     if spec.partition(":")[0] == "mouse":
         raise UsageError("the mouse input needs a PsychoPy window; --watch reads hid, "
                          "hid:VID:PID, joystick, scripted:FILE.csv or simulated")

@@ -25,10 +25,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from experiment.datalog.folder import check_label
+    from experiment.files.errors import UsageError
     from experiment.files.paths import protocols_dir, resolve_named
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.table import format_plan
 
+    check_label(args.participant, "participant")  # the same IDs `padlab run` accepts
+    if not 1 <= args.session <= 9999:
+        raise UsageError(f"--session must be in 1..9999, found {args.session}")
     path = resolve_named(args.protocol, protocols_dir(), ".yaml", "protocol")
     plan = make_plan(load_protocol(path), args.participant, args.session)
     try:

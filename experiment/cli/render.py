@@ -80,9 +80,12 @@ def parse_pose(text: str | None):
 
 
 def run(args: argparse.Namespace) -> int:
+    from experiment.cli.args import check_output
+
     out = Path(args.out)
     if out.suffix.lower() != ".png":
         raise UsageError(f"--out must be a .png file, found '{out}'")
+    check_output(out, "--out")  # its folder must exist: nothing is created elsewhere
     if not 16 <= args.size <= 4096 or not 64 <= args.tile <= 2048:
         raise UsageError("--size must be in [16, 4096] and --tile in [64, 2048]")
     if args.sheet and (args.emotion or args.pose):
@@ -103,7 +106,6 @@ def run(args: argparse.Namespace) -> int:
         from experiment.face.headless import render_image
 
         img = render_image(face, c, size=args.size, view=args.view, pose=pose)
-    out.parent.mkdir(parents=True, exist_ok=True)
     Image.fromarray(img).save(out)
     print(f"{out}: {img.shape[1]}x{img.shape[0]}")
     return 0

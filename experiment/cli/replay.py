@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+
+from experiment.cli.args import check_output, number_type
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -17,9 +20,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--trial", type=int, required=True, metavar="N", help="the trial number")
     p.add_argument("--out", required=True, metavar="FILE.mp4|FILE.gif|DIR/",
                    help="output: an MP4, a GIF, or a folder for PNG frames (end it with /)")
-    p.add_argument("--fps", type=float, metavar="HZ",
+    p.add_argument("--fps", type=number_type("--fps", 0.0, 1000.0, low_open=True), metavar="HZ",
                    help="video rate (default: the recorded display rate; 25 for GIF)")
-    p.add_argument("--size", type=int, default=360, metavar="PX",
+    p.add_argument("--size", type=number_type("--size", 16, 4096, integer=True), default=360,
+                   metavar="PX",
                    help="face image height and width in pixels, even (default 360)")
     p.add_argument("--panel", action="store_true",
                    help="add a side panel with the PAD point and the eight C bars")
@@ -35,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from experiment.replay import ReplayOptions, replay_trial
     from experiment.replay.render import face_renderer_factory
 
+    check_output(Path(args.out), "--out", folder_ok=True)
     options = ReplayOptions(fps=args.fps, size=args.size, panel=args.panel,
                             overwrite=args.overwrite, progress=not args.no_progress,
                             face=args.face)

@@ -5,6 +5,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from experiment.cli.args import (
+    check_input_spec,
+    check_output,
+    data_folder,
+    number_type,
+    window_size,
+)
 from experiment.files.errors import UsageError
 
 
@@ -20,16 +27,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--input", metavar="SOURCE",
                    help="hid[:VID:PID] | joystick[:N] | mouse | scripted:FILE | simulated "
                    "(default: the protocol's input.source)")
-    p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
+    p.add_argument("--data", metavar="DIR", type=data_folder, default=Path("data"),
                    help="data folder (default: ./data)")
     p.add_argument("--windowed", action="store_true", help="a window instead of full screen")
-    p.add_argument("--size", metavar="WxH", type=_size, help="window size, e.g. 800x600")
+    p.add_argument("--size", metavar="WxH", type=window_size,
+                   help="window size, e.g. 800x600")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted session at its first unfinished trial")
     p.add_argument("--fast-forward", action="store_true",
                    help="simulated time at a fixed 1/60 s per frame (pilots with --input "
                    "simulated, tests)")
-    p.add_argument("--noise", type=float, metavar="X",
+    p.add_argument("--noise", type=NOISE, metavar="X",
                    help="decision noise of the simulated participant (default 0.5)")
     p.add_argument("--renderer", choices=("auto", "face", "shape", "none"), default="auto",
                    help="how the agent is drawn (default: the face when installed)")
@@ -40,24 +48,27 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
+#: ``--noise``: the simulated participant's decision noise (0 = always the best guess).
+NOISE = number_type("--noise", 0.0, 100.0)
+
+
 def _size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"expected WIDTHxHEIGHT like 800x600, found {text!r}") from None
-    if w < 16 or h < 16:
-        raise argparse.ArgumentTypeError(f"window size too small: {text!r}")
-    return w, h
+    """``WIDTHxHEIGHT`` (kept for ``padlab demo``; see :func:`~experiment.cli.args.window_size`)."""
+    return window_size(text)
 
 
 def options(args: argparse.Namespace):
+    from experiment.datalog.folder import check_label
     from experiment.session.build import RunOptions
 
-    if args.noise is not None and args.noise < 0:
-        raise UsageError(f"--noise must be >= 0, found {args.noise}")
-    if args.session is not None and args.session < 1:
-        raise UsageError(f"--session must be 1 or more, found {args.session}")
+    if args.session is not None and not 1 <= args.session <= 9999:
+        raise UsageError(f"--session must be in 1..9999, found {args.session}")
+    if args.participant is not None:
+        check_label(args.participant, "participant")
+    if args.input is not None:
+        check_input_spec(args.input)
+    if args.screenshot is not None:
+        check_output(args.screenshot, "--screenshot")
     return RunOptions(
         protocol=_protocol_path(args.protocol), participant=args.participant,
         session=args.session, input=args.input, data=args.data, windowed=args.windowed,

@@ -14,9 +14,11 @@ from pathlib import Path
 
 from experiment.datalog.csvfiles import create_csv
 from experiment.datalog.records import FRAME_COLUMNS, trial_columns
-from experiment.files.errors import UsageError
+from experiment.files.errors import UsageError, abbreviate
 
 _LABEL = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+#: Longest participant or protocol label (a folder name must stay well under 255 bytes).
+MAX_LABEL = 64
 
 
 @dataclass(frozen=True)
@@ -57,9 +59,12 @@ class SessionPaths:
 def check_label(value: str, what: str) -> str:
     """A participant or protocol label usable in a folder name (else UsageError)."""
     value = str(value).strip()
+    if len(value) > MAX_LABEL:
+        raise UsageError(f"{what} is {len(value)} characters long; at most {MAX_LABEL} "
+                         "can be used in a folder name")
     if not _LABEL.match(value):
-        raise UsageError(f"{what} {value!r} cannot be used in a folder name: use letters, "
-                         "digits, '-', '_' or '.', starting with a letter or digit")
+        raise UsageError(f"{what} {abbreviate(value)!r} cannot be used in a folder name: use "
+                         "letters, digits, '-', '_' or '.', starting with a letter or digit")
     return value
 
 

@@ -32,6 +32,7 @@ from experiment.datalog.rebuild import (
     trial_meta,
 )
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
+from experiment.files.errors import UsageError
 
 
 @dataclass(frozen=True)
@@ -86,8 +87,8 @@ def recover_held(root: Path, force: bool = False) -> RecoveryReport:
     before = str(f.info.get("status", "running"))
     have_row = {int(r["trial"]) for r in f.rows}
     missing = sorted(started_trials(f) - have_row)
-    intact = not missing and f.paths.trials_csv.exists() and f.paths.events_csv.exists()
-    if before in ("complete", "aborted") and intact and not force:
+    if before in ("complete", "aborted") and not force:
+        _check_intact(f, before, missing)
         return RecoveryReport(Path(root), before, before, tuple(sorted(f.finished)), (), 0, False)
     ensure_events_header(f)
     new_rows, partial = [], []
@@ -103,6 +104,17 @@ def recover_held(root: Path, force: bool = False) -> RecoveryReport:
     _append_event(f, f"recovered: {len(partial)} partial trial(s), {n_frames} frame(s)")
     return RecoveryReport(Path(root), before, status, tuple(sorted(f.finished)), tuple(partial),
                           n_frames, True)
+
+
+def _check_intact(f: Folder, status: str, missing: list[int]) -> None:
+    """A folder that says complete/aborted but lacks files or rows: refuse (``--force`` fixes)."""
+    lacking = [p.name for p in (f.paths.trials_csv, f.paths.frames_csv, f.paths.events_csv)
+               if not p.exists()]
+    if lacking or missing:
+        what = (f"{', '.join(lacking)} missing" if lacking else
+                f"trial(s) {_ranges(tuple(missing))} started but have no trials.csv row")
+        raise UsageError(f"{f.paths.root}: session.json says {status} but {what}; "
+                         "padlab recover --force rebuilds it (it will be marked crashed)")
 
 
 def _status_after(f: Folder, before: str, rows: list[dict], partial: list) -> str:

@@ -101,12 +101,23 @@ def test_half_written_folder_gets_headers_and_is_not_complete(tmp_path, capsys):
     assert read_session(root / "session.json")["status"] == "crashed"
 
 
-def test_complete_claim_with_missing_trials_is_recovered_as_crashed(killed, capsys):
+def test_complete_claim_with_missing_trials_needs_force_and_becomes_crashed(killed, capsys):
     info = json.loads((killed / "session.json").read_text())
     info["status"] = "complete"  # says complete, but trial 3 has no row
     (killed / "session.json").write_text(json.dumps(info))
-    assert main(["recover", str(killed)]) == 0
+    code, err = recover_cli(killed, capsys)
+    assert code == 2 and "says complete but trial(s) 3 started but have no trials.csv row" in err
+    assert main(["recover", "--force", str(killed)]) == 0
     assert read_session(killed / "session.json")["status"] == "crashed"
+
+
+def test_complete_claim_on_a_half_written_folder(tmp_path, capsys):
+    (tmp_path / "session.json").write_text(json.dumps({"status": "complete"}))
+    code, err = recover_cli(tmp_path, capsys)
+    assert code == 2 and "says complete but trials.csv, frames.csv, events.csv missing" in err
+    assert json.loads((tmp_path / "session.json").read_text()) == {"status": "complete"}
+    assert main(["recover", "--force", str(tmp_path)]) == 0
+    assert read_session(tmp_path / "session.json")["status"] == "crashed"
 
 
 def test_forced_recovery_of_a_complete_session_stays_complete(finished, tmp_path):

@@ -57,9 +57,11 @@ def test_bad_window_size(capsys, size, message):
     assert message in capsys.readouterr().err
 
 
-def test_negative_noise(capsys):
-    code, err = run_cli(capsys, "run", TINY, "--participant", "1", "--noise", "-1")
-    assert code == 2 and "--noise must be >= 0" in err
+@pytest.mark.parametrize("noise", ["-1", "nan", "inf", "1e400"])
+def test_bad_noise(capsys, noise):
+    with pytest.raises(SystemExit, match="2"):
+        main(["run", TINY, "--participant", "1", "--noise", noise])
+    assert f"--noise must be a number in [0, 100], found '{noise}'" in capsys.readouterr().err
 
 
 def test_recover_refuses_a_folder_that_is_not_a_session(tmp_path, capsys):
@@ -70,7 +72,13 @@ def test_recover_refuses_a_folder_that_is_not_a_session(tmp_path, capsys):
 def test_recover_leaves_a_complete_session_alone(tmp_path, capsys):
     import json
 
+    from experiment.datalog.csvfiles import create_csv
+    from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
+
     (tmp_path / "session.json").write_text(json.dumps({"status": "complete"}))
+    for name, columns in (("trials", TRIAL_COLUMNS), ("frames", FRAME_COLUMNS),
+                          ("events", EVENT_COLUMNS)):
+        create_csv(tmp_path / f"{name}.csv", columns)
     assert main(["recover", str(tmp_path)]) == 0
     assert "status complete, nothing to recover" in capsys.readouterr().out
     assert json.loads((tmp_path / "session.json").read_text()) == {"status": "complete"}
