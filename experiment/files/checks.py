@@ -115,14 +115,18 @@ class Checker:
         """A finite number in the interval; ``low_open`` excludes ``low`` itself."""
         kind = "an integer" if integer else "a number"
         ok_type = isinstance(value, int) if integer else isinstance(value, (int, float))
-        if isinstance(value, bool) or not ok_type or not math.isfinite(value):
+        if isinstance(value, bool) or not ok_type or not _finite(value):
             self.error(path, f"expected {kind}, found {describe(value)}")
+            return None
+        if isinstance(value, int) and not -2**63 <= value < 2**63:
+            self.error(path, f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
+                             f"found {describe(value)}")
             return None
         too_low = value <= low if low_open else value < low
         too_high = value >= high if high_open else value > high
         if too_low or too_high:
             self.error(path, f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
-                             f"found {value!r}")
+                             f"found {abbreviate(repr(value))}")
             return None
         return value
 
@@ -134,6 +138,13 @@ class Checker:
             self.error(path, f"expected at least {min_len} item(s), found {len(value)}")
             return None
         return value
+
+
+def _finite(value: int | float) -> bool:
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # an int beyond float range: finite, but far too large
+        return True
 
 
 def _interval(low: float, high: float, low_open: bool, high_open: bool) -> str:

@@ -101,7 +101,7 @@ def _read_block(s: Section, name: str, agents: dict[str, Agent], explicit: bool)
     c = s.sub("constraints", optional=("no_immediate_repeat",))
     block = Block(
         name=name, agents=tuple(labels or ()),
-        repetitions=s.integer("repetitions", 1, low=1),
+        repetitions=s.integer("repetitions", 1, low=1, high=1000),
         order=order, practice=s.boolean("practice", False),
         constraints=Constraints(no_immediate_repeat=c.boolean("no_immediate_repeat", False)),
     )

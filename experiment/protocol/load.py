@@ -129,7 +129,7 @@ def read_instructions(
     every, break_text = 0, strings.break_text
     if s.data.get("break") is not None:
         b = s.sub("break", required=("every",), optional=("text",))
-        every = b.integer("every", 0, low=0)
+        every = b.integer("every", 0, low=0, high=10_000)
         break_text = b.string("text", strings.break_text)
     return Instructions(
         start=s.string("start", strings.start), block_intro=MappingProxyType(texts),

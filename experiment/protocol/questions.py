@@ -79,7 +79,7 @@ def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Ques
         scale = _slider(s) if kind == "slider" else _likert(s)
         return replace(base, scale=scale)
     if kind == "text":
-        return replace(base, max_length=s.integer("max_length", 200, low=1))
+        return replace(base, max_length=s.integer("max_length", 200, low=1, high=100_000))
     return None
 
 
@@ -164,8 +164,8 @@ def _option(ck: Checker, value: Any, path: Key) -> Option | None:
 
 
 def _slider(s: Section) -> Scale:
-    low = s.number("min", 0.0)
-    high = s.number("max", 1.0)
+    low = s.number("min", 0.0, low=-1e9, high=1e9)
+    high = s.number("max", 1.0, low=-1e9, high=1e9)
     if high <= low:
         s.error("max", f"expected more than min ({low:g}), found {high:g}")
         high = low + 1

@@ -29,6 +29,14 @@ from experiment.protocol.strings import PLACEHOLDERS, Strings, placeholders_in, 
 
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
+#: Upper bounds so that what validates also runs (a window PsychoPy can open, a trial that
+#: ends the same day, a button a HID report can carry).
+MAX_WINDOW = 16384  # pixels per side (also ``padlab run --size``)
+MAX_SCREEN = 15
+MAX_CM = 10_000.0
+MAX_TRIAL_S = 3600.0  # trial duration and min_duration, seconds
+MAX_WAIT_S = 60.0  # countdown and centre-gate hold, seconds
+MAX_BUTTON = 63
 SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
                 "simulated")
 
@@ -39,18 +47,21 @@ def read_display(ck: Checker, value: Any) -> DisplaySettings:
     d = DisplaySettings()
     size = d.size
     if s.has("size"):
-        got = number_list(ck, s.data["size"], s.at("size"), length=2, low=1, integer=True)
+        got = number_list(ck, s.data["size"], s.at("size"), length=2, low=16, high=MAX_WINDOW,
+                          integer=True)
         size = (int(got[0]), int(got[1])) if got else size
     mon = s.sub("monitor", optional=("width_cm", "distance_cm"))
     return DisplaySettings(
         fullscreen=s.boolean("fullscreen", d.fullscreen),
         size=size,
-        screen=s.integer("screen", d.screen, low=0),
+        screen=s.integer("screen", d.screen, low=0, high=MAX_SCREEN),
         background=_colour(ck, s, d.background),
         units=s.choice("units", d.units, UNITS),
         monitor=Monitor(
-            width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True),
-            distance_cm=mon.number("distance_cm", d.monitor.distance_cm, low=0, low_open=True),
+            width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True,
+                                high=MAX_CM),
+            distance_cm=mon.number("distance_cm", d.monitor.distance_cm, low=0, low_open=True,
+                                   high=MAX_CM),
         ),
     )
 
@@ -81,8 +92,8 @@ def read_input(ck: Checker, value: Any, base: Path) -> InputSettings:
         source=_source(ck, s, base, d.source),
         axis_map=_axis_map(ck, s),
         calibration=calibration,
-        end_button=s.integer("end_button", d.end_button, low=0),
-        confirm_button=s.integer("confirm_button", d.confirm_button, low=0),
+        end_button=s.integer("end_button", d.end_button, low=0, high=MAX_BUTTON),
+        confirm_button=s.integer("confirm_button", d.confirm_button, low=0, high=MAX_BUTTON),
     )
 
 
@@ -139,8 +150,8 @@ def read_trial(ck: Checker, value: Any) -> TrialSettings:
             s.error("duration", "has no effect with end: button (no time limit); "
                                 "use end: either for a button with a time limit")
     else:
-        duration = s.number("duration", d.duration, low=0, low_open=True)
-    min_duration = s.number("min_duration", d.min_duration, low=0)
+        duration = s.number("duration", d.duration, low=0, low_open=True, high=MAX_TRIAL_S)
+    min_duration = s.number("min_duration", d.min_duration, low=0, high=MAX_TRIAL_S)
     if duration is not None and min_duration > duration:
         s.error("min_duration", f"expected at most duration ({duration:g} s), "
                                 f"found {min_duration:g}")
@@ -149,7 +160,8 @@ def read_trial(ck: Checker, value: Any) -> TrialSettings:
                                 "the trial); use end: either or end: button")
     return TrialSettings(
         duration=duration, min_duration=min_duration, end=end,
-        centre_gate=_centre_gate(ck, s), countdown=s.number("countdown", d.countdown, low=0),
+        centre_gate=_centre_gate(ck, s), countdown=s.number("countdown", d.countdown, low=0,
+                                                            high=MAX_WAIT_S),
     )
 
 
@@ -162,7 +174,7 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
     return CentreGate(
         enabled=g.boolean("enabled", d.enabled),
         radius=g.number("radius", d.radius, low=0, high=1, low_open=True),
-        hold=g.number("hold", d.hold, low=0),
+        hold=g.number("hold", d.hold, low=0, high=MAX_WAIT_S),
     )
 
 

@@ -50,7 +50,7 @@ EXPECTED: dict[str, list[str]] = {
         "string 'grey'",
         '5:10: display.units: expected one of height, norm, pix, deg, cm; found string '
         "'pixels' (did you mean 'pix'?)",
-        '6:23: display.monitor.width_cm: expected a number in (0, inf), found 0',
+        '6:23: display.monitor.width_cm: expected a number in (0, 10000], found 0',
     ],
     "duplicate_block_names": [
         "4:12: blocks[1].name: duplicate block name 'main' (also blocks[0])",
@@ -109,7 +109,7 @@ EXPECTED: dict[str, list[str]] = {
         '3:11: input.source: the scripted input file {gallery}/files/nothing.csv does not exist',
     ],
     "negative_duration": [
-        '5:13: trial.duration: expected a number in (0, inf), found -5',
+        '5:13: trial.duration: expected a number in (0, 3600], found -5',
     ],
     "no_trials": [
         '2:9: blocks: expected at least 1 item(s), found 0',
@@ -149,7 +149,7 @@ EXPECTED: dict[str, list[str]] = {
         "string 'slidr' (did you mean 'slider'?)",
     ],
     "repetitions_zero": [
-        '3:47: blocks[0].repetitions: expected an integer in [1, inf), found 0',
+        '3:47: blocks[0].repetitions: expected an integer in [1, 1000], found 0',
     ],
     "seed_and_version": [
         '2:7: seed: expected an integer in [0, inf), found -1',
