@@ -3,6 +3,12 @@
 Relative paths are relative to the protocol file's folder; bare names are
 looked up in the project's folders (``profiles/NAME.yaml``,
 ``stimuli/faces/NAME.yaml``).
+
+A protocol is a file someone may hand you, so what it names is confined: a
+profile or face path must lie (symbolic links followed) inside the protocol's
+own folder or the project's ``profiles/`` or ``stimuli/`` folders. And a named
+file that is not of the expected kind is reported without quoting it: its
+problems are listed only when it looks like a file of that kind.
 """
 
 from __future__ import annotations
@@ -12,9 +18,9 @@ from pathlib import Path
 from typing import Any
 
 from experiment.files.checks import Checker
-from experiment.files.errors import InputError, UsageError
+from experiment.files.errors import InputError, Problem, UsageError
 from experiment.files.paths import profiles_dir, resolve_named, stimuli_dir
-from experiment.files.yamlio import Key
+from experiment.files.yamlio import Key, load_located
 
 
 def faces_dir() -> Path:
@@ -25,14 +31,29 @@ def _looks_like_path(name: str) -> bool:
     return "/" in name or "\\" in name or name.endswith((".yaml", ".yml"))
 
 
+def allowed_roots(base: Path) -> tuple[Path, ...]:
+    """Where a protocol's profile and face files may be: its folder and the project's."""
+    return tuple(p.resolve() for p in (base, profiles_dir(), stimuli_dir()))
+
+
+def _inside(path: Path, roots: tuple[Path, ...]) -> bool:
+    return any(path == r or r in path.parents for r in roots)
+
+
 def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: str) -> Path | None:
     if _looks_like_path(name):
         candidate = Path(name).expanduser()
         candidate = candidate if candidate.is_absolute() else base / candidate
-        if candidate.is_file():
-            return candidate.resolve()
-        ck.error(path, f"the {what} file {candidate} does not exist")
-        return None
+        if not candidate.is_file():
+            ck.error(path, f"the {what} file {candidate} does not exist")
+            return None
+        resolved = candidate.resolve()
+        if not _inside(resolved, allowed_roots(base)):
+            ck.error(path, f"the {what} file {candidate} is outside the protocol's folder and "
+                           f"the project's folders; copy it next to the protocol (or into "
+                           f"{folder}) and name it from there")
+            return None
+        return resolved
     try:
         return resolve_named(name, folder, ".yaml", what).resolve()
     except UsageError as exc:
@@ -81,19 +102,32 @@ def report_once(
 ) -> None:
     """Validate ``found`` with ``module.loader`` once per file; report its problems once."""
     if found not in seen:
-        seen[found] = _problems(found, module, loader)
+        seen[found] = _problems(found, module, loader, what)
     if seen[found]:
         ck.error(path, f"the {what} file {found} is invalid (problems listed under its name)")
         ck.problems.extend(seen[found])
         seen[found] = []
 
 
-def _problems(path: Path, module: str, loader: str) -> list:
-    """The problems ``module.loader(path)`` raises (none when that loader does not exist)."""
+def _problems(path: Path, module: str, loader: str, what: str = "") -> list:
+    """The problems ``module.loader(path)`` raises (none when that loader does not exist).
+
+    A YAML file that does not look like the expected kind gives one problem that quotes
+    nothing of it (it may be any readable file: a protocol must not become a file viewer).
+    """
     try:
-        load = getattr(importlib.import_module(module), loader)
+        mod = importlib.import_module(module)
+        load = getattr(mod, loader)
     except (ImportError, AttributeError):
         return []
+    if path.suffix.lower() in (".yaml", ".yml") and hasattr(mod, "looks_like"):
+        try:
+            data, _ = load_located(path)
+        except InputError:
+            data = None
+        if not mod.looks_like(path, data):
+            return [Problem(str(path), 1, 1, f"not a {what or 'valid'} file (or not readable "
+                                             f"as one); see 'padlab validate {path}'")]
     try:
         load(path)
     except InputError as exc:
