@@ -64,7 +64,8 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
         },
         "strings": {f.name: getattr(p.strings, f.name) for f in fields(p.strings)},
         "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
-                    "lsl": p.streams.lsl, "external_face": p.streams.external_face},
+                    "lsl": p.streams.lsl, "external_face": p.streams.external_face,
+                    "include_participant": p.streams.include_participant},
     }
 
 

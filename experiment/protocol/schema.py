@@ -181,6 +181,7 @@ class StreamSettings:
     osc: OscSettings | None = None
     lsl: bool = False
     external_face: bool = False
+    include_participant: bool = False  # participant, seed, host, start in stream metadata
 
 
 @dataclass(frozen=True)

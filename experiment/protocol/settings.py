@@ -179,7 +179,8 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
 
 
 def read_streams(ck: Checker, value: Any) -> StreamSettings:
-    s = Section.of(ck, value, ("streams",), optional=("osc", "lsl", "external_face"))
+    s = Section.of(ck, value, ("streams",),
+                   optional=("osc", "lsl", "external_face", "include_participant"))
     osc = None
     if s.data.get("osc") not in (None, False):
         o = s.sub("osc", optional=("host", "port"))
@@ -189,7 +190,8 @@ def read_streams(ck: Checker, value: Any) -> StreamSettings:
     external = s.boolean("external_face", False)
     if external and osc is None:
         s.error("external_face", "needs streams.osc (the external face is driven over OSC)")
-    return StreamSettings(osc=osc, lsl=s.boolean("lsl", False), external_face=external)
+    return StreamSettings(osc=osc, lsl=s.boolean("lsl", False), external_face=external,
+                          include_participant=s.boolean("include_participant", False))
 
 
 def read_strings(ck: Checker, value: Any) -> Strings:

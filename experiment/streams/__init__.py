@@ -38,16 +38,20 @@ def make_observers(protocol: Any, osc: str | None = None,
 
     ``osc`` is ``HOST:PORT`` (or ``PORT``) from the command line, ``lsl`` the
     ``--lsl`` flag; either enables its stream on top of ``protocol.streams``.
+    Participant identifiers leave the process only when the protocol says
+    ``streams.include_participant: true``.
     Raises :class:`~experiment.files.errors.UsageError` for a bad target.
     """
     observers: list[SessionObserver] = []
+    streams = getattr(protocol, "streams", None)
+    identify = bool(getattr(streams, "include_participant", False))
     target = osc_target_for(protocol, osc)
     if target is not None:
         from experiment.streams.osc import OscStream
 
-        observers.append(OscStream(target))
-    if lsl or getattr(getattr(protocol, "streams", None), "lsl", False):
+        observers.append(OscStream(target, include_participant=identify))
+    if lsl or getattr(streams, "lsl", False):
         from experiment.streams.lsl import LslStreams
 
-        observers.append(LslStreams())
+        observers.append(LslStreams(include_participant=identify))
     return observers

@@ -2,7 +2,8 @@
 
 Both outlets open when the session starts (that is when the display rate and
 the session's identity are known) and carry that identity in their metadata
-(``desc/session``). Frame and event samples are stamped with their session-
+(``desc/session``; the participant ID, seed, host and start time only when the
+protocol opts in with ``streams.include_participant: true``). Frame and event samples are stamped with their session-
 clock time mapped onto the LSL clock; see ``docs/streams.md``.
 """
 
@@ -28,6 +29,9 @@ IDENTITY_KEYS: tuple[str, ...] = (
     "participant", "session", "protocol", "protocol_name", "protocol_version",
     "protocol_sha256", "seed", "start", "counterbalancing_cell", "host",
 )
+#: Of those, the ones that identify a person, a machine or a moment: sent only when the
+#: protocol opts in (``streams.include_participant: true``).
+PERSONAL_KEYS: frozenset[str] = frozenset({"participant", "seed", "start", "host"})
 FALLBACK_RATE = 60.0
 #: events.csv kinds that have their own observer hook (and a richer marker from it): the
 #: event only lends its time to the hook's marker.
@@ -49,10 +53,13 @@ def flatten(info: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def session_identity(info: Mapping[str, Any]) -> dict[str, str]:
-    """The identity fields of a session.json mapping, as strings."""
+def session_identity(info: Mapping[str, Any], include_participant: bool = True
+                     ) -> dict[str, str]:
+    """The identity fields of a session.json mapping, as strings (no personal ones unless
+    ``include_participant``)."""
     flat = flatten(info)
-    return {k: str(flat[k]) for k in IDENTITY_KEYS if k in flat and flat[k] is not None}
+    keys = [k for k in IDENTITY_KEYS if include_participant or k not in PERSONAL_KEYS]
+    return {k: str(flat[k]) for k in keys if k in flat and flat[k] is not None}
 
 
 def _positive(value: Any) -> float | None:
@@ -80,7 +87,7 @@ def display_rate(info: Mapping[str, Any]) -> float:
 def source_id(identity: Mapping[str, str], stream: str) -> str:
     """A source id stable across restarts of the same session (lets recorders reconnect)."""
     proto = identity.get("protocol_name") or identity.get("protocol", "")
-    who = f"{identity.get('participant', '')}:{identity.get('session', '')}"
+    who = f"{identity.get('participant', '-')}:{identity.get('session', '')}"
     return f"padlab:{proto}:{who}:{stream}"
 
 
@@ -156,7 +163,8 @@ class ClockMap:
 class LslStreams(SessionObserver):
     """Session observer that publishes the marker and frame outlets."""
 
-    def __init__(self) -> None:
+    def __init__(self, include_participant: bool = False) -> None:
+        self.include_participant = include_participant
         self._markers: pylsl.StreamOutlet | None = None
         self._frames: pylsl.StreamOutlet | None = None
         self._clock = ClockMap()
@@ -165,7 +173,7 @@ class LslStreams(SessionObserver):
         self.n_frames = 0
 
     def session_started(self, info: dict[str, Any]) -> None:
-        identity = session_identity(info)
+        identity = session_identity(info, self.include_participant)
         self._markers = pylsl.StreamOutlet(marker_info(identity))
         self._frames = pylsl.StreamOutlet(frame_info(identity, display_rate(info)))
         self._mark({"kind": "session_start", **identity})

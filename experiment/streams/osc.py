@@ -158,8 +158,9 @@ def _trial_fields(trial: Any) -> tuple[int, str, str]:
 class OscStream(SessionObserver):
     """Session observer that sends frames and session/trial moments over OSC."""
 
-    def __init__(self, target: OscTarget):
+    def __init__(self, target: OscTarget, include_participant: bool = False):
         self.target = target
+        self.include_participant = include_participant
         self._udp = UdpSender(target)
 
     def session_started(self, info: dict[str, Any]) -> None:
@@ -168,7 +169,8 @@ class OscStream(SessionObserver):
             protocol = protocol.get("name", "")
         self._udp.send(osc_message(
             "/padlab/session/start",
-            str(info.get("participant", "")), str(info.get("session", "")), str(protocol),
+            str(info.get("participant", "")) if self.include_participant else "",
+            str(info.get("session", "")), str(protocol),
         ))
 
     def trial_started(self, trial: Any, profile_name: str) -> None:

@@ -68,7 +68,7 @@ def test_streams_resolve_and_read(make_record):
     participant = f"lsltest{os.getpid()}"
     info = {"participant": participant, "session": "1",
             "protocol": {"name": "demo", "sha256": "f00d"}, "refresh_rate": 60.0}
-    streams = LslStreams()
+    streams = LslStreams(include_participant=True)  # the protocol opted in
     streams.session_started(info)
     prefix = f"padlab:demo:{participant}:1"
     marker_in = pylsl.StreamInlet(_resolve(f"{prefix}:markers"))
@@ -136,3 +136,21 @@ def test_frames_before_session_start_are_ignored(make_record):
     streams = LslStreams()
     streams.frame(make_record(1, 0, 0.0))
     assert streams.n_frames == 0
+
+
+def test_no_personal_metadata_without_opt_in():
+    """Issue #13 item 8: participant, seed, host and start stay home unless opted in."""
+    info = {"participant": "p-secret", "session": "2", "seed": 123, "host": "lab-pc",
+            "start": "2026-01-01T00:00:00Z",
+            "protocol": {"name": "demo", "sha256": "f00d"}, "refresh_rate": 60.0}
+    assert session_identity(info, include_participant=False) == {
+        "session": "2", "protocol_name": "demo", "protocol_sha256": "f00d"}
+    streams = LslStreams()
+    streams.session_started(info)
+    found = pylsl.resolve_byprop("source_id", "padlab:demo:-:2:frames", timeout=5.0)
+    assert found
+    meta = pylsl.StreamInlet(found[0]).info(timeout=5.0)
+    session = meta.desc().child("session")
+    assert session.child_value("participant") == "" and session.child_value("host") == ""
+    assert session.child_value("session") == "2"
+    streams.close()

@@ -56,7 +56,7 @@ def _receive(sock, count: int) -> list[OscMessage]:
 
 def test_session_messages_arrive_with_documented_layout(listener, make_record):
     port = listener.getsockname()[1]
-    stream = OscStream(OscTarget("127.0.0.1", port))
+    stream = OscStream(OscTarget("127.0.0.1", port), include_participant=True)
     trial = SimpleNamespace(index=2, agent="A", face="default", profile="fast")
     stream.session_started({"participant": "p01", "session": "1",
                             "protocol": {"name": "demo", "sha256": "ab"}})
@@ -110,3 +110,12 @@ def test_no_listener_is_not_an_error(free_port, make_record, capsys):
 def test_unresolvable_host_is_a_usage_error():
     with pytest.raises(UsageError, match=r"OSC: cannot resolve host 'no-such-host\.invalid'"):
         OscStream(OscTarget("no-such-host.invalid", 9000))
+
+
+def test_session_start_carries_no_participant_without_opt_in(listener):
+    """Issue #13 item 8: the participant ID goes to the --osc host only when opted in."""
+    stream = OscStream(OscTarget("127.0.0.1", listener.getsockname()[1]))
+    stream.session_started({"participant": "p-secret", "session": "1",
+                            "protocol": {"name": "demo"}})
+    stream.close()
+    assert _receive(listener, 1)[0].params == ["", "1", "demo"]

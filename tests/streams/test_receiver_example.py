@@ -19,7 +19,7 @@ def test_example_receiver_prints_the_stream(free_port, make_record):
     )
     try:
         assert proc.stderr.readline().strip() == f"listening on 127.0.0.1:{free_port}"
-        stream = OscStream(OscTarget("127.0.0.1", free_port))
+        stream = OscStream(OscTarget("127.0.0.1", free_port), include_participant=True)
         stream.session_started({"participant": "p07", "session": "1", "protocol": "demo"})
         stream.trial_started(SimpleNamespace(index=1, agent="B", face="default"), "fast")
         stream.frame(make_record(1, 0, 2.5))
