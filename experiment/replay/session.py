@@ -69,9 +69,18 @@ def read_frames(folder: Path) -> pd.DataFrame:
     missing = [c for c in NEEDED if c not in table.columns]
     if missing:
         raise UsageError(f"{path}: missing column(s) {', '.join(missing)}")
-    table = table.loc[:, list(NEEDED)].apply(pd.to_numeric, errors="coerce")
-    # A torn line parses with NaN in its last columns; dt may be empty on a first frame.
-    return table.dropna(subset=[c for c in NEEDED if c != "dt"])
+    return clean_frames(table.loc[:, list(NEEDED)])
+
+
+def clean_frames(table: pd.DataFrame) -> pd.DataFrame:
+    """Only sound rows: numbers everywhere (dt may be empty), finite, whole trial and frame
+    numbers, no exact duplicates. A torn line parses with NaN in its last columns."""
+    table = table.apply(pd.to_numeric, errors="coerce").replace([np.inf, -np.inf], np.nan)
+    table = table.dropna(subset=[c for c in NEEDED if c != "dt"])
+    for col in ("trial", "frame"):
+        v = table[col]
+        table = table[(v == np.round(v)) & (v.abs() < 2**31)]
+    return table.drop_duplicates(subset=["trial", "frame", "time"])
 
 
 def read_journal_frames(folder: Path) -> pd.DataFrame:
@@ -84,13 +93,17 @@ def read_journal_frames(folder: Path) -> pd.DataFrame:
         records = read_journal(path)
     except (OSError, JournalError):
         return pd.DataFrame(columns=list(NEEDED))
-    return pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)]
+    return clean_frames(pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)])
 
 
 def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
-    """The rows of a trial's last attempt (a new attempt starts at frame 0)."""
+    """The rows of a trial's last attempt (a new attempt starts at frame 0), in time order:
+    a row whose time is not after every earlier row's is dropped."""
     starts = np.flatnonzero(rows["frame"].to_numpy() == 0)
-    return rows.iloc[starts[-1]:] if len(starts) else rows
+    rows = rows.iloc[starts[-1]:] if len(starts) else rows
+    t = rows["time"].to_numpy(dtype=np.float64)
+    earlier = np.maximum.accumulate(np.r_[-np.inf, t[:-1]])
+    return rows[t > earlier]
 
 
 def read_trials(folder: Path) -> dict[int, dict[str, Any]]:

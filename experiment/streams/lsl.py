@@ -3,8 +3,9 @@
 Both outlets open when the session starts (that is when the display rate and
 the session's identity are known) and carry that identity in their metadata
 (``desc/session``; the participant ID, seed, host and start time only when the
-protocol opts in with ``streams.include_participant: true``). Frame and event samples are stamped with their session-
-clock time mapped onto the LSL clock; see ``docs/streams.md``.
+protocol opts in with ``streams.include_participant: true``). Frame and event
+samples are stamped with their session-clock time mapped onto the LSL clock;
+see ``docs/streams.md``.
 """
 
 from __future__ import annotations
