@@ -12,6 +12,10 @@
 
 from __future__ import annotations
 
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
@@ -68,6 +72,10 @@ class DataLog(SessionObserver):
         self.journal.flush()
 
     def trial_ended(self, row: dict[str, Any]) -> None:
+        with deferred_signals():  # frames, row and session.json together, or none of them
+            self._write_trial(row)
+
+    def _write_trial(self, row: dict[str, Any]) -> None:
         records = self.journal.read_from(self._offset)
         self._offset = self.journal.offset
         append_frames(self.paths.frames_csv, records)
@@ -99,3 +107,35 @@ class DataLog(SessionObserver):
 
     def _save(self) -> None:
         write_json_atomic(self.paths.session_json, self.info)
+
+
+#: Signals that end a session (SIGTERM becomes KeyboardInterrupt in ``padlab run``).
+DEFERRED = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+
+@contextmanager
+def deferred_signals() -> Iterator[None]:
+    """Hold SIGTERM, SIGINT and SIGHUP back while the block runs; they act right after.
+
+    A trial end appends frames.csv, then trials.csv, then replaces session.json: a signal
+    in between would leave frames without their row. The signals' handlers are swapped for
+    a recorder (masking would not do: the kernel hands a process signal to another thread,
+    such as the journal flusher) and the recorded signals are raised again afterwards.
+    SIGKILL cannot be held: ``padlab recover`` is for that.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield  # only the main thread can set handlers; signals act there anyway
+        return
+    caught: list[int] = []
+    previous = {}
+    for sig in DEFERRED:
+        handler = signal.getsignal(sig)
+        if handler is not None:  # None: a handler set outside Python, left alone
+            previous[sig] = signal.signal(sig, lambda signum, frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        for signum in caught:
+            signal.raise_signal(signum)

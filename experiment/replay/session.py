@@ -63,7 +63,8 @@ def read_frames(folder: Path) -> pd.DataFrame:
     """frames.csv with the columns replay needs; torn or incomplete rows dropped."""
     path = folder / "frames.csv"
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False)
+        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False,
+                            encoding_errors="replace")
     except pd.errors.EmptyDataError:
         raise UsageError(f"{path} is empty") from None
     missing = [c for c in NEEDED if c not in table.columns]
@@ -112,7 +113,8 @@ def read_trials(folder: Path) -> dict[int, dict[str, Any]]:
     if not path.is_file():
         return {}
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False)
+        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False,
+                            encoding_errors="replace")
     except pd.errors.EmptyDataError:
         return {}
     out: dict[int, dict[str, Any]] = {}
@@ -129,7 +131,7 @@ def read_agents(folder: Path) -> dict[str, dict[str, Any]]:
     path = folder / "protocol.yaml"
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except (OSError, yaml.YAMLError):
+    except (OSError, ValueError, yaml.YAMLError):  # ValueError: bytes that are not UTF-8
         return {}
     agents = data.get("agents") if isinstance(data, dict) else None
     if isinstance(agents, dict):
