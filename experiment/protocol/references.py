@@ -6,7 +6,8 @@ looked up in the project's folders (``profiles/NAME.yaml``,
 
 A protocol is a file someone may hand you, so what it names is confined: a
 profile or face path must lie (symbolic links followed) inside the protocol's
-own folder or the project's ``profiles/`` or ``stimuli/`` folders. And a named
+own folder or the PADlab project folder (``$PADLAB_HOME`` or the checkout,
+which holds ``profiles/`` and ``stimuli/``). And a named
 file that is not of the expected kind is reported without quoting it: its
 problems are listed only when it looks like a file of that kind.
 """
@@ -19,7 +20,7 @@ from typing import Any
 
 from experiment.files.checks import Checker
 from experiment.files.errors import InputError, Problem, UsageError
-from experiment.files.paths import profiles_dir, resolve_named, stimuli_dir
+from experiment.files.paths import profiles_dir, project_root, resolve_named, stimuli_dir
 from experiment.files.yamlio import Key, load_located
 
 
@@ -33,7 +34,7 @@ def _looks_like_path(name: str) -> bool:
 
 def allowed_roots(base: Path) -> tuple[Path, ...]:
     """Where a protocol's profile and face files may be: its folder and the project's."""
-    return tuple(p.resolve() for p in (base, profiles_dir(), stimuli_dir()))
+    return tuple(p.resolve() for p in (base, project_root(), profiles_dir(), stimuli_dir()))
 
 
 def _inside(path: Path, roots: tuple[Path, ...]) -> bool:
@@ -50,7 +51,7 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
         resolved = candidate.resolve()
         if not _inside(resolved, allowed_roots(base)):
             ck.error(path, f"the {what} file {candidate} is outside the protocol's folder and "
-                           f"the project's folders; copy it next to the protocol (or into "
+                           f"the PADlab folder; copy it next to the protocol (or into "
                            f"{folder}) and name it from there")
             return None
         return resolved

@@ -29,7 +29,7 @@ def messages(path: str) -> str:
 
 def test_system_file_is_outside_and_not_quoted(tmp_path):
     out = messages(protocol_naming(tmp_path / "study", "/etc/passwd"))
-    assert "is outside the protocol's folder and the project's folders" in out
+    assert "is outside the protocol's folder and the PADlab folder" in out
     assert "root:" not in out
 
 
