@@ -34,10 +34,13 @@ Key = tuple[str | int, ...]
 #: Deepest nesting of mappings and lists accepted (protocols need about 6).
 MAX_DEPTH = 64
 #: Most values (scalars, lists, mappings) accepted once aliases are expanded.
-MAX_NODES = 200_000
+MAX_NODES = 100_000
 #: Largest file read, in bytes (the shipped protocols are under 10 kB).
-MAX_BYTES = 16 * 1024 * 1024
+MAX_BYTES = 1024 * 1024
 
+#: libyaml's parser when PyYAML has it (much faster); a file it refuses is read again with
+#: the pure-Python parser, whose messages say more (``expected ',' or '}', but got ...``).
+LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _YAML = "tag:yaml.org,2002:"
 #: Scalar tags that build plain data (the implicit types of YAML 1.1 as PyYAML resolves them).
 SCALAR_TAGS = frozenset(_YAML + t for t in ("str", "int", "float", "bool", "null", "timestamp"))
@@ -142,10 +145,10 @@ class _Builder:
                                   f"({abbreviate(str(exc).splitlines()[0])})") from None
 
 
-def _check_events(text: str, file: str) -> None:
+def _check_events(text: str, file: str, loader: type = LOADER) -> None:
     """Refuse too-deep nesting before the (recursive) composer sees the document."""
     depth = 0
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+    for event in yaml.parse(text, Loader=loader):
         if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
@@ -168,6 +171,22 @@ def _yaml_problem(exc: yaml.YAMLError, text: str, file: str) -> Problem:
     return Problem(file, 1, 1, f"invalid YAML: {abbreviate(str(exc))}")
 
 
+def _slow_problem(text: str, file: str) -> Problem | None:
+    """The pure-Python parser's problem with ``text`` (None if it finds none)."""
+    if LOADER is yaml.SafeLoader:
+        return None
+    try:
+        _check_events(text, file, yaml.SafeLoader)
+        yaml.compose(text, Loader=yaml.SafeLoader)
+    except InputError as exc:
+        return exc.problems[0]
+    except yaml.YAMLError as exc:
+        return _yaml_problem(exc, text, file)
+    except RecursionError:
+        return None
+    return None
+
+
 def _line_col(text: str, position: int) -> tuple[int, int]:
     before = text[:position]
     return before.count("\n") + 1, position - (before.rfind("\n") + 1) + 1
@@ -178,9 +197,9 @@ def parse_located(text: str, file: str) -> tuple[Any, Locator]:
     loc = Locator(file)
     try:
         _check_events(text, file)
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=LOADER)
     except yaml.YAMLError as exc:
-        raise InputError([_yaml_problem(exc, text, file)]) from None
+        raise InputError([_slow_problem(text, file) or _yaml_problem(exc, text, file)]) from None
     if node is None:
         raise InputError([Problem(file, 1, 1, "the file is empty; expected a YAML mapping")])
     builder = _Builder(loc)

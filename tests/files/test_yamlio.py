@@ -55,7 +55,9 @@ def test_loader_errors_are_located(text, where, words):
 
 
 def test_deep_flow_nesting_is_located_not_recursion_error():
-    msg = problem("a: " + "[" * 2000 + "]" * 2000 + "\n")
+    # ~2,000 levels was a RecursionError; libyaml itself stops at 1,000 levels
+    assert problem("a: " + "[" * 2000 + "]" * 2000 + "\n").startswith("f.yaml:1:")
+    msg = problem("a: " + "[" * 200 + "]" * 200 + "\n")
     # the top mapping is level 1 and the first bracket (column 4) level 2, so the bracket at
     # level MAX_DEPTH + 1 is the (MAX_DEPTH)th, at column 4 + MAX_DEPTH - 1.
     assert msg.startswith(f"f.yaml:1:{4 + MAX_DEPTH - 1}:") and "deeper than" in msg
