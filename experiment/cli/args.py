@@ -12,6 +12,7 @@ import math
 import os
 from collections.abc import Callable
 from pathlib import Path
+from types import MappingProxyType
 
 from experiment.files.errors import UsageError, abbreviate, suggest
 
@@ -20,8 +21,9 @@ PSEUDO_ROOTS = ("/proc", "/sys", "/dev")
 #: Largest window (pixels per side) PADlab opens; larger is a typo, not a display.
 MAX_WINDOW = 16384
 #: Input kinds and the argument each takes (None: no argument).
-INPUT_KINDS = {"hid": "VID:PID", "joystick": "N", "mouse": None, "scripted": "FILE.csv",
-               "simulated": None}
+INPUT_KINDS = MappingProxyType({"hid": "VID:PID", "joystick": "N", "mouse": None,
+                                "scripted": "FILE.csv", "simulated": None})
+INPUT_FORMS = ("hid[:VID:PID]", "joystick[:N]", "mouse", "scripted:FILE.csv", "simulated")
 
 
 def number_type(name: str, low: float, high: float, *, low_open: bool = False,
@@ -107,7 +109,7 @@ def check_input_spec(spec: str) -> str:
     kind, sep, arg = spec.partition(":")
     if kind not in INPUT_KINDS:
         raise UsageError(f"unknown input {abbreviate(spec)!r}{suggest(kind, INPUT_KINDS)}; "
-                         f"expected one of {', '.join(_forms())}")
+                         f"expected one of {', '.join(INPUT_FORMS)}")
     takes = INPUT_KINDS[kind]
     if takes is None and sep:
         raise UsageError(f"input '{kind}' takes no argument, found {abbreviate(spec)!r}")
@@ -119,7 +121,3 @@ def check_input_spec(spec: str) -> str:
         raise UsageError("expected scripted:FILE.csv (columns time,x,y,z[,buttons])")
     return spec
 
-
-def _forms() -> list[str]:
-    return [k if a is None else f"{k}[:{a}]" if k != "scripted" else f"{k}:{a}"
-            for k, a in INPUT_KINDS.items()]
