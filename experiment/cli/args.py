@@ -21,13 +21,15 @@ PSEUDO_ROOTS = ("/proc", "/sys", "/dev")
 #: Largest window (pixels per side) PADlab opens; larger is a typo, not a display.
 MAX_WINDOW = 16384
 #: Input kinds and the argument each takes (None: no argument).
-INPUT_KINDS = MappingProxyType({"hid": "VID:PID", "joystick": "N", "mouse": None,
-                                "scripted": "FILE.csv", "simulated": None})
+INPUT_KINDS = MappingProxyType(
+    {"hid": "VID:PID", "joystick": "N", "mouse": None, "scripted": "FILE.csv", "simulated": None}
+)
 INPUT_FORMS = ("hid[:VID:PID]", "joystick[:N]", "mouse", "scripted:FILE.csv", "simulated")
 
 
-def number_type(name: str, low: float, high: float, *, low_open: bool = False,
-                integer: bool = False) -> Callable[[str], float]:
+def number_type(
+    name: str, low: float, high: float, *, low_open: bool = False, integer: bool = False
+) -> Callable[[str], float]:
     """An argparse type: a finite number in [low, high] (``(low, high]`` with ``low_open``)."""
 
     def parse(text: str) -> float:
@@ -35,13 +37,14 @@ def number_type(name: str, low: float, high: float, *, low_open: bool = False,
             value = int(text) if integer else float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(
-                f"expected {'an integer' if integer else 'a number'}, found "
-                f"{abbreviate(text)!r}") from None
+                f"expected {'an integer' if integer else 'a number'}, found {abbreviate(text)!r}"
+            ) from None
         too_low = value <= low if low_open else value < low
         if not math.isfinite(value) or too_low or value > high:
             left = "(" if low_open else "["
             raise argparse.ArgumentTypeError(
-                f"{name} must be a number in {left}{low:g}, {high:g}], found {abbreviate(text)!r}")
+                f"{name} must be a number in {left}{low:g}, {high:g}], found {abbreviate(text)!r}"
+            )
         return value
 
     parse.__name__ = name  # argparse names the type in some messages
@@ -54,12 +57,14 @@ def window_size(text: str) -> tuple[int, int]:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected WIDTHxHEIGHT like 800x600, found {abbreviate(text)!r}") from None
+            f"expected WIDTHxHEIGHT like 800x600, found {abbreviate(text)!r}"
+        ) from None
     if w < 16 or h < 16:
         raise argparse.ArgumentTypeError(f"window size too small: {text!r}")
     if w > MAX_WINDOW or h > MAX_WINDOW:
         raise argparse.ArgumentTypeError(
-            f"window size too large: {abbreviate(text)!r} (at most {MAX_WINDOW} per side)")
+            f"window size too large: {abbreviate(text)!r} (at most {MAX_WINDOW} per side)"
+        )
     return w, h
 
 
@@ -71,12 +76,15 @@ def _pseudo(path: Path) -> bool:
 def data_folder(text: str) -> Path:
     """An argparse type for ``--data``: a folder that is, or can become, a data folder."""
     if not text.strip():
-        raise argparse.ArgumentTypeError("expected a folder, found an empty string (use "
-                                         "--data . for the current folder)")
+        raise argparse.ArgumentTypeError(
+            "expected a folder, found an empty string (use --data . for the current folder)"
+        )
     path = Path(text)
     if _pseudo(path):
-        raise argparse.ArgumentTypeError(f"{text!r} is on a system pseudo file system "
-                                         f"({', '.join(PSEUDO_ROOTS)}); choose a data folder")
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is on a system pseudo file system "
+            f"({', '.join(PSEUDO_ROOTS)}); choose a data folder"
+        )
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text!r} exists and is not a folder")
     if path.is_dir() and not os.access(path, os.W_OK | os.X_OK):
@@ -108,8 +116,10 @@ def check_input_spec(spec: str) -> str:
 
     kind, sep, arg = spec.partition(":")
     if kind not in INPUT_KINDS:
-        raise UsageError(f"unknown input {abbreviate(spec)!r}{suggest(kind, INPUT_KINDS)}; "
-                         f"expected one of {', '.join(INPUT_FORMS)}")
+        raise UsageError(
+            f"unknown input {abbreviate(spec)!r}{suggest(kind, INPUT_KINDS)}; "
+            f"expected one of {', '.join(INPUT_FORMS)}"
+        )
     takes = INPUT_KINDS[kind]
     if takes is None and sep:
         raise UsageError(f"input '{kind}' takes no argument, found {abbreviate(spec)!r}")
@@ -120,4 +130,3 @@ def check_input_spec(spec: str) -> str:
     if kind == "scripted" and not arg:
         raise UsageError("expected scripted:FILE.csv (columns time,x,y,z[,buttons])")
     return spec
-

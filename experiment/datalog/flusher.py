@@ -18,15 +18,15 @@ from experiment.datalog.journal import FLUSH_AGE, FLUSH_PERIOD, FrameJournal
 class JournalFlusher:
     """Starts at construction; :meth:`stop` ends the thread (idempotent)."""
 
-    def __init__(self, journal: FrameJournal, age: float = FLUSH_AGE,
-                 period: float = FLUSH_PERIOD):
+    def __init__(self, journal: FrameJournal, age: float = FLUSH_AGE, period: float = FLUSH_PERIOD):
         self.journal = journal
         self.age = age
         self.period = period
         self.flushes = 0  # how many times the thread itself wrote (tests read it)
         self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._run, name="padlab-journal-flusher",
-                                        daemon=True)
+        self._thread = threading.Thread(
+            target=self._run, name="padlab-journal-flusher", daemon=True
+        )
         self._thread.start()
 
     def _run(self) -> None:

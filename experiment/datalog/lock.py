@@ -43,8 +43,10 @@ class SessionLock:
             if fd is not None:
                 _write_holder(fd, purpose)
                 return cls(root, fd)
-        raise UsageError(f"{root}: {LOCK_NAME} keeps changing under this process; "
-                         "another writer is busy with the folder")
+        raise UsageError(
+            f"{root}: {LOCK_NAME} keeps changing under this process; "
+            "another writer is busy with the folder"
+        )
 
     @property
     def held(self) -> bool:
@@ -84,8 +86,9 @@ def _try_lock(root: Path, purpose: str) -> int | None:
     except BlockingIOError:
         holder = _describe(_read_holder(fd))
         os.close(fd)
-        raise UsageError(f"{root} is in use by {holder}; wait for it to finish (or stop "
-                         f"it) before {purpose}") from None
+        raise UsageError(
+            f"{root} is in use by {holder}; wait for it to finish (or stop it) before {purpose}"
+        ) from None
     except OSError as exc:  # pragma: no cover - file systems without flock
         os.close(fd)
         raise UsageError(f"{root}: cannot lock {LOCK_NAME}: {exc.strerror or exc}") from None

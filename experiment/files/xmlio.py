@@ -58,9 +58,18 @@ def _check_encoding(data: bytes, file: str) -> None:
     name = match.group(1).decode("ascii", "replace")
     if name.lower().replace("_", "-") not in ENCODINGS + ("utf8", "latin-1", "ascii"):
         col = match.start(1) + 1
-        raise InputError([Problem(file, 1, col, f"unsupported encoding {abbreviate(name)!r} in "
-                                                f"the XML declaration; use one of: "
-                                                f"{', '.join(ENCODINGS)} (UTF-8 is best)")])
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    1,
+                    col,
+                    f"unsupported encoding {abbreviate(name)!r} in "
+                    f"the XML declaration; use one of: "
+                    f"{', '.join(ENCODINGS)} (UTF-8 is best)",
+                )
+            ]
+        )
 
 
 class _TreeBuilder:
@@ -92,8 +101,10 @@ class _TreeBuilder:
 
 
 def _doctype(*_args: object) -> None:
-    raise _Refused("document type declarations (<!DOCTYPE ...>, entities) are not allowed "
-                   "in PADlab files; remove it")
+    raise _Refused(
+        "document type declarations (<!DOCTYPE ...>, entities) are not allowed "
+        "in PADlab files; remove it"
+    )
 
 
 def _entity(*_args: object) -> None:
@@ -119,15 +130,26 @@ def parse_bytes(data: bytes, file: str) -> XmlNode:
     try:
         parser.Parse(data, True)
     except _Refused as exc:
-        raise InputError([Problem(file, parser.CurrentLineNumber,
-                                  parser.CurrentColumnNumber + 1, str(exc))]) from None
+        raise InputError(
+            [Problem(file, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1, str(exc))]
+        ) from None
     except expat.ExpatError as exc:
         msg = expat.ErrorString(exc.code)
-        raise InputError([Problem(file, exc.lineno, exc.offset + 1,
-                                  f"malformed XML: {msg}")]) from None
+        raise InputError(
+            [Problem(file, exc.lineno, exc.offset + 1, f"malformed XML: {msg}")]
+        ) from None
     except (LookupError, ValueError) as exc:  # an encoding expat hands to Python's codecs
-        raise InputError([Problem(file, 1, 1, f"cannot read the XML: {abbreviate(str(exc))}; "
-                                              f"use one of: {', '.join(ENCODINGS)}")]) from None
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    1,
+                    1,
+                    f"cannot read the XML: {abbreviate(str(exc))}; "
+                    f"use one of: {', '.join(ENCODINGS)}",
+                )
+            ]
+        ) from None
     if not tree.root:
         raise InputError([Problem(file, 1, 1, "no XML element found")])
     return tree.root[0]

@@ -44,11 +44,15 @@ def run_watched(tmp_path, **kw):
     return watch.seen
 
 
-@pytest.mark.parametrize("kw", [
-    {},  # exploration ends, then the questions
-    {"keys": [(2.5, "p"), (5.5, "p")]},  # a 3 s pause in the first trial
-    {"outages": Outages(((2.4, 3.9),))},  # the stick lost for 1.5 s
-], ids=["exploration_end", "pause", "device_lost"])
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {},  # exploration ends, then the questions
+        {"keys": [(2.5, "p"), (5.5, "p")]},  # a 3 s pause in the first trial
+        {"outages": Outages(((2.4, 3.9),))},  # the stick lost for 1.5 s
+    ],
+    ids=["exploration_end", "pause", "device_lost"],
+)
 def test_every_shown_frame_is_on_disk_at_each_event(tmp_path, kw):
     seen = run_watched(tmp_path, **kw)
     kinds = {k for k, _, _ in seen}
@@ -63,9 +67,23 @@ def test_every_shown_frame_is_on_disk_at_each_event(tmp_path, kw):
 
 def record(i: int, period: float = 1 / 60) -> FrameRecord:
     z8 = (0.0,) * 8
-    return FrameRecord(trial=1, frame=i, time=i * period, dt=period, input_time=i * period, x=0.0,
-                       y=0.0, z=0.0, buttons=0, pleasure=0.0, arousal=0.0, dominance=0.0,
-                       n=z8, target=z8, c=z8)
+    return FrameRecord(
+        trial=1,
+        frame=i,
+        time=i * period,
+        dt=period,
+        input_time=i * period,
+        x=0.0,
+        y=0.0,
+        z=0.0,
+        buttons=0,
+        pleasure=0.0,
+        arousal=0.0,
+        dominance=0.0,
+        n=z8,
+        target=z8,
+        c=z8,
+    )
 
 
 def test_flusher_writes_a_lone_frame_within_0_1_s(tmp_path):

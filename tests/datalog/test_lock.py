@@ -75,8 +75,12 @@ def test_lock_of_a_killed_process_does_not_block_recovery(folder):
         print("locked", flush=True)
         time.sleep(60)
     """)
-    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
-                             env={**os.environ, "PYTHONPATH": str(ROOT)})
+    child = subprocess.Popen(
+        [sys.executable, "-c", code],
+        stdout=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+    )
     try:
         assert child.stdout.readline().strip() == "locked"
         with pytest.raises(UsageError, match=f"pid {child.pid} "):

@@ -45,12 +45,15 @@ def recover_cli(root, capsys) -> tuple[int, str]:
     return code, capsys.readouterr().err
 
 
-@pytest.mark.parametrize(("content", "words"), [
-    (b"{not json", "session.json is damaged"),
-    (b"", "session.json is damaged"),
-    (b"[1, 2]", "session.json is damaged: expected a JSON object"),
-    (b"\xff\xfe", "session.json is damaged"),
-])
+@pytest.mark.parametrize(
+    ("content", "words"),
+    [
+        (b"{not json", "session.json is damaged"),
+        (b"", "session.json is damaged"),
+        (b"[1, 2]", "session.json is damaged: expected a JSON object"),
+        (b"\xff\xfe", "session.json is damaged"),
+    ],
+)
 def test_damaged_session_json(killed, capsys, content, words):
     (killed / "session.json").write_bytes(content)
     code, err = recover_cli(killed, capsys)

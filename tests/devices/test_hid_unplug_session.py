@@ -81,8 +81,12 @@ def hid_session(tmp_path, protocol, screen=None):
     unplug = Unplugger(stick, log)
     if screen is not None:
         unplug.unplug_at = None  # the screen unplugs it
-    io = dataclasses.replace(io, source=source, display=RealTimeDisplay(io.display),
-                             **({"screen": screen} if screen else {}))
+    io = dataclasses.replace(
+        io,
+        source=source,
+        display=RealTimeDisplay(io.display),
+        **({"screen": screen} if screen else {}),
+    )
     spec = dataclasses.replace(spec, observers=(*spec.observers, unplug))
     return spec, io, paths, log, stick, unplug
 
@@ -97,12 +101,17 @@ def test_unplugged_stick_pauses_the_trial_and_the_session_completes(tmp_path):
         for t in unplug.timers:
             t.cancel()
     assert [k for k in unplug.kinds if k[1].startswith("device")] == [
-        (2, "device_lost"), (2, "device_found")]
+        (2, "device_lost"),
+        (2, "device_found"),
+    ]
     shown, on_disk = unplug.on_disk_at_loss[1], unplug.on_disk_at_loss[0]
     assert on_disk == shown  # every frame shown before the loss was written
     rows = read_rows(paths.trials_csv)[1]
     assert [(r["trial"], r["end_reason"]) for r in rows] == [
-        ("1", "time"), ("2", "time"), ("3", "time")]
+        ("1", "time"),
+        ("2", "time"),
+        ("3", "time"),
+    ]
     frames = read_rows(paths.frames_csv)[1]
     for trial in ("1", "2", "3"):
         row = next(r for r in rows if r["trial"] == trial)
@@ -125,9 +134,12 @@ class CountdownScreen(RecordingScreen):
         super().message(text, hint)
 
 
-@pytest.mark.xfail(strict=True, reason="the countdown screen does not check for a lost stick "
-                   "(experiment/session/screens.py countdown(): needs the session change "
-                   "listed in the hardening report)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="the countdown screen does not check for a lost stick "
+    "(experiment/session/screens.py countdown(): needs the session change "
+    "listed in the hardening report)",
+)
 def test_stick_lost_during_the_countdown_is_noticed_there(tmp_path):
     protocol = tiny_protocol(countdown=1.0)
     screen = CountdownScreen(Strings().countdown.format(seconds=1))  # 1 s: shows "1"

@@ -12,10 +12,14 @@ from experiment.files.errors import InputError
 from experiment.files.paths import stimuli_dir
 from experiment.files.xmlio import parse_bytes
 
-BOMB = (b'<?xml version="1.0"?>\n<!DOCTYPE lolz [\n <!ENTITY lol "lol">\n'
-        + b"".join(b' <!ENTITY lol%d "%s">\n' % (i, b"&lol%d;" % (i - 1) * 10 if i > 1
-                                                 else b"&lol;" * 10) for i in range(1, 10))
-        + b']>\n<expression emotion="joy"><fap id="3">&lol9;</fap></expression>\n')
+BOMB = (
+    b'<?xml version="1.0"?>\n<!DOCTYPE lolz [\n <!ENTITY lol "lol">\n'
+    + b"".join(
+        b' <!ENTITY lol%d "%s">\n' % (i, b"&lol%d;" % (i - 1) * 10 if i > 1 else b"&lol;" * 10)
+        for i in range(1, 10)
+    )
+    + b']>\n<expression emotion="joy"><fap id="3">&lol9;</fap></expression>\n'
+)
 
 
 def problem(data: bytes) -> str:
@@ -44,8 +48,9 @@ def test_unsupported_encoding_is_located(name):
 
 
 def test_latin1_declaration_is_read():
-    root = parse_bytes('<?xml version="1.0" encoding="ISO-8859-1"?><x a="é"/>'.encode("latin-1"),
-                       "t.xml")
+    root = parse_bytes(
+        '<?xml version="1.0" encoding="ISO-8859-1"?><x a="é"/>'.encode("latin-1"), "t.xml"
+    )
     assert root.attrs == {"a": "é"}
 
 

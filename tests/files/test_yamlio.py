@@ -36,19 +36,22 @@ def test_moderate_aliases_still_work():
     assert data == {"base": [1, 2], "other": [1, 2]}
 
 
-@pytest.mark.parametrize(("text", "where", "words"), [
-    ("a: !custom 1\n", "f.yaml:1:4:", "unsupported tag '!custom'"),
-    ("a: !!python/object:os.system x\n", "f.yaml:1:4:", "unsupported tag"),
-    ("a: !!binary aGk=\n", "f.yaml:1:4:", "unsupported tag"),
-    ("a: !!set {x}\n", "f.yaml:1:4:", "unsupported tag"),
-    ("a: !custom {b: 1}\n", "f.yaml:1:4:", "on a mapping"),
-    ("b: &b {x: 1}\nc:\n  <<: *b\n", "f.yaml:3:3:", "merge keys"),
-    ("r: &r [*r]\n", "f.yaml:1:4:", "recursive alias"),
-    ("a: !!int notanumber\n", "f.yaml:1:4:", "'notanumber' is not a valid int"),
-    ("a: !!float x\n", "f.yaml:1:4:", "not a valid float"),
-    ("a: b\nc: \x07\n", "f.yaml:2:4:", "character #x0007"),
-    ("a: [1, 2\n", "f.yaml:", "invalid YAML"),
-])
+@pytest.mark.parametrize(
+    ("text", "where", "words"),
+    [
+        ("a: !custom 1\n", "f.yaml:1:4:", "unsupported tag '!custom'"),
+        ("a: !!python/object:os.system x\n", "f.yaml:1:4:", "unsupported tag"),
+        ("a: !!binary aGk=\n", "f.yaml:1:4:", "unsupported tag"),
+        ("a: !!set {x}\n", "f.yaml:1:4:", "unsupported tag"),
+        ("a: !custom {b: 1}\n", "f.yaml:1:4:", "on a mapping"),
+        ("b: &b {x: 1}\nc:\n  <<: *b\n", "f.yaml:3:3:", "merge keys"),
+        ("r: &r [*r]\n", "f.yaml:1:4:", "recursive alias"),
+        ("a: !!int notanumber\n", "f.yaml:1:4:", "'notanumber' is not a valid int"),
+        ("a: !!float x\n", "f.yaml:1:4:", "not a valid float"),
+        ("a: b\nc: \x07\n", "f.yaml:2:4:", "character #x0007"),
+        ("a: [1, 2\n", "f.yaml:", "invalid YAML"),
+    ],
+)
 def test_loader_errors_are_located(text, where, words):
     msg = problem(text)
     assert msg.startswith(where) and words in msg, msg
@@ -75,8 +78,9 @@ def test_non_utf8_is_located_with_byte_offset(tmp_path):
     with pytest.raises(InputError) as info:
         load_located(path)
     # \xff is byte 16 of the file (0-based), the 8th byte of line 2.
-    assert str(info.value.problems[0]).startswith(f"{path}:2:8: not UTF-8 text: byte 0xff at "
-                                                  "byte offset 16")
+    assert str(info.value.problems[0]).startswith(
+        f"{path}:2:8: not UTF-8 text: byte 0xff at byte offset 16"
+    )
 
 
 def test_long_values_are_abbreviated_in_messages(tmp_path):

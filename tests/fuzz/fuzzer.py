@@ -38,25 +38,77 @@ HANG_S = 5.0
 
 #: Hostile fragments, inserted at random places (or replacing a random span).
 TOKENS: tuple[bytes, ...] = (
-    b"&a ", b"*a", b"&r [*r]", b"!custom ", b"!!python/object/apply:os.system ['x'] ",
-    b"!!int notanumber", b"!!binary aGk=", b"!!set {a}", b"<<: *a\n", b"<<: {x: 1}\n",
-    b"[" * 3000, b"{a: " * 500, b"\x07", b"\x00", b"\xff\xfe", b"\xc3\x28", b"\t",
-    b"99999999999999999999", b"1e400", b"-1.0e+400", b".nan", b".inf", b"-.inf", b"nan",
-    b"-1", b"0", b"1.0e+12", b"null", b"~", b"''", b"\"" + b"x" * 10_000 + b"\"",
-    b"\n- ", b": ", b"\n  ", b"---\n", b"...\n", b"%YAML 1.1\n", b"? ", b"|\n", b">\n",
-    b"<!DOCTYPE x [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;\">]>",
-    b"&b;", b"&lt;", b"<?xml version=\"1.0\" encoding=\"ebcdic\"?>", b"<fap id=\"x\">",
-    b"</expression>", b"<![CDATA[", b"]]>", b"id=\"99999999999999999999\"",
-    b"/etc/passwd", b"../../../../etc/hostname", b"profile: /etc/passwd",
+    b"&a ",
+    b"*a",
+    b"&r [*r]",
+    b"!custom ",
+    b"!!python/object/apply:os.system ['x'] ",
+    b"!!int notanumber",
+    b"!!binary aGk=",
+    b"!!set {a}",
+    b"<<: *a\n",
+    b"<<: {x: 1}\n",
+    b"[" * 3000,
+    b"{a: " * 500,
+    b"\x07",
+    b"\x00",
+    b"\xff\xfe",
+    b"\xc3\x28",
+    b"\t",
+    b"99999999999999999999",
+    b"1e400",
+    b"-1.0e+400",
+    b".nan",
+    b".inf",
+    b"-.inf",
+    b"nan",
+    b"-1",
+    b"0",
+    b"1.0e+12",
+    b"null",
+    b"~",
+    b"''",
+    b'"' + b"x" * 10_000 + b'"',
+    b"\n- ",
+    b": ",
+    b"\n  ",
+    b"---\n",
+    b"...\n",
+    b"%YAML 1.1\n",
+    b"? ",
+    b"|\n",
+    b">\n",
+    b'<!DOCTYPE x [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;">]>',
+    b"&b;",
+    b"&lt;",
+    b'<?xml version="1.0" encoding="ebcdic"?>',
+    b'<fap id="x">',
+    b"</expression>",
+    b"<![CDATA[",
+    b"]]>",
+    b'id="99999999999999999999"',
+    b"/etc/passwd",
+    b"../../../../etc/hostname",
+    b"profile: /etc/passwd",
 )
-ALIAS_BOMB = b"\n".join(
-    [b"a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
-    + [b"a%d: &a%d [" % (i, i) + b", ".join([b"*a%d" % (i - 1)] * 10) + b"]"
-       for i in range(1, 9)]) + b"\n"
-ENTITY_BOMB = (b'<?xml version="1.0"?>\n<!DOCTYPE e [<!ENTITY a "aaaaaaaaaaaaaaaa">'
-               + b"".join(b'<!ENTITY a%d "%s">' % (i, (b"&a%d;" % (i - 1) if i > 1 else b"&a;")
-                                                * 16) for i in range(1, 8))
-               + b']>\n<expression emotion="joy"><fap id="3">&a7;</fap></expression>\n')
+ALIAS_BOMB = (
+    b"\n".join(
+        [b"a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+        + [
+            b"a%d: &a%d [" % (i, i) + b", ".join([b"*a%d" % (i - 1)] * 10) + b"]"
+            for i in range(1, 9)
+        ]
+    )
+    + b"\n"
+)
+ENTITY_BOMB = (
+    b'<?xml version="1.0"?>\n<!DOCTYPE e [<!ENTITY a "aaaaaaaaaaaaaaaa">'
+    + b"".join(
+        b'<!ENTITY a%d "%s">' % (i, (b"&a%d;" % (i - 1) if i > 1 else b"&a;") * 16)
+        for i in range(1, 8)
+    )
+    + b']>\n<expression emotion="joy"><fap id="3">&a7;</fap></expression>\n'
+)
 
 
 @dataclass
@@ -92,8 +144,9 @@ def mutate(data: bytes, rng: random.Random) -> tuple[bytes, str]:
     done = []
     for _ in range(rng.randint(1, 3)):
         n = len(data)
-        op = rng.choice(("token", "token", "token", "flip", "cut", "repeat", "truncate",
-                         "swap_lines", "bomb"))
+        op = rng.choice(
+            ("token", "token", "token", "flip", "cut", "repeat", "truncate", "swap_lines", "bomb")
+        )
         i = rng.randrange(n + 1) if n else 0
         if op == "token":
             tok = rng.choice(TOKENS)
@@ -102,7 +155,7 @@ def mutate(data: bytes, rng: random.Random) -> tuple[bytes, str]:
             done.append(f"token {tok[:24]!r}@{i}")
         elif op == "flip" and n:
             k = rng.randrange(n)
-            data = data[:k] + bytes([rng.randrange(256)]) + data[k + 1:]
+            data = data[:k] + bytes([rng.randrange(256)]) + data[k + 1 :]
             done.append(f"flip@{k}")
         elif op == "cut" and n:
             j = min(n, i + rng.randint(1, 40))
@@ -149,8 +202,9 @@ def run_case(action: Callable[[], object], seconds: float = HANG_S) -> tuple[str
     except Exception as exc:  # noqa: BLE001 - exactly what the fuzzer counts
         where = traceback.extract_tb(exc.__traceback__)[-1]
         outcome = "traceback"
-        note = (f"{type(exc).__name__}: {str(exc)[:120]} "
-                f"[{Path(where.filename).name}:{where.lineno}]")
+        note = (
+            f"{type(exc).__name__}: {str(exc)[:120]} [{Path(where.filename).name}:{where.lineno}]"
+        )
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
     return outcome, note, time.perf_counter() - t0
@@ -169,8 +223,9 @@ def file_seeds(work: Path) -> list[tuple[str, Path]]:
     return seeds
 
 
-def fuzz_files(rng: random.Random, work: Path, cases: int, summary: Summary,
-               deadline: float) -> None:
+def fuzz_files(
+    rng: random.Random, work: Path, cases: int, summary: Summary, deadline: float
+) -> None:
     from experiment.cli import main
 
     by_kind: dict[str, list[Path]] = {}
@@ -205,12 +260,19 @@ def recorded_session(work: Path) -> Path:
     return paths.root
 
 
-SESSION_FILES = ("session.json", "trials.csv", "frames.csv", "events.csv", "frames.journal",
-                 "protocol.yaml")
+SESSION_FILES = (
+    "session.json",
+    "trials.csv",
+    "frames.csv",
+    "events.csv",
+    "frames.journal",
+    "protocol.yaml",
+)
 
 
-def fuzz_sessions(rng: random.Random, work: Path, cases: int, summary: Summary,
-                  deadline: float) -> None:
+def fuzz_sessions(
+    rng: random.Random, work: Path, cases: int, summary: Summary, deadline: float
+) -> None:
     from experiment.cli import main
     from experiment.datalog.rebuild import read_folder
     from experiment.replay.session import load_trial
@@ -253,9 +315,10 @@ def run(seed: int, cases: int, budget_s: float) -> dict:
             fuzz_sessions(rng, work, max(1, cases // 4), summary, start + budget_s)
     finally:
         signal.signal(signal.SIGALRM, old)
-    out = summary.__dict__ | {"seconds": round(time.perf_counter() - start, 2),
-                              "peak_rss_mb": round(resource.getrusage(
-                                  resource.RUSAGE_SELF).ru_maxrss / 1024, 1)}
+    out = summary.__dict__ | {
+        "seconds": round(time.perf_counter() - start, 2),
+        "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+    }
     return out
 
 
@@ -264,8 +327,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--cases", type=int, default=120)
     parser.add_argument("--budget", type=float, default=40.0, help="seconds")
-    parser.add_argument("--memory-mb", type=int, default=0,
-                        help="address-space limit for this process (0: none)")
+    parser.add_argument(
+        "--memory-mb", type=int, default=0, help="address-space limit for this process (0: none)"
+    )
     args = parser.parse_args(argv)
     if args.memory_mb:
         limit = args.memory_mb * 2**20

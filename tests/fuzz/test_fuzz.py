@@ -27,10 +27,24 @@ PEAK_RSS_MB = 1000
 @pytest.mark.parametrize("seed", [1])
 def test_fuzzed_inputs_never_traceback_or_hang(seed):
     out = subprocess.run(
-        [sys.executable, str(FUZZER), "--seed", str(seed), "--cases", "160", "--budget", "30",
-         "--memory-mb", str(MEMORY_MB)],
-        capture_output=True, text=True, timeout=300,
-        env={**os.environ, "PYTHONPATH": str(ROOT)}, cwd=ROOT)
+        [
+            sys.executable,
+            str(FUZZER),
+            "--seed",
+            str(seed),
+            "--cases",
+            "160",
+            "--budget",
+            "30",
+            "--memory-mb",
+            str(MEMORY_MB),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        cwd=ROOT,
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     summary = json.loads(out.stdout)
     assert summary["tracebacks"] == []
@@ -38,7 +52,14 @@ def test_fuzzed_inputs_never_traceback_or_hang(seed):
     assert summary["slowest_s"] < 5.0
     assert summary["peak_rss_mb"] < PEAK_RSS_MB
     # every kind was tried (files: 32 cases each; sessions: 40 folders x 3 readers)
-    assert set(summary["by_kind"]) == {"calibration", "expression", "face", "profile",
-                                       "protocol", "session/read_folder", "session/recover",
-                                       "session/replay"}
+    assert set(summary["by_kind"]) == {
+        "calibration",
+        "expression",
+        "face",
+        "profile",
+        "protocol",
+        "session/read_folder",
+        "session/recover",
+        "session/replay",
+    }
     assert summary["cases"] >= 100  # fewer only if the 30 s budget ran out first

@@ -18,18 +18,35 @@ def first_problem(tmp_path, extra: str) -> str:
     return str(info.value.problems[0])
 
 
-@pytest.mark.parametrize(("extra", "where", "words"), [
-    ("display: {size: [99999999999999999999, 768]}\n", ":5:18:",
-     "display.size[0]: expected an integer in [16, 16384], found number 99999999999999999999"),
-    ("display: {size: [8, 768]}\n", ":5:18:", "expected an integer in [16, 16384]"),
-    ("display: {monitor: {width_cm: 1.0e+300}}\n", ":5:31:", "expected a number in (0, 10000]"),
-    ("trial: {duration: 1.0e+12}\n", ":5:19:", "trial.duration: expected a number in (0, 3600]"),
-    ("trial: {countdown: 1000000}\n", ":5:20:", "trial.countdown: expected a number in [0, 60]"),
-    ("trial: {centre_gate: {hold: 1.0e+9}}\n", ":5:29:", "expected a number in [0, 60]"),
-    ("input: {end_button: 100000}\n", ":5:21:", "expected an integer in [0, 63]"),
-    ("seed: 99999999999999999999999\n", ":5:7:",
-     "seed: expected an integer in [0, inf), found number 99999"),
-])
+@pytest.mark.parametrize(
+    ("extra", "where", "words"),
+    [
+        (
+            "display: {size: [99999999999999999999, 768]}\n",
+            ":5:18:",
+            "display.size[0]: expected an integer in [16, 16384], found number 9999999999999",
+        ),
+        ("display: {size: [8, 768]}\n", ":5:18:", "expected an integer in [16, 16384]"),
+        ("display: {monitor: {width_cm: 1.0e+300}}\n", ":5:31:", "expected a number in (0, 10000]"),
+        (
+            "trial: {duration: 1.0e+12}\n",
+            ":5:19:",
+            "trial.duration: expected a number in (0, 3600]",
+        ),
+        (
+            "trial: {countdown: 1000000}\n",
+            ":5:20:",
+            "trial.countdown: expected a number in [0, 60]",
+        ),
+        ("trial: {centre_gate: {hold: 1.0e+9}}\n", ":5:29:", "expected a number in [0, 60]"),
+        ("input: {end_button: 100000}\n", ":5:21:", "expected an integer in [0, 63]"),
+        (
+            "seed: 99999999999999999999999\n",
+            ":5:7:",
+            "seed: expected an integer in [0, inf), found number 99999",
+        ),
+    ],
+)
 def test_out_of_range_values_are_located(tmp_path, extra, where, words):
     msg = first_problem(tmp_path, extra)
     assert where in msg and words in msg, msg
@@ -37,10 +54,14 @@ def test_out_of_range_values_are_located(tmp_path, extra, where, words):
 
 def test_repetitions_are_bounded(tmp_path):
     path = tmp_path / "r.yaml"
-    path.write_text("name: r\nblocks:\n  - name: main\n    trials: [slow]\n"
-                    "    repetitions: 100000000\n")
-    with pytest.raises(InputError, match=r"r\.yaml:5:18: blocks\[0\]\.repetitions: expected an "
-                                         r"integer in \[1, 1000\]"):
+    path.write_text(
+        "name: r\nblocks:\n  - name: main\n    trials: [slow]\n    repetitions: 100000000\n"
+    )
+    with pytest.raises(
+        InputError,
+        match=r"r\.yaml:5:18: blocks\[0\]\.repetitions: expected an "
+        r"integer in \[1, 1000\]",
+    ):
         load_protocol(path)
 
 

@@ -16,8 +16,7 @@ def protocol_naming(folder, profile: str, face: str | None = None) -> str:
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "p.yaml"
     agent = f"{{profile: {profile!r}" + (f", face: {face!r}" if face else "") + "}"
-    path.write_text(f"name: p\nagents:\n  a: {agent}\nblocks:\n  - name: main\n"
-                    "    trials: [a]\n")
+    path.write_text(f"name: p\nagents:\n  a: {agent}\nblocks:\n  - name: main\n    trials: [a]\n")
     return str(path)
 
 
