@@ -224,6 +224,8 @@ def decode_utf8(raw: bytes, file: str) -> str:
 
 def read_bytes(path: Path) -> bytes:
     """A user file's bytes (at most :data:`MAX_BYTES`); problems become InputError."""
+    if path.exists() and not path.is_dir() and not path.is_file():  # a FIFO would block
+        raise InputError([Problem(str(path), 0, 0, "not a regular file (a device or a pipe?)")])
     try:
         with open(path, "rb") as fh:
             raw = fh.read(MAX_BYTES + 1)

@@ -95,6 +95,17 @@ def test_long_values_are_abbreviated_in_messages(tmp_path):
     assert len(msg) < 200 and "(10000 characters)" in msg
 
 
+def test_a_pipe_or_device_is_refused_without_reading(tmp_path):
+    import os
+
+    fifo = tmp_path / "p.yaml"
+    os.mkfifo(fifo)  # reading it would block forever
+    with pytest.raises(InputError, match="not a regular file"):
+        load_located(fifo)
+    with pytest.raises(InputError, match="not a regular file"):
+        load_located("/dev/zero")
+
+
 def test_a_folder_is_located(tmp_path):
     with pytest.raises(InputError, match="is a folder"):
         load_located(tmp_path)
