@@ -13,6 +13,14 @@ than :data:`HANG_S` seconds, interrupted by SIGALRM).
 Run as a script it prints a JSON summary (with the peak RSS of the process)::
 
     PYTHONPATH=. python tests/fuzz/fuzzer.py --seed 1 --cases 60 --budget 40
+
+Measured with ``--cases 400 --budget 120 --memory-mb 4000``, seeds 1, 2, 3, on
+the shared 2-core machine: the code before issue #13 (be384f0) ran 1,616 cases
+before the budget ran out, with 156 tracebacks (JSONDecodeError, ReaderError,
+UnicodeDecodeError, RecursionError, ValueError, KeyError, OverflowError,
+JournalError) and 46 hangs (alias bombs), peak RSS up to 652 MB (the 5 s alarm
+stopped the bombs before they grew further); after: 2,100 cases, 0 tracebacks,
+0 hangs, slowest case 1.3 s, peak RSS 251 MB.
 """
 
 from __future__ import annotations

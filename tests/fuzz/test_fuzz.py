@@ -3,7 +3,7 @@ of a recorded session folder; no traceback, no case over 5 s, peak memory bounde
 
 It runs tests/fuzz/fuzzer.py in a child process with an address-space limit, so that a
 regression (an alias bomb expanded again) fails here instead of exhausting the machine.
-Measured on the original code (be384f0) with the same seeds: see the fuzzer's docstring.
+Numbers before and after the fix (same seeds): see the docstring of fuzzer.py.
 """
 
 from __future__ import annotations
