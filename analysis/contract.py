@@ -2,7 +2,7 @@
 
 Kept free of any ``experiment`` import so that the analysis runs on any folder
 that follows the contract; ``tests/analysis`` checks that these names agree
-with ``experiment.datalog.records``.
+with ``experiment.record``.
 """
 
 from __future__ import annotations

@@ -1,7 +1,9 @@
 """The data log: a session observer that writes the session folder as the session runs.
 
-- every frame: one journal record (``os.write``, nothing else);
-- every event: one events.csv line (``os.write``);
+- every frame: one journal record (written in small batches, see the journal);
+- every event: the waiting frames written first (events mark exploration end,
+  pauses, a lost stick and every blocking screen), then one events.csv line;
+- in between, a flusher thread writes frames that waited more than 0.05 s;
 - every trial end: the trial's frames (read back from the journal) appended
   to frames.csv, its row appended to trials.csv with ``fsync``, then
   session.json replaced atomically;
@@ -10,11 +12,17 @@
 
 from __future__ import annotations
 
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
+from experiment.datalog.flusher import JournalFlusher
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import FrameJournal
+from experiment.datalog.lock import SessionLock
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
 from experiment.record import FrameRecord, SessionObserver, trial_columns
 
@@ -28,8 +36,15 @@ class DataLog(SessionObserver):
     def __init__(self, paths: SessionPaths, question_ids: list[str]):
         self.paths = paths
         self.columns = trial_columns(question_ids)
-        self.journal = FrameJournal(paths.journal)
-        self.events = EventWriter(paths.events_csv)
+        # one writer per folder, held until close(); UsageError names the holder
+        self.lock = SessionLock.acquire(paths.root, "running this session")
+        try:
+            self.journal = FrameJournal(paths.journal)
+            self.events = EventWriter(paths.events_csv)
+            self.flusher = JournalFlusher(self.journal)
+        except BaseException:
+            self.lock.release()
+            raise
         self.info: dict[str, Any] = {}
         self._offset = self.journal.offset
         self._trials_written = 0
@@ -49,9 +64,17 @@ class DataLog(SessionObserver):
         self.journal.append(record)
 
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
+        self.journal.flush()  # before a pause, a question, a lost stick: frames on disk first
         self.events.write(time, trial, kind, detail)
 
+    def question_onset(self, trial: Any, question_id: str) -> None:
+        self.journal.flush()
+
     def trial_ended(self, row: dict[str, Any]) -> None:
+        with deferred_signals():  # frames, row and session.json together, or none of them
+            self._write_trial(row)
+
+    def _write_trial(self, row: dict[str, Any]) -> None:
         records = self.journal.read_from(self._offset)
         self._offset = self.journal.offset
         append_frames(self.paths.frames_csv, records)
@@ -72,10 +95,46 @@ class DataLog(SessionObserver):
         self._save()
 
     def close(self) -> str | None:
-        self.journal.close()
-        self.events.close()
+        try:
+            self.flusher.stop()
+            self.journal.close()
+            self.events.close()
+        finally:
+            self.lock.release()
         return (f"data: {self.paths.root} ({self.info.get('trials_completed', 0)} trials "
                 f"completed, status {self.info.get('status', 'unknown')})")
 
     def _save(self) -> None:
         write_json_atomic(self.paths.session_json, self.info)
+
+
+#: Signals that end a session (SIGTERM becomes KeyboardInterrupt in ``padlab run``).
+DEFERRED = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+
+@contextmanager
+def deferred_signals() -> Iterator[None]:
+    """Hold SIGTERM, SIGINT and SIGHUP back while the block runs; they act right after.
+
+    A trial end appends frames.csv, then trials.csv, then replaces session.json: a signal
+    in between would leave frames without their row. The signals' handlers are swapped for
+    a recorder (masking would not do: the kernel hands a process signal to another thread,
+    such as the journal flusher) and the recorded signals are raised again afterwards.
+    SIGKILL cannot be held: ``padlab recover`` is for that.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield  # only the main thread can set handlers; signals act there anyway
+        return
+    caught: list[int] = []
+    previous = {}
+    for sig in DEFERRED:
+        handler = signal.getsignal(sig)
+        if handler is not None:  # None: a handler set outside Python, left alone
+            previous[sig] = signal.signal(sig, lambda signum, frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        for signum in caught:
+            signal.raise_signal(signum)

@@ -14,8 +14,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from experiment.datalog.rebuild import last_time, read_folder, rewrite_frames, rewrite_trials
-from experiment.datalog.recover import RecoveryReport, recover
+from experiment.datalog.lock import SessionLock
+from experiment.datalog.rebuild import (
+    last_time,
+    number,
+    read_folder,
+    rewrite_frames,
+    rewrite_trials,
+)
+from experiment.datalog.recover import RecoveryReport, recover_held
 from experiment.datalog.sessionfile import utc_now
 from experiment.files.errors import UsageError
 
@@ -30,12 +37,23 @@ class ResumePoint:
 
 
 def prepare_resume(root: Path, protocol: Any, plan: Any) -> ResumePoint:
-    """Check the folder against the plan and set it up for the remaining trials."""
+    """Check the folder against the plan and set it up for the remaining trials.
+
+    Holds the folder's lock while it reads and rewrites it: resuming a session that is still
+    running (or being recovered) is a UsageError naming the holder. The data log takes the
+    lock again for the rest of the session.
+    """
+    read_folder(root)  # not a session folder: say so before creating a lock file in it
+    with SessionLock.acquire(Path(root), "resuming it"):
+        return _prepare(root, protocol, plan)
+
+
+def _prepare(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     f = read_folder(root)
     status = f.info.get("status")
     if status == "complete":
         raise UsageError(f"{root}: the session is complete; there is nothing to resume")
-    report = recover(root) if status == "running" else None
+    report = recover_held(root) if status == "running" else None
     if report is not None:
         f = read_folder(root)
     _check_same_plan(f, protocol, plan, root)
@@ -58,8 +76,10 @@ def prepare_resume(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     info["status"] = "running"
     info["end"] = None
     info["trials_completed"] = len(keep)
-    info["dropped_frames"] = sum(int(float(r.get("dropped_frames") or 0)) for r in keep)
-    info.setdefault("resumed", []).append({"at": utc_now(), "first_trial":
+    info["dropped_frames"] = sum(int(number(r.get("dropped_frames"))) for r in keep)
+    if not isinstance(info.get("resumed"), list):
+        info["resumed"] = []
+    info["resumed"].append({"at": utc_now(), "first_trial":
                                            plan.trials[positions[0]].index,
                                            "restarted": list(restarted)})
     return ResumePoint(positions[0], info, last_time(f) or 0.0, restarted, report)
@@ -73,6 +93,6 @@ def _check_same_plan(f: Any, protocol: Any, plan: Any, root: Path) -> None:
                          f"(sha256 {sha[:12]}... then, {protocol.sha256[:12]}... now); "
                          "resume with the protocol it was run with")
     seed = f.info.get("seed")
-    if seed is not None and int(seed) != int(plan.seed):
+    if seed is not None and number(seed, default=-1) != int(plan.seed):
         raise UsageError(f"{root}: the plan's seed is {plan.seed} but the session ran with "
                          f"{seed} (another participant or session number?)")

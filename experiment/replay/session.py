@@ -63,15 +63,25 @@ def read_frames(folder: Path) -> pd.DataFrame:
     """frames.csv with the columns replay needs; torn or incomplete rows dropped."""
     path = folder / "frames.csv"
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False)
+        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False,
+                            encoding_errors="replace")
     except pd.errors.EmptyDataError:
         raise UsageError(f"{path} is empty") from None
     missing = [c for c in NEEDED if c not in table.columns]
     if missing:
         raise UsageError(f"{path}: missing column(s) {', '.join(missing)}")
-    table = table.loc[:, list(NEEDED)].apply(pd.to_numeric, errors="coerce")
-    # A torn line parses with NaN in its last columns; dt may be empty on a first frame.
-    return table.dropna(subset=[c for c in NEEDED if c != "dt"])
+    return clean_frames(table.loc[:, list(NEEDED)])
+
+
+def clean_frames(table: pd.DataFrame) -> pd.DataFrame:
+    """Only sound rows: numbers everywhere (dt may be empty), finite, whole trial and frame
+    numbers, no exact duplicates. A torn line parses with NaN in its last columns."""
+    table = table.apply(pd.to_numeric, errors="coerce").replace([np.inf, -np.inf], np.nan)
+    table = table.dropna(subset=[c for c in NEEDED if c != "dt"])
+    for col in ("trial", "frame"):
+        v = table[col]
+        table = table[(v == np.round(v)) & (v.abs() < 2**31)]
+    return table.drop_duplicates(subset=["trial", "frame", "time"])
 
 
 def read_journal_frames(folder: Path) -> pd.DataFrame:
@@ -84,13 +94,17 @@ def read_journal_frames(folder: Path) -> pd.DataFrame:
         records = read_journal(path)
     except (OSError, JournalError):
         return pd.DataFrame(columns=list(NEEDED))
-    return pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)]
+    return clean_frames(pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)])
 
 
 def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
-    """The rows of a trial's last attempt (a new attempt starts at frame 0)."""
+    """The rows of a trial's last attempt (a new attempt starts at frame 0), in time order:
+    a row whose time is not after every earlier row's is dropped."""
     starts = np.flatnonzero(rows["frame"].to_numpy() == 0)
-    return rows.iloc[starts[-1]:] if len(starts) else rows
+    rows = rows.iloc[starts[-1]:] if len(starts) else rows
+    t = rows["time"].to_numpy(dtype=np.float64)
+    earlier = np.maximum.accumulate(np.r_[-np.inf, t[:-1]])
+    return rows[t > earlier]
 
 
 def read_trials(folder: Path) -> dict[int, dict[str, Any]]:
@@ -99,7 +113,8 @@ def read_trials(folder: Path) -> dict[int, dict[str, Any]]:
     if not path.is_file():
         return {}
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False)
+        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False,
+                            encoding_errors="replace")
     except pd.errors.EmptyDataError:
         return {}
     out: dict[int, dict[str, Any]] = {}
@@ -116,7 +131,7 @@ def read_agents(folder: Path) -> dict[str, dict[str, Any]]:
     path = folder / "protocol.yaml"
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except (OSError, yaml.YAMLError):
+    except (OSError, ValueError, yaml.YAMLError):  # ValueError: bytes that are not UTF-8
         return {}
     agents = data.get("agents") if isinstance(data, dict) else None
     if isinstance(agents, dict):

@@ -20,8 +20,8 @@ def test_import_analysis_loads_no_psychopy_moderngl_or_hid():
 
 
 def test_contract_constants_agree_with_the_runtime():
-    from experiment.datalog.records import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
     from experiment.model.pad import EMOTIONS, load_corners
+    from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
 
     assert contract.FRAME_COLUMNS == FRAME_COLUMNS
     assert contract.TRIAL_COLUMNS == TRIAL_COLUMNS

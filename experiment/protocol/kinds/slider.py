@@ -18,8 +18,8 @@ class SliderKind(ScaleKind):
     keys = ("min", "max", "ticks", "labels", "start", "granularity")
 
     def read(self, s: Section, base: Question, used: list[Agent]) -> Question:
-        low = s.number("min", 0.0)
-        high = s.number("max", 1.0)
+        low = s.number("min", 0.0, low=-1e9, high=1e9)
+        high = s.number("max", 1.0, low=-1e9, high=1e9)
         if high <= low:
             s.error("max", f"expected more than min ({low:g}), found {high:g}")
             high = low + 1

@@ -24,7 +24,7 @@ class TextKind(QuestionKind):
     text_entry = True
 
     def read(self, s: Section, base: Question, used: list[Agent]) -> Question:
-        return replace(base, max_length=s.integer("max_length", 200, low=1))
+        return replace(base, max_length=s.integer("max_length", 200, low=1, high=100_000))
 
     def to_yaml(self, q: Question) -> dict[str, Any]:
         return {"max_length": q.max_length}
