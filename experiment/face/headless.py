@@ -53,8 +53,10 @@ class HeadlessRenderer:
         pose: tuple[float, float, float] | None = None,
         background: tuple[float, float, float] = BACKGROUND,
         alpha: bool = False,
+        blink: float = 0.0,
+        gaze: tuple[float, float] = (0.0, 0.0),
     ) -> np.ndarray:
-        """(H, W, 3) uint8 image, top row first.
+        """(H, W, 3) uint8 image, top row first (``blink``, ``gaze``: see ``FaceRenderer.draw``).
 
         With ``alpha``: (H, W, 4), the background transparent.
 
@@ -64,7 +66,7 @@ class HeadlessRenderer:
         self.fbo.use()
         self.ctx.viewport = (0, 0, *self.size)
         self.ctx.clear(*background, 0.0 if alpha else 1.0, depth=1.0)
-        self.renderer.draw(c, pose=pose, view=view)
+        self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
         src = self.fbo
         if self._resolve is not None:
             self.ctx.copy_framebuffer(self._resolve, self.fbo)
@@ -102,7 +104,9 @@ def render_image(
     ctx: moderngl.Context | None = None,
     pose: tuple[float, float, float] | None = None,
     samples: int = 4,
+    blink: float = 0.0,
+    gaze: tuple[float, float] = (0.0, 0.0),
 ) -> np.ndarray:
     """Render one image headlessly; deterministic for the same inputs on the same machine."""
     with HeadlessRenderer(face, size, ctx=ctx, samples=samples) as r:
-        return r.render(c, view=view, pose=pose)
+        return r.render(c, view=view, pose=pose, blink=blink, gaze=gaze)

@@ -10,6 +10,7 @@ from types import MappingProxyType
 import numpy as np
 
 from experiment.face.bake import WRINKLES, Baked, bake
+from experiment.face.blend import Blender, build_blender, vertex_regions
 from experiment.face.expressions import ExpressionTable, load_tables
 from experiment.face.features import FAPU
 from experiment.face.mesh import FaceMesh, load_mesh
@@ -28,9 +29,21 @@ class FaceModel:
     rig: Rig
     tables: Mapping[str, ExpressionTable]
     baked: Baked
+    blender: Blender
+    regions: np.ndarray  # (n, 3) vertex weight per blend region (see blend.vertex_regions)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "tables", MappingProxyType(dict(self.tables)))
+        self.regions.setflags(write=False)
+
+    @property
+    def blend_rule(self) -> str:
+        """The display rule: ``saturate`` (default) or ``linear`` (the paper's sum)."""
+        return self.blender.rule
+
+    def region_scales(self, c: np.ndarray) -> np.ndarray:
+        """The per-region factors s_r (upper, eyes, lower) the rule gives for C."""
+        return self.blender.scales(check_c(c))
 
     @property
     def fapu(self) -> FAPU:
@@ -49,8 +62,8 @@ class FaceModel:
     def vertex_count(self) -> int:
         return len(self.mesh.positions)
 
-    def fap_values(self, c: np.ndarray) -> dict[int, float]:
-        """The blended FAP values ``sum_i C_i table_i`` (what the face shows for C)."""
+    def linear_fap_values(self, c: np.ndarray) -> dict[int, float]:
+        """The paper's blend ``sum_i C_i table_i`` (FAP id -> value), before the rule."""
         c = check_c(c)
         out: dict[int, float] = {}
         for ci, emotion in zip(c, EMOTIONS, strict=True):
@@ -58,14 +71,22 @@ class FaceModel:
                 out[fap_id] = out.get(fap_id, 0.0) + float(ci) * v
         return dict(sorted(out.items()))
 
+    def fap_values(self, c: np.ndarray) -> dict[int, float]:
+        """The FAP values the face shows for C under its blend rule (FAP id -> value)."""
+        return self.blender.shown(check_c(c))
+
     def blend_positions(self, c: np.ndarray) -> np.ndarray:
-        """CPU reference of the vertex shader: ``v0 + sum_i C_i E_i`` (float32)."""
-        c = check_c(c).astype(np.float32)
-        out = self.mesh.positions.copy()
-        for ci, e in zip(c, self.baked.displacements, strict=True):
+        """CPU reference of the vertex shader: ``v0 + s(v) sum_i C_i E_i`` (float32).
+
+        ``s(v)`` is the vertex's mix of the region factors (1 everywhere under ``linear``).
+        """
+        c = check_c(c)
+        s = (self.regions @ self.region_scales(c)).astype(np.float32)[:, None]
+        total = np.zeros_like(self.mesh.positions)
+        for ci, e in zip(c.astype(np.float32), self.baked.displacements, strict=True):
             if ci != 0.0:
-                out += ci * e
-        return out
+                total += ci * e
+        return self.mesh.positions + s * total
 
     def wrinkle_weights(self, c: np.ndarray) -> dict[str, float]:
         w = np.clip(check_c(c) @ self.baked.wrinkles, 0.0, 1.0)
@@ -90,15 +111,20 @@ def load_face(
     resolution_mm: float | None = None,
     expressions: str | Path | None = None,
     cache: bool = True,
+    blend: str = "saturate",
 ) -> FaceModel:
     """Load ``stimuli/faces/<name>.yaml`` (or a path) into a :class:`FaceModel`.
 
     ``resolution_mm`` overrides the mesh spacing (tests use a coarse 3-4 mm face);
     ``expressions`` is a folder of ``<emotion>.xml`` tables (default
-    ``stimuli/expressions``). The mesh is cached on disk by parameter hash.
+    ``stimuli/expressions``); ``blend`` the display rule (``saturate`` or ``linear``, see
+    :mod:`experiment.face.blend`). The mesh is cached on disk by parameter hash.
     """
     params = load_params(resolve_face(name_or_path))
     mesh = load_mesh(params, resolution_mm, cache=cache)
     rig = build_rig(mesh)
     tables = load_tables(expressions)
-    return FaceModel(params.name, params, mesh, rig, tables, bake(rig, tables))
+    blender = build_blender(tables, blend)
+    return FaceModel(
+        params.name, params, mesh, rig, tables, bake(rig, tables), blender, vertex_regions(mesh)
+    )

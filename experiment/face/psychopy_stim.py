@@ -247,13 +247,22 @@ class FaceStim:
 
     # -- drawing -------------------------------------------------------------
     def draw(
-        self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
+        self,
+        c: np.ndarray,
+        pose: tuple[float, float, float] | None = None,
+        view: str = "front",
+        *,
+        blink: float = 0.0,
+        gaze: tuple[float, float] = (0.0, 0.0),
     ) -> None:
-        """Draw the face now, in the window's current frame."""
+        """Draw the face now, in the window's current frame (``blink``, ``gaze``: see
+        ``FaceRenderer.draw``; the defaults are the face without them)."""
         c = check_c(c)
         if self._offscreen is not None:
             with self._offscreen.ctx:
-                rgba = self._offscreen.render(c, view=view, pose=pose, alpha=True)
+                rgba = self._offscreen.render(
+                    c, view=view, pose=pose, alpha=True, blink=blink, gaze=gaze
+                )
             self._activate_window()
             from PIL import Image
 
@@ -274,7 +283,7 @@ class FaceStim:
             gl.glDisable(gl.GL_BLEND)
             gl.glDepthFunc(gl.GL_LESS)
             self.ctx.viewport = (x, y, w, h)
-            self.renderer.draw(c, pose=pose, view=view)
+            self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
         finally:
             self._state.restore(saved)
         if self._fade is not None:

@@ -15,6 +15,8 @@ import moderngl
 import numpy as np
 
 from experiment.face import camera
+from experiment.face.blend import UPPER_BAND
+from experiment.face.eyes import LID_FOLLOW, EyeState, check_eyes, lid_travel
 from experiment.face.mesh import EYE, PARTS
 from experiment.face.model import FaceModel, check_c
 from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
@@ -109,6 +111,11 @@ class FaceRenderer:
             (prog.get("u_c_lo", None), prog.get("u_c_hi", None), vao, first, count, mat in CLOSED)
             for (prog, vao, first, count), (mat, _) in zip(self._groups, GROUPS, strict=True)
         ]
+        # per draw, per program: the region factors, the gaze/blink and the lid travel
+        self._frame_uniforms = [
+            tuple(prog.get(name, None) for name in ("u_region_s", "u_gaze", "u_lid_travel"))
+            for prog in self.programs
+        ]
         self._feedback = None
         self._set_static_uniforms()
         self._last_camera: tuple[str, float] | None = None
@@ -170,6 +177,14 @@ class FaceRenderer:
         self._set("u_pivot", tuple(float(x) for x in lm.head_pivot))
         self._set("u_neck", (lm.neck_base_y + 3.5, -9.0))
         self._set("u_pose", (0.0, 0.0, 0.0))
+        self._set("u_region_y", (float(lm.eye_left[1]), *UPPER_BAND))
+        shape = face.mesh.lid_shape
+        self._set("u_lid_a", (shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev))
+        peaks = (shape.upper_peak, shape.upper_peak_az, shape.lower_peak, shape.lower_peak_az)
+        self._set("u_lid_b", peaks)
+        self._set("u_region_s", (1.0, 1.0, 1.0))
+        self._set("u_gaze", (0.0, 0.0, 0.0, LID_FOLLOW))
+        self._set("u_lid_travel", (0.0, 0.0, 0.0, 0.0))
         # the skin drives (fragment shader) are in both programs
         b = face.baked
         wr = np.asarray(b.wrinkles, np.float64).T  # channel x emotion
@@ -215,19 +230,42 @@ class FaceRenderer:
             self._set("u_pose", key)
             self._last_pose = key
 
+    def _frame(self, c: np.ndarray, eyes: EyeState) -> None:
+        """Upload the blend rule's region factors, the gaze/blink and the shown lid travel."""
+        s = tuple(float(x) for x in self.face.region_scales(c)) if c.any() else (1.0, 1.0, 1.0)
+        gaze = (math.radians(eyes.yaw), math.radians(eyes.pitch), eyes.blink, LID_FOLLOW)
+        travel = lid_travel(self.face, c) if eyes.active else (0.0, 0.0, 0.0, 0.0)
+        for u_s, u_gaze, u_travel in self._frame_uniforms:
+            if u_s is not None:
+                u_s.value = s
+            if u_gaze is not None:
+                u_gaze.value = gaze
+                u_travel.value = travel
+
     def draw(
-        self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
+        self,
+        c: np.ndarray,
+        pose: tuple[float, float, float] | None = None,
+        view: str = "front",
+        *,
+        blink: float = 0.0,
+        gaze: tuple[float, float] = (0.0, 0.0),
     ) -> None:
         """Draw the face for activations ``c`` (8 floats, EMOTIONS order) and head ``pose``.
 
         ``pose`` is (pitch, yaw, roll) in radians: positive pitch looks down, positive
         yaw turns to the face's left, positive roll tilts towards its right shoulder.
+        ``blink`` in [0, 1] closes both upper lids (fully at 1, from wherever the
+        expression holds them); ``gaze`` is (yaw, pitch) of both eyeballs in degrees
+        (positive yaw towards the face's left, positive pitch down; the upper lids follow
+        the pitch a little). The defaults draw exactly the face without these channels.
         """
         c = check_c(c)
         if not self.blend and np.any(c != 0.0):
             raise ValueError("a static renderer draws only the neutral face (C = 0)")
         lo = (float(c[0]), float(c[1]), float(c[2]), float(c[3]))
         hi = (float(c[4]), float(c[5]), float(c[6]), float(c[7]))
+        self._frame(c, check_eyes(blink, gaze))
         self._pose(pose)
         self._camera(view)
         ctx = self.ctx
@@ -246,15 +284,18 @@ class FaceRenderer:
         ctx.disable(moderngl.CULL_FACE)
 
     # -- checking ------------------------------------------------------------
-    def feedback(self, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def feedback(
+        self, c: np.ndarray, *, blink: float = 0.0, gaze: tuple[float, float] = (0.0, 0.0)
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The blended (positions, normals) as the GPU computes them (transform feedback)."""
         c = check_c(c)
+        eyes = check_eyes(blink, gaze)
         if self._feedback is None:
             prog = self.ctx.program(vertex_shader=feedback_source(), varyings=["tf_pos", "tf_nrm"])
             vao = self.ctx.vertex_array(
                 prog,
                 [
-                    (self._vbo, "3f 3f 32x", "a_pos", "a_nrm"),
+                    (self._vbo, "3f 3f 16x 4f", "a_pos", "a_nrm", "a_aux"),
                     (self._blend_vbo, " ".join(["4f"] * 12), *BLEND_ATTRIBUTES),
                 ],
             )
@@ -264,7 +305,14 @@ class FaceRenderer:
             rb = self.ctx.renderbuffer((1, 1))
             fbo = self.ctx.framebuffer([rb])
             self._feedback = (prog, vao, out, fbo, rb)
+            self._set_feedback_static(prog)
         prog, vao, out, fbo, _ = self._feedback
+        s = self.face.region_scales(c) if c.any() else np.ones(3)
+        prog["u_region_s"].value = tuple(float(x) for x in s)
+        prog["u_gaze"].value = (
+            math.radians(eyes.yaw), math.radians(eyes.pitch), eyes.blink, LID_FOLLOW
+        )
+        prog["u_lid_travel"].value = lid_travel(self.face, c)
         prog["u_c_lo"].value = tuple(float(x) for x in c[:4])
         prog["u_c_hi"].value = tuple(float(x) for x in c[4:])
         previous = self.ctx.fbo
@@ -273,6 +321,18 @@ class FaceRenderer:
         restore_framebuffer(self.ctx, previous)
         data = np.frombuffer(out.read(), dtype="f4").reshape(self._n, 6)
         return data[:, :3].copy(), data[:, 3:].copy()
+
+    def _set_feedback_static(self, prog: moderngl.Program) -> None:
+        lm = self.face.mesh.landmarks
+        shape = self.face.mesh.lid_shape
+        prog["u_region_y"].value = (float(lm.eye_left[1]), *UPPER_BAND)
+        prog["u_eye"].value = (*(float(x) for x in lm.eye_left), float(lm.eye_radius))
+        prog["u_lid_a"].value = (
+            shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev
+        )
+        prog["u_lid_b"].value = (
+            shape.upper_peak, shape.upper_peak_az, shape.lower_peak, shape.lower_peak_az
+        )
 
     def release(self) -> None:
         for prog, vao, _, _ in self._groups:

@@ -31,8 +31,19 @@ def _blend_functions() -> str:
         "uniform vec4 u_c_lo;            // C for emotions 0-3",
         "uniform vec4 u_c_hi;            // C for emotions 4-7",
         "",
-        "void blend(in vec3 p0, in vec3 n0, out vec3 p, out vec3 n) {",
-        "    p = p0;",
+        "uniform vec3 u_region_s;        // blend-rule factors: upper face, eyes, lower face",
+        "uniform vec3 u_region_y;        // eye line y, the upper-face band (rest y above it)",
+        "",
+        "// the vertex's mix of the region factors (experiment.face.blend.vertex_regions)",
+        "float region_scale(vec3 p0, float material) {",
+        "    if (material > 0.5 && material < 2.5) return u_region_s.y;   // eyeballs, lids",
+        "    float up = smoothstep(u_region_y.y, u_region_y.z, p0.y - u_region_y.x);",
+        "    if (material > 2.5) up = 0.0;                                // teeth, tongue",
+        "    return mix(u_region_s.z, u_region_s.x, up);",
+        "}",
+        "",
+        "void blend(in vec3 p0, in vec3 n0, in float material, out vec3 p, out vec3 n) {",
+        "    vec3 d = vec3(0.0);",
         "    vec3 dn = vec3(0.0);",
         "    bool moved = false;",
     ]
@@ -43,16 +54,83 @@ def _blend_functions() -> str:
         d = ", ".join(f(j + 3 + i) for i in range(3))
         lines += [
             f"    if ({c} != 0.0) {{",
-            f"        p += {c} * vec3({e});",
+            f"        d += {c} * vec3({e});",
             f"        dn += {c} * vec3({d});",
             "        moved = true;",
             "    }",
         ]
-    lines += ["    n = moved ? normalize(n0 + dn) : n0;", "}"]
+    lines += [
+        "    if (moved) {",
+        "        float s = region_scale(p0, material);",
+        "        p = p0 + s * d;",
+        "        n = normalize(n0 + s * dn);",
+        "    } else {",
+        "        p = p0;",
+        "        n = n0;",
+        "    }",
+        "}",
+    ]
     return "\n".join(lines) + "\n"
 
 
 BLEND_FUNCTIONS = _blend_functions()
+
+EYE_FUNCTIONS = """
+// The living-head channels (experiment.face.eyes is the CPU reference): gaze rotates the
+// eyeballs, the upper lids follow the pitch a little and close over the eyeball on a blink.
+uniform vec4 u_gaze;        // yaw (rad, + = face's left), pitch (rad, + = down), blink, follow
+uniform vec4 u_lid_travel;  // shown lid travel (deg, + = closing): upper l, r, lower l, r
+uniform vec4 u_lid_a;       // lid shape: medial az, lateral az, medial elev, lateral elev
+uniform vec4 u_lid_b;       // upper peak elev, its az, lower peak elev, its az
+uniform vec4 u_eye;         // left eye centre (xyz), eyeball radius
+
+float lid_corner(float az) {
+    float t = clamp((az - u_lid_a.x) / (u_lid_a.y - u_lid_a.x), 0.0, 1.0);
+    return u_lid_a.z + (u_lid_a.w - u_lid_a.z) * t;
+}
+float lid_bump(float az, float peak_az, float sharp) {
+    float t = az < peak_az ? (az - peak_az) / (peak_az - u_lid_a.x)
+                           : (az - peak_az) / (u_lid_a.y - peak_az);
+    t = clamp(abs(t), 0.0, 1.0);
+    return pow(max(1.0 - pow(t, sharp), 0.0), 0.85);
+}
+float lid_upper(float az) {
+    return lid_corner(az) + (u_lid_b.x - lid_corner(u_lid_b.y)) * lid_bump(az, u_lid_b.y, 2.0);
+}
+float lid_lower(float az) {
+    return lid_corner(az) + (u_lid_b.z - lid_corner(u_lid_b.w)) * lid_bump(az, u_lid_b.w, 2.4);
+}
+// rotate v by angle a (rad) about the horizontal axis normal to the meridian plane of h,
+// positive a taking h towards +y (Rodrigues with k = (-h.z, 0, h.x))
+vec3 meridian_rotate(vec3 v, vec3 h, float a) {
+    vec3 k = vec3(-h.z, 0.0, h.x);
+    return v * cos(a) + cross(k, v) * sin(a) + k * dot(k, v) * (1.0 - cos(a));
+}
+void eyes(in vec3 p0, in vec4 aux, inout vec3 p, inout vec3 n) {
+    float lat = p0.x > 0.0 ? 1.0 : -1.0;
+    vec3 c = vec3(lat * u_eye.x, u_eye.y, u_eye.z);
+    if (aux.w > 0.5 && aux.w < 1.5) {            // eyeball: pitch, then yaw
+        float cp = cos(u_gaze.y), sp = sin(u_gaze.y);
+        float cy = cos(u_gaze.x), sy = sin(u_gaze.x);
+        mat3 rp = mat3(1.0, 0.0, 0.0,  0.0, cp, sp,  0.0, -sp, cp);
+        mat3 ry = mat3(cy, 0.0, -sy,  0.0, 1.0, 0.0,  sy, 0.0, cy);
+        p = c + ry * (rp * (p - c));
+        n = ry * (rp * n);
+    } else if (aux.w > 1.5 && aux.w < 2.5 && aux.z > 0.0) {   // upper lid
+        float az = aux.y;
+        float ratio = max((lid_upper(az) - lid_lower(az)) / (lid_upper(0.0) - lid_lower(0.0)), 0.0);
+        float tu = lat > 0.0 ? u_lid_travel.x : u_lid_travel.y;
+        float tl = lat > 0.0 ? u_lid_travel.z : u_lid_travel.w;
+        float gap = max((lid_upper(az) - tu * ratio) - (lid_lower(az) + tl * ratio), 0.0);
+        float follow = clamp(u_gaze.w * degrees(u_gaze.y) * ratio, -gap, gap);
+        float travel = radians(mix(follow, gap, clamp(u_gaze.z, 0.0, 1.0)));
+        vec3 q = p - c;
+        vec3 h = normalize(vec3(q.x, 0.0, q.z) + vec3(0.0, 0.0, 1e-9));
+        p = c + meridian_rotate(q, h, -travel);
+        n = meridian_rotate(n, h, -travel);
+    }
+}
+"""
 
 VERTEX = """
 #version 330
@@ -75,6 +153,7 @@ out vec4 v_aux;
 #if BLEND
 __BLEND__
 #endif
+__EYES__
 
 mat3 pose_matrix(vec3 a) {
     float cp = cos(a.x), sp = sin(a.x);
@@ -93,11 +172,12 @@ void main() {
     vec3 p;
     vec3 n;
 #if BLEND
-    blend(a_pos, a_nrm, p, n);
+    blend(a_pos, a_nrm, a_aux.w, p, n);
 #else
     p = a_pos;
     n = a_nrm;
 #endif
+    if (u_gaze.xyz != vec3(0.0)) eyes(a_pos, a_aux, p, n);
     if (u_pose != vec3(0.0)) {
         float w = smoothstep(u_neck.x, u_neck.y, a_pos.y);
         mat3 r = pose_matrix(u_pose * w);
@@ -118,11 +198,14 @@ FEEDBACK = """
 #version 330
 in vec3 a_pos;
 in vec3 a_nrm;
+in vec4 a_aux;
 out vec3 tf_pos;
 out vec3 tf_nrm;
 __BLEND__
+__EYES__
 void main() {
-    blend(a_pos, a_nrm, tf_pos, tf_nrm);
+    blend(a_pos, a_nrm, a_aux.w, tf_pos, tf_nrm);
+    if (u_gaze.xyz != vec3(0.0)) eyes(a_pos, a_aux, tf_pos, tf_nrm);
 }
 """
 
@@ -521,7 +604,8 @@ def _define_blend(src: str, blend: bool) -> str:
 
 
 def vertex_source(blend: bool) -> str:
-    return _define_blend(VERTEX.replace("__BLEND__", BLEND_FUNCTIONS), blend)
+    src = VERTEX.replace("__BLEND__", BLEND_FUNCTIONS).replace("__EYES__", EYE_FUNCTIONS)
+    return _define_blend(src, blend)
 
 
 #: Shading groups: (material in the shader, mesh parts drawn with it).
@@ -538,4 +622,4 @@ def fragment_source(material: int) -> str:
 
 
 def feedback_source() -> str:
-    return FEEDBACK.replace("__BLEND__", BLEND_FUNCTIONS)
+    return FEEDBACK.replace("__BLEND__", BLEND_FUNCTIONS).replace("__EYES__", EYE_FUNCTIONS)

@@ -1,4 +1,4 @@
-"""The contact sheet: neutral, the eight emotions at C = 1 and four blends, labelled."""
+"""Contact sheets: neutral, the eight emotions at C = 1 and four blends; a profile's corners."""
 
 from __future__ import annotations
 
@@ -42,6 +42,61 @@ def default_tiles() -> list[Tile]:
     return tiles
 
 
+#: Simulated time step and limit when driving the model to a corner (s).
+SETTLE_DT = 0.02
+SETTLE_MAX_S = 300.0
+
+
+def settled_c(model, m: np.ndarray) -> np.ndarray:
+    """C once the dynamics have converged with the stick held at PAD point ``m``."""
+    model.reset()
+    c = model.step(m, SETTLE_DT).c
+    for _ in range(int(SETTLE_MAX_S / SETTLE_DT)):
+        nxt = model.step(m, SETTLE_DT).c
+        if np.max(np.abs(nxt - c)) < 1e-9:
+            return nxt
+        c = nxt
+    return c
+
+
+def _short(c: np.ndarray) -> str:
+    parts = [f"{e} {v:.2f}" for e, v in zip(EMOTIONS, c, strict=True) if v >= 0.005]
+    return ", ".join(parts) if parts else "C = 0"
+
+
+def corner_tiles(profile, corners=None) -> list[Tile]:
+    """What a participant sees under ``profile``: the eight cube corners and the centre.
+
+    C at each corner is computed by the real model (Act, the profile's curves, the
+    dynamics run until C settles), so a corner shows the blend of every emotion that
+    profile gives there, not the single table.
+    """
+    from experiment.model.pad import load_corners
+    from experiment.model.step import ExpressiveModel
+
+    corners = corners if corners is not None else load_corners()
+    model = ExpressiveModel(profile, corners)
+    centre = settled_c(model, np.zeros(3))
+    tiles = [Tile(f"centre (0, 0, 0)\n{_short(centre)}", centre)]
+    for i, emotion in enumerate(EMOTIONS):
+        m = corners.vectors[i]
+        c = settled_c(model, m)
+        sign = " ".join(f"{'+' if v > 0 else '-'}{ax}" for v, ax in zip(m, "PAD", strict=True))
+        tiles.append(Tile(f"{emotion} corner ({sign})\n{_short(c)}", c))
+    return tiles
+
+
+def corner_sheet(face: FaceModel, profile, *, tile: int = 384, view: str = "front",
+                 ctx=None, samples: int = 4) -> np.ndarray:
+    """The corner sheet of ``profile``: centre and negative corners, then positive corners."""
+    tiles = corner_tiles(profile)
+    layout = [*tiles[:5], None, *tiles[5:]]
+    legend = (f"{face.name}, profile {profile.name}: C at each corner of the PAD cube "
+              f"after the dynamics settle, blend rule {face.blend_rule}; view {view}")
+    return contact_sheet(face, tile=tile, view=view, tiles=layout, ctx=ctx, samples=samples,
+                         legend=legend)
+
+
 def _font(size: int) -> ImageFont.ImageFont:
     try:
         return ImageFont.load_default(size=size)
@@ -54,12 +109,17 @@ def contact_sheet(
     *,
     tile: int = 384,
     view: str = "front",
-    tiles: list[Tile] | None = None,
+    tiles: list[Tile | None] | None = None,
     columns: int = 5,
     ctx=None,
     samples: int = 4,
+    legend: str | None = None,
 ) -> np.ndarray:
-    """Render the sheet; (H, W, 3) uint8. Rows: neutral + negative emotions, positive, blends."""
+    """Render the sheet; (H, W, 3) uint8. Rows: neutral + negative emotions, positive, blends.
+
+    ``tiles`` replaces the standard layout (``None`` entries leave a cell free; the first
+    free cell holds the legend). A label may have two lines (``\n``).
+    """
     standard = tiles is None
     tiles = default_tiles() if tiles is None else tiles
     layout: list[Tile | None]
@@ -69,8 +129,10 @@ def contact_sheet(
     else:
         layout = list(tiles)
     rows = int(np.ceil(len(layout) / columns))
-    label_h = max(12, tile // 12)
-    font = _font(int(label_h * 0.72))
+    lines_per_label = max((t.label.count("\n") + 1 for t in layout if t is not None), default=1)
+    line_h = max(12, tile // 12)
+    label_h = line_h * lines_per_label
+    font = _font(int(line_h * 0.72))
     sheet = Image.new("RGB", (columns * tile, rows * (tile + label_h)), (40, 41, 44))
     draw = ImageDraw.Draw(sheet)
     with HeadlessRenderer(face, tile, ctx=ctx, samples=samples) as r:
@@ -79,25 +141,27 @@ def contact_sheet(
                 continue
             x, y = (k % columns) * tile, (k // columns) * (tile + label_h)
             sheet.paste(Image.fromarray(r.render(t.c, view=view)), (x, y + label_h))
-            f = font
-            size = int(label_h * 0.72)
-            while draw.textlength(t.label, font=f) > tile - 6 and size > 6:
-                size -= 1
-                f = _font(size)
-            draw.text(
-                (x + tile // 2, y + label_h // 2),
-                t.label,
-                fill=(235, 235, 235),
-                font=f,
-                anchor="mm",
-            )
-    legend = (f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
-              f"(PAD edge midpoint); view {view}")
+            for row, text in enumerate(t.label.split("\n")):
+                f = font if row == 0 else _font(int(line_h * 0.55))
+                size = int(line_h * (0.72 if row == 0 else 0.55))
+                while draw.textlength(text, font=f) > tile - 6 and size > 6:
+                    size -= 1
+                    f = _font(size)
+                draw.text(
+                    (x + tile // 2, y + row * line_h + line_h // 2),
+                    text,
+                    fill=(235, 235, 235) if row == 0 else (200, 200, 200),
+                    font=f,
+                    anchor="mm",
+                )
+    if legend is None:
+        legend = (f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
+                  f"(PAD edge midpoint); blend rule {face.blend_rule}; view {view}")
     free = [k for k, t in enumerate(layout) if t is None]
     if free and tile >= 160:
         k = free[0]
         x, y = (k % columns) * tile, (k // columns) * (tile + label_h)
-        small = _font(max(10, int(label_h * 0.55)))
+        small = _font(max(10, int(line_h * 0.55)))
         words = legend.split()
         lines, cur = [], ""
         for w in words:
@@ -110,7 +174,7 @@ def contact_sheet(
         lines.append(cur)
         for i, line in enumerate(lines):
             draw.text(
-                (x + 12, y + label_h + 12 + i * int(label_h * 0.8)),
+                (x + 12, y + label_h + 12 + i * int(line_h * 0.8)),
                 line,
                 fill=(200, 200, 200),
                 font=small,
