@@ -3,8 +3,9 @@
 The session will schedule blinks and gaze shifts; the renderer only takes the
 current values. ``blink`` in [0, 1] closes both upper lids over the eyeball,
 from wherever the expression holds them to the lower lid's margin at 1 (a
-rotation of the lid shell over the eyeball sphere, as a lid FAP moves it, so
-the lid never cuts into the eyeball). ``gaze`` (yaw, pitch) in degrees rotates
+rotation of the lid shell over the eyeball sphere, folding towards its far
+edge under the skin, so the lid never cuts into the eyeball and never uncovers
+the eye opening). ``gaze`` (yaw, pitch) in degrees rotates
 both eyeballs about their centres; the upper lids follow the pitch by
 ``LID_FOLLOW`` of it (lid-gaze coupling), never past the lower lid. Blink 0 and
 gaze (0, 0) leave the face exactly as without these channels (the shader skips
@@ -21,6 +22,11 @@ import numpy as np
 
 #: How much of the gaze pitch the upper lids follow (at the lid centre).
 LID_FOLLOW = 0.4
+
+#: Elevation (deg) of the upper lid shell's far edge, under the skin (``parts.eyelid``).
+#: A blink folds the lid: rigid from the margin to 35 % of the way to this edge, then
+#: less and less, the edge itself fixed, so the shell never uncovers the eye opening.
+UPPER_LID_FAR = 88.0
 
 #: The gaze range the renderer accepts (degrees, each axis).
 GAZE_LIMIT = 45.0
@@ -64,6 +70,16 @@ def lid_travel(face, c: np.ndarray) -> tuple[float, float, float, float]:
     return tuple(math.degrees(shown.get(f, 0.0) * scale) for f in (19, 20, 21, 22))
 
 
+def margin_contact(landmarks) -> float:
+    """Degrees short of the margin lines at which the two rounded lid margins touch.
+
+    Each margin is a half-round of radius ``(r_out - r_in) / 2`` bulging past its line
+    (``parts.eyelid``), so closed lids stop two bulges apart.
+    """
+    rm = 0.5 * (landmarks.lid_outer - landmarks.lid_inner)
+    return 2.0 * math.degrees(rm / (landmarks.lid_inner + rm))
+
+
 def _meridian_rotate(v: np.ndarray, h: np.ndarray, a: np.ndarray) -> np.ndarray:
     """Rotate rows of v by a (rad) about k = (-h_z, 0, h_x); positive a lifts h towards +y."""
     k = np.stack([-h[:, 2], np.zeros(len(h)), h[:, 0]], -1)
@@ -96,16 +112,21 @@ def apply_eyes(
         out[sl] = centre[sl] + np.stack([x, y, z], -1)
     shape = mesh.lid_shape
     travel = lid_travel(face, c)
+    contact = margin_contact(lm)
     centre_gap = float(shape.upper(np.array(0.0)) - shape.lower(np.array(0.0)))
     for name, k in (("lid_upper_l", 0), ("lid_upper_r", 1)):
         sl = mesh.part(name)
         az = mesh.aux[sl, 1].astype(np.float64)
         ratio = np.maximum((shape.upper(az) - shape.lower(az)) / centre_gap, 0.0)
-        gap = np.maximum(
-            (shape.upper(az) - travel[k] * ratio) - (shape.lower(az) + travel[k + 2] * ratio), 0.0
-        )
+        gap = (shape.upper(az) - travel[k] * ratio) - (shape.lower(az) + travel[k + 2] * ratio)
+        gap = np.maximum(gap - contact, 0.0)
         follow = np.clip(LID_FOLLOW * eyes.pitch * ratio, -gap, gap)
-        a = np.radians(follow + (gap - follow) * eyes.blink)
+        r0 = rest[sl] - centre[sl]
+        el0 = np.degrees(np.arcsin(np.clip(r0[:, 1] / np.linalg.norm(r0, axis=1), -1.0, 1.0)))
+        u = np.clip((el0 - shape.upper(az)) / (UPPER_LID_FAR - shape.upper(az)), 0.0, 1.0)
+        t = np.clip((u - 0.35) / 0.65, 0.0, 1.0)
+        fold = 1.0 - t * t * (3.0 - 2.0 * t)
+        a = np.radians(follow + (gap - follow) * eyes.blink) * fold
         q = out[sl] - centre[sl]
         h = q * np.array([1.0, 0.0, 1.0]) + np.array([0.0, 0.0, 1e-9])
         h /= np.linalg.norm(h, axis=1, keepdims=True)

@@ -16,7 +16,7 @@ import numpy as np
 
 from experiment.face import camera
 from experiment.face.blend import UPPER_BAND
-from experiment.face.eyes import LID_FOLLOW, EyeState, check_eyes, lid_travel
+from experiment.face.eyes import LID_FOLLOW, EyeState, check_eyes, lid_travel, margin_contact
 from experiment.face.mesh import EYE, PARTS
 from experiment.face.model import FaceModel, check_c
 from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
@@ -182,6 +182,7 @@ class FaceRenderer:
         self._set("u_lid_a", (shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev))
         peaks = (shape.upper_peak, shape.upper_peak_az, shape.lower_peak, shape.lower_peak_az)
         self._set("u_lid_b", peaks)
+        self._set("u_lid_contact", margin_contact(lm))
         self._set("u_region_s", (1.0, 1.0, 1.0))
         self._set("u_gaze", (0.0, 0.0, 0.0, LID_FOLLOW))
         self._set("u_lid_travel", (0.0, 0.0, 0.0, 0.0))
@@ -327,6 +328,7 @@ class FaceRenderer:
         shape = self.face.mesh.lid_shape
         prog["u_region_y"].value = (float(lm.eye_left[1]), *UPPER_BAND)
         prog["u_eye"].value = (*(float(x) for x in lm.eye_left), float(lm.eye_radius))
+        prog["u_lid_contact"].value = margin_contact(lm)
         prog["u_lid_a"].value = (
             shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev
         )

@@ -83,6 +83,7 @@ uniform vec4 u_lid_travel;  // shown lid travel (deg, + = closing): upper l, r, 
 uniform vec4 u_lid_a;       // lid shape: medial az, lateral az, medial elev, lateral elev
 uniform vec4 u_lid_b;       // upper peak elev, its az, lower peak elev, its az
 uniform vec4 u_eye;         // left eye centre (xyz), eyeball radius
+uniform float u_lid_contact; // deg: the two rounded margins touch this far before their lines
 
 float lid_corner(float az) {
     float t = clamp((az - u_lid_a.x) / (u_lid_a.y - u_lid_a.x), 0.0, 1.0);
@@ -121,9 +122,16 @@ void eyes(in vec3 p0, in vec4 aux, inout vec3 p, inout vec3 n) {
         float ratio = max((lid_upper(az) - lid_lower(az)) / (lid_upper(0.0) - lid_lower(0.0)), 0.0);
         float tu = lat > 0.0 ? u_lid_travel.x : u_lid_travel.y;
         float tl = lat > 0.0 ? u_lid_travel.z : u_lid_travel.w;
-        float gap = max((lid_upper(az) - tu * ratio) - (lid_lower(az) + tl * ratio), 0.0);
+        float gap = (lid_upper(az) - tu * ratio) - (lid_lower(az) + tl * ratio);
+        gap = max(gap - u_lid_contact, 0.0);
         float follow = clamp(u_gaze.w * degrees(u_gaze.y) * ratio, -gap, gap);
-        float travel = radians(mix(follow, gap, clamp(u_gaze.z, 0.0, 1.0)));
+        // the lid folds rather than slides as a whole: rigid from the margin up to 35 % of
+        // the way to the shell's far edge (88 deg, under the skin), fixed at that edge
+        vec3 r0 = p0 - c;
+        float el0 = degrees(asin(clamp(r0.y / length(r0), -1.0, 1.0)));
+        float u = clamp((el0 - lid_upper(az)) / (88.0 - lid_upper(az)), 0.0, 1.0);
+        float travel = radians(mix(follow, gap, clamp(u_gaze.z, 0.0, 1.0)))
+                     * (1.0 - smoothstep(0.35, 1.0, u));
         vec3 q = p - c;
         vec3 h = normalize(vec3(q.x, 0.0, q.z) + vec3(0.0, 0.0, 1e-9));
         p = c + meridian_rotate(q, h, -travel);
