@@ -43,18 +43,19 @@ def _neg(values: dict[int, float], *ids: int) -> float:
 def wrinkle_channels(values: dict[int, float]) -> np.ndarray:
     """The 8 wrinkle drives of one table (before clamping): FAP magnitudes over a full-depth value.
 
-    Forehead lines follow the brow raise (FAPs 31-36), frown lines the brow squeeze
-    (37/38) and the lowering of the inner brows (-31/-32), crow's feet the cheek
-    lift (41/42), nasolabial folds the lip-corner raise (12/13 inner, 59/60 outer),
-    the chin the chin raiser (18).
+    Forehead lines follow the brow raise (FAPs 31-36, full at 700), frown lines the
+    brow squeeze (37/38, full at 120) and the lowering of the inner brows (-31/-32,
+    full at 240: AU4 at E gives both halves), crow's feet the cheek lift (41/42, full
+    at 200), nasolabial folds the lip-corner raise (12/13 inner, 59/60 outer, 380),
+    the chin the chin raiser (18, 150: AU17 as shipped stays light, no dimpling).
     """
     return np.array(
         [
             _pos(values, 31, 33, 35) / 700.0,
             _pos(values, 32, 34, 36) / 700.0,
-            _pos(values, 37, 38) / 260.0 + _neg(values, 31, 32) / 380.0,
-            _pos(values, 41) / 320.0,
-            _pos(values, 42) / 320.0,
+            _pos(values, 37, 38) / 120.0 + _neg(values, 31, 32) / 240.0,
+            _pos(values, 41) / 200.0,
+            _pos(values, 42) / 200.0,
             (_pos(values, 12) + _pos(values, 59)) / 380.0,
             (_pos(values, 13) + _pos(values, 60)) / 380.0,
             _pos(values, 18) / 150.0,

@@ -165,4 +165,3 @@ def vertex_regions(mesh) -> np.ndarray:
     out[:, 1] = eyes
     out[:, 2] = np.where(eyes, 0.0, 1.0 - up)
     return out
-

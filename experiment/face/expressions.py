@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 from xml.parsers import expat
 
+from experiment.face.aus import AUS, INTENSITY, SIDES, compose, letter, parse_intensity
 from experiment.face.faps import BY_ID, BY_NAME, NOT_EXPRESSION
 from experiment.files.errors import InputError, Problem, suggest
 from experiment.files.paths import stimuli_dir
@@ -42,6 +43,7 @@ class ExpressionTable:
     pallor: float = 0.0
     description: str = ""
     source: str = "built-in"
+    aus: tuple[tuple[int, float, str], ...] = ()  # (AU, intensity as a fraction of E, side)
 
 
 @dataclass
@@ -158,6 +160,7 @@ def load_table(path: str | Path) -> ExpressionTable:
         )
 
     values: dict[int, float] = {}
+    units: list[tuple[int, float, str]] = []
     seen_at: dict[int, _Node] = {}
     blush = pallor = 0.0
     description = ""
@@ -221,6 +224,10 @@ def load_table(path: str | Path) -> ExpressionTable:
                 )
                 continue
             values[fap_id] = v
+        elif node.tag == "au":
+            unit = _action_unit(node, attrs, err)
+            if unit is not None:
+                units.append(unit)
         elif node.tag == "skin":
             attrs(node, ("blush", "pallor"), ())
             if skin_seen:
@@ -239,15 +246,65 @@ def load_table(path: str | Path) -> ExpressionTable:
                 else:
                     pallor = v
         else:
-            allowed = ("description", "fap", "skin")
+            allowed = ("description", "au", "fap", "skin")
             err(
                 node,
                 f"unknown element <{node.tag}>{suggest(node.tag, allowed)}; "
                 f"<expression> contains {', '.join('<' + a + '>' for a in allowed)}",
             )
+    total = _with_units(values, tuple(units), root, err)
     if problems:
         raise InputError(sorted(problems, key=lambda p: (p.line, p.col)))
-    return ExpressionTable(emotion, dict(sorted(values.items())), blush, pallor, description, f)
+    return ExpressionTable(emotion, total, blush, pallor, description, f, tuple(units))
+
+
+def _action_unit(node: _Node, attrs, err) -> tuple[int, float, str] | None:
+    """One ``<au id= intensity= side=>`` element, or None after reporting its problems."""
+    attrs(node, ("id", "intensity", "side"), ("id", "intensity"))
+    raw_id, raw_i = node.attrs.get("id"), node.attrs.get("intensity")
+    if raw_id is None or raw_i is None:
+        return None
+    known = ", ".join(str(a) for a in AUS)
+    try:
+        au = int(raw_id.removeprefix("AU"))
+    except ValueError:
+        err(node, f"<au>: id must be an action unit number ({known}), found '{raw_id}'")
+        return None
+    if au not in AUS:
+        err(node, f"<au>: action unit {au} is not modelled; expected one of {known}")
+        return None
+    intensity = parse_intensity(raw_i)
+    if intensity is None:
+        err(
+            node,
+            f"<au>: AU{au} intensity must be a FACS letter A-E or a number in (0, 1], "
+            f"found '{raw_i}'",
+        )
+        return None
+    side = node.attrs.get("side", "both")
+    if side not in SIDES:
+        err(node, f"<au>: side must be one of {', '.join(SIDES)}{suggest(side, SIDES)}, "
+            f"found '{side}'")
+        return None
+    return (au, intensity, side)
+
+
+def _with_units(values: dict[int, float], units, root: _Node, err) -> dict[int, float]:
+    """The table's FAPs: the action units' composition plus the explicit ``<fap>`` values."""
+    if not units:
+        return dict(sorted(values.items()))
+    total = compose(units)
+    for fap_id, v in values.items():
+        total[fap_id] = total.get(fap_id, 0.0) + v
+    for fap_id, v in sorted(total.items()):
+        fdef = BY_ID[fap_id]
+        if not fdef.low <= v <= fdef.high:
+            err(
+                root,
+                f"<expression>: FAP {fap_id} ({fdef.name}): the action units and <fap> "
+                f"values sum to {v:g}, outside [{fdef.low:g}, {fdef.high:g}] {fdef.unit} units",
+            )
+    return {k: v for k, v in sorted(total.items()) if v != 0.0}
 
 
 def expressions_dir() -> Path:
@@ -286,7 +343,18 @@ def write_table(
     ]
     if table.description:
         lines.append(f"  <description>{_escape(table.description)}</description>")
-    for fap_id, value in table.values.items():
+    for au, intensity, side in table.aus:
+        exact = INTENSITY[letter(intensity)] == intensity
+        text = letter(intensity) if exact else f"{intensity:g}"
+        where = f' side="{side}"' if side != "both" else ""
+        lines.append(f'  <au id="{au}" intensity="{text}"{where}/>  <!-- {AUS[au][0]} -->')
+    # with action units, the <fap> elements are the adjustments on top of their sum
+    base = compose(table.aus) if table.aus else {}
+    keys = sorted(set(table.values) | set(base))
+    extra = {f: table.values.get(f, 0.0) - base.get(f, 0.0) for f in keys}
+    for fap_id, value in extra.items():
+        if abs(value) < 1e-6:
+            continue
         note = f"  <!-- {comments[fap_id]} -->" if comments and fap_id in comments else ""
         lines.append(f'  <fap id="{fap_id}" name="{BY_ID[fap_id].name}" value="{value:g}"/>{note}')
     if table.blush or table.pallor:

@@ -100,8 +100,14 @@ def apply_eyes(
     lm = mesh.landmarks
     rest = mesh.positions.astype(np.float64)
     lat = np.where(rest[:, 0] > 0.0, 1.0, -1.0)
-    centre = np.stack([lat * lm.eye_left[0], np.full(len(lat), lm.eye_left[1]),
-                       np.full(len(lat), lm.eye_left[2])], -1)
+    centre = np.stack(
+        [
+            lat * lm.eye_left[0],
+            np.full(len(lat), lm.eye_left[1]),
+            np.full(len(lat), lm.eye_left[2]),
+        ],
+        -1,
+    )
     for name in ("eye_l", "eye_r"):
         sl = mesh.part(name)
         q = out[sl] - centre[sl]

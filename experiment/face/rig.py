@@ -210,10 +210,19 @@ def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
     neck = smoothstep(-15.0, -12.2, y) + (1.0 - smoothstep(-15.0, -12.2, y)) * smoothstep(
         6.0, 8.5, z
     )
-    jaw = lower * behind * np.clip(neck, 0, 1) * head
+    # the jaw's own split is wider past the corners than the lips' (the cheek skin
+    # stretches over centimetres when the mouth opens, the lips part at the slit)
+    jaw_width = 0.03 + 1.4 * beyond
+    jaw_lower = 1.0 - smoothstep(-jaw_width, jaw_width, y - boundary)
+    jaw = jaw_lower * behind * np.clip(neck, 0, 1) * head
 
-    left = smoothstep(-0.5, 0.5, x)
-    upper_face = smoothstep(lm.eye_left[1] + 0.35, lm.eye_left[1] + 1.0, y)
+    # the brows part over a wider midline band: drawn together (AU4) they squeeze the
+    # glabella between them, which a 1 cm band folds
+    brow_left = smoothstep(-0.9, 0.9, x)
+    # the brows' skin: off below eye + 0.35 cm (the lids' skin stays with the lids), full
+    # from eye + 1.45 cm (just under the inner brow): a ramp wide enough that a full
+    # brow lowering compresses the skin under the brow without folding it
+    upper_face = smoothstep(lm.eye_left[1] + 0.35, lm.eye_left[1] + 1.45, y)
     mid_face = (1.0 - smoothstep(lm.eye_left[1] - 0.9, lm.eye_left[1] + 0.2, y)) * upper
     chin = lower * (1.0 - smoothstep(my - 1.2, my - 0.6, y)) * head
     nose = (
@@ -228,8 +237,8 @@ def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
         "lips": head * near_mouth,
         "jaw": jaw,
         "chin": chin,
-        "brow_l": upper_face * left * head,
-        "brow_r": upper_face * (1.0 - left) * head,
+        "brow_l": upper_face * brow_left * head,
+        "brow_r": upper_face * (1.0 - brow_left) * head,
         "cheek_l": mid_face * smoothstep(0.8, 1.6, x) * head,
         "cheek_r": mid_face * smoothstep(0.8, 1.6, -x) * head,
         "nose": nose,

@@ -79,5 +79,6 @@ def test_each_emotion_moves_the_regions_it_should(renderer, coarse_face):
         assert d[1] < -0.3, "anger lowers the inner brows"
         assert d[0] * towards > 0.2, "anger draws the inner brows together"
     for lid in ("3.1", "3.2"):
-        assert moved("relief", lid)[1] < -0.25, "relief lowers the upper lids"
+        # relief is a release, not drowsiness: its lids stay where they are (AU tables)
+        assert abs(moved("relief", lid)[1]) < 0.02, "relief keeps the upper lids open"
         assert moved("fear", lid)[1] > 0.2, "fear raises the upper lids"

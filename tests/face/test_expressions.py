@@ -105,12 +105,12 @@ def test_structure_errors(tmp_path):
 
 
 def test_corrupted_table_exits_2_with_positions(tmp_path, capsys):
-    bad = tmp_path / "joy.xml"
-    shutil.copy(expressions_dir() / "joy.xml", bad)
-    bad.write_text(bad.read_text().replace('value="130"', 'value="13000"', 1))
+    bad = tmp_path / "anger.xml"
+    shutil.copy(expressions_dir() / "anger.xml", bad)
+    bad.write_text(bad.read_text().replace('value="60"', 'value="6000"', 1))
     assert main(["validate", str(bad)]) == 2
     err = capsys.readouterr().err
-    assert re.search(rf"^{re.escape(str(bad))}:\d+:\d+: <fap>: FAP 12 .* found 13000$", err, re.M)
+    assert re.search(rf"^{re.escape(str(bad))}:\d+:\d+: <fap>: FAP 61 .* found 6000$", err, re.M)
 
 
 def test_write_then_read_round_trip(tmp_path):
@@ -124,3 +124,109 @@ def test_write_then_read_round_trip(tmp_path):
         0.2,
         t.description,
     )
+
+
+# -- action units ------------------------------------------------------------------
+
+
+def test_action_units_compose_into_faps(tmp_path):
+    from experiment.face.aus import AUS
+
+    p = _write(
+        tmp_path,
+        '<expression emotion="joy">\n  <au id="12" intensity="D"/>\n'
+        '  <au id="26" intensity="0.5"/>\n  <fap id="3" value="10"/>\n</expression>\n',
+    )
+    t = load_table(p)
+    au12 = AUS[12][1]
+    # D = 0.8 of the AU's FAPs at E; 0.5 of AU26's 500 MNS jaw drop, plus the <fap> 10
+    assert t.values[59] == pytest.approx(0.8 * au12[59])
+    assert t.values[3] == pytest.approx(0.5 * AUS[26][1][3] + 10.0)
+    assert t.aus == ((12, 0.8, "both"), (26, 0.5, "both"))
+
+
+def test_a_unilateral_action_unit_keeps_one_side(tmp_path):
+    p = _write(
+        tmp_path,
+        '<expression emotion="reproach">\n  <au id="14" intensity="E" side="left"/>\n'
+        "</expression>\n",
+        "reproach.xml",
+    )
+    t = load_table(p)
+    assert 53 in t.values and 12 in t.values  # the face's left corner
+    assert 54 not in t.values and 13 not in t.values  # nothing on the right
+
+
+def test_action_unit_errors(tmp_path):
+    p = _write(
+        tmp_path,
+        '<expression emotion="joy">\n  <au id="99" intensity="E"/>\n'
+        '  <au id="12" intensity="F"/>\n  <au id="6" intensity="E" side="up"/>\n'
+        '  <au intensity="E"/>\n</expression>\n',
+    )
+    text = "\n".join(_problems(p))
+    assert ":3:3: <au>: action unit 99 is not modelled; expected one of 1, 2, 4" in text
+    assert (
+        ":4:3: <au>: AU12 intensity must be a FACS letter A-E or a number in (0, 1], found 'F'"
+        in text
+    )
+    assert ":5:3: <au>: side must be one of both, left, right, found 'up'" in text
+    assert ":6:3: <au>: missing required attribute 'id'" in text
+
+
+def test_summed_action_units_out_of_range_are_reported(tmp_path):
+    au = '  <au id="26" intensity="E"/>\n'
+    p = _write(tmp_path, '<expression emotion="fear">\n' + au + '  <fap id="3" value="900"/>\n'
+               "</expression>\n", "fear.xml")
+    (prob,) = _problems(p)
+    assert prob.endswith(
+        ":2:1: <expression>: FAP 3 (open_jaw): the action units and <fap> values sum to "
+        "1400, outside [0, 1300] MNS units"
+    )
+
+
+def test_every_shipped_table_is_built_from_action_units():
+    for emotion, t in load_tables().items():
+        assert t.aus, f"{emotion} lists its action units"
+
+
+@pytest.mark.parametrize(
+    "emotion, required",
+    [
+        ("joy", {6, 12, 25}),
+        ("anger", {4, 5, 7, 23}),
+        ("fear", {1, 2, 4, 5, 20, 26}),
+        ("distress", {1, 4, 15, 17}),
+        ("satisfaction", {6, 12}),
+        ("admiration", {1, 2, 5, 12}),
+    ],
+)
+def test_the_brief_s_prototypes_are_in_the_tables(emotion, required):
+    # the compositions issue #10 requires (EMFACS prototypes for the basic emotions)
+    units = {au for au, _, _ in load_tables()[emotion].aus}
+    assert required <= units
+
+
+def test_satisfaction_keeps_the_lips_closed_and_relief_does_not_droop():
+    t = load_tables()
+    assert 3 not in t["satisfaction"].values and 5 not in t["satisfaction"].values
+    assert t["relief"].values.get(19, 0.0) == 0.0 and t["relief"].values.get(20, 0.0) == 0.0
+
+
+def test_write_then_read_keeps_the_action_units(tmp_path):
+    t = load_tables()["relief"]
+    p = tmp_path / "relief.xml"
+    write_table(t, p)
+    back = load_table(p)
+    assert back.aus == t.aus
+    assert back.values.keys() == t.values.keys()
+    for k, v in t.values.items():
+        assert back.values[k] == pytest.approx(v, abs=1e-6)
+
+
+def test_docs_list_each_table_s_action_units():
+    from experiment.face.aus import describe
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "face.md").read_text()
+    for emotion, t in load_tables().items():
+        assert f"| {emotion} | {describe(t.aus)} |" in text, emotion

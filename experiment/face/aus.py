@@ -1,0 +1,152 @@
+"""FACS action units as MPEG-4 FAPs: what each AU does to this face at maximum intensity.
+
+An expression table may list action units (``<au id="12" intensity="D"/>``); the
+table's FAPs are then the sum of ``intensity x AU_FAPS[au]`` over its units, plus
+any explicit ``<fap>`` adjustments. The docs' AU table and the shipped XML agree
+by construction: both are the ``<au>`` elements.
+
+Each AU's FAPs are its appearance changes in the FACS manual (Ekman, Friesen &
+Hager 2002) written in face units at intensity E (maximum), with magnitudes set
+on this head's renders so that E reads as a full posed apex. Intensity letters
+map to fractions of E: A trace 0.15, B slight 0.35, C marked 0.55, D severe 0.8,
+E maximum 1.0 (the manual defines the letters as ordered ranges of evidence,
+not numbers; these are the mid-points PADlab uses).
+
+``side`` ``left`` or ``right`` keeps the FAPs of that side of the face (the face's
+own left) and halves the midline ones: a unilateral AU (AU14 in contempt).
+"""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+from experiment.face.faps import BY_ID
+
+#: FACS intensity letters as fractions of the maximum (E).
+INTENSITY: MappingProxyType = MappingProxyType(
+    {"A": 0.15, "B": 0.35, "C": 0.55, "D": 0.8, "E": 1.0}
+)
+
+SIDES: tuple[str, ...] = ("both", "left", "right")
+
+
+def _pair(left: int, value: float) -> tuple[tuple[int, float], tuple[int, float]]:
+    """A left FAP and its right twin (the next id in every symmetric pair PADlab uses)."""
+    return ((left, value), (left + 1, value))
+
+
+def _au(*items) -> MappingProxyType:
+    out: dict[int, float] = {}
+    for item in items:
+        pairs = item if isinstance(item[0], tuple) else (item,)
+        for fap_id, value in pairs:
+            out[fap_id] = out.get(fap_id, 0.0) + value
+    return MappingProxyType(dict(sorted(out.items())))
+
+
+#: AU number -> (name, FAPs at intensity E). FAP 12/13, 59/60 raise the lip corners,
+#: 53/54 and 6/7 stretch them, 31-36 raise the inner/middle/outer brows, 37/38 squeeze
+#: them, 19/20 close the upper lids, 21/22 raise the lower lids, 41/42 lift the cheeks.
+AUS: MappingProxyType = MappingProxyType(
+    {
+        1: ("inner brow raiser", _au(_pair(31, 220), _pair(33, 70))),
+        2: ("outer brow raiser", _au(_pair(35, 220), _pair(33, 140))),
+        4: (
+            "brow lowerer",
+            _au(_pair(31, -100), _pair(33, -80), _pair(35, -30), _pair(37, 55)),
+        ),
+        5: ("upper lid raiser", _au(_pair(19, -360))),
+        6: (
+            "cheek raiser",
+            _au(_pair(41, 150), _pair(21, 230), _pair(19, 70), _pair(59, 40)),
+        ),
+        7: ("lid tightener", _au(_pair(21, 330), _pair(19, 60))),
+        10: (
+            "upper lip raiser",
+            _au((51, -190), _pair(55, -210), (4, -170), _pair(8, -190), _pair(41, 40)),
+        ),
+        12: (
+            "lip corner puller",
+            _au(_pair(59, 280), _pair(12, 150), _pair(53, 90), _pair(6, 40), _pair(41, 20)),
+        ),
+        14: ("dimpler", _au(_pair(53, -40), _pair(6, -30), _pair(12, 30), _pair(59, 20))),
+        15: ("lip corner depressor", _au(_pair(59, -300), _pair(12, -170), _pair(53, 20))),
+        17: (
+            "chin raiser",
+            _au((52, 150), _pair(57, 150), (16, 70), (18, 60), (5, 40)),
+        ),
+        20: (
+            "lip stretcher",
+            _au(_pair(53, 140), _pair(6, 60), _pair(59, -70), _pair(12, -50)),
+        ),
+        23: (
+            "lip tightener",
+            _au(_pair(53, -80), _pair(6, -60), _pair(8, -60), (17, -60), (16, -40)),
+        ),
+        24: (
+            "lip presser",
+            _au((52, 170), _pair(57, 230), (51, 40), (17, -100), (16, -60)),
+        ),
+        25: ("lips part", _au((5, -220), (52, -130), _pair(57, -90), (4, -80), (51, -50))),
+        26: ("jaw drop", _au((3, 500))),
+    }
+)
+
+
+def side_of(fap_id: int) -> str:
+    """``left``, ``right`` or ``both`` (a midline FAP), from the FAP's standard name."""
+    name = BY_ID[fap_id].name
+    parts = name.split("_")
+    if "l" in parts or "lm" in parts:
+        return "left"
+    if "r" in parts or "rm" in parts:
+        return "right"
+    return "both"
+
+
+def parse_intensity(text: str) -> float | None:
+    """A FACS letter (A-E) or a number in (0, 1]; None when it is neither."""
+    t = text.strip()
+    if t.upper() in INTENSITY:
+        return INTENSITY[t.upper()]
+    try:
+        v = float(t)
+    except ValueError:
+        return None
+    return v if 0.0 < v <= 1.0 else None
+
+
+def au_faps(au: int, intensity: float, side: str = "both") -> dict[int, float]:
+    """The FAPs of one AU at ``intensity`` (fraction of E) on ``side``."""
+    out: dict[int, float] = {}
+    for fap_id, value in AUS[au][1].items():
+        s = side_of(fap_id)
+        k = 1.0 if side == "both" or s == side else 0.5 if s == "both" else 0.0
+        if k:
+            out[fap_id] = intensity * value * k
+    return out
+
+
+def compose(units: tuple[tuple[int, float, str], ...]) -> dict[int, float]:
+    """The FAPs of a list of (AU, intensity, side): the sum of each unit's FAPs."""
+    out: dict[int, float] = {}
+    for au, intensity, side in units:
+        for fap_id, v in au_faps(au, intensity, side).items():
+            out[fap_id] = out.get(fap_id, 0.0) + v
+    return {k: round(v, 6) for k, v in sorted(out.items()) if abs(v) > 1e-9}
+
+
+def letter(intensity: float) -> str:
+    """The FACS letter nearest to a fraction of E (for the docs)."""
+    return min(INTENSITY, key=lambda k: abs(INTENSITY[k] - intensity))
+
+
+def describe(units: tuple[tuple[int, float, str], ...]) -> str:
+    """``AU1 E + AU4 C + AU14 C (left)``: the composition as FACS writes it."""
+    out = []
+    for au, intensity, side in units:
+        tag = f"AU{au} {letter(intensity)}"
+        if abs(INTENSITY[letter(intensity)] - intensity) > 1e-9:
+            tag = f"AU{au} {intensity:g}"
+        out.append(tag + (f" ({side})" if side != "both" else ""))
+    return " + ".join(out)
