@@ -50,7 +50,7 @@ def _au(*items) -> MappingProxyType:
 AUS: MappingProxyType = MappingProxyType(
     {
         1: ("inner brow raiser", _au(_pair(31, 220), _pair(33, 70))),
-        2: ("outer brow raiser", _au(_pair(35, 220), _pair(33, 140))),
+        2: ("outer brow raiser", _au(_pair(35, 190), _pair(33, 130))),
         4: (
             "brow lowerer",
             _au(_pair(31, -100), _pair(33, -80), _pair(35, -30), _pair(37, 55)),

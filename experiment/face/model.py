@@ -78,7 +78,8 @@ class FaceModel:
     def blend_positions(self, c: np.ndarray) -> np.ndarray:
         """CPU reference of the vertex shader: ``v0 + s(v) sum_i C_i E_i`` (float32).
 
-        ``s(v)`` is the vertex's mix of the region factors (1 everywhere under ``linear``).
+        ``s(v)`` is the vertex's mix of the region factors (1 everywhere under ``linear``);
+        moved lid vertices then keep their rest distance from the eye centre.
         """
         c = check_c(c)
         s = (self.regions @ self.region_scales(c)).astype(np.float32)[:, None]
@@ -86,11 +87,29 @@ class FaceModel:
         for ci, e in zip(c.astype(np.float32), self.baked.displacements, strict=True):
             if ci != 0.0:
                 total += ci * e
-        return self.mesh.positions + s * total
+        out = self.mesh.positions + s * total
+        _lids_on_sphere(self.mesh, out)
+        return out
 
     def wrinkle_weights(self, c: np.ndarray) -> dict[str, float]:
         w = np.clip(check_c(c) @ self.baked.wrinkles, 0.0, 1.0)
         return dict(zip(WRINKLES, (float(x) for x in w), strict=True))
+
+
+def _lids_on_sphere(mesh: FaceMesh, out: np.ndarray) -> None:
+    """Moved lid vertices back to their rest distance from the eye centre (the shader's
+    ``lid_on_sphere``): a blend of lid rotations must not sink into the eyeball."""
+    lm = mesh.landmarks
+    for name in ("lid_upper_l", "lid_lower_l", "lid_upper_r", "lid_lower_r"):
+        sl = mesh.part(name)
+        centre = (lm.eye_left if name.endswith("_l") else lm.eye_right).astype(np.float32)
+        p0, p = mesh.positions[sl], out[sl]
+        moved = np.any(p != p0, axis=1)
+        if not moved.any():
+            continue
+        d = p[moved] - centre
+        r0 = np.linalg.norm(p0[moved] - centre, axis=1, keepdims=True)
+        p[moved] = centre + d / np.linalg.norm(d, axis=1, keepdims=True) * r0
 
 
 def check_c(c) -> np.ndarray:

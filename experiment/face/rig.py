@@ -212,7 +212,7 @@ def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
     )
     # the jaw's own split is wider past the corners than the lips' (the cheek skin
     # stretches over centimetres when the mouth opens, the lips part at the slit)
-    jaw_width = 0.03 + 1.4 * beyond
+    jaw_width = 0.03 + 3.0 * beyond
     jaw_lower = 1.0 - smoothstep(-jaw_width, jaw_width, y - boundary)
     jaw = jaw_lower * behind * np.clip(neck, 0, 1) * head
 

@@ -107,6 +107,16 @@ vec3 meridian_rotate(vec3 v, vec3 h, float a) {
     vec3 k = vec3(-h.z, 0.0, h.x);
     return v * cos(a) + cross(k, v) * sin(a) + k * dot(k, v) * (1.0 - cos(a));
 }
+// A blend of lid FAPs sums chords of rotations about the eye centre, which would pull
+// the lid towards the centre and into the eyeball: each moved lid vertex goes back to its
+// rest distance from the centre (single emotions at C = 1 are exact rotations already).
+void lid_on_sphere(in vec3 p0, in vec4 aux, inout vec3 p) {
+    if (aux.w > 1.5 && aux.w < 2.5 && p != p0) {
+        vec3 c = vec3((p0.x > 0.0 ? 1.0 : -1.0) * u_eye.x, u_eye.y, u_eye.z);
+        p = c + normalize(p - c) * length(p0 - c);
+    }
+}
+
 void eyes(in vec3 p0, in vec4 aux, inout vec3 p, inout vec3 n) {
     float lat = p0.x > 0.0 ? 1.0 : -1.0;
     vec3 c = vec3(lat * u_eye.x, u_eye.y, u_eye.z);
@@ -181,6 +191,7 @@ void main() {
     vec3 n;
 #if BLEND
     blend(a_pos, a_nrm, a_aux.w, p, n);
+    lid_on_sphere(a_pos, a_aux, p);
 #else
     p = a_pos;
     n = a_nrm;
@@ -213,6 +224,7 @@ __BLEND__
 __EYES__
 void main() {
     blend(a_pos, a_nrm, a_aux.w, tf_pos, tf_nrm);
+    lid_on_sphere(a_pos, a_aux, tf_pos);
     if (u_gaze.xyz != vec3(0.0)) eyes(a_pos, a_aux, tf_pos, tf_nrm);
 }
 """

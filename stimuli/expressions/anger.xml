@@ -10,7 +10,5 @@
   <au id="23" intensity="D"/>  <!-- lip tightener -->
   <au id="24" intensity="C"/>  <!-- lip presser -->
   <au id="17" intensity="B"/>  <!-- chin raiser: the squared, pushed-up lower lip -->
-  <fap id="61" name="stretch_l_nose" value="40"/>  <!-- flared nostrils (AU38) -->
-  <fap id="62" name="stretch_r_nose" value="40"/>
   <skin blush="1"/>
 </expression>

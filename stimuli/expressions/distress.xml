@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Distress (sadness): the EMFACS sadness prototype AU1 + AU4 + AU15 (Ekman, Friesen
      & Hager 2002), with a light chin raiser (AU17 B: the lower lip pushed up, the chin
-     boss barely moved, so no chin dimpling) and slightly lowered upper lids (AU41-like
-     droop through AU43 A is left out: the oblique brows carry it). -->
+     boss barely moved, so no chin dimpling), the outer brows sinking (the oblique brow of
+     1 + 4) and heavy upper lids (the lid droop, AU41 of the 1978 manual, as FAPs 19/20). -->
 <expression emotion="distress" version="1">
   <description>Oblique brows, corners down: AU1 E + AU4 C + AU15 D + AU17 B</description>
   <au id="1" intensity="E"/>   <!-- inner brow raiser -->

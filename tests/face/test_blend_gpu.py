@@ -34,11 +34,15 @@ def test_c_zero_is_exactly_the_neutral_mesh(renderer, coarse_face):
 @pytest.mark.parametrize("emotion", EMOTIONS)
 def test_blending_is_linear_half_e_is_halfway(renderer, coarse_face, emotion):
     v0 = coarse_face.mesh.positions.astype(np.float64)
+    # the lids slide over their sphere (back to their rest radius): not linear
+    keep = np.ones(len(v0), bool)
+    for name in ("lid_upper_l", "lid_lower_l", "lid_upper_r", "lid_lower_r"):
+        keep[coarse_face.mesh.part(name)] = False
     full, _ = renderer.feedback(c_of(**{emotion: 1.0}))
     half, _ = renderer.feedback(c_of(**{emotion: 0.5}))
-    np.testing.assert_allclose(half, v0 + 0.5 * (full - v0), atol=2e-5)
+    np.testing.assert_allclose(half[keep], (v0 + 0.5 * (full - v0))[keep], atol=2e-5)
     e = coarse_face.displacements[EMOTIONS.index(emotion)]
-    np.testing.assert_allclose(half, v0 + 0.5 * e, atol=2e-5)
+    np.testing.assert_allclose(half[keep], (v0 + 0.5 * e)[keep], atol=2e-5)
 
 
 def test_blended_normals_are_unit_and_follow_the_cpu(renderer, coarse_face):
