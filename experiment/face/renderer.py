@@ -120,6 +120,9 @@ class FaceRenderer:
         self._set_static_uniforms()
         self._last_camera: tuple[str, float] | None = None
         self._last_pose: tuple[float, float, float] | None = None
+        self._last_c: np.ndarray | None = None
+        self._last_s: tuple[float, float, float] = (1.0, 1.0, 1.0)
+        self._last_frame: tuple | None = None
 
     # -- setup -------------------------------------------------------------
     def _blend_data(self) -> np.ndarray:
@@ -232,13 +235,23 @@ class FaceRenderer:
             self._last_pose = key
 
     def _frame(self, c: np.ndarray, eyes: EyeState) -> None:
-        """Upload the blend rule's region factors, the gaze/blink and the shown lid travel."""
-        s = tuple(float(x) for x in self.face.region_scales(c)) if c.any() else (1.0, 1.0, 1.0)
+        """Upload the blend rule's region factors, the gaze/blink and the shown lid travel.
+
+        Each is uploaded only when it changed since the last draw.
+        """
+        if self._last_c is None or not np.array_equal(c, self._last_c):
+            s = self.face.region_scales(c) if c.any() else np.ones(3)
+            self._last_c = c.copy()
+            self._last_s = tuple(float(x) for x in s)
+        key = (self._last_s, eyes, self._last_c.tobytes() if eyes.active else None)
+        if key == self._last_frame:
+            return
+        self._last_frame = key
         gaze = (math.radians(eyes.yaw), math.radians(eyes.pitch), eyes.blink, LID_FOLLOW)
         travel = lid_travel(self.face, c) if eyes.active else (0.0, 0.0, 0.0, 0.0)
         for u_s, u_gaze, u_travel in self._frame_uniforms:
             if u_s is not None:
-                u_s.value = s
+                u_s.value = self._last_s
             if u_gaze is not None:
                 u_gaze.value = gaze
                 u_travel.value = travel
