@@ -32,6 +32,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from experiment.face.expressions import ExpressionTable
@@ -69,6 +70,25 @@ def soft_limit(x: np.ndarray) -> np.ndarray:
     a = np.abs(x)
     over = KNEE + (1.0 - KNEE) * np.tanh((a - KNEE) / (1.0 - KNEE))
     return np.sign(x) * np.where(a <= KNEE, a, over)
+
+
+@numba.njit(cache=True, nogil=True)
+def _region_scales(c, table, high, low, region, out) -> None:  # pragma: no cover - numba
+    """``s_r = min_f soft(|b_f| / L_f) / (|b_f| / L_f)`` per region, into ``out`` (ones)."""
+    n_e, n_f = table.shape
+    for f in range(n_f):
+        b = 0.0
+        for i in range(n_e):
+            b += c[i] * table[i, f]
+        # |b| over the range of its direction (a positive b always has a positive range:
+        # b is a non-negative combination of the tables)
+        a = abs(b) / (high[f] if b >= 0.0 else low[f])
+        if a <= KNEE or a < 1e-12:
+            continue
+        ratio = (KNEE + (1.0 - KNEE) * np.tanh((a - KNEE) / (1.0 - KNEE))) / a
+        r = region[f]
+        if ratio < out[r]:
+            out[r] = ratio
 
 
 @dataclass(frozen=True)
@@ -111,16 +131,11 @@ class Blender:
         """The region factors ``s_r`` (3,) in REGIONS order for activations C."""
         if self.rule == "linear":
             return np.ones(len(REGIONS))
-        b = np.asarray(c, np.float64) @ self.table
-        # |b| over the range of its direction (a positive b always has a positive range:
-        # b is a non-negative combination of the tables)
-        a = np.abs(b) / np.where(b >= 0.0, self.high_safe, self.low_safe)
-        soft = np.where(a <= KNEE, a, KNEE + (1.0 - KNEE) * np.tanh((a - KNEE) / (1.0 - KNEE)))
-        ratio = np.divide(soft, a, out=np.ones_like(a), where=a > 1e-12)
         out = np.ones(len(REGIONS))
-        if len(self.starts):
-            out[self.present] = np.minimum.reduceat(ratio, self.starts)
-        return np.clip(out, 0.0, 1.0)
+        _region_scales(
+            np.asarray(c, np.float64), self.table, self.high_safe, self.low_safe, self.region, out
+        )
+        return out
 
     def shown(self, c: np.ndarray) -> dict[int, float]:
         """The FAP values the face shows for C under this rule (FAP id -> value)."""
