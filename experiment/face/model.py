@@ -69,7 +69,7 @@ class FaceModel:
         for ci, emotion in zip(c, EMOTIONS, strict=True):
             for fap_id, v in self.tables[emotion].values.items():
                 out[fap_id] = out.get(fap_id, 0.0) + float(ci) * v
-        return dict(sorted(out.items()))
+        return {k: v for k, v in sorted(out.items()) if v != 0.0}
 
     def fap_values(self, c: np.ndarray) -> dict[int, float]:
         """The FAP values the face shows for C under its blend rule (FAP id -> value)."""

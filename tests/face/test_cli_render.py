@@ -79,6 +79,13 @@ def test_render_the_sheet(coarse_yaml, tmp_path):
         (["--emotion", "joy"], "expects NAME=C"),
         (["--pose", "1,2"], "three angles"),
         (["--sheet", "--emotion", "joy=1"], "--sheet renders its own expressions"),
+        (["--corners"], "--corners needs --profile NAME"),
+        (["--profile", "fast"], "--profile is used only with --corners"),
+        (["--sheet", "--corners", "--profile", "fast"], "give one"),
+        (["--corners", "--profile", "fast", "--blink", "1"], "--corners renders its own"),
+        (["--blink", "1.5"], "--blink expects a number in [0, 1], found 1.5"),
+        (["--gaze", "10"], "--gaze expects YAW,PITCH in degrees within +-45, found '10'"),
+        (["--gaze", "90,0"], "--gaze expects YAW,PITCH"),
     ],
 )
 def test_bad_arguments_exit_2(tmp_path, capsys, args, message):
@@ -89,3 +96,44 @@ def test_bad_arguments_exit_2(tmp_path, capsys, args, message):
 def test_unknown_face_exits_2(tmp_path, capsys):
     assert main(["render", "--face", "nobody", "--out", str(tmp_path / "x.png")]) == 2
     assert "no face 'nobody'" in capsys.readouterr().err
+
+
+def test_render_the_corners_of_a_profile(coarse_yaml, tmp_path, capsys):
+    out = tmp_path / "corners.png"
+    args = ["render", "--corners", "--profile", "high_expressivity", "--face", str(coarse_yaml)]
+    assert main([*args, "--tile", "64", "--out", str(out)]) == 0
+    img = Image.open(out)
+    # centre + four negative corners, then the legend cell + four positive corners
+    assert img.size[0] == 5 * 64 and img.size[1] > 2 * 64
+
+
+def test_unknown_profile_exits_2(coarse_yaml, tmp_path, capsys):
+    out = tmp_path / "c.png"
+    rc = main(
+        [
+            "render",
+            "--corners",
+            "--profile",
+            "nobody",
+            "--face",
+            str(coarse_yaml),
+            "--out",
+            str(out),
+        ]
+    )
+    assert rc == 2
+    assert "nobody" in capsys.readouterr().err
+
+
+def test_linear_blend_and_eye_channels_change_the_image(coarse_yaml, tmp_path):
+    def render(*extra: str) -> np.ndarray:
+        out = tmp_path / f"{len(list(tmp_path.iterdir()))}.png"
+        base = ["render", "--face", str(coarse_yaml), "--size", "48", "--out", str(out)]
+        assert main([*base, *extra]) == 0
+        return np.asarray(Image.open(out)).astype(int)
+
+    corner = ["--emotion", "joy=1", "--emotion", "relief=0.71", "--emotion", "admiration=0.71"]
+    assert np.abs(render(*corner) - render(*corner, "--blend", "linear")).max() > 0
+    plain = render()
+    assert np.array_equal(plain, render("--blink", "0", "--gaze", "0,0"))
+    assert np.abs(render("--blink", "1") - plain).max() > 20
