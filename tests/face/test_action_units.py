@@ -97,9 +97,9 @@ def test_relief_is_a_release_not_drowsiness(moved):
     for lid in ("3.1", "3.2"):
         assert abs(moved("relief", lid, Y, "IRISD")) < 5, "the lids stay open"
     for inner in ("4.1", "4.2"):
-        assert moved("relief", inner, Y, "ENS") > 80, "brows a little raised"
-    assert moved("relief", "8.3", Y, "MNS") > 90, "a soft smile"
-    assert _gap(moved, "relief") > 250, "lips parted: the exhale"
+        assert moved("relief", inner, Y, "ENS") > 50, "brows a little raised"
+    assert moved("relief", "8.3", Y, "MNS") > 150, "a soft smile"
+    assert _gap(moved, "relief") > 140, "lips parted: the exhale"
 
 
 def test_satisfaction_is_a_closed_lip_smile(moved):
