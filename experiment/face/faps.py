@@ -47,7 +47,7 @@ def _t(i, name, fp, unit, direction, region, radii, low=-1000.0, high=1000.0, un
 # neighbouring feature points share their motion smoothly.
 _LIP_IN = (1.3, 0.7, 0.7, 1.5)
 _LIP_OUT = (1.4, 1.1, 1.1, 1.5)
-_CORNER = (2.3, 1.6, 1.6, 1.8)
+_CORNER = (2.8, 2.0, 1.8, 2.0)
 _BROW = (2.3, 3.4, 1.8, 2.2)
 _SQUEEZE = (2.2, 1.8, 1.2, 2.2)
 
