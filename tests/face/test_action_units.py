@@ -10,6 +10,7 @@ halves it, fails.
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import numpy as np
@@ -149,7 +150,8 @@ def test_lower_c_is_the_same_expression_at_lower_intensity(coarse_face, emotion)
         before = size
 
 
-def _blends(coarse_face):
+@functools.lru_cache(maxsize=1)
+def _blends() -> tuple:
     """Every single emotion at C = 1, the 28 pairs at C = 2/3, every profile's corners."""
     from experiment.face.sheet import corner_tiles
     from experiment.model.profiles import available_profiles, load_profile
@@ -161,7 +163,7 @@ def _blends(coarse_face):
     for path in available_profiles():
         profile = load_profile(path)
         out += [(f"{profile.name}: {t.label.splitlines()[0]}", t.c) for t in corner_tiles(profile)]
-    return out
+    return tuple(out)
 
 
 def test_blends_keep_every_fap_in_its_natural_range(coarse_face):
@@ -170,7 +172,7 @@ def test_blends_keep_every_fap_in_its_natural_range(coarse_face):
     b = coarse_face.blender
     linear = build_blender(coarse_face.tables, "linear")
     over_linear = 0
-    for label, c in _blends(coarse_face):
+    for label, c in _blends():
         shown = b.fap_vector(c) * b.scales(c)[b.region]
         assert np.all(shown <= b.high + 1e-9) and np.all(-shown <= b.low + 1e-9), label
         lin = linear.fap_vector(c)
@@ -179,18 +181,21 @@ def test_blends_keep_every_fap_in_its_natural_range(coarse_face):
     assert over_linear > 0
 
 
-def test_no_blend_folds_tears_or_cuts_the_eyeballs(coarse_face):
-    mesh = coarse_face.mesh
-    upper = mesh.positions[:, 1] > mesh.landmarks.mouth_y + 2.0  # nose, eyes, brows, forehead
-    from experiment.face.geometry import head_faces
+@pytest.mark.parametrize("name", ["default", "ben", "chloe", "dara"])
+def test_no_blend_folds_tears_or_cuts_the_eyeballs(coarse_face, name):
+    from face_helpers import COARSE_MM
 
-    faces = head_faces(mesh)
-    for label, c in _blends(coarse_face):
-        p = coarse_face.blend_positions(c)
-        bad = folded(mesh, p)
-        assert not np.any(upper[faces[bad]].any(axis=1)), f"{label}: folds above the mouth"
-        assert len(torn(mesh, p)) == 0, f"{label}: torn skin"
-        assert len(lids_in_eyeballs(mesh, p)) == 0, f"{label}: a lid inside an eyeball"
+    from experiment.face import load_face
+
+    face = coarse_face if name == "default" else load_face(name, resolution_mm=COARSE_MM)
+    mesh = face.mesh
+    # every profile's corners on the default face; the 36 tables and pairs on the others
+    blends = _blends() if name == "default" else _blends()[: 8 + 28]
+    for label, c in blends:
+        p = face.blend_positions(c)
+        assert len(folded(mesh, p)) == 0, f"{name}, {label}: the skin folds"
+        assert len(torn(mesh, p)) == 0, f"{name}, {label}: torn skin"
+        assert len(lids_in_eyeballs(mesh, p)) == 0, f"{name}, {label}: a lid inside an eyeball"
 
 
 def test_the_fold_check_finds_a_fold(coarse_face):
