@@ -1,4 +1,8 @@
-"""The contact sheet: neutral, the eight emotions at C = 1 and four blends, labelled."""
+"""Contact sheets: neutral, the eight emotions at C = 1 and four blends, or any tiles given.
+
+The corner sheet of a profile (C computed by the model) is built in
+:mod:`experiment.offline.corners`, which passes its tiles here.
+"""
 
 from __future__ import annotations
 
@@ -54,12 +58,17 @@ def contact_sheet(
     *,
     tile: int = 384,
     view: str = "front",
-    tiles: list[Tile] | None = None,
+    tiles: list[Tile | None] | None = None,
     columns: int = 5,
     ctx=None,
     samples: int = 4,
+    legend: str | None = None,
 ) -> np.ndarray:
-    """Render the sheet; (H, W, 3) uint8. Rows: neutral + negative emotions, positive, blends."""
+    """Render the sheet; (H, W, 3) uint8. Rows: neutral + negative emotions, positive, blends.
+
+    ``tiles`` replaces the standard layout (``None`` entries leave a cell free; the first
+    free cell holds the legend). A label may have two lines (``\n``).
+    """
     standard = tiles is None
     tiles = default_tiles() if tiles is None else tiles
     layout: list[Tile | None]
@@ -69,8 +78,10 @@ def contact_sheet(
     else:
         layout = list(tiles)
     rows = int(np.ceil(len(layout) / columns))
-    label_h = max(12, tile // 12)
-    font = _font(int(label_h * 0.72))
+    lines_per_label = max((t.label.count("\n") + 1 for t in layout if t is not None), default=1)
+    line_h = max(12, tile // 12)
+    label_h = line_h * lines_per_label
+    font = _font(int(line_h * 0.72))
     sheet = Image.new("RGB", (columns * tile, rows * (tile + label_h)), (40, 41, 44))
     draw = ImageDraw.Draw(sheet)
     with HeadlessRenderer(face, tile, ctx=ctx, samples=samples) as r:
@@ -79,25 +90,27 @@ def contact_sheet(
                 continue
             x, y = (k % columns) * tile, (k // columns) * (tile + label_h)
             sheet.paste(Image.fromarray(r.render(t.c, view=view)), (x, y + label_h))
-            f = font
-            size = int(label_h * 0.72)
-            while draw.textlength(t.label, font=f) > tile - 6 and size > 6:
-                size -= 1
-                f = _font(size)
-            draw.text(
-                (x + tile // 2, y + label_h // 2),
-                t.label,
-                fill=(235, 235, 235),
-                font=f,
-                anchor="mm",
-            )
-    legend = (f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
-              f"(PAD edge midpoint); view {view}")
+            for row, text in enumerate(t.label.split("\n")):
+                f = font if row == 0 else _font(int(line_h * 0.55))
+                size = int(line_h * (0.72 if row == 0 else 0.55))
+                while draw.textlength(text, font=f) > tile - 6 and size > 6:
+                    size -= 1
+                    f = _font(size)
+                draw.text(
+                    (x + tile // 2, y + row * line_h + line_h // 2),
+                    text,
+                    fill=(235, 235, 235) if row == 0 else (200, 200, 200),
+                    font=f,
+                    anchor="mm",
+                )
+    if legend is None:
+        legend = (f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
+                  f"(PAD edge midpoint); blend rule {face.blend_rule}; view {view}")
     free = [k for k, t in enumerate(layout) if t is None]
     if free and tile >= 160:
         k = free[0]
         x, y = (k % columns) * tile, (k // columns) * (tile + label_h)
-        small = _font(max(10, int(label_h * 0.55)))
+        small = _font(max(10, int(line_h * 0.55)))
         words = legend.split()
         lines, cur = [], ""
         for w in words:
@@ -110,7 +123,7 @@ def contact_sheet(
         lines.append(cur)
         for i, line in enumerate(lines):
             draw.text(
-                (x + 12, y + label_h + 12 + i * int(label_h * 0.8)),
+                (x + 12, y + label_h + 12 + i * int(line_h * 0.8)),
                 line,
                 fill=(200, 200, 200),
                 font=small,

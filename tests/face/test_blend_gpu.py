@@ -34,11 +34,15 @@ def test_c_zero_is_exactly_the_neutral_mesh(renderer, coarse_face):
 @pytest.mark.parametrize("emotion", EMOTIONS)
 def test_blending_is_linear_half_e_is_halfway(renderer, coarse_face, emotion):
     v0 = coarse_face.mesh.positions.astype(np.float64)
+    # the lids slide over their sphere (back to their rest radius): not linear
+    keep = np.ones(len(v0), bool)
+    for name in ("lid_upper_l", "lid_lower_l", "lid_upper_r", "lid_lower_r"):
+        keep[coarse_face.mesh.part(name)] = False
     full, _ = renderer.feedback(c_of(**{emotion: 1.0}))
     half, _ = renderer.feedback(c_of(**{emotion: 0.5}))
-    np.testing.assert_allclose(half, v0 + 0.5 * (full - v0), atol=2e-5)
+    np.testing.assert_allclose(half[keep], (v0 + 0.5 * (full - v0))[keep], atol=2e-5)
     e = coarse_face.displacements[EMOTIONS.index(emotion)]
-    np.testing.assert_allclose(half, v0 + 0.5 * e, atol=2e-5)
+    np.testing.assert_allclose(half[keep], (v0 + 0.5 * e)[keep], atol=2e-5)
 
 
 def test_blended_normals_are_unit_and_follow_the_cpu(renderer, coarse_face):
@@ -79,5 +83,6 @@ def test_each_emotion_moves_the_regions_it_should(renderer, coarse_face):
         assert d[1] < -0.3, "anger lowers the inner brows"
         assert d[0] * towards > 0.2, "anger draws the inner brows together"
     for lid in ("3.1", "3.2"):
-        assert moved("relief", lid)[1] < -0.25, "relief lowers the upper lids"
+        # relief is a release, not drowsiness: its lids stay where they are (AU tables)
+        assert abs(moved("relief", lid)[1]) < 0.02, "relief keeps the upper lids open"
         assert moved("fear", lid)[1] > 0.2, "fear raises the upper lids"
