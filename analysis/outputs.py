@@ -9,17 +9,9 @@ from pathlib import Path
 import numpy as np
 
 from analysis import plots
+from analysis.formatting import fmt
 from analysis.pipeline import Results
-
-
-def fmt(value: float) -> str:
-    """Numbers for people: 3 decimals, scientific below 0.001 (p values)."""
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "–"
-    if isinstance(value, (int, np.integer)):
-        return str(value)
-    v = float(value)
-    return f"{v:.2e}" if v != 0 and abs(v) < 1e-3 else f"{v:.3f}"
+from analysis.report import render_report
 
 
 def recognition_text(results: Results) -> str:
@@ -101,8 +93,6 @@ def write_outputs(results: Results, out: str | Path) -> list[Path]:
     list of Path
         The files written.
     """
-    from analysis.report import render_report
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = []

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.outputs import fmt
+from analysis.formatting import fmt
 from analysis.pipeline import Results
 
 _CSS = """
