@@ -13,6 +13,12 @@ both presented:
   log-linear correction (Hautus 1995: add 0.5 to each count and 1 to each total)
   so that d' = z(H) - z(F) is finite; pooled, and per participant with a
   one-sample t-test of the participants' d' against 0.
+
+When one pole was never answered (every answer within the dimension is the same
+pole) the yes/no task has no second response: H and F are both 1 (or both 0), so
+there is no discrimination, yet the log-linear correction with unequal signal
+and noise counts gives a non-zero d' (H = 14/14, F = 2/2 gives 0.87). Such a d'
+is NaN, pooled and per participant, and the ``note`` column says why.
 """
 
 from __future__ import annotations
@@ -20,9 +26,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from scipy import stats
-from statsmodels.stats.proportion import proportion_confint
 
 from analysis.contract import DIMENSIONS
+from analysis.recognition import wilson
 
 
 def d_prime(hits: int, n_signal: int, false_alarms: int, n_noise: int) -> float:
@@ -61,7 +67,8 @@ def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
     yes = (both["answer"] == b).to_numpy()
     g = pd.DataFrame({"participant": both["participant"].to_numpy(), "h": sig & yes,
                       "ns": sig, "f": ~sig & yes, "nn": ~sig}).groupby("participant").sum()
-    g = g[(g["ns"] > 0) & (g["nn"] > 0)]
+    n_yes = g["h"] + g["f"]
+    g = g[(g["ns"] > 0) & (g["nn"] > 0) & (n_yes > 0) & (n_yes < g["ns"] + g["nn"])]
     h = (g["h"].to_numpy() + 0.5) / (g["ns"].to_numpy() + 1.0)
     f = (g["f"].to_numpy() + 0.5) / (g["nn"].to_numpy() + 1.0)
     return stats.norm.ppf(h) - stats.norm.ppf(f)
@@ -85,7 +92,8 @@ def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
     pandas.DataFrame
         Columns: ``dimension, pole_a, pole_b, n, within, within_rate, ci_low, ci_high,
     chance, p_binom, hits, signal_n, false_alarms, noise_n, d_prime, n_participants,
-    mean_d_prime, t, p_t``.
+    mean_d_prime, t, p_t, note`` (``n_participants``: those who saw and answered both
+        poles; ``note``: why d' is NaN, else empty).
     """
     k = len(options)
     shown = set(answers["profile"])
@@ -97,9 +105,12 @@ def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
         n = len(sub)
         within = int(sub["answer"].isin([a, b]).sum())
         chance = sum(o in (a, b) for o in options) / k
-        low, high = proportion_confint(within, n, alpha=0.05, method="wilson")
+        low, high = wilson(within, n)
         p = stats.binomtest(within, n, chance, alternative=alternative).pvalue
         h, ns, f, nn = _sdt_counts(sub, a, b)
+        one_pole = ns and nn and (h + f == 0 or h + f == ns + nn)
+        note = (f"d' not computed: {b if h + f else a} was the only pole answered"
+                if one_pole else "")
         per = _participant_dprimes(sub, a, b)
         if len(per) >= 2 and np.ptp(per) > 0:
             res = stats.ttest_1samp(per, 0.0, alternative=alternative)
@@ -107,9 +118,9 @@ def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
         else:
             t, pt = np.nan, np.nan
         rows.append((dim, a, b, n, within, within / n, low, high, chance, p, h, ns, f, nn,
-                     d_prime(h, ns, f, nn) if ns and nn else np.nan, len(per),
-                     per.mean() if len(per) else np.nan, t, pt))
+                     d_prime(h, ns, f, nn) if ns and nn and not one_pole else np.nan,
+                     len(per), per.mean() if len(per) else np.nan, t, pt, note))
     cols = ["dimension", "pole_a", "pole_b", "n", "within", "within_rate", "ci_low", "ci_high",
             "chance", "p_binom", "hits", "signal_n", "false_alarms", "noise_n", "d_prime",
-            "n_participants", "mean_d_prime", "t", "p_t"]
+            "n_participants", "mean_d_prime", "t", "p_t", "note"]
     return pd.DataFrame(rows, columns=cols)

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from statsmodels.stats.proportion import proportion_confint
 
 from analysis.contract import AXES, CORNER_SIGNS, EMOTIONS
+from analysis.recognition import wilson
 from analysis.segments import Segments
 
 CENTRE_RADIUS = 0.1
@@ -75,7 +75,7 @@ def amplitude_vs_accuracy(metrics: pd.DataFrame, bins: int = 4) -> pd.DataFrame:
     rows = []
     for i, (interval, g) in enumerate(df.groupby(q, observed=True, sort=True)):
         hits, n = int(g["correct"].sum()), len(g)
-        low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+        low, high = wilson(hits, n)
         rows.append((i + 1, interval.left, interval.right, n, hits, hits / n, low, high))
     cols = ["bin", "low", "high", "n", "hits", "accuracy", "ci_low", "ci_high"]
     return pd.DataFrame(rows, columns=cols)

@@ -96,6 +96,7 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     if tables["dimensions"].empty:
         notes.append("no dimension has both poles presented (low/high_expressivity, "
                      "slow/fast, negative/positive): dimension analysis not applicable")
+    notes += [f"{r.dimension}: {r.note}" for r in tables["dimensions"].itertuples() if r.note]
     unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
     if unused:
         notes.append(f"Hu is 0 for {', '.join(unused)}: that answer was never given")

@@ -31,6 +31,17 @@ def save(fig: Figure, path: str | Path, dpi: int = 150) -> Path:
     return path
 
 
+def error_bars(centre, low, high) -> np.ndarray:
+    """``yerr`` for matplotlib: (2, n) distances below and above, never negative.
+
+    NaN limits (an interval that does not exist) draw no bar instead of failing.
+    """
+    c = np.asarray(centre, dtype=float)
+    below = np.nan_to_num(c - np.asarray(low, dtype=float), nan=0.0)
+    above = np.nan_to_num(np.asarray(high, dtype=float) - c, nan=0.0)
+    return np.clip(np.vstack([below, above]), 0.0, None)
+
+
 def confusion_heatmap(counts: pd.DataFrame, title: str = "") -> Figure:
     """Row percentages on a fixed 0-100 % scale, each cell annotated with % and count."""
     pct = counts.div(counts.sum(axis=1).replace(0, np.nan), axis=0).to_numpy(float) * 100
@@ -59,7 +70,7 @@ def hit_rates(table: pd.DataFrame, k: int) -> Figure:
     ax = fig.subplots()
     x = np.arange(len(table))
     rate = table["hit_rate"].to_numpy(float)
-    err = np.vstack([rate - table["ci_low"], table["ci_high"] - rate])
+    err = error_bars(rate, table["ci_low"], table["ci_high"])
     ax.bar(x, rate, color="#9ecae1", edgecolor="#3182bd", label="hit rate")
     ax.errorbar(x, rate, yerr=err, fmt="none", ecolor="black", capsize=4, label="Wilson 95 % CI")
     ax.axhline(1.0 / k, color="#e6550d", linestyle="--", label=f"chance (1/{k})")
@@ -109,7 +120,7 @@ def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
             pts = means[qid].loc[means[qid]["profile"] == prof, "mean"]
             ax.scatter(i + rng.uniform(-0.15, 0.15, len(pts)), pts, s=10, color="#9e9ac8",
                        alpha=0.6, zorder=2)
-        err = np.vstack([sub["mean"] - sub["ci_low"], sub["ci_high"] - sub["mean"]])
+        err = error_bars(sub["mean"], sub["ci_low"], sub["ci_high"])
         ax.errorbar(range(len(sub)), sub["mean"], yerr=err, fmt="o", color="#54278f",
                     capsize=4, zorder=3)
         ax.set_xticks(range(len(sub)), [label(p) for p in sub["profile"]], rotation=30,
@@ -166,7 +177,7 @@ def amplitude_plot(table: pd.DataFrame) -> Figure:
     fig = Figure(figsize=(5.5, 4.0), layout="constrained")
     ax = fig.subplots()
     mid = (table["low"].to_numpy(float) + table["high"].to_numpy(float)) / 2
-    err = np.vstack([table["accuracy"] - table["ci_low"], table["ci_high"] - table["accuracy"]])
+    err = error_bars(table["accuracy"], table["ci_low"], table["ci_high"])
     ax.errorbar(mid, table["accuracy"], yerr=err, fmt="o-", color="#3182bd", capsize=4)
     ax.set_xlabel("mean distance of the PAD point from the centre (bin centre)")
     ax.set_ylabel("proportion correct")

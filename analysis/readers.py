@@ -93,7 +93,35 @@ def read_trials_raw(path: Path, notes: list[str]) -> tuple[list[str], list[list[
     for i, row in enumerate(rows, start=2):
         if len(row) != len(header):
             raise DataError(str(path), f"expected {len(header)} fields, found {len(row)}", i)
-    return header, rows
+    return header, drop_duplicate_trials(path, header, rows, notes)
+
+
+def drop_duplicate_trials(path: Path, header: list[str], rows: list[list[str]],
+                          notes: list[str]) -> list[list[str]]:
+    """Drop repeated identical rows (with a note); two different rows of one trial are an error.
+
+    A row written twice (a copy-paste, a resumed session merged by hand) would count its
+    answer twice and break every per-trial join; it is kept once. Two rows with the same
+    trial number but different content cannot be told apart, so they are refused.
+    """
+    col = header.index("trial")
+    first: dict[str, tuple[int, list[str]]] = {}
+    kept, dropped = [], []
+    for line, row in enumerate(rows, start=2):
+        key = row[col].strip()
+        if key not in first:
+            first[key] = (line, row)
+            kept.append(row)
+        elif first[key][1] == row:
+            dropped.append(line)
+        else:
+            raise DataError(str(path), f"column 'trial': expected each trial once, found trial "
+                                       f"{key} again with different values (first on line "
+                                       f"{first[key][0]})", line)
+    if dropped:
+        notes.append(f"{path}: {len(dropped)} duplicated row(s) dropped (line(s) "
+                     f"{', '.join(map(str, dropped))} repeat an earlier row exactly)")
+    return kept
 
 
 def _convert(path: Path, name: str, values: list[str], kind: str) -> pd.Series:

@@ -132,6 +132,18 @@ def unbiased_hit_rate(counts: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out, columns=["profile", "hu", "pc", "answer_used"]).set_index("profile")
 
 
+def wilson(hits: int, n: int) -> tuple[float, float]:
+    """Wilson 95 % score interval of ``hits / n``, clipped to [0, 1] and around the rate.
+
+    ``proportion_confint`` returns 0.9999999999999999 for the upper limit of 7/7 (and
+    of 9/9, 12/12, ...): below the rate itself, which matplotlib refuses as an error
+    bar. The clipping changes the limits by at most a few ulps.
+    """
+    low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+    rate = hits / n
+    return float(min(max(low, 0.0), rate)), float(max(min(high, 1.0), rate))
+
+
 def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> pd.DataFrame:
     """Hit rates with Wilson intervals, binomial tests and Hu, one row per presented profile.
 
@@ -158,7 +170,7 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
         if n == 0:
             rows.append((prof, 0, 0, np.nan, np.nan, np.nan, np.nan, np.nan, np.nan))
             continue
-        low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+        low, high = wilson(hits, n)
         p = stats.binomtest(hits, n, 1.0 / k, alternative=alternative).pvalue
         rows.append((prof, n, hits, hits / n, low, high, p,
                      hu.loc[prof, "hu"], hu.loc[prof, "pc"]))
@@ -274,7 +286,9 @@ def kappa(counts: pd.DataFrame) -> dict:
     Returns
     -------
     dict
-        ``kappa, ci_low, ci_high, se``; the interval is asymptotic, clipped to [-1, 1].
+        ``kappa, ci_low, ci_high, se``; the interval is asymptotic, clipped to [-1, 1];
+        under perfect agreement (kappa = 1, where the asymptotic SE is undefined) it is
+        [1, 1] with SE 0.
 
     Notes
     -----
@@ -286,5 +300,7 @@ def kappa(counts: pd.DataFrame) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # a degenerate table gives NaN
         res = cohens_kappa(square)
+    if np.isclose(float(res.kappa), 1.0, rtol=0.0, atol=1e-12):
+        return {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0}
     return {"kappa": float(res.kappa), "ci_low": max(float(res.kappa_low), -1.0),
             "ci_high": min(float(res.kappa_upp), 1.0), "se": float(res.std_kappa)}
