@@ -42,6 +42,11 @@ def recognition_text(results: Results) -> str:
     kap = s["kappa"]
     lines.append(f"overall accuracy {s['accuracy']:.3f}; Cohen's kappa {kap['kappa']:.3f} "
                  f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}]; binomial tests {s['alternative']}")
+    if "ci_low_participants" in kap:
+        acc = s["accuracy_participants"]
+        lines.append(f"resampling participants: accuracy [{fmt(acc['ci_low_participants'])}, "
+                     f"{fmt(acc['ci_high_participants'])}], kappa "
+                     f"[{fmt(kap['ci_low_participants'])}, {fmt(kap['ci_high_participants'])}]")
     lines += [f"note: {n}" for n in s["notes"]]
     return "\n".join(lines)
 

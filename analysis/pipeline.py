@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from analysis.bootstrap import cluster_intervals
 from analysis.contract import EMOTIONS
 from analysis.dimensions import dimension_table
 from analysis.dynamics import dynamics_from_arrays
@@ -80,7 +81,8 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     choice = replace(choice, presented=tuple(p for p in choice.presented if p in answered))
     k = len(choice.options)
     counts = confusion(answers, choice)
-    rec = hit_table(counts, k, alternative)
+    rec, boot = _with_participant_intervals(hit_table(counts, k, alternative), answers, choice,
+                                            notes)
     per = by_participant(answers, choice, alternative)
     plain = counts.rename_axis(columns=None)
     tables = {
@@ -109,12 +111,34 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "k": k, "chance": 1.0 / k, "alternative": alternative,
         "accuracy": float(answers["correct"].mean()), "n_trials": int(len(answers)),
         "n_participants": int(answers["participant"].nunique()),
-        "kappa": kappa(counts),
+        "accuracy_participants": boot.get("accuracy"),
+        "kappa": {**kappa(counts), **boot.get("kappa", {})},
+        "bootstrap": boot.get("settings"),
         "counts": {p: int(counts.loc[p].sum()) for p in counts.index},
         "hu_zero": unused,
     }
     summary["presented"] = list(choice.presented)
     return tables, summary, notes, answers
+
+
+_POOLED_NOTE = ("pooled Wilson intervals, binomial tests and kappa's asymptotic interval treat "
+                "trials as independent; the *_participants intervals resample participants")
+
+
+def _with_participant_intervals(rec: pd.DataFrame, answers: pd.DataFrame, choice: Choice,
+                                notes: list[str]) -> tuple[pd.DataFrame, dict]:
+    """The hit table with participant-bootstrap intervals beside the pooled ones."""
+    if answers["participant"].nunique() < 2:
+        notes.append("one participant: no participant-level intervals")
+        return rec, {}
+    table, boot = cluster_intervals(answers, choice)
+    notes.append(_POOLED_NOTE + f" ({boot['settings']['resamples']} resamples, percentile "
+                 f"intervals, seed {boot['settings']['seed']})")
+    rec = rec.merge(table, on="profile", how="left")
+    order = ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high", "ci_low_participants",
+             "ci_high_participants", "p_binom", "hu", "hu_ci_low_participants",
+             "hu_ci_high_participants", "pc"]
+    return rec[order], boot
 
 
 def _trial_profile(seg: Segments, trials: pd.DataFrame) -> np.ndarray:

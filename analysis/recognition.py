@@ -178,7 +178,7 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
     return pd.DataFrame(rows, columns=cols)
 
 
-def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
+def participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
                         ) -> tuple[list[str], np.ndarray]:
     """Participants (sorted) and their confusion counts, shape (participants, rows, cols)."""
     people = sorted(set(answers["participant"]))
@@ -188,6 +188,12 @@ def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
     counts = np.zeros((len(people), len(choice.presented), len(cols)), dtype=np.int64)
     np.add.at(counts, (p, r, a), 1)
     return people, counts
+
+
+def answer_columns(answers: pd.DataFrame, choice: Choice) -> list[str]:
+    """The confusion columns: the options in protocol order, then answers outside them."""
+    return list(confusion(answers.iloc[:0], choice).columns.union(
+        pd.Index(sorted(set(answers["answer"]))), sort=False))
 
 
 def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
@@ -210,9 +216,8 @@ def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "tw
         each participant's own confusion matrix (as :func:`unbiased_hit_rate`), rows
         only where the participant saw the profile.
     """
-    cols = list(confusion(answers.iloc[:0], choice).columns.union(
-        pd.Index(sorted(set(answers["answer"]))), sort=False))
-    people, counts = _participant_counts(answers, choice, cols)
+    cols = answer_columns(answers, choice)
+    people, counts = participant_counts(answers, choice, cols)
     n_row = counts.sum(axis=2)                     # (participants, profiles)
     n_col = counts.sum(axis=1)                     # (participants, answers)
     total = counts.sum(axis=(1, 2))[:, None]

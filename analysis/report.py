@@ -27,7 +27,9 @@ details summary { cursor: pointer; color: #0645ad; }
 _TABLES = (
     ("recognition", "Recognition per profile",
      "Pooled over participants: presentations n, hits, raw hit rate with Wilson 95 % interval, "
-     "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc."),
+     "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc (pooled: trials "
+     "treated as independent); *_participants: 95 % percentile intervals from a bootstrap over "
+     "participants."),
     ("confusion", "Confusion matrix (counts)", "Rows: profile presented; columns: answer."),
     ("confusion_percent", "Confusion matrix (row %)", ""),
     ("hu_tests", "Hu against chance across participants",
@@ -75,6 +77,12 @@ def _img(path: Path, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
 
+def _boot(s: dict) -> str:
+    b = s.get("bootstrap") or {}
+    return (f"{b['resamples']} resamples, seed {b['seed']}" if b else
+            "not computed: one participant")
+
+
 def methods(results: Results) -> str:
     """The methods paragraphs: how every number in the report was computed."""
     s = results.summary
@@ -89,6 +97,11 @@ def methods(results: Results) -> str:
         f"method 'wilson'), tested against chance 1/k = {s['chance']:.3f} with an exact "
         f"binomial test ({alt}; scipy <code>binomtest</code>), pooled over participants — "
         "which treats trials as independent — and per participant.",
+        "Because a participant's trials are not independent, hit rates, overall accuracy, "
+        "Hu and κ also have 95 % intervals from a participant-cluster bootstrap: participants "
+        "were resampled with replacement (" + _boot(s) + "), each resample's pooled confusion "
+        "matrix recomputed, and the 2.5 and 97.5 percentiles taken (percentile bootstrap); "
+        "these columns end in <code>_participants</code>.",
         "Raw hit rates reward answering one option often. Wagner's (1993) unbiased hit rate "
         "Hu<sub>i</sub> = n<sub>ii</sub>² / (n<sub>i·</sub> n<sub>·i</sub>) — the hit rate "
         "times the precision of answer i — corrects for that bias; its chance value is "

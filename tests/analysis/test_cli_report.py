@@ -38,7 +38,9 @@ def test_required_columns(analysed):
         return list(pd.read_csv(analysed / f"{name}.csv").columns)
 
     assert cols("recognition") == ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high",
-                                   "p_binom", "hu", "pc"]
+                                   "ci_low_participants", "ci_high_participants", "p_binom",
+                                   "hu", "hu_ci_low_participants", "hu_ci_high_participants",
+                                   "pc"]
     assert cols("recognition_by_participant") == ["participant", "profile", "n", "hits",
                                                   "hit_rate", "hu", "pc"]
     assert cols("hu_tests") == ["profile", "mean_asin_hu", "mean_asin_pc", "t", "df", "p"]

@@ -101,7 +101,10 @@ def test_perfect_recognition_writes_kappa_one_one(tmp_path):
     root = _study(tmp_path / "study", observer=Observer(accuracy=1.0), repeats=7)
     assert main(["analyse", str(root), "--out", str(tmp_path / "out")]) == 0
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["kappa"] == {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0}
+    # Every participant resample is also perfect, so its kappa is 1 as well.
+    assert summary["kappa"] == {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0,
+                                "ci_low_participants": 1.0, "ci_high_participants": 1.0,
+                                "se_participants": 0.0}
 
 
 def test_rows_without_answers_are_left_out_with_a_note(tmp_path):
