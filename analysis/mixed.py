@@ -1,59 +1,154 @@
-"""Mixed-effects logistic regression ``correct ~ profile + (1 | participant)``.
+"""Mixed-effects logistic regression ``correct ~ profile [+ face ...] + (1 | participant)``.
 
-Fitted with statsmodels' ``BinomialBayesMixedGLM.fit_vb`` — variational Bayes,
-so the results are approximate posterior means and standard deviations, not
-maximum-likelihood estimates. Profiles are treatment-coded against the first
-presented profile.
+Fitted by maximum likelihood (:mod:`analysis.glmm`: adaptive Gauss-Hermite
+quadrature over the participant intercept), with Wald standard errors, 95 %
+intervals and z tests on the logit scale. Each factor is treatment-coded
+against its first level (the first presented profile). What the table cannot
+honestly give is said instead:
+
+* *separation*: a level whose trials were all correct (or all wrong) has an
+  infinite maximum-likelihood contrast; its row says so (no number) and the
+  model is fitted on the other levels;
+* *participant SD at 0*: the likelihood is then maximised on the boundary, the
+  model is an ordinary logistic regression (``statsmodels`` GLM), and the SD
+  row reads 0 without an interval;
+* *no convergence* (gradient not small, Hessian not positive definite): the
+  population-averaged GEE of ``statsmodels`` (exchangeable working correlation,
+  cluster-robust SEs) is reported instead, and the ``method`` column says so.
 """
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 import pandas as pd
+from scipy import stats
 from scipy.special import expit
 
+from analysis.glmm import fit_glmm
+
 MIN_PARTICIPANTS = 5
+BOUNDARY_SD = 0.01
+COLUMNS = ["term", "estimate", "se", "ci_low", "ci_high", "p", "method", "probability"]
+_Z = stats.norm.ppf(0.975)
 
 
-def mixed_model(answers: pd.DataFrame, presented: tuple[str, ...]
-                ) -> tuple[pd.DataFrame | None, str]:
+def separated_levels(answers: pd.DataFrame, factors: tuple[str, ...]) -> list[tuple[str, str, str]]:
+    """Levels whose trials were all correct or all wrong: (factor, level, "k/n correct")."""
+    out = []
+    for factor in factors:
+        g = answers.groupby(factor, sort=False, observed=True)["correct"].agg(["sum", "size"])
+        for level, (hits, n) in g.iterrows():
+            if hits in (0, n):
+                out.append((factor, str(level), f"{int(hits)}/{int(n)} correct"))
+    return out
+
+
+def design(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[np.ndarray, list[str]]:
+    """Intercept plus treatment-coded columns (first level of each factor the reference)."""
+    cols, names = [np.ones(len(answers))], []
+    for factor, values in levels.items():
+        column = answers[factor].astype(str).to_numpy()
+        for level in values[1:]:
+            cols.append((column == level).astype(float))
+            names.append(f"{factor}: {level}" if factor != "profile" else level)
+    ref = ", ".join(v[0] for v in levels.values())
+    return np.column_stack(cols), [f"(intercept: {ref})", *names]
+
+
+def _rows(names: list[str], est: np.ndarray, se: np.ndarray, method: str) -> list[tuple]:
+    z = est / se
+    p = 2.0 * stats.norm.sf(np.abs(z))
+    prob = expit(est[0] + np.r_[0.0, est[1:]])
+    return [(n, e, s, e - _Z * s, e + _Z * s, q, method, pr)
+            for n, e, s, q, pr in zip(names, est, se, p, prob, strict=True)]
+
+
+def _logistic(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    import statsmodels.api as sm
+
+    res = sm.GLM(y, x, family=sm.families.Binomial()).fit()
+    return np.asarray(res.params), np.asarray(res.bse)
+
+
+def _gee(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    import statsmodels.api as sm
+
+    res = sm.GEE(y, x, groups=groups, family=sm.families.Binomial(),
+                 cov_struct=sm.cov_struct.Exchangeable()).fit()
+    return np.asarray(res.params), np.asarray(res.bse)
+
+
+def fit_table(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[pd.DataFrame, str]:
+    """Fit on ``answers`` (no separated level left) and return the table and a note."""
+    x, names = design(answers, levels)
+    y = answers["correct"].astype(float).to_numpy()
+    groups = answers["participant"].astype(str).to_numpy()
+    fit = fit_glmm(x, y, groups)
+    if fit.sigma < BOUNDARY_SD or (not fit.converged and fit.sigma < 0.1):
+        est, se = _logistic(x, y)
+        rows = _rows(names, est, se, "ML logistic (participant SD at 0)")
+        rows.append(("participant SD", 0.0, np.nan, 0.0, np.nan, np.nan,
+                     "ML, on the boundary", np.nan))
+        return pd.DataFrame(rows, columns=COLUMNS), (
+            "mixed model: the participant SD is estimated at 0 (no variation between "
+            "participants beyond chance); fixed effects from the ordinary logistic regression")
+    if not fit.converged:
+        est, se = _gee(x, y, groups)
+        rows = _rows(names, est, se, "GEE (exchangeable, robust SE)")
+        return pd.DataFrame(rows, columns=COLUMNS), (
+            f"mixed model: the maximum-likelihood fit did not converge ({fit.message}); "
+            "population-averaged GEE estimates (exchangeable, cluster-robust SEs) reported "
+            "instead (smaller in magnitude than subject-specific ones)")
+    method = "ML GLMM (adaptive Gauss-Hermite)"
+    rows = _rows(names, fit.beta, fit.se, method)
+    half = _Z * fit.se_log_sigma
+    rows.append(("participant SD", fit.sigma, fit.sigma * fit.se_log_sigma,
+                 fit.sigma * np.exp(-half), fit.sigma * np.exp(half), np.nan, method, np.nan))
+    return pd.DataFrame(rows, columns=COLUMNS), (
+        f"mixed model fitted by maximum likelihood (adaptive Gauss-Hermite quadrature, "
+        f"converged; log likelihood {fit.loglik:.2f})")
+
+
+def mixed_model(answers: pd.DataFrame, presented: tuple[str, ...],
+                factors: tuple[str, ...] = ("profile",)) -> tuple[pd.DataFrame | None, str]:
     """Fit the model; returns (table, note). The table is None when it was skipped.
 
-    Table columns: ``term, post_mean, post_sd, ci_low, ci_high, probability``,
-    where the interval is mean ± 1.96 sd on the logit scale and ``probability``
-    the predicted P(correct) for a typical participant (random effect 0). The last
-    row is the participants' standard deviation (logit scale).
+    Parameters
+    ----------
+    answers : pandas.DataFrame
+        From :func:`analysis.answer_table` (``participant, correct`` and the factor columns).
+    presented : tuple of str
+        Profiles in order (the first one not separated is the reference).
+    factors : tuple of str
+        Fixed-effect factors, ``profile`` first (e.g. ``("profile", "face")``).
+
+    Returns
+    -------
+    (pandas.DataFrame or None, str)
+        ``term, estimate, se, ci_low, ci_high, p, method, probability`` (logit scale;
+        ``probability``: predicted P(correct) of a typical participant), the last row the
+        participants' SD; separated levels get a row without numbers.
     """
     n_part = answers["participant"].nunique()
     if n_part < MIN_PARTICIPANTS:
         return None, (f"mixed model skipped: {n_part} participant(s), at least "
                       f"{MIN_PARTICIPANTS} needed")
-    if answers["correct"].nunique() < 2:
+    separated = separated_levels(answers, factors)
+    keep = np.ones(len(answers), dtype=bool)
+    for factor, level, _ in separated:
+        keep &= answers[factor].astype(str).to_numpy() != level
+    sub = answers[keep]
+    if sub.empty or sub["correct"].nunique() < 2:
         return None, "mixed model skipped: every answer was correct (or every one wrong)"
-    from statsmodels.genmod.bayes_mixed_glm import BinomialBayesMixedGLM
-
-    data = pd.DataFrame({
-        "correct": answers["correct"].astype(float).to_numpy(),
-        "profile": pd.Categorical(answers["profile"], categories=list(presented)),
-        "participant": answers["participant"].astype(str).to_numpy(),
-    })
-    model = BinomialBayesMixedGLM.from_formula(
-        "correct ~ C(profile)", {"participant": "0 + C(participant)"}, data)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        fit = model.fit_vb()
-    names = [n.replace("C(profile)[T.", "").rstrip("]") for n in model.exog_names]
-    mean, sd = np.asarray(fit.fe_mean), np.asarray(fit.fe_sd)
-    prob = expit(mean[0] + np.concatenate([[0.0], mean[1:]]))
-    rows = [(("(intercept: " + presented[0] + ")") if i == 0 else name, mean[i], sd[i],
-             mean[i] - 1.96 * sd[i], mean[i] + 1.96 * sd[i], prob[i])
-            for i, name in enumerate(names)]
-    vm, vs = float(fit.vcp_mean[0]), float(fit.vcp_sd[0])
-    rows.append(("participant SD", np.exp(vm), np.nan, np.exp(vm - 1.96 * vs),
-                 np.exp(vm + 1.96 * vs), np.nan))
-    cols = ["term", "post_mean", "post_sd", "ci_low", "ci_high", "probability"]
-    note = (f"mixed model fitted by variational Bayes on {len(data)} trials from "
-            f"{n_part} participants")
-    return pd.DataFrame(rows, columns=cols), note
+    levels = {f: [v for v in (presented if f == "profile" else sorted(set(sub[f].astype(str))))
+                  if v in set(sub[f].astype(str))] for f in factors}
+    table, note = fit_table(sub, levels)
+    if separated:
+        extra = [(f"{f}: {lv}" if f != "profile" else lv, np.nan, np.nan, np.nan, np.nan,
+                  np.nan, f"separation ({what}): not estimable", np.nan)
+                 for f, lv, what in separated]
+        table = pd.concat([table.iloc[:-1], pd.DataFrame(extra, columns=COLUMNS),
+                           table.iloc[-1:]], ignore_index=True)
+        note += ("; separation: " + ", ".join(f"{lv} {what}" for _, lv, what in separated)
+                 + " (an infinite contrast, so those levels were left out of the fit)")
+    return table, note

@@ -36,9 +36,10 @@ _TABLES = (
      "Paired t-test of asin(sqrt(Hu)) against asin(sqrt(pc)), radians, one pair per participant."),
     ("dimensions", "Recognition by dimension",
      "within: answered with either pole; d': pole b as signal, log-linear correction."),
-    ("mixed_model", "Mixed-effects logistic regression (variational Bayes)",
-     "correct ~ profile + (1 | participant); posterior means and SDs on the logit scale; "
-     "probability: predicted P(correct) for a typical participant."),
+    ("mixed_model", "Mixed-effects logistic regression (maximum likelihood)",
+     "correct ~ profile + (1 | participant) on the logit scale: estimates, Wald SEs and 95 % "
+     "intervals, z-test p; method says how each row was obtained (a separated level has no "
+     "number); probability: predicted P(correct) for a typical participant."),
     ("recognition_by_participant", "Recognition per participant", ""),
     ("binomial_by_participant", "Binomial tests per participant", ""),
     ("ratings", "Ratings per profile", "Mean of participant means with a t 95 % interval."),
@@ -118,10 +119,15 @@ def methods(results: Results) -> str:
         "(Hautus 1995: 0.5 added to each count, 1 to each total), pooled and per participant "
         "(one-sample t-test of the participants' d′ against 0).",
         "The mixed-effects logistic regression correct ~ profile + (1 | participant) was "
-        "fitted by variational Bayes (statsmodels <code>BinomialBayesMixedGLM.fit_vb</code>); "
-        "its values are approximate posterior means and standard deviations on the logit scale "
-        "(intervals ±1.96 SD), profiles coded against the first one; it is skipped below "
-        "five participants.",
+        "fitted by maximum likelihood, the participant intercept integrated out by adaptive "
+        "Gauss–Hermite quadrature (15 points per participant), profiles coded against the "
+        "first one; standard errors from the inverse Hessian, Wald 95 % intervals and z tests "
+        "on the logit scale; the participant SD's interval is Wald on the log scale. A level "
+        "answered all correctly (or all wrongly) has an infinite estimate (separation): it is "
+        "reported as such and left out of the fit. When the SD is estimated at 0 the model is "
+        "an ordinary logistic regression; when the fit does not converge, a GEE "
+        "(exchangeable working correlation, cluster-robust SEs) is reported instead. It is "
+        "skipped below five participants.",
         "Slider and Likert ratings were averaged within participant and profile; the table "
         "gives the mean of the participant means with a Student t 95 % interval; the two "
         "poles of each dimension were compared across participants with a paired t-test and "

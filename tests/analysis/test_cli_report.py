@@ -57,7 +57,10 @@ def test_summary_json(analysed):
     assert summary["accuracy"] == pytest.approx(rec["hits"].sum() / rec["n"].sum())
     assert summary["k"] == 6 and summary["question"] == "perceived"
     assert summary["kappa"]["kappa"] <= 1
-    assert any("variational Bayes" in n for n in summary["notes"])
+    assert any(n.startswith("mixed model") for n in summary["notes"])
+    mixed = pd.read_csv(analysed / "mixed_model.csv")
+    assert list(mixed.columns) == ["term", "estimate", "se", "ci_low", "ci_high", "p", "method",
+                                   "probability"]
 
 
 def test_figures_are_nonempty_pngs(analysed):
