@@ -9,7 +9,8 @@ from analysis.errors import DataError
 
 
 def run(path: str, out: str, question: str | None = None, alternative: str = "two-sided",
-        practice: bool = False, fit: bool = True) -> int:
+        practice: bool = False, fit: bool = True, include_simulated: bool = False,
+        by: tuple[str, ...] = ()) -> int:
     """Load, analyse, write every output under ``out`` and print the recognition table.
 
     Returns the exit code: 0 on success, 2 on unusable input (message on stderr).
@@ -19,8 +20,9 @@ def run(path: str, out: str, question: str | None = None, alternative: str = "tw
     from analysis.pipeline import analyse
 
     try:
-        study = load(path, practice=practice, frame_columns=ANALYSIS_COLUMNS)
-        results = analyse(study, question=question, alternative=alternative, fit=fit)
+        study = load(path, practice=practice, frame_columns=ANALYSIS_COLUMNS,
+                     include_simulated=include_simulated)
+        results = analyse(study, question=question, alternative=alternative, fit=fit, by=by)
     except DataError as exc:
         print(f"padlab analyse: {exc}", file=sys.stderr)
         return 2

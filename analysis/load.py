@@ -14,8 +14,10 @@ from tqdm import tqdm
 
 from analysis.contract import AXES, EMOTIONS, FRAME_COLUMNS, TRIAL_COLUMNS
 from analysis.errors import DataError
+from analysis.provenance import choose, protocol_notes, provenance
 from analysis.readers import (
     Question,
+    read_agents,
     read_frames,
     read_questions,
     read_session_json,
@@ -49,6 +51,10 @@ class Study:
         The questions of the protocols (or inferred from trials.csv without one).
     notes : tuple of str
         What the loader dropped, flagged or guessed.
+    attributes : tuple of str
+        Agent attributes in ``trials`` beside profile and agent: ``face`` and any label
+        the protocol's agents carry (from trials.csv when it has them, else from each
+        session's protocol.yaml).
     """
 
     sessions: pd.DataFrame
@@ -56,6 +62,7 @@ class Study:
     frames: pd.DataFrame | None
     questions: tuple[Question, ...]
     notes: tuple[str, ...]
+    attributes: tuple[str, ...] = ()
 
     def question(self, qid: str) -> Question | None:
         """The question with id ``qid``, or None."""
@@ -117,9 +124,8 @@ def _check_questions(path: Path, header: list[str], questions: tuple[Question, .
                                        f"column {q.id!r}, found none", 1)
 
 
-def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
+def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, frames: bool,
                   columns: tuple[str, ...]):
-    meta = read_session_json(folder / "session.json")
     trials_path = folder / "trials.csv"
     if not trials_path.exists():
         raise DataError(str(trials_path), "expected trials.csv in every session folder, "
@@ -131,6 +137,8 @@ def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
         _check_questions(trials_path, header, questions)
     kinds, questions = _answer_kinds(header, rows, questions)
     trials = typed_trials(trials_path, header, rows, kinds)
+    if proto_path.exists():
+        _add_agent_attributes(trials, read_agents(proto_path))
     finished = set(trials["trial"].tolist())
     if not practice:
         trials = trials[~trials["practice"]].reset_index(drop=True)
@@ -147,7 +155,17 @@ def _load_session(folder: Path, notes: list[str], practice: bool, frames: bool,
         if not logged <= wanted:
             keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
             table = table.filter(keep)
-    return meta, trials, table, questions, proto_path.exists()
+    return trials, table, questions, proto_path.exists()
+
+
+def _add_agent_attributes(trials: pd.DataFrame, agents: dict[str, dict[str, str]]) -> None:
+    """Columns for the agents' attributes (face, labels) that trials.csv does not have."""
+    names = list(dict.fromkeys(k for attrs in agents.values() for k in attrs))
+    for name in names:
+        if name in trials or name in TRIAL_COLUMNS:
+            continue
+        values = {label: attrs.get(name) for label, attrs in agents.items()}
+        trials[name] = pd.Series(trials["agent"].map(values), dtype="str")
 
 
 def _session_row(meta: dict, folder: Path, n_trials: int) -> dict:
@@ -159,7 +177,7 @@ def _session_row(meta: dict, folder: Path, n_trials: int) -> dict:
         "flagged": meta["status"] != "complete", "n_trials": n_trials,
         "start": meta.get("start"), "end": meta.get("end"),
         "refresh_rate": meta.get("refresh_rate"), "dropped_frames": meta.get("dropped_frames"),
-        "seed": meta.get("seed"), "path": str(folder),
+        "seed": meta.get("seed"), **provenance(meta), "path": str(folder),
     }
 
 
@@ -195,7 +213,8 @@ def _frame_columns(wanted) -> tuple[str, ...]:
 
 
 def load(path: str | Path, *, practice: bool = False, frames: bool = True,
-         frame_columns: tuple[str, ...] | None = None, progress: bool | None = None) -> Study:
+         frame_columns: tuple[str, ...] | None = None, progress: bool | None = None,
+         include_simulated: bool = False) -> Study:
     """Load every session folder at or under ``path``.
 
     Parameters
@@ -213,6 +232,9 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     progress : bool, optional
         Show a progress bar; by default when there are several sessions and
         stderr is a terminal.
+    include_simulated : bool, default False
+        Keep sessions of the simulated participant when the folder also holds real
+        ones (a folder of simulated sessions only is always loaded, with a note).
 
     Returns
     -------
@@ -225,13 +247,18 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
         For a path without session folders, or a file that breaks the contract.
     """
     folders = find_sessions(path)
+    metas = [read_session_json(f / "session.json") for f in folders]
+    keep, notes = choose(metas, include_simulated)
+    folders = [f for f, k in zip(folders, keep, strict=True) if k]
+    metas = [m for m, k in zip(metas, keep, strict=True) if k]
     show = progress if progress is not None else (len(folders) > 1 and sys.stderr.isatty())
-    notes: list[str] = []
     rows, trials, tables, keys, questions = [], [], [], [], []
     seen: dict[tuple[str, str], Path] = {}
-    for folder in tqdm(folders, desc="loading sessions", unit="session", disable=not show):
-        meta, tr, table, qs, has_protocol = _load_session(folder, notes, practice, frames,
-                                                          _frame_columns(frame_columns))
+    bar = tqdm(list(zip(folders, metas, strict=True)), desc="loading sessions", unit="session",
+               disable=not show)
+    for folder, meta in bar:
+        tr, table, qs, has_protocol = _load_session(folder, meta, notes, practice, frames,
+                                                    _frame_columns(frame_columns))
         key = (str(meta["participant"]), str(meta["session"]))
         if key in seen:
             raise DataError(str(folder / "session.json"), f"participant {key[0]} session "
@@ -255,5 +282,15 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     for col in ("participant", "session", "session_status"):
         all_trials[col] = all_trials[col].astype("str")
     frames_df = _frames_frame(tables, keys) if tables else None
-    return Study(pd.DataFrame(rows), all_trials, frames_df,
-                 _merge_questions(questions, notes), tuple(notes))
+    sessions = pd.DataFrame(rows)
+    notes += protocol_notes(sessions)
+    merged = _merge_questions(questions, notes)
+    return Study(sessions, all_trials, frames_df, merged, tuple(notes),
+                 _attributes(all_trials, merged))
+
+
+def _attributes(trials: pd.DataFrame, questions: tuple[Question, ...]) -> tuple[str, ...]:
+    own = {"participant", "session", "session_status", *TRIAL_COLUMNS}
+    asked = {q.id for q in questions} | {f"{q.id}_rt" for q in questions}
+    return tuple(c for c in trials.columns
+                 if c not in own and c not in asked and not c.endswith("_rt"))

@@ -1,8 +1,9 @@
 """Mixed-effects logistic regression ``correct ~ profile [+ face ...] + (1 | participant)``.
 
 Fitted by maximum likelihood (:mod:`analysis.glmm`: adaptive Gauss-Hermite
-quadrature over the participant intercept), with Wald standard errors, 95 %
-intervals and z tests on the logit scale. Each factor is treatment-coded
+quadrature over the participant intercept), with Wald standard errors; 95 %
+intervals and tests on the logit scale use t quantiles with between-within
+degrees of freedom (:func:`between_within_df`). Each factor is treatment-coded
 against its first level (the first presented profile). What the table cannot
 honestly give is said instead:
 
@@ -55,12 +56,33 @@ def design(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[np.ndar
     return np.column_stack(cols), [f"(intercept: {ref})", *names]
 
 
-def _rows(names: list[str], est: np.ndarray, se: np.ndarray, method: str) -> list[tuple]:
-    z = est / se
-    p = 2.0 * stats.norm.sf(np.abs(z))
+def between_within_df(x: np.ndarray, groups: np.ndarray) -> np.ndarray:
+    """Degrees of freedom per fixed effect by the between-within rule.
+
+    A column constant within every cluster (the intercept, a participant-level
+    covariate) is a *between* term: df = clusters - between columns; any other column
+    is a *within* term: df = observations - clusters - within columns (Schluchter &
+    Elashoff 1990; SAS PROC GLIMMIX ``ddfm=betwithin``). With 12 participants the
+    intercept's interval uses t(11) instead of the normal, which Wald intervals need:
+    with the normal they cover the intercept 92 % of the time
+    (``benchmarks/bench_mixed_coverage.py``).
+    """
+    codes = np.unique(groups, return_inverse=True)[1]
+    n_groups = codes.max() + 1
+    spread = [np.ptp(x[codes == g], axis=0) for g in range(n_groups)]
+    between = ~np.any(np.vstack(spread) > 0, axis=0)
+    df_between = max(n_groups - int(between.sum()), 1)
+    df_within = max(len(x) - n_groups - int((~between).sum()), 1)
+    return np.where(between, df_between, df_within).astype(float)
+
+
+def _rows(names: list[str], est: np.ndarray, se: np.ndarray, df: np.ndarray,
+          method: str) -> list[tuple]:
+    t = stats.t.ppf(0.975, df)
+    p = 2.0 * stats.t.sf(np.abs(est / se), df)
     prob = expit(est[0] + np.r_[0.0, est[1:]])
-    return [(n, e, s, e - _Z * s, e + _Z * s, q, method, pr)
-            for n, e, s, q, pr in zip(names, est, se, p, prob, strict=True)]
+    return [(n, e, s, e - q * s, e + q * s, pv, method, pr)
+            for n, e, s, q, pv, pr in zip(names, est, se, t, p, prob, strict=True)]
 
 
 def _logistic(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -84,9 +106,10 @@ def fit_table(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[pd.D
     y = answers["correct"].astype(float).to_numpy()
     groups = answers["participant"].astype(str).to_numpy()
     fit = fit_glmm(x, y, groups)
+    df = between_within_df(x, groups)
     if fit.sigma < BOUNDARY_SD or (not fit.converged and fit.sigma < 0.1):
         est, se = _logistic(x, y)
-        rows = _rows(names, est, se, "ML logistic (participant SD at 0)")
+        rows = _rows(names, est, se, df, "ML logistic (participant SD at 0)")
         rows.append(("participant SD", 0.0, np.nan, 0.0, np.nan, np.nan,
                      "ML, on the boundary", np.nan))
         return pd.DataFrame(rows, columns=COLUMNS), (
@@ -94,13 +117,13 @@ def fit_table(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[pd.D
             "participants beyond chance); fixed effects from the ordinary logistic regression")
     if not fit.converged:
         est, se = _gee(x, y, groups)
-        rows = _rows(names, est, se, "GEE (exchangeable, robust SE)")
+        rows = _rows(names, est, se, df, "GEE (exchangeable, robust SE)")
         return pd.DataFrame(rows, columns=COLUMNS), (
             f"mixed model: the maximum-likelihood fit did not converge ({fit.message}); "
             "population-averaged GEE estimates (exchangeable, cluster-robust SEs) reported "
             "instead (smaller in magnitude than subject-specific ones)")
     method = "ML GLMM (adaptive Gauss-Hermite)"
-    rows = _rows(names, fit.beta, fit.se, method)
+    rows = _rows(names, fit.beta, fit.se, df, method)
     half = _Z * fit.se_log_sigma
     rows.append(("participant SD", fit.sigma, fit.sigma * fit.se_log_sigma,
                  fit.sigma * np.exp(-half), fit.sigma * np.exp(half), np.nan, method, np.nan))

@@ -32,7 +32,9 @@ def recognition_text(results: Results) -> str:
     rec = results.tables["recognition"]
     head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
             f"{'p binom':>9} {'Hu':>6} {'pc':>6}")
-    lines = [f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
+    banner = ["SIMULATED DATA (every session was run by the simulated participant)"
+              ] if s.get("simulated_only") else []
+    lines = [*banner, f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
              f"{s['n_participants']} participant(s), k = {s['k']} (chance {s['chance']:.3f})",
              head, "-" * len(head)]
     for r in rec.itertuples(index=False):

@@ -20,6 +20,7 @@ from analysis.exploration import (
     gesture_metrics,
     summary_by_profile,
 )
+from analysis.factorial import by_attribute, check_attributes
 from analysis.fit import fit_arrays
 from analysis.load import ANALYSIS_COLUMNS, Study, load
 from analysis.mixed import mixed_model
@@ -37,6 +38,8 @@ from analysis.recognition import (
 from analysis.segments import Segments, segment, take, take_rows
 
 ALTERNATIVES = ("two-sided", "greater")
+_PROVENANCE = ("participant", "session", "status", "simulated", "input_kind", "renderer", "clock",
+               "protocol", "protocol_sha256", "n_trials")
 _SUMMARY_METRICS = ["duration", "path_length", "mean_distance", "max_distance", "time_centre",
                     "peak_c_max", "lag_median", "attack_max", "decay_max"]
 
@@ -70,10 +73,12 @@ class Results:
         return list(self.summary["notes"])
 
 
-def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided"
+def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided",
+                       by: tuple[str, ...] = ()
                        ) -> tuple[dict[str, pd.DataFrame], dict, list[str], pd.DataFrame]:
-    """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed."""
-    answers, notes = answer_table(study.trials, choice)
+    """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed;
+    with ``by``, the hit table per level of each agent attribute."""
+    answers, notes = answer_table(study.trials, choice, by)
     if answers.empty:
         raise DataError("trials.csv", f"expected answered trials for question {choice.id!r}, "
                         "found none")
@@ -102,7 +107,8 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
     if unused:
         notes.append(f"Hu is 0 for {', '.join(unused)}: that answer was never given")
-    mixed, note = mixed_model(answers, choice.presented)
+    factors = ("profile", *(a for a in by if answers[a].nunique() > 1))
+    mixed, note = mixed_model(answers, choice.presented, factors)
     notes.append(note)
     if mixed is not None:
         tables["mixed_model"] = mixed
@@ -118,6 +124,10 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "hu_zero": unused,
     }
     summary["presented"] = list(choice.presented)
+    summary["by"] = {}
+    for attribute in by:
+        tables[f"recognition_by_{attribute}"], summary["by"][attribute] = by_attribute(
+            answers, choice, attribute, alternative)
     return tables, summary, notes, answers
 
 
@@ -196,7 +206,8 @@ def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: 
 
 
 def analyse(study: Study | str | Path, question: str | None = None,
-            alternative: str = "two-sided", fit: bool = True) -> Results:
+            alternative: str = "two-sided", fit: bool = True, by: tuple[str, ...] = ()
+            ) -> Results:
     """Run every analysis on a study (or on the session folders under a path).
 
     Parameters
@@ -209,6 +220,9 @@ def analyse(study: Study | str | Path, question: str | None = None,
         Alternative hypothesis of the binomial tests and t-tests against chance.
     fit : bool, default True
         Fit each profile's dynamics from the logged N and C (needs frames.csv).
+    by : tuple of str
+        Agent attributes (``face``, or labels the protocol gives agents): a
+        ``recognition_by_<attribute>`` table each, and a fixed effect in the mixed model.
 
     Returns
     -------
@@ -219,7 +233,8 @@ def analyse(study: Study | str | Path, question: str | None = None,
     if not isinstance(study, Study):
         study = load(study, frame_columns=ANALYSIS_COLUMNS)
     choice = resolve_choice(study, question)
-    tables, summary, notes, answers = recognition_tables(study, choice, alternative)
+    check_attributes(study.trials, tuple(by), study.attributes)
+    tables, summary, notes, answers = recognition_tables(study, choice, alternative, tuple(by))
     qids = rating_questions(study.questions, study.trials)
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
@@ -234,6 +249,10 @@ def analyse(study: Study | str | Path, question: str | None = None,
     else:
         notes.append("no frame data (no frames.csv, or loaded without frames): exploration "
                      "and dynamics were not computed")
+    sessions = study.sessions[[c for c in _PROVENANCE if c in study.sessions]]
+    tables["sessions"] = sessions
+    summary["sessions"] = sessions.to_dict(orient="records")
+    summary["simulated_only"] = bool(len(sessions) and study.sessions["simulated"].all())
     flagged = study.sessions.loc[study.sessions["flagged"], ["participant", "session", "status"]]
     summary["flagged_sessions"] = flagged.to_dict(orient="records")
     summary["n_sessions"] = int(len(study.sessions))

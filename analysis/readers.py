@@ -247,6 +247,37 @@ def _question(item, i: int, path: Path) -> Question:
 
 def read_questions(path: Path) -> tuple[Question, ...]:
     """The ``questions:`` of a resolved ``protocol.yaml``."""
+    data = _protocol_data(path)
+    items = data.get("questions") or []
+    if not isinstance(items, list):
+        raise DataError(str(path), f"questions: expected a list, found {type(items).__name__}")
+    return tuple(_question(item, i, path) for i, item in enumerate(items))
+
+
+def read_agents(path: Path) -> dict[str, dict[str, str]]:
+    """Each agent label's attributes from ``protocol.yaml``: ``face`` and any ``labels:``.
+
+    ``agents: {A: {profile: slow, face: anna, labels: {gender: f}}}`` gives
+    ``{"A": {"face": "anna", "gender": "f"}}`` (the profile is already a trials.csv
+    column). An agent without a face has the default face.
+    """
+    agents = _protocol_data(path).get("agents") or {}
+    if not isinstance(agents, dict):
+        raise DataError(str(path), f"agents: expected a mapping, found {type(agents).__name__}")
+    out: dict[str, dict[str, str]] = {}
+    for label, item in agents.items():
+        item = item if isinstance(item, dict) else {}
+        attrs = {"face": str(item.get("face") or "default")}
+        labels = item.get("labels") or {}
+        if not isinstance(labels, dict):
+            raise DataError(str(path), f"agents.{label}.labels: expected a mapping of "
+                                       f"attribute to value, found {labels!r}")
+        attrs.update({str(k): str(v) for k, v in labels.items()})
+        out[str(label)] = attrs
+    return out
+
+
+def _protocol_data(path: Path) -> dict:
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:
         data = yaml.load(path.read_text(encoding="utf-8"), Loader=loader)  # noqa: S506 (safe)
@@ -256,7 +287,4 @@ def read_questions(path: Path) -> tuple[Question, ...]:
                         mark.line + 1 if mark else 0) from None
     if not isinstance(data, dict):
         raise DataError(str(path), f"expected a mapping, found {type(data).__name__}")
-    items = data.get("questions") or []
-    if not isinstance(items, list):
-        raise DataError(str(path), f"questions: expected a list, found {type(items).__name__}")
-    return tuple(_question(item, i, path) for i, item in enumerate(items))
+    return data

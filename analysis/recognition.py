@@ -22,7 +22,8 @@ from statsmodels.stats.proportion import proportion_confint
 from analysis.question import Choice
 
 
-def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, list[str]]:
+def answer_table(trials: pd.DataFrame, choice: Choice, extra: tuple[str, ...] = ()
+                 ) -> tuple[pd.DataFrame, list[str]]:
     """The answered trials of the recognition question, one row each.
 
     Parameters
@@ -31,6 +32,8 @@ def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, li
         ``Study.trials``.
     choice : Choice
         From :func:`analysis.resolve_choice`.
+    extra : tuple of str
+        Further trials columns to carry (agent attributes such as ``face``).
 
     Returns
     -------
@@ -45,6 +48,7 @@ def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, li
         "trial": trials["trial"].to_numpy(),
         "profile": trials[choice.truth].astype("str"),
         "answer": trials[choice.id].astype("str"),
+        **{name: trials[name].astype("str") for name in extra},
     })
     missing = trials[choice.id].isna()
     if missing.any():

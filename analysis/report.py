@@ -19,7 +19,9 @@ table { border-collapse: collapse; margin: 0.6em 0; font-size: 12px; }
 th, td { border: 1px solid #ddd; padding: 2px 6px; text-align: right; }
 th { background: #f3f3f3; } td:first-child, th:first-child { text-align: left; }
 img { max-width: 100%; display: block; margin: 0.8em 0; }
-.note { color: #8a4b00; } .methods p { text-align: justify; }
+.note { color: #8a4b00; }
+.methods p { text-align: justify; }
+.banner { background: #fff3cd; border: 2px solid #d39e00; padding: 0.6em; font-weight: bold; }
 details summary { cursor: pointer; color: #0645ad; }
 """
 
@@ -40,6 +42,9 @@ _TABLES = (
      "correct ~ profile + (1 | participant) on the logit scale: estimates, Wald SEs and 95 % "
      "intervals, z-test p; method says how each row was obtained (a separated level has no "
      "number); probability: predicted P(correct) for a typical participant."),
+    ("sessions", "Sessions: how each was run",
+     "Input kind, renderer and clock from session.json; simulated: run by the simulated "
+     "participant; the protocol's name and the sha256 of its file."),
     ("recognition_by_participant", "Recognition per participant", ""),
     ("binomial_by_participant", "Binomial tests per participant", ""),
     ("ratings", "Ratings per profile", "Mean of participant means with a t 95 % interval."),
@@ -159,6 +164,9 @@ def render_report(results: Results, pngs: dict[str, Path]) -> str:
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
              f"<title>PADlab analysis</title><style>{_CSS}</style></head><body>",
              "<h1>PADlab analysis report</h1>",
+             *(["<p class='banner'>SIMULATED DATA: every session was run by the simulated "
+                "participant (a demo or pilot). These numbers are not from people.</p>"]
+               if s.get("simulated_only") else []),
              f"<p>{s['n_sessions']} session(s), {s['n_participants']} participants, "
              f"{s['n_trials']} answered trials. Overall accuracy <b>{s['accuracy']:.3f}</b> "
              f"(chance {s['chance']:.3f}); Cohen's κ = <b>{kap['kappa']:.3f}</b> "

@@ -70,7 +70,13 @@ class Observer:
 
 @dataclass(frozen=True)
 class StudySpec:
-    """What to generate. ``repeats`` presentations of each profile per participant."""
+    """What to generate. ``repeats`` presentations of each profile per participant.
+
+    With ``faces``, a factorial design: every profile on every face (agents labelled
+    ``<profile>@<face>`` in protocol.yaml, the face given only there, as padlab run
+    writes it), ``repeats`` times each; ``face_accuracy`` (one per face) then replaces
+    the observer's accuracy on that face's trials.
+    """
 
     participants: int = 4
     repeats: int = 2
@@ -83,6 +89,8 @@ class StudySpec:
     protocol: str = "synthetic"
     drop_rate: float = 0.0
     frames: bool = True
+    faces: tuple[str, ...] = ()
+    face_accuracy: tuple[float, ...] = ()
 
 
 def load_dynamics(name: str) -> Dynamics:
@@ -176,8 +184,11 @@ def write_frames(path: Path, table: pa.Table) -> None:
 
 def _protocol(spec: StudySpec) -> dict:
     options = [{"id": p, "label": p.replace("_", " ").capitalize()} for p in spec.profiles]
+    agents = ({f"{p}@{f}": {"profile": p, "face": f} for p in spec.profiles for f in spec.faces}
+              if spec.faces else {})
     return {
         "name": spec.protocol, "version": "1", "seed": spec.seed,
+        **({"agents": agents} if agents else {}),
         "questions": [
             {"id": QUESTION, "type": "choice", "prompt": "Which face did you see?",
              "options": options},
@@ -195,14 +206,19 @@ def _rating_means(profile: str) -> tuple[float, float]:
     return intensity.get(profile, 50.0), natural.get(profile, 4.5)
 
 
-def _answers(rng, spec: StudySpec, profiles: list[str], practice: np.ndarray) -> dict:
+def _answers(rng, spec: StudySpec, profiles: list[str], practice: np.ndarray,
+             agents: list[str]) -> dict:
     options = spec.profiles
     out: dict[str, list] = {QUESTION: [], "intensity": [], "naturalness": []}
-    for prof, prac in zip(profiles, practice, strict=True):
+    for prof, prac, agent in zip(profiles, practice, agents, strict=True):
         if prac or prof not in options:
             out[QUESTION].append(options[rng.integers(len(options))])
         else:
-            p = spec.observer.probabilities(prof, options)
+            observer = spec.observer
+            if spec.face_accuracy:
+                face = agent.split("@", 1)[1]
+                observer = Observer(spec.face_accuracy[spec.faces.index(face)])
+            p = observer.probabilities(prof, options)
             out[QUESTION].append(options[rng.choice(len(options), p=p)])
         mi, mn = _rating_means(prof)
         out["intensity"].append(float(np.clip(np.round(rng.normal(mi, 12), 1), 0, 100)))
@@ -217,8 +233,12 @@ def write_session(root: Path, spec: StudySpec, index: int,
     pid = f"{index + 1:03d}"
     folder = Path(root) / spec.protocol / f"sub-{pid}" / "ses-1"
     (folder / "profiles").mkdir(parents=True, exist_ok=False)
-    main = [p for p in spec.profiles for _ in range(spec.repeats)]
-    profiles = ["neutral"] * spec.practice + [str(p) for p in rng.permutation(main)]
+    faces = spec.faces or ("",)
+    main = [(p, f) for p in spec.profiles for f in faces for _ in range(spec.repeats)]
+    order = [main[i] for i in rng.permutation(len(main))]
+    profiles = ["neutral"] * spec.practice + [p for p, _ in order]
+    agents = (["agent_neutral"] * spec.practice
+              + [f"{p}@{f}" if f else f"agent_{p}" for p, f in order])
     practice = np.array([1] * spec.practice + [0] * len(main))
     n_trials = len(profiles)
     n_frames = int(round(spec.duration * spec.rate))
@@ -228,10 +248,10 @@ def write_session(root: Path, spec: StudySpec, index: int,
     t0 = 1.0 + np.concatenate([[0.0], np.cumsum(span + answer_time)[:-1]])
     amplitude = rng.uniform(0.4, 1.0)
     trials = np.arange(1, n_trials + 1)
-    answers = _answers(rng, spec, profiles, practice)
+    answers = _answers(rng, spec, profiles, practice, agents)
     rows = {
         "trial": trials, "block": np.where(practice == 1, "practice", "main"),
-        "practice": practice, "profile": profiles, "agent": [f"agent_{p}" for p in profiles],
+        "practice": practice, "profile": profiles, "agent": agents,
         "start_time": np.round(t0, 6), "end_time": np.round(t0 + span, 6),
         "duration": np.round(span, 6), "n_frames": n_frames,
         "dropped_frames": (dt > 1.5 / spec.rate).sum(axis=1), "end_reason": "time",

@@ -24,6 +24,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--practice", action="store_true", help="include practice trials")
     p.add_argument("--no-fit", dest="fit", action="store_false",
                    help="skip fitting the profiles from frames.csv")
+    p.add_argument("--include-simulated", action="store_true",
+                   help="keep sessions of the simulated participant when the folder also "
+                   "holds real ones (left out by default)")
+    p.add_argument("--by", action="append", default=[], metavar="ATTRIBUTE",
+                   help="recognition tables per level of an agent attribute (face, or a "
+                   "label the protocol gives its agents); repeatable")
     p.set_defaults(handler=run)
 
 
@@ -31,4 +37,5 @@ def run(args: argparse.Namespace) -> int:
     from analysis.cli import run as analyse
 
     return analyse(args.path, args.out, question=args.question, alternative=args.alternative,
-                   practice=args.practice, fit=args.fit)
+                   practice=args.practice, fit=args.fit,
+                   include_simulated=args.include_simulated, by=tuple(args.by))

@@ -14,7 +14,7 @@ from experiment.cli import main
 TABLES = {"confusion", "confusion_percent", "recognition", "recognition_by_participant",
           "binomial_by_participant", "hu_tests", "dimensions", "mixed_model", "ratings",
           "rating_poles", "trial_metrics", "exploration_by_profile", "amplitude_accuracy",
-          "profile_fits"}
+          "profile_fits", "sessions"}
 FIGURES = {"confusion", "hit_rates", "hu", "ratings", "trajectory", "timecourse", "amplitude"}
 
 
@@ -109,8 +109,11 @@ def test_recognition_report_for_one_session(frames_study):
 
     folder = next(frames_study.rglob("session.json")).parent
     text = analysis.recognition_report(folder)
-    # One participant: 12 trials, the mixed model is skipped and says why.
-    assert text.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
+    # One participant: 12 trials, the mixed model is skipped and says why. Synthetic
+    # sessions are simulated, so the banner comes first.
+    first, second = text.splitlines()[:2]
+    assert first == "SIMULATED DATA (every session was run by the simulated participant)"
+    assert second.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
     assert "mixed model skipped: 1 participant(s), at least 5 needed" in text
 
 
