@@ -74,8 +74,10 @@ def figures(results: Results) -> dict[str, object]:
         "hu": plots.hu_plot(t["recognition"], t["recognition_by_participant"]),
     }
     if "ratings" in t:
+        s = results.summary
         figs["ratings"] = plots.ratings_plot(t["ratings"], results.rating_means,
-                                             results.summary.get("scales"))
+                                             s.get("scales"), s.get("prompts"),
+                                             s.get("question_types"))
     if results.example is not None:
         title = results.example.attrs.get("title", "")
         figs["trajectory"] = plots.trajectory_plot(results.example, f"PAD trajectory: {title}")

@@ -238,9 +238,13 @@ def analyse(study: Study | str | Path, question: str | None = None,
     qids = rating_questions(study.questions, study.trials)
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
-        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]))
+        scales = {q: (study.question(q).low, study.question(q).high) for q in qids}
+        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]),
+                                           scales)
         tables["rating_poles"] = pole_comparisons(study.trials, qids)
-        summary["scales"] = {q: (study.question(q).low, study.question(q).high) for q in qids}
+        summary["scales"] = scales
+        summary["prompts"] = {q: study.question(q).prompt for q in qids}
+        summary["question_types"] = {q: study.question(q).type for q in qids}
     example = None
     if study.frames is not None and len(study.frames):
         more, extra, example = frame_tables(study, answers, fit)

@@ -7,6 +7,7 @@ use from scripts, servers and notebooks alike.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -105,10 +106,14 @@ def hu_plot(table: pd.DataFrame, per_participant: pd.DataFrame) -> Figure:
 
 
 def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
-                 scales: dict[str, tuple[float | None, float | None]] | None = None) -> Figure:
+                 scales: dict[str, tuple[float | None, float | None]] | None = None,
+                 prompts: dict[str, str] | None = None,
+                 kinds: dict[str, str] | None = None) -> Figure:
     """One panel per rating question: participant means (points) and mean ± 95 % CI.
 
-    ``scales`` maps a question to its (min, max), used as the y range when known.
+    ``scales`` maps a question to its (min, max), used as the y range when known (a
+    Likert scale gets one tick per point); ``prompts`` to the question text, used as
+    the axis label (the id when there is none); ``kinds`` to ``slider`` or ``likert``.
     """
     qids = list(dict.fromkeys(summary["question"]))
     fig = Figure(figsize=(5.0 * len(qids), 4.0), layout="constrained")
@@ -125,13 +130,21 @@ def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
                     capsize=4, zorder=3)
         ax.set_xticks(range(len(sub)), [label(p) for p in sub["profile"]], rotation=30,
                       ha="right")
-        low, high = (scales or {}).get(qid, (None, None))
-        if low is not None and high is not None:
-            pad = 0.03 * (high - low)
-            ax.set_ylim(low - pad, high + pad)
-        ax.set_ylabel(qid)
+        _scale_axis(ax, (scales or {}).get(qid, (None, None)), (kinds or {}).get(qid, ""))
+        prompt = (prompts or {}).get(qid) or qid
+        ax.set_ylabel(textwrap.fill(prompt, 40), fontsize=9)
         ax.set_title(f"{qid}: mean of participant means ± 95 % CI", fontsize=10)
     return fig
+
+
+def _scale_axis(ax, scale: tuple[float | None, float | None], kind: str) -> None:
+    low, high = scale
+    if low is None or high is None:
+        return
+    pad = 0.03 * (high - low)
+    ax.set_ylim(low - pad, high + pad)
+    if kind == "likert" and high - low <= 20:
+        ax.set_yticks(np.arange(low, high + 1))
 
 
 def trajectory_plot(trial: pd.DataFrame, title: str = "") -> Figure:

@@ -40,17 +40,30 @@ def _t_interval(values: np.ndarray) -> tuple[float, float, float, float]:
     return mean, sd, mean - half, mean + half
 
 
-def rating_summary(trials: pd.DataFrame, qids: list[str], profiles: tuple[str, ...]
+def _clip(interval: tuple[float, float, float, float], scale: tuple[float | None, float | None]
+          ) -> tuple[float, float, float, float]:
+    mean, sd, low, high = interval
+    lo, hi = scale
+    return (mean, sd, low if lo is None else max(low, lo), high if hi is None else min(high, hi))
+
+
+def rating_summary(trials: pd.DataFrame, qids: list[str], profiles: tuple[str, ...],
+                   scales: dict[str, tuple[float | None, float | None]] | None = None
                    ) -> pd.DataFrame:
     """Per question and profile: ``question, profile, n_trials, n_participants, mean, sd,
-    ci_low, ci_high`` (mean, sd and interval over participant means)."""
+    ci_low, ci_high`` (mean, sd and interval over participant means).
+
+    ``scales`` maps a question to its (min, max): the t interval is clipped to the
+    scale (a mean of 0-100 ratings cannot lie outside [0, 100]); NaN limits stay NaN.
+    """
     rows = []
     for qid in qids:
         means = participant_means(trials, qid)
+        scale = (scales or {}).get(qid, (None, None))
         for prof in profiles:
             vals = means.loc[means["profile"] == prof, "mean"].to_numpy(float)
             n_trials = int(trials.loc[trials["profile"] == prof, qid].notna().sum())
-            rows.append((qid, prof, n_trials, len(vals), *_t_interval(vals)))
+            rows.append((qid, prof, n_trials, len(vals), *_clip(_t_interval(vals), scale)))
     cols = ["question", "profile", "n_trials", "n_participants", "mean", "sd", "ci_low",
             "ci_high"]
     return pd.DataFrame(rows, columns=cols)

@@ -36,7 +36,9 @@ class Question:
     """One question of a protocol, as far as the analysis needs it.
 
     ``options`` are the option ids of a choice question (in protocol order),
-    ``labels`` their labels; ``low``/``high`` the ends of a slider or Likert scale.
+    ``labels`` their labels; ``low``/``high`` the ends of a slider or Likert scale
+    (a Likert scale of ``points`` runs from 1 to ``points``); ``prompt`` the text
+    the participant read.
     """
 
     id: str
@@ -45,6 +47,7 @@ class Question:
     labels: tuple[str, ...] = ()
     low: float | None = None
     high: float | None = None
+    prompt: str = ""
 
 
 def read_session_json(path: Path) -> dict:
@@ -242,7 +245,10 @@ def _question(item, i: int, path: Path) -> Question:
     scale = item.get("scale") if isinstance(item.get("scale"), dict) else item
     low = _number(scale.get("min"), f"{where}.min", path)
     high = _number(scale.get("max"), f"{where}.max", path)
-    return Question(str(item["id"]), qtype, tuple(ids), tuple(labels), low, high)
+    if qtype == "likert" and high is None and scale.get("points") is not None:
+        low, high = 1.0, _number(scale.get("points"), f"{where}.points", path)
+    return Question(str(item["id"]), qtype, tuple(ids), tuple(labels), low, high,
+                    str(item.get("prompt") or ""))
 
 
 def read_questions(path: Path) -> tuple[Question, ...]:
