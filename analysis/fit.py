@@ -18,6 +18,12 @@ clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
 3. as a check, C is re-simulated from the logged N with the fitted values and
    compared with the logged C (``rmse_c``, on up to 40 trials spread over the log).
 
+Logs with noise on C (a real renderer's readback, a log written with fewer
+decimals) are handled by estimating the noise SD from the data
+(:func:`noise_sd`): the bound and the "reached" decision use tolerances of a
+few noise SDs instead of the exact-arithmetic ones. A curve is reported only
+when N reached 0.2, and flagged when N stayed below 0.95 (``curve_flag``).
+
 The first frame of each trial is never used as a step (C before it is unknown).
 """
 
@@ -37,6 +43,7 @@ from analysis.segments import Segments
 _BINS = 64
 _MAX_SAMPLES = 50_000
 _CHECK_TRIALS = 40
+MIN_N_RANGE = 0.2  # below this largest N the curve is not reported
 _T = np.linspace(0.0, 1.0, 513)
 
 
@@ -53,6 +60,7 @@ class EmotionFit:
     n_max: float
     n_curve_frames: int
     rmse_curve: float
+    noise_c: float = 0.0
 
 
 def _bernstein(t: np.ndarray, degree: int) -> np.ndarray:
@@ -120,12 +128,40 @@ def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray
     return pts, rmse
 
 
-def _rate_bound(r: np.ndarray) -> tuple[float, np.ndarray]:
-    """The largest rate and the mask of the frames that sit on it (within 1e-3 + 5e-5)."""
+def noise_sd(c: np.ndarray, first: np.ndarray) -> float:
+    """SD of white noise on the logged C, from the second differences within trials.
+
+    For C smooth at the frame rate plus independent noise of SD s, the second
+    difference is dominated by the noise, with SD s * sqrt(6); its median absolute
+    value (times 1.4826, the normal consistency factor) is robust to the few kinks
+    where a rate limit starts or stops. A clean log (6-decimal rounding only) gives
+    about 1e-7.
+    """
+    if len(c) < 3:
+        return 0.0
+    d2 = c[2:] - 2.0 * c[1:-1] + c[:-2]
+    inside = ~first[1:-1] & ~first[2:]
+    if not inside.any():
+        return 0.0
+    return float(1.4826 * np.median(np.abs(d2[inside])) / np.sqrt(6.0))
+
+
+def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarray]:
+    """The rate limit and the mask of the frames that sit on it.
+
+    Clean logs: the largest rate, frames within 1e-3 relative + 5e-5 of it. When the
+    noise on the rate (``rate_noise``, its SD) is larger than a third of that, the
+    largest rate is an extreme of the noise: frames within 4 noise SDs of it sit on the
+    bound, and the limit is their median.
+    """
     if not np.any(r > 0):
         return np.nan, np.zeros(len(r), dtype=bool)
     top = float(r.max())
-    return top, r >= top - (1e-3 * top + 5e-5)
+    clean = 1e-3 * top + 5e-5
+    if 3.0 * rate_noise <= clean:
+        return top, r >= top - clean
+    on = r >= top - 4.0 * rate_noise
+    return float(np.median(r[on])), on
 
 
 def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
@@ -157,22 +193,36 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
     """
     n, c, dt = (np.asarray(a, dtype=np.float64) for a in (n, c, dt))
     valid = ~first & (dt > 0)
+    noise = noise_sd(c, first)
+    step = 6.0 * float(np.median(dt[valid])) if valid.any() else 0.1
+    rate_noise = noise * np.sqrt(2.0) / step
     r = np.where(valid, np.diff(c, prepend=0.0) / np.where(dt > 0, 6.0 * dt, 1.0), -np.inf)
-    inc, up = _rate_bound(r)
-    dec, down = _rate_bound(np.where(valid, -r, -np.inf))
+    inc, up = _rate_bound(r, rate_noise)
+    dec, down = _rate_bound(np.where(valid, -r, -np.inf), rate_noise)
     free = valid & ~up & ~down
+    n_max = float(n[valid].max()) if valid.any() else float(n.max())
     if free.sum() < 2:
-        return EmotionFit(emotion, inc, False, dec, False, (), float(n.max()), 0, np.nan)
+        return EmotionFit(emotion, inc, False, dec, False, (), n_max, 0, np.nan, noise)
     pts, rmse = fit_curve(n[free], c[free], degree)
     fitted = curve_on(pts, n, _basis(degree))
-    inc_ok = int((up & (fitted - c > 5e-4)).sum()) >= 3
-    dec_ok = int((down & (c - fitted > 5e-4)).sum()) >= 3
+    lag = max(5e-4, 3.0 * noise)
+    inc_ok = int((up & (fitted - c > lag)).sum()) >= 3
+    dec_ok = int((down & (c - fitted > lag)).sum()) >= 3
     if not (inc_ok and dec_ok):
         free = valid & ~(up & inc_ok) & ~(down & dec_ok)
         pts, rmse = fit_curve(n[free], c[free], degree)
     curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
-    return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, float(n[valid].max()),
-                      int(free.sum()), rmse)
+    return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, n_max, int(free.sum()), rmse,
+                      noise)
+
+
+def curve_flag(n_max: float) -> str:
+    """What the explored range of N allows: empty when it covered (almost) all of [0, 1]."""
+    if n_max < MIN_N_RANGE:
+        return f"not identified: N explored only up to {n_max:.3f}"
+    if n_max < 0.95:
+        return f"identified for N in [0, {n_max:.2f}] only; beyond that it is extrapolated"
+    return ""
 
 
 def simulate_c(fits: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c: np.ndarray,
@@ -231,11 +281,12 @@ def fit_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
     for i, f in enumerate(fits):
         rmse_c = (float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))
                   if sim is not None else np.nan)
-        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached,
-                     " ".join(f"({x:g}, {y:g})" for x, y in f.curve), f.n_max,
-                     f.n_curve_frames, f.rmse_curve, rmse_c))
+        flag = curve_flag(f.n_max)
+        shown = "" if f.n_max < MIN_N_RANGE else " ".join(f"({x:g}, {y:g})" for x, y in f.curve)
+        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached, shown, f.n_max,
+                     flag, f.n_curve_frames, f.rmse_curve, rmse_c, f.noise_c))
     cols = ["emotion", "inc", "inc_reached", "dec", "dec_reached", "curve", "n_max",
-            "n_curve_frames", "rmse_curve", "rmse_c"]
+            "curve_flag", "n_curve_frames", "rmse_curve", "rmse_c", "noise_c"]
     return pd.DataFrame(rows, columns=cols)
 
 
@@ -246,7 +297,9 @@ def fit_profile(frames: pd.DataFrame, seg: Segments, degree: int = 3) -> pd.Data
     -------
     pandas.DataFrame
         One row per emotion: ``emotion, inc, inc_reached, dec, dec_reached, curve``
-        (control points as text), ``n_max, n_curve_frames, rmse_curve, rmse_c``.
+        (control points as text; empty when N never reached 0.2), ``n_max, curve_flag``
+        (what the explored range of N allows), ``n_curve_frames, rmse_curve, rmse_c,
+        noise_c`` (the SD of the noise on C estimated from the log; see :func:`noise_sd`).
     """
     dt = frames["dt"].to_numpy(np.float64)
     n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)

@@ -56,7 +56,9 @@ _TABLES = (
      "Accuracy per quartile of the mean distance from the centre (trials pooled)."),
     ("profile_fits", "Profiles fitted from the logged N and C",
      "inc/dec: largest observed rate (a lower bound where *_reached* is false); curve: "
-     "Bézier control points fitted on the frames where the rate limit was not active."),
+     "Bézier control points fitted on the frames where the rate limit was not active; "
+     "curve_flag: the range of N the curve is identified on; noise_c: noise SD on C "
+     "estimated from the log (tolerances scale with it)."),
 )
 _LONG = 40  # tables longer than this are folded
 _FIGURES = (

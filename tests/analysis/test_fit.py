@@ -110,3 +110,31 @@ def test_fit_on_a_log_from_the_runtime_model():
     # Jumps between corners saturate the rate limits: inc and dec are recovered.
     assert fit["inc"].to_numpy() == pytest.approx([t.inc for t in truth], rel=2e-3)
     assert fit["dec"].to_numpy() == pytest.approx([t.dec for t in truth], rel=2e-3)
+
+
+def test_fit_with_noise_on_c_keeps_the_bounds():
+    # The issue's case: noise of SD 1e-4 on the logged C. The noise SD is estimated from the
+    # log (second differences), the bounds are found within a few noise SDs, and the rates
+    # stay within 3 % of the truth (issue #12 measured +18 % to +2,200 % before).
+    rng = np.random.default_rng(5)
+    n = _sweeps(6, 1800, rng)
+    df = _log(n, np.full(n.shape[:2], 1 / 60), TRUE)
+    for e in EMOTIONS:
+        df[f"c_{e}"] = df[f"c_{e}"] + rng.normal(0, 1e-4, len(df))
+    frames, seg = segment(df)
+    fit = fit_profile(frames, seg).set_index("emotion")
+    # The estimate also picks up the signal's own curvature (fast curves), so it can only
+    # err upwards: between the true 1e-4 (less 10 % sampling error) and 1.3e-4.
+    assert np.all((fit["noise_c"] > 0.9e-4) & (fit["noise_c"] < 1.3e-4))
+    assert fit["inc"].to_numpy() == pytest.approx(TRUE.inc, rel=0.03)
+    assert fit["dec"].to_numpy() == pytest.approx(TRUE.dec, rel=0.03)
+    assert fit["inc_reached"].all() and fit["dec_reached"].all()
+
+
+def test_curve_is_not_reported_beyond_the_explored_range():
+    # N never exceeds 0.003: no curve, a flag that says why.
+    n = np.tile((0.003 * np.sin(np.arange(600) / 30.0) ** 2)[None, :, None], (1, 1, 8))
+    frames, seg = segment(_log(n, np.full(n.shape[:2], 1 / 60), TRUE))
+    fit = fit_profile(frames, seg)
+    assert fit["curve"].tolist() == [""] * 8
+    assert fit["curve_flag"].tolist() == ["not identified: N explored only up to 0.003"] * 8
