@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from analysis.errors import DataError
+from analysis.progress import Stages
 
 
 def run(path: str, out: str, question: str | None = None, alternative: str = "two-sided",
@@ -19,13 +20,17 @@ def run(path: str, out: str, question: str | None = None, alternative: str = "tw
     from analysis.outputs import recognition_text, write_outputs
     from analysis.pipeline import analyse
 
+    stages = Stages(True)
     try:
+        stages("loading")
         study = load(path, practice=practice, frame_columns=ANALYSIS_COLUMNS,
                      include_simulated=include_simulated)
-        results = analyse(study, question=question, alternative=alternative, fit=fit, by=by)
+        results = analyse(study, question=question, alternative=alternative, fit=fit, by=by,
+                          progress=True)
     except DataError as exc:
         print(f"padlab analyse: {exc}", file=sys.stderr)
         return 2
+    stages("writing tables, figures and report.html")
     try:
         written = write_outputs(results, out)
     except OSError as exc:

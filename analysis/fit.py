@@ -30,6 +30,7 @@ The first frame of each trial is never used as a step (C before it is unknown).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from itertools import combinations_with_replacement
 
 import numpy as np
@@ -68,8 +69,12 @@ def _bernstein(t: np.ndarray, degree: int) -> np.ndarray:
     return comb(degree, k) * t[:, None] ** k * (1.0 - t[:, None]) ** (degree - k)
 
 
+@lru_cache(maxsize=8)
 def _basis(degree: int) -> np.ndarray:
-    return _bernstein(_T, degree)
+    """Bernstein basis on the 513 samples of t (computed once per degree, read-only)."""
+    basis = _bernstein(_T, degree)
+    basis.flags.writeable = False
+    return basis
 
 
 def curve_on(points: np.ndarray, n: np.ndarray, basis: np.ndarray) -> np.ndarray:

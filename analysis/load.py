@@ -125,7 +125,7 @@ def _check_questions(path: Path, header: list[str], questions: tuple[Question, .
 
 
 def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, frames: bool,
-                  columns: tuple[str, ...]):
+                  columns: tuple[str, ...], cache: bool = True):
     trials_path = folder / "trials.csv"
     if not trials_path.exists():
         raise DataError(str(trials_path), "expected trials.csv in every session folder, "
@@ -145,7 +145,7 @@ def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, fr
     table = None
     frames_path = folder / "frames.csv"
     if frames and frames_path.exists():
-        table = read_frames(frames_path, notes, columns)
+        table = read_frames(frames_path, notes, columns, cache)
         wanted = set(trials["trial"].tolist())
         logged = set(pc.unique(table["trial"]).to_pylist())
         if logged - finished:
@@ -214,7 +214,7 @@ def _frame_columns(wanted) -> tuple[str, ...]:
 
 def load(path: str | Path, *, practice: bool = False, frames: bool = True,
          frame_columns: tuple[str, ...] | None = None, progress: bool | None = None,
-         include_simulated: bool = False) -> Study:
+         include_simulated: bool = False, cache: bool = True) -> Study:
     """Load every session folder at or under ``path``.
 
     Parameters
@@ -235,6 +235,9 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     include_simulated : bool, default False
         Keep sessions of the simulated participant when the folder also holds real
         ones (a folder of simulated sessions only is always loaded, with a note).
+    cache : bool, default True
+        Read and write the parsed frames under each session's ``analysis-cache/``
+        (:mod:`analysis.cache`); a re-analysis then skips CSV parsing.
 
     Returns
     -------
@@ -258,7 +261,7 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
                disable=not show)
     for folder, meta in bar:
         tr, table, qs, has_protocol = _load_session(folder, meta, notes, practice, frames,
-                                                    _frame_columns(frame_columns))
+                                                    _frame_columns(frame_columns), cache)
         key = (str(meta["participant"]), str(meta["session"]))
         if key in seen:
             raise DataError(str(folder / "session.json"), f"participant {key[0]} session "

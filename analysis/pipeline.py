@@ -24,6 +24,7 @@ from analysis.factorial import by_attribute, check_attributes
 from analysis.fit import fit_arrays
 from analysis.load import ANALYSIS_COLUMNS, Study, load
 from analysis.mixed import mixed_model
+from analysis.progress import Stages
 from analysis.question import Choice, resolve_choice
 from analysis.ratings import participant_means, pole_comparisons, rating_questions, rating_summary
 from analysis.recognition import (
@@ -161,9 +162,12 @@ def _per_emotion(metrics: pd.DataFrame, prefix: str) -> np.ndarray:
     return metrics[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float64)
 
 
-def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
+def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
+                 stages: Stages | None = None
                  ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
     """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits."""
+    stages = stages or Stages(False)
+    stages("exploration and dynamics per trial")
     frames, seg = segment(study.frames)
     keys = ["participant", "session", "trial"]
     n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)
@@ -185,6 +189,7 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
         "amplitude_accuracy": amplitude_vs_accuracy(metrics),
     }
     if fit:
+        stages("profile fits")
         tables["profile_fits"] = _fits(n, c, dt, seg, profile)
     typical = int((metrics["path_length"] - metrics["path_length"].median()).abs().idxmin())
     ex = take(frames, seg, np.arange(len(seg.starts)) == typical)[0]
@@ -206,8 +211,8 @@ def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: 
 
 
 def analyse(study: Study | str | Path, question: str | None = None,
-            alternative: str = "two-sided", fit: bool = True, by: tuple[str, ...] = ()
-            ) -> Results:
+            alternative: str = "two-sided", fit: bool = True, by: tuple[str, ...] = (),
+            progress: bool = False) -> Results:
     """Run every analysis on a study (or on the session folders under a path).
 
     Parameters
@@ -223,6 +228,8 @@ def analyse(study: Study | str | Path, question: str | None = None,
     by : tuple of str
         Agent attributes (``face``, or labels the protocol gives agents): a
         ``recognition_by_<attribute>`` table each, and a fixed effect in the mixed model.
+    progress : bool, default False
+        Print one line per stage on stderr.
 
     Returns
     -------
@@ -230,14 +237,18 @@ def analyse(study: Study | str | Path, question: str | None = None,
     """
     if alternative not in ALTERNATIVES:
         raise ValueError(f"alternative must be one of {ALTERNATIVES}, found {alternative!r}")
+    stages = Stages(progress)
     if not isinstance(study, Study):
+        stages("loading")
         study = load(study, frame_columns=ANALYSIS_COLUMNS)
+    stages("recognition, bootstrap and mixed model")
     choice = resolve_choice(study, question)
     check_attributes(study.trials, tuple(by), study.attributes)
     tables, summary, notes, answers = recognition_tables(study, choice, alternative, tuple(by))
     qids = rating_questions(study.questions, study.trials)
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
+        stages("ratings")
         scales = {q: (study.question(q).low, study.question(q).high) for q in qids}
         tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]),
                                            scales)
@@ -247,7 +258,7 @@ def analyse(study: Study | str | Path, question: str | None = None,
         summary["question_types"] = {q: study.question(q).type for q in qids}
     example = None
     if study.frames is not None and len(study.frames):
-        more, extra, example = frame_tables(study, answers, fit)
+        more, extra, example = frame_tables(study, answers, fit, stages)
         tables.update(more)
         summary.update(extra)
     else:

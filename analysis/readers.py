@@ -22,6 +22,7 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 import yaml
 
+from analysis.cache import read_cached, write_cached
 from analysis.contract import FRAME_COLUMNS, QUESTION_TYPES, STATUSES, TRIAL_COLUMNS
 from analysis.errors import DataError
 
@@ -175,11 +176,13 @@ def _tail(path: Path, size: int = 65536) -> bytes:
         return fh.read()
 
 
-def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS
-                ) -> pa.Table:
+def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS,
+                cache: bool = True) -> pa.Table:
     """Read ``frames.csv`` with pyarrow: float32 values, float64 times, int32 counters.
 
-    The whole header is checked; only ``columns`` are converted and returned.
+    The whole header is checked; only ``columns`` are converted and returned. With
+    ``cache``, a columnar copy under ``analysis-cache/`` is used when it is current and
+    written otherwise (:mod:`analysis.cache`).
     """
     with open(path, "rb") as fh:
         first = fh.readline().decode("utf-8", "replace").strip()
@@ -191,7 +194,21 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
                 f"unexpected: {', '.join(extra)}" if extra else "the columns are out of order")
         raise DataError(str(path), f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
                                    f"trial, frame, time, ... c_admiration; {what}", 1)
+    cached = read_cached(path, columns) if cache else None
+    if cached is not None:
+        if cached[1]:
+            notes.append(f"{path}: dropped a truncated last line")
+        return cached[0]
+    table, truncated = _parse_frames(path, notes, columns)
+    if cache:
+        write_cached(path, table, truncated)
+    return table
+
+
+def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...]
+                  ) -> tuple[pa.Table, bool]:
     source: str | pa.Buffer = str(path)
+    truncated = False
     tail = _tail(path)
     if tail and not tail.endswith(b"\n"):
         last = tail.rsplit(b"\n", 1)[-1]
@@ -199,11 +216,12 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
             data = path.read_bytes()
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")
+            truncated = True
     convert = pacsv.ConvertOptions(column_types=_FRAME_TYPES, strings_can_be_null=False,
                                    include_columns=list(columns))
     try:
         stream = pa.BufferReader(source) if isinstance(source, pa.Buffer) else source
-        return pacsv.read_csv(stream, convert_options=convert)
+        return pacsv.read_csv(stream, convert_options=convert), truncated
     except pa.ArrowInvalid as exc:
         msg = str(exc)
         col = re.search(r"column #(\d+)", msg)
