@@ -1,4 +1,4 @@
-"""Vectorised evaluation of profile curves ``T = B(N)`` (DESIGN.md §1).
+"""Vectorised evaluation of profile curves ``T = B(N)`` (docs/profiles.md).
 
 The control points ``(x_k, y_k)`` have ``x_0 = 0``, ``x_n = 1`` and ``x``
 non-decreasing, so ``x(t)`` is monotone and ``B(N) = y(t*)`` with

@@ -1,4 +1,4 @@
-"""The session-folder data contract (DESIGN.md §4) as constants.
+"""The session-folder data contract (docs/data-format.md) as constants.
 
 Kept free of any ``experiment`` import so that the analysis runs on any folder
 that follows the contract; ``tests/analysis`` checks that these names agree

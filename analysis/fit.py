@@ -1,6 +1,6 @@
 """Fit an expressive profile (inc, dec, curve) from logged N and C.
 
-The model (DESIGN.md §1) logs, per frame k of a trial, ``C_k = C_{k-1} +
+The model (docs/profiles.md) logs, per frame k of a trial, ``C_k = C_{k-1} +
 clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
 (``rate/10 * dt*60``). So:
 

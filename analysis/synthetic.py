@@ -2,7 +2,7 @@
 
 Used by the tests and the benchmark. A simulated participant moves the stick
 in smooth gestures towards random points of the PAD cube; the face follows the
-profile's dynamics (DESIGN.md §1: ``T = B(N)``, ``C += clamp(T - C, -dec/10 *
+profile's dynamics (docs/profiles.md: ``T = B(N)``, ``C += clamp(T - C, -dec/10 *
 dt*60, +inc/10 * dt*60)``); after each trial an :class:`Observer` answers the
 recognition question and two rating questions.
 
