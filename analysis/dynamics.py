@@ -56,11 +56,12 @@ def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
         sl = slice(lo, lo + _CHUNK)
         starts, lengths = seg.starts[sl], seg.lengths[sl]
         max_lag = np.minimum(np.maximum((max_lag_s / med_dt[sl]).astype(int), 0), lengths - 1)
-        a = _centred(padded(n, starts, lengths), lengths)
-        b = _centred(padded(c, starts, lengths), lengths)
+        a = _centred(padded(n, starts, lengths), lengths).astype(np.float32)
+        b = _centred(padded(c, starts, lengths), lengths).astype(np.float32)
         size = next_fast_len(a.shape[1] + int(max_lag.max()) + 1, real=True)  # no wrap-around
-        xc = irfft(np.conj(rfft(a, size, axis=1)) * rfft(b, size, axis=1), size, axis=1)
-        usable = np.arange(size)[None, :] <= max_lag[:, None]
+        spec = np.conj(rfft(a, size, axis=1, workers=-1)) * rfft(b, size, axis=1, workers=-1)
+        xc = irfft(spec, size, axis=1, workers=-1)[:, : int(max_lag.max()) + 1]
+        usable = np.arange(xc.shape[1])[None, :] <= max_lag[:, None]
         xc = np.where(usable[..., None], xc, -np.inf)
         lag = np.argmax(xc, axis=1).astype(float)
         flat = (np.abs(a).max(axis=1) < 1e-9) | (np.abs(b).max(axis=1) < 1e-9)

@@ -91,10 +91,32 @@ def _design(inner: np.ndarray, n: np.ndarray, degree: int) -> np.ndarray:
     return _bernstein(t, degree)
 
 
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Least squares ``a y = b`` by the normal equations (a few bins x 4 columns), falling
+    back to ``lstsq`` when they are singular."""
+    try:
+        return np.linalg.solve(a.T @ a, a.T @ b)
+    except np.linalg.LinAlgError:
+        return np.linalg.lstsq(a, b, rcond=None)[0]
+
+
 def _cost(inner: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray, degree: int) -> float:
     a = _design(inner, n, degree) * w[:, None]
-    y = np.clip(np.linalg.lstsq(a, c * w, rcond=None)[0], 0.0, 1.0)
+    y = np.clip(_solve(a, c * w), 0.0, 1.0)
     return float(np.sum((a @ y - c * w) ** 2))
+
+
+def _grid_costs(cands: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray,
+                degree: int) -> np.ndarray:
+    """:func:`_cost` of every candidate row of ``cands`` at once (batched pseudo-inverse)."""
+    m = len(cands)
+    xs = np.column_stack([np.zeros(m), np.sort(np.clip(cands, 0.0, 1.0), axis=1), np.ones(m)])
+    curves = xs @ _basis(degree).T                                 # (m, 513): x(t)
+    t = np.stack([np.interp(n, x, _T) for x in curves])            # (m, bins)
+    a = _bernstein(t.ravel(), degree).reshape(m, len(n), degree + 1) * w[None, :, None]
+    rhs = c * w
+    y = np.clip(np.einsum("mkb,b->mk", np.linalg.pinv(a), rhs), 0.0, 1.0)
+    return np.sum((np.einsum("mbk,mk->mb", a, y) - rhs) ** 2, axis=1)
 
 
 def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray, float]:
@@ -121,8 +143,8 @@ def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray
     inner = np.zeros(0)
     if degree > 1:
         grid = np.linspace(0.0, 1.0, 13)
-        cands = [np.array(x) for x in combinations_with_replacement(grid, degree - 1)]
-        inner = min(cands, key=lambda x: _cost(x, bn, bc, w, degree))
+        cands = np.array(list(combinations_with_replacement(grid, degree - 1)))
+        inner = cands[int(np.argmin(_grid_costs(cands, bn, bc, w, degree)))]
         res = minimize(_cost, inner, args=(bn, bc, w, degree), method="Nelder-Mead",
                        options={"xatol": 1e-5, "fatol": 1e-12, "maxiter": 400})
         inner = np.sort(np.clip(res.x, 0.0, 1.0))

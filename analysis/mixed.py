@@ -11,8 +11,8 @@ honestly give is said instead:
   infinite maximum-likelihood contrast; its row says so (no number) and the
   model is fitted on the other levels;
 * *participant SD at 0*: the likelihood is then maximised on the boundary, the
-  model is an ordinary logistic regression (``statsmodels`` GLM), and the SD
-  row reads 0 without an interval;
+  model is an ordinary logistic regression, and the SD row reads 0 without an
+  interval;
 * *no convergence* (gradient not small, Hessian not positive definite): the
   population-averaged GEE of ``statsmodels`` (exchangeable working correlation,
   cluster-robust SEs) is reported instead, and the ``method`` column says so.
@@ -86,17 +86,27 @@ def _rows(names: list[str], est: np.ndarray, se: np.ndarray, df: np.ndarray,
 
 
 def _logistic(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    import statsmodels.api as sm
-
-    res = sm.GLM(y, x, family=sm.families.Binomial()).fit()
-    return np.asarray(res.params), np.asarray(res.bse)
+    """Ordinary logistic regression by maximum likelihood (Newton), SEs from the inverse
+    Fisher information (what ``statsmodels`` GLM Binomial gives; the tests compare)."""
+    beta = np.zeros(x.shape[1])
+    for _ in range(50):
+        p = expit(x @ beta)
+        info = x.T @ (x * (p * (1.0 - p))[:, None])
+        move = np.linalg.solve(info, x.T @ (y - p))
+        beta = beta + move
+        if np.abs(move).max() < 1e-12:
+            break
+    p = expit(x @ beta)
+    info = x.T @ (x * (p * (1.0 - p))[:, None])
+    return beta, np.sqrt(np.diag(np.linalg.inv(info)))
 
 
 def _gee(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    import statsmodels.api as sm
+    from statsmodels.genmod import cov_struct, families
+    from statsmodels.genmod.generalized_estimating_equations import GEE
 
-    res = sm.GEE(y, x, groups=groups, family=sm.families.Binomial(),
-                 cov_struct=sm.cov_struct.Exchangeable()).fit()
+    res = GEE(y, x, groups=groups, family=families.Binomial(),
+              cov_struct=cov_struct.Exchangeable()).fit()
     return np.asarray(res.params), np.asarray(res.bse)
 
 

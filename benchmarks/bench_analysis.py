@@ -5,11 +5,14 @@ The study (about 6.5 million frame rows, 1.6 GB of CSV) is generated once by
 Each measurement runs in a fresh child process so that its peak memory
 (``ru_maxrss``) is its own. Printed: medians over ``--repeats`` runs of
 
-* loading with ``analysis.load`` against the baseline of plain
+* loading with ``analysis.load`` (no cache) against the baseline of plain
   ``pandas.read_csv`` with default arguments on every session's files (ratio);
-* the whole pipeline: load, ``analysis.analyse`` (recognition, ratings, exploration,
-  dynamics and profile fits) and ``analysis.write_outputs`` (CSV, figures, report),
-  against the targets of 30 s for load + analyse and 4 GB of peak memory.
+* the whole pipeline: load, ``analysis.analyse`` (recognition, bootstrap, mixed
+  model, ratings, exploration, dynamics and profile fits) and
+  ``analysis.write_outputs`` (CSV, figures, report), as a first run (every
+  ``analysis-cache/`` removed before, so the CSV files are parsed and the cache
+  written; target 30 s for load + analyse) and as a re-run over the cached
+  frames (target 5 s).
 
 Usage: ``python benchmarks/bench_analysis.py [--repeats 3] [--data DIR]``.
 """
@@ -72,8 +75,18 @@ def worker_load(data: Path) -> dict:
     import analysis
 
     t0 = time.perf_counter()
-    study = analysis.load(data, progress=False)
+    study = analysis.load(data, progress=False, cache=False)
     return {"load": time.perf_counter() - t0, "rows": len(study.frames), "peak_mb": _peak_mb()}
+
+
+def clear_cache(data: Path) -> None:
+    """Remove every session's analysis-cache/ (a first run parses the CSV files)."""
+    import shutil
+
+    from analysis.cache import FOLDER
+
+    for folder in data.rglob(FOLDER):
+        shutil.rmtree(folder)
 
 
 def worker_full(data: Path) -> dict:
@@ -92,7 +105,13 @@ def worker_full(data: Path) -> dict:
             "peak_mb": _peak_mb()}
 
 
-WORKERS = {"baseline": worker_baseline, "load": worker_load, "full": worker_full}
+def worker_first(data: Path) -> dict:
+    clear_cache(data)
+    return worker_full(data)
+
+
+WORKERS = {"baseline": worker_baseline, "load": worker_load, "first": worker_first,
+           "rerun": worker_full}
 
 
 def run_child(kind: str, data: Path) -> dict:
@@ -127,11 +146,15 @@ def main() -> int:
           f"peak {med('baseline', 'peak_mb'):6.0f} MB")
     print(f"load   analysis.load             {ours:7.2f} s   "
           f"peak {med('load', 'peak_mb'):6.0f} MB   ratio {base / ours:.2f}x faster")
-    total = med("full", "load") + med("full", "analyse")
-    print(f"full   load {med('full', 'load'):.2f} s + analyse {med('full', 'analyse'):.2f} s = "
-          f"{total:.2f} s (target <= 30 s); write outputs {med('full', 'write'):.2f} s; "
-          f"peak {med('full', 'peak_mb'):.0f} MB (target <= 4096 MB)")
-    return 0 if total <= 30 and med("full", "peak_mb") <= 4096 else 1
+    totals = {}
+    for kind, target in (("first", 30.0), ("rerun", 5.0)):
+        totals[kind] = med(kind, "load") + med(kind, "analyse")
+        print(f"{kind:<6} load {med(kind, 'load'):.2f} s + analyse {med(kind, 'analyse'):.2f} s "
+              f"= {totals[kind]:.2f} s (target <= {target:.0f} s); write outputs "
+              f"{med(kind, 'write'):.2f} s; peak {med(kind, 'peak_mb'):.0f} MB")
+    print(f"rerun load / pandas defaults: {med('rerun', 'load') / base:.3f}")
+    ok = totals["first"] <= 30 and med("first", "peak_mb") <= 4096
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -117,7 +117,7 @@ def test_separation_is_reported_not_estimated():
 def test_identical_participants_put_the_sd_on_the_boundary():
     # Every participant answers alike (the same 2 of 3 right per profile), so the spread of
     # participant totals is below binomial and the ML participant SD is 0; the fixed effects
-    # are then statsmodels' logistic regression.
+    # are then those of the ordinary logistic regression.
     answers = pd.DataFrame({"participant": np.repeat([f"p{i}" for i in range(8)], 6),
                             "profile": np.tile(["a", "a", "a", "b", "b", "b"], 8),
                             "correct": np.tile([True, True, False, True, False, False], 8)})
@@ -127,6 +127,15 @@ def test_identical_participants_put_the_sd_on_the_boundary():
     # logit(2/3) = log 2 and logit(1/3) - logit(2/3) = -2 log 2: the cell proportions.
     assert table["estimate"].iloc[:2].tolist() == pytest.approx([np.log(2), -2 * np.log(2)])
     assert "participant SD is estimated at 0" in note
+
+
+def test_ordinary_logistic_matches_statsmodels():
+    x, y, _, _ = _simulated(8)
+    ref = sm.GLM(y, x, family=sm.families.Binomial()).fit()
+    est, se = mixed._logistic(x, y)
+    # statsmodels stops IRLS at a deviance change of 1e-8, which leaves ~5e-8 in the SEs.
+    assert est == pytest.approx(np.asarray(ref.params), abs=1e-6)
+    assert se == pytest.approx(np.asarray(ref.bse), abs=1e-6)
 
 
 def test_gee_fallback_when_the_fit_does_not_converge(monkeypatch):
