@@ -1,7 +1,9 @@
 """Parsed frames.csv kept as a columnar file, so that a re-analysis skips CSV parsing.
 
 The cache of ``<session>/frames.csv`` is
-``<session>/analysis-cache/frames-<size>-<mtime_ns>.parquet``: the name is the key,
+``<session>/analysis-cache/frames-<size>-<mtime_ns>.arrow`` (the Arrow IPC file
+format, uncompressed, read through a memory map: no parsing and no
+decompression, about half the size of the CSV): the name is the key,
 so a CSV that changed (another size or modification time) is parsed again and
 its stale cache files are removed. The CSV files are never modified. A cache
 holds the columns that were parsed (all 36, or the analysis' 23); a request for
@@ -16,7 +18,6 @@ import os
 from pathlib import Path
 
 import pyarrow as pa
-import pyarrow.parquet as pq
 
 FOLDER = "analysis-cache"
 _TRUNCATED = b"padlab.truncated_last_line"
@@ -25,7 +26,7 @@ _TRUNCATED = b"padlab.truncated_last_line"
 def cache_path(csv: Path) -> Path:
     """Where the parsed copy of ``csv`` lives, keyed by its size and modification time."""
     st = os.stat(csv)
-    return csv.parent / FOLDER / f"{csv.stem}-{st.st_size}-{st.st_mtime_ns}.parquet"
+    return csv.parent / FOLDER / f"{csv.stem}-{st.st_size}-{st.st_mtime_ns}.arrow"
 
 
 def read_cached(csv: Path, columns: tuple[str, ...]) -> tuple[pa.Table, bool] | None:
@@ -35,14 +36,13 @@ def read_cached(csv: Path, columns: tuple[str, ...]) -> tuple[pa.Table, bool] | 
     if not path.exists():
         return None
     try:
-        schema = pq.read_schema(path)
-        if not set(columns) <= set(schema.names):
-            return None
-        table = pq.read_table(path, columns=list(columns), use_threads=True)
+        table = pa.ipc.open_file(pa.memory_map(str(path), "r")).read_all()
     except (OSError, pa.ArrowException):
         return None
-    meta = schema.metadata or {}
-    return table, meta.get(_TRUNCATED) == b"1"
+    if not set(columns) <= set(table.column_names):
+        return None
+    meta = table.schema.metadata or {}
+    return table.select(list(columns)), meta.get(_TRUNCATED) == b"1"
 
 
 def write_cached(csv: Path, table: pa.Table, truncated: bool) -> None:
@@ -50,10 +50,11 @@ def write_cached(csv: Path, table: pa.Table, truncated: bool) -> None:
     path = cache_path(csv)
     with contextlib.suppress(OSError):
         path.parent.mkdir(exist_ok=True)
-        for old in path.parent.glob(f"{csv.stem}-*.parquet"):
+        for old in path.parent.glob(f"{csv.stem}-*"):
             if old != path:
                 old.unlink()
-        meta = {_TRUNCATED: b"1" if truncated else b"0"}
+        table = table.replace_schema_metadata({_TRUNCATED: b"1" if truncated else b"0"})
         tmp = path.with_suffix(".tmp")
-        pq.write_table(table.replace_schema_metadata(meta), tmp, compression="lz4")
+        with pa.OSFile(str(tmp), "wb") as sink, pa.ipc.new_file(sink, table.schema) as writer:
+            writer.write_table(table)
         os.replace(tmp, path)

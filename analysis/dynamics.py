@@ -31,9 +31,10 @@ def _block(frames: pd.DataFrame, prefix: str) -> np.ndarray:
     return frames[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float32)
 
 
-def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """(trials, max length, k) float64 copy of the rows of each trial, zero-padded."""
-    out = np.zeros((len(starts), int(lengths.max()), values.shape[1]))
+def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray,
+           dtype: type = np.float64) -> np.ndarray:
+    """(trials, max length, k) copy of the rows of each trial, zero-padded."""
+    out = np.zeros((len(starts), int(lengths.max()), values.shape[1]), dtype=dtype)
     rows = np.repeat(np.arange(len(starts)), lengths)
     cols = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
     out[rows, cols] = values[np.repeat(starts, lengths) + cols]
@@ -42,8 +43,8 @@ def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> np.nd
 
 def _centred(mat: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     mask = np.arange(mat.shape[1])[None, :] < lengths[:, None]
-    mean = mat.sum(axis=1) / lengths[:, None]
-    return np.where(mask[..., None], mat - mean[:, None, :], 0.0)
+    mean = (mat.sum(axis=1) / lengths[:, None]).astype(mat.dtype)
+    return np.where(mask[..., None], mat - mean[:, None, :], mat.dtype.type(0))
 
 
 def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
@@ -56,8 +57,8 @@ def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
         sl = slice(lo, lo + _CHUNK)
         starts, lengths = seg.starts[sl], seg.lengths[sl]
         max_lag = np.minimum(np.maximum((max_lag_s / med_dt[sl]).astype(int), 0), lengths - 1)
-        a = _centred(padded(n, starts, lengths), lengths).astype(np.float32)
-        b = _centred(padded(c, starts, lengths), lengths).astype(np.float32)
+        a = _centred(padded(n, starts, lengths, np.float32), lengths)
+        b = _centred(padded(c, starts, lengths, np.float32), lengths)
         size = next_fast_len(a.shape[1] + int(max_lag.max()) + 1, real=True)  # no wrap-around
         spec = np.conj(rfft(a, size, axis=1, workers=-1)) * rfft(b, size, axis=1, workers=-1)
         xc = irfft(spec, size, axis=1, workers=-1)[:, : int(max_lag.max()) + 1]

@@ -170,7 +170,10 @@ def noise_sd(c: np.ndarray, first: np.ndarray) -> float:
     inside = ~first[1:-1] & ~first[2:]
     if not inside.any():
         return 0.0
-    return float(1.4826 * np.median(np.abs(d2[inside])) / np.sqrt(6.0))
+    values = np.abs(d2[inside])
+    if len(values) > _MAX_SAMPLES * 4:  # evenly spaced: a median of 200,000 is plenty
+        values = values[:: len(values) // (_MAX_SAMPLES * 4)]
+    return float(1.4826 * np.median(values) / np.sqrt(6.0))
 
 
 def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarray]:

@@ -110,8 +110,15 @@ def cluster_loglik(beta: np.ndarray, sigma: float, data: Clustered,
     return np.log(scale) + top[:, 0] + np.log(np.exp(h - top) @ w)
 
 
+LOG_SD_RANGE = (-12.0, 5.0)  # SD from 6e-6 (the boundary, 0) to 148 (no longer a logit scale)
+
+
 def _negloglik(theta: np.ndarray, data: Clustered, nodes: int) -> float:
-    return -float(cluster_loglik(theta[:-1], float(np.exp(theta[-1])), data, nodes).sum())
+    """Minus the log likelihood; log SD is held inside LOG_SD_RANGE (line searches of the
+    optimiser may try any value, and exp() must neither overflow nor lose the boundary)."""
+    log_sd = float(np.clip(theta[-1], *LOG_SD_RANGE))
+    value = -float(cluster_loglik(theta[:-1], float(np.exp(log_sd)), data, nodes).sum())
+    return value if np.isfinite(value) else 1e300
 
 
 def _hessian(f, theta: np.ndarray, step: float = 1e-4) -> np.ndarray:
@@ -195,6 +202,9 @@ def fit_glmm(x: np.ndarray, y: np.ndarray, groups: np.ndarray, nodes: int = NODE
         problems.append("the Hessian is not positive definite")
     else:
         cov = np.linalg.inv(hess)
+    if theta[-1] >= LOG_SD_RANGE[1]:
+        problems.append("the participant SD ran off to infinity (complete separation?)")
     se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
-    return GlmmFit(theta[:-1], se[:-1], float(np.exp(theta[-1])), float(se[-1]), -f(theta),
-                   not problems, "; ".join(problems) or "converged")
+    sd = float(np.exp(np.clip(theta[-1], *LOG_SD_RANGE)))
+    return GlmmFit(theta[:-1], se[:-1], sd, float(se[-1]), -f(theta), not problems,
+                   "; ".join(problems) or "converged")

@@ -32,7 +32,7 @@ def test_second_load_reads_the_cache(study, monkeypatch):
     digest = hashlib.sha256(csv.read_bytes()).hexdigest()
     first = analysis.load(study, frame_columns=ANALYSIS_COLUMNS)
     st = os.stat(csv)
-    cached = csv.parent / "analysis-cache" / f"frames-{st.st_size}-{st.st_mtime_ns}.parquet"
+    cached = csv.parent / "analysis-cache" / f"frames-{st.st_size}-{st.st_mtime_ns}.arrow"
     assert cached.exists()
     _no_parsing(monkeypatch)
     second = analysis.load(study, frame_columns=ANALYSIS_COLUMNS)
@@ -46,7 +46,7 @@ def test_a_changed_csv_is_parsed_again(study):
     lines = csv.read_text().splitlines(keepends=True)
     csv.write_text("".join(lines[:-1]))  # one frame fewer: another size
     study2 = analysis.load(study)
-    assert len(list((csv.parent / "analysis-cache").glob("frames-*.parquet"))) == 1
+    assert len(list((csv.parent / "analysis-cache").glob("frames-*.arrow"))) == 1
     assert len(study2.frames) == len(analysis.load(study, cache=False).frames)
 
 
