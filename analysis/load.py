@@ -287,9 +287,30 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     frames_df = _frames_frame(tables, keys) if tables else None
     sessions = pd.DataFrame(rows)
     notes += protocol_notes(sessions)
-    merged = _merge_questions(questions, notes)
+    merged = _consistent_types(all_trials, _merge_questions(questions, notes), notes)
     return Study(sessions, all_trials, frames_df, merged, tuple(notes),
                  _attributes(all_trials, merged))
+
+
+def _consistent_types(trials: pd.DataFrame, questions: tuple[Question, ...],
+                      notes: list[str]) -> tuple[Question, ...]:
+    """A rating column that holds text in some sessions (types inferred without
+    protocol.yaml) is analysed as text, with a note, instead of failing to average."""
+    out = []
+    for q in questions:
+        column = trials[q.id] if q.id in trials else None
+        if q.type in ("slider", "likert") and column is not None and column.dtype == object:
+            numbers = pd.to_numeric(column, errors="coerce")
+            text = sorted({str(v) for v in column[numbers.isna() & column.notna()]})
+            if text:
+                trials[q.id] = column.map(lambda v: None if pd.isna(v) else str(v)).astype("str")
+                notes.append(f"question {q.id!r}: numbers in some sessions, text in others "
+                             f"(e.g. {text[0]!r}); analysed as text, so no rating statistics")
+                q = Question(q.id, "text")
+            else:
+                trials[q.id] = numbers
+        out.append(q)
+    return tuple(out)
 
 
 def _attributes(trials: pd.DataFrame, questions: tuple[Question, ...]) -> tuple[str, ...]:

@@ -118,3 +118,21 @@ def test_rows_without_answers_are_left_out_with_a_note(tmp_path):
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["n_trials"] == 5 * 12 - 1
     assert "1 trial(s) without an answer to 'perceived' were left out" in summary["notes"]
+
+
+def test_rating_column_with_text_in_one_session_without_protocol(tmp_path):
+    # Without protocol.yaml the answer types are inferred per session: "naturalness" is a
+    # number in four sessions and text in one. Averaging that failed with a TypeError.
+    root = _study(tmp_path / "study")
+    for path in root.rglob("protocol.yaml"):
+        path.unlink()
+    path = sorted(root.rglob("trials.csv"))[-1]
+    df = pd.read_csv(path, dtype=str, keep_default_na=False)
+    df["naturalness"] = "very"
+    df.to_csv(path, index=False)
+    assert main(["analyse", str(root), "--out", str(tmp_path / "out")]) == 0
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert ("question 'naturalness': numbers in some sessions, text in others (e.g. 'very'); "
+            "analysed as text, so no rating statistics") in summary["notes"]
+    ratings = pd.read_csv(tmp_path / "out" / "ratings.csv")
+    assert set(ratings["question"]) == {"intensity"}
