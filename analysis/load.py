@@ -145,7 +145,8 @@ def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, fr
     table = None
     frames_path = folder / "frames.csv"
     if frames and frames_path.exists():
-        table = read_frames(frames_path, notes, columns, cache)
+        table = _drop_missing(read_frames(frames_path, notes, columns, cache), frames_path,
+                              notes)
         wanted = set(trials["trial"].tolist())
         logged = set(pc.unique(table["trial"]).to_pylist())
         if logged - finished:
@@ -156,6 +157,24 @@ def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, fr
             keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
             table = table.filter(keep)
     return trials, table, questions, proto_path.exists()
+
+
+def _drop_missing(table: pa.Table, path: Path, notes: list[str]) -> pa.Table:
+    """Frame rows with an empty or NaN value are left out, with a note counting them."""
+    keep = None
+    for name in table.column_names:
+        col = table[name]
+        ok = pc.is_valid(col)
+        if pa.types.is_floating(col.type):
+            ok = pc.and_(ok, pc.invert(pc.is_nan(col)))
+        keep = ok if keep is None else pc.and_(keep, ok)
+    if keep is None:
+        return table
+    bad = len(table) - pc.sum(keep).as_py() if len(table) else 0
+    if not bad:
+        return table
+    notes.append(f"{path}: {bad} frame row(s) with empty or NaN values left out")
+    return table.filter(keep)
 
 
 def _add_agent_attributes(trials: pd.DataFrame, agents: dict[str, dict[str, str]]) -> None:

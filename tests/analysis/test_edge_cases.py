@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 from statsmodels.stats.proportion import proportion_confint
 
+import analysis
 from analysis import plots
 from analysis.dimensions import dimension_table
 from analysis.recognition import hit_table, kappa, wilson
@@ -136,3 +137,20 @@ def test_rating_column_with_text_in_one_session_without_protocol(tmp_path):
             "analysed as text, so no rating statistics") in summary["notes"]
     ratings = pd.read_csv(tmp_path / "out" / "ratings.csv")
     assert set(ratings["question"]) == {"intensity"}
+
+
+def test_frame_rows_with_empty_or_nan_values_are_left_out(tmp_path):
+    root = _study(tmp_path / "study", frames=True, duration=0.5)
+    path = sorted(root.rglob("frames.csv"))[0]
+    lines = path.read_text().splitlines()
+    fields = lines[10].split(",")
+    fields[12] = "nan"                # n_fear
+    lines[10] = ",".join(fields)
+    fields = lines[20].split(",")
+    fields[30] = ""                   # c_anger
+    lines[20] = ",".join(fields)
+    path.write_text("\n".join(lines) + "\n")
+    study = analysis.load(root, frame_columns=analysis.ANALYSIS_COLUMNS)
+    assert f"{path}: 2 frame row(s) with empty or NaN values left out" in study.notes
+    assert not study.frames.isna().any().any()
+    assert main(["analyse", str(root), "--out", str(tmp_path / "out")]) == 0
