@@ -9,17 +9,9 @@ from pathlib import Path
 import numpy as np
 
 from analysis import plots
+from analysis.formatting import fmt
 from analysis.pipeline import Results
-
-
-def fmt(value: float) -> str:
-    """Numbers for people: 3 decimals, scientific below 0.001 (p values)."""
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "–"
-    if isinstance(value, (int, np.integer)):
-        return str(value)
-    v = float(value)
-    return f"{v:.2e}" if v != 0 and abs(v) < 1e-3 else f"{v:.3f}"
+from analysis.report import render_report
 
 
 def recognition_text(results: Results) -> str:
@@ -40,7 +32,9 @@ def recognition_text(results: Results) -> str:
     rec = results.tables["recognition"]
     head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
             f"{'p binom':>9} {'Hu':>6} {'pc':>6}")
-    lines = [f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
+    banner = ["SIMULATED DATA (every session was run by the simulated participant)"
+              ] if s.get("simulated_only") else []
+    lines = [*banner, f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
              f"{s['n_participants']} participant(s), k = {s['k']} (chance {s['chance']:.3f})",
              head, "-" * len(head)]
     for r in rec.itertuples(index=False):
@@ -50,6 +44,11 @@ def recognition_text(results: Results) -> str:
     kap = s["kappa"]
     lines.append(f"overall accuracy {s['accuracy']:.3f}; Cohen's kappa {kap['kappa']:.3f} "
                  f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}]; binomial tests {s['alternative']}")
+    if "ci_low_participants" in kap:
+        acc = s["accuracy_participants"]
+        lines.append(f"resampling participants: accuracy [{fmt(acc['ci_low_participants'])}, "
+                     f"{fmt(acc['ci_high_participants'])}], kappa "
+                     f"[{fmt(kap['ci_low_participants'])}, {fmt(kap['ci_high_participants'])}]")
     lines += [f"note: {n}" for n in s["notes"]]
     return "\n".join(lines)
 
@@ -75,8 +74,10 @@ def figures(results: Results) -> dict[str, object]:
         "hu": plots.hu_plot(t["recognition"], t["recognition_by_participant"]),
     }
     if "ratings" in t:
+        s = results.summary
         figs["ratings"] = plots.ratings_plot(t["ratings"], results.rating_means,
-                                             results.summary.get("scales"))
+                                             s.get("scales"), s.get("prompts"),
+                                             s.get("question_types"))
     if results.example is not None:
         title = results.example.attrs.get("title", "")
         figs["trajectory"] = plots.trajectory_plot(results.example, f"PAD trajectory: {title}")
@@ -101,8 +102,6 @@ def write_outputs(results: Results, out: str | Path) -> list[Path]:
     list of Path
         The files written.
     """
-    from analysis.report import render_report
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = []

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from analysis.bootstrap import cluster_intervals
 from analysis.contract import EMOTIONS
 from analysis.dimensions import dimension_table
 from analysis.dynamics import dynamics_from_arrays
@@ -19,9 +20,11 @@ from analysis.exploration import (
     gesture_metrics,
     summary_by_profile,
 )
+from analysis.factorial import by_attribute, check_attributes
 from analysis.fit import fit_arrays
 from analysis.load import ANALYSIS_COLUMNS, Study, load
 from analysis.mixed import mixed_model
+from analysis.progress import Stages
 from analysis.question import Choice, resolve_choice
 from analysis.ratings import participant_means, pole_comparisons, rating_questions, rating_summary
 from analysis.recognition import (
@@ -36,6 +39,8 @@ from analysis.recognition import (
 from analysis.segments import Segments, segment, take, take_rows
 
 ALTERNATIVES = ("two-sided", "greater")
+_PROVENANCE = ("participant", "session", "status", "simulated", "input_kind", "renderer", "clock",
+               "protocol", "protocol_sha256", "n_trials")
 _SUMMARY_METRICS = ["duration", "path_length", "mean_distance", "max_distance", "time_centre",
                     "peak_c_max", "lag_median", "attack_max", "decay_max"]
 
@@ -69,10 +74,12 @@ class Results:
         return list(self.summary["notes"])
 
 
-def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided"
+def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided",
+                       by: tuple[str, ...] = ()
                        ) -> tuple[dict[str, pd.DataFrame], dict, list[str], pd.DataFrame]:
-    """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed."""
-    answers, notes = answer_table(study.trials, choice)
+    """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed;
+    with ``by``, the hit table per level of each agent attribute."""
+    answers, notes = answer_table(study.trials, choice, by)
     if answers.empty:
         raise DataError("trials.csv", f"expected answered trials for question {choice.id!r}, "
                         "found none")
@@ -80,7 +87,8 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     choice = replace(choice, presented=tuple(p for p in choice.presented if p in answered))
     k = len(choice.options)
     counts = confusion(answers, choice)
-    rec = hit_table(counts, k, alternative)
+    rec, boot = _with_participant_intervals(hit_table(counts, k, alternative), answers, choice,
+                                            notes)
     per = by_participant(answers, choice, alternative)
     plain = counts.rename_axis(columns=None)
     tables = {
@@ -96,10 +104,12 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     if tables["dimensions"].empty:
         notes.append("no dimension has both poles presented (low/high_expressivity, "
                      "slow/fast, negative/positive): dimension analysis not applicable")
+    notes += [f"{r.dimension}: {r.note}" for r in tables["dimensions"].itertuples() if r.note]
     unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
     if unused:
         notes.append(f"Hu is 0 for {', '.join(unused)}: that answer was never given")
-    mixed, note = mixed_model(answers, choice.presented)
+    factors = ("profile", *(a for a in by if answers[a].nunique() > 1))
+    mixed, note = mixed_model(answers, choice.presented, factors)
     notes.append(note)
     if mixed is not None:
         tables["mixed_model"] = mixed
@@ -108,12 +118,38 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "k": k, "chance": 1.0 / k, "alternative": alternative,
         "accuracy": float(answers["correct"].mean()), "n_trials": int(len(answers)),
         "n_participants": int(answers["participant"].nunique()),
-        "kappa": kappa(counts),
+        "accuracy_participants": boot.get("accuracy"),
+        "kappa": {**kappa(counts), **boot.get("kappa", {})},
+        "bootstrap": boot.get("settings"),
         "counts": {p: int(counts.loc[p].sum()) for p in counts.index},
         "hu_zero": unused,
     }
     summary["presented"] = list(choice.presented)
+    summary["by"] = {}
+    for attribute in by:
+        tables[f"recognition_by_{attribute}"], summary["by"][attribute] = by_attribute(
+            answers, choice, attribute, alternative)
     return tables, summary, notes, answers
+
+
+_POOLED_NOTE = ("pooled Wilson intervals, binomial tests and kappa's asymptotic interval treat "
+                "trials as independent; the *_participants intervals resample participants")
+
+
+def _with_participant_intervals(rec: pd.DataFrame, answers: pd.DataFrame, choice: Choice,
+                                notes: list[str]) -> tuple[pd.DataFrame, dict]:
+    """The hit table with participant-bootstrap intervals beside the pooled ones."""
+    if answers["participant"].nunique() < 2:
+        notes.append("one participant: no participant-level intervals")
+        return rec, {}
+    table, boot = cluster_intervals(answers, choice)
+    notes.append(_POOLED_NOTE + f" ({boot['settings']['resamples']} resamples, percentile "
+                 f"intervals, seed {boot['settings']['seed']})")
+    rec = rec.merge(table, on="profile", how="left")
+    order = ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high", "ci_low_participants",
+             "ci_high_participants", "p_binom", "hu", "hu_ci_low_participants",
+             "hu_ci_high_participants", "pc"]
+    return rec[order], boot
 
 
 def _trial_profile(seg: Segments, trials: pd.DataFrame) -> np.ndarray:
@@ -126,9 +162,12 @@ def _per_emotion(metrics: pd.DataFrame, prefix: str) -> np.ndarray:
     return metrics[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float64)
 
 
-def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
+def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
+                 stages: Stages | None = None
                  ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
     """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits."""
+    stages = stages or Stages(False)
+    stages("exploration and dynamics per trial")
     frames, seg = segment(study.frames)
     keys = ["participant", "session", "trial"]
     n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)
@@ -150,6 +189,7 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True
         "amplitude_accuracy": amplitude_vs_accuracy(metrics),
     }
     if fit:
+        stages("profile fits")
         tables["profile_fits"] = _fits(n, c, dt, seg, profile)
     typical = int((metrics["path_length"] - metrics["path_length"].median()).abs().idxmin())
     ex = take(frames, seg, np.arange(len(seg.starts)) == typical)[0]
@@ -171,7 +211,8 @@ def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: 
 
 
 def analyse(study: Study | str | Path, question: str | None = None,
-            alternative: str = "two-sided", fit: bool = True) -> Results:
+            alternative: str = "two-sided", fit: bool = True, by: tuple[str, ...] = (),
+            progress: bool = False) -> Results:
     """Run every analysis on a study (or on the session folders under a path).
 
     Parameters
@@ -184,6 +225,11 @@ def analyse(study: Study | str | Path, question: str | None = None,
         Alternative hypothesis of the binomial tests and t-tests against chance.
     fit : bool, default True
         Fit each profile's dynamics from the logged N and C (needs frames.csv).
+    by : tuple of str
+        Agent attributes (``face``, or labels the protocol gives agents): a
+        ``recognition_by_<attribute>`` table each, and a fixed effect in the mixed model.
+    progress : bool, default False
+        Print one line per stage on stderr.
 
     Returns
     -------
@@ -191,24 +237,37 @@ def analyse(study: Study | str | Path, question: str | None = None,
     """
     if alternative not in ALTERNATIVES:
         raise ValueError(f"alternative must be one of {ALTERNATIVES}, found {alternative!r}")
+    stages = Stages(progress)
     if not isinstance(study, Study):
+        stages("loading")
         study = load(study, frame_columns=ANALYSIS_COLUMNS)
+    stages("recognition, bootstrap and mixed model")
     choice = resolve_choice(study, question)
-    tables, summary, notes, answers = recognition_tables(study, choice, alternative)
+    check_attributes(study.trials, tuple(by), study.attributes)
+    tables, summary, notes, answers = recognition_tables(study, choice, alternative, tuple(by))
     qids = rating_questions(study.questions, study.trials)
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
-        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]))
+        stages("ratings")
+        scales = {q: (study.question(q).low, study.question(q).high) for q in qids}
+        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]),
+                                           scales)
         tables["rating_poles"] = pole_comparisons(study.trials, qids)
-        summary["scales"] = {q: (study.question(q).low, study.question(q).high) for q in qids}
+        summary["scales"] = scales
+        summary["prompts"] = {q: study.question(q).prompt for q in qids}
+        summary["question_types"] = {q: study.question(q).type for q in qids}
     example = None
     if study.frames is not None and len(study.frames):
-        more, extra, example = frame_tables(study, answers, fit)
+        more, extra, example = frame_tables(study, answers, fit, stages)
         tables.update(more)
         summary.update(extra)
     else:
         notes.append("no frame data (no frames.csv, or loaded without frames): exploration "
                      "and dynamics were not computed")
+    sessions = study.sessions[[c for c in _PROVENANCE if c in study.sessions]]
+    tables["sessions"] = sessions
+    summary["sessions"] = sessions.to_dict(orient="records")
+    summary["simulated_only"] = bool(len(sessions) and study.sessions["simulated"].all())
     flagged = study.sessions.loc[study.sessions["flagged"], ["participant", "session", "status"]]
     summary["flagged_sessions"] = flagged.to_dict(orient="records")
     summary["n_sessions"] = int(len(study.sessions))

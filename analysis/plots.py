@@ -7,6 +7,7 @@ use from scripts, servers and notebooks alike.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +30,17 @@ def save(fig: Figure, path: str | Path, dpi: int = 150) -> Path:
     path = Path(path)
     fig.savefig(path, dpi=dpi, format="png")
     return path
+
+
+def error_bars(centre, low, high) -> np.ndarray:
+    """``yerr`` for matplotlib: (2, n) distances below and above, never negative.
+
+    NaN limits (an interval that does not exist) draw no bar instead of failing.
+    """
+    c = np.asarray(centre, dtype=float)
+    below = np.nan_to_num(c - np.asarray(low, dtype=float), nan=0.0)
+    above = np.nan_to_num(np.asarray(high, dtype=float) - c, nan=0.0)
+    return np.clip(np.vstack([below, above]), 0.0, None)
 
 
 def confusion_heatmap(counts: pd.DataFrame, title: str = "") -> Figure:
@@ -59,7 +71,7 @@ def hit_rates(table: pd.DataFrame, k: int) -> Figure:
     ax = fig.subplots()
     x = np.arange(len(table))
     rate = table["hit_rate"].to_numpy(float)
-    err = np.vstack([rate - table["ci_low"], table["ci_high"] - rate])
+    err = error_bars(rate, table["ci_low"], table["ci_high"])
     ax.bar(x, rate, color="#9ecae1", edgecolor="#3182bd", label="hit rate")
     ax.errorbar(x, rate, yerr=err, fmt="none", ecolor="black", capsize=4, label="Wilson 95 % CI")
     ax.axhline(1.0 / k, color="#e6550d", linestyle="--", label=f"chance (1/{k})")
@@ -94,10 +106,14 @@ def hu_plot(table: pd.DataFrame, per_participant: pd.DataFrame) -> Figure:
 
 
 def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
-                 scales: dict[str, tuple[float | None, float | None]] | None = None) -> Figure:
+                 scales: dict[str, tuple[float | None, float | None]] | None = None,
+                 prompts: dict[str, str] | None = None,
+                 kinds: dict[str, str] | None = None) -> Figure:
     """One panel per rating question: participant means (points) and mean ± 95 % CI.
 
-    ``scales`` maps a question to its (min, max), used as the y range when known.
+    ``scales`` maps a question to its (min, max), used as the y range when known (a
+    Likert scale gets one tick per point); ``prompts`` to the question text, used as
+    the axis label (the id when there is none); ``kinds`` to ``slider`` or ``likert``.
     """
     qids = list(dict.fromkeys(summary["question"]))
     fig = Figure(figsize=(5.0 * len(qids), 4.0), layout="constrained")
@@ -109,18 +125,26 @@ def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
             pts = means[qid].loc[means[qid]["profile"] == prof, "mean"]
             ax.scatter(i + rng.uniform(-0.15, 0.15, len(pts)), pts, s=10, color="#9e9ac8",
                        alpha=0.6, zorder=2)
-        err = np.vstack([sub["mean"] - sub["ci_low"], sub["ci_high"] - sub["mean"]])
+        err = error_bars(sub["mean"], sub["ci_low"], sub["ci_high"])
         ax.errorbar(range(len(sub)), sub["mean"], yerr=err, fmt="o", color="#54278f",
                     capsize=4, zorder=3)
         ax.set_xticks(range(len(sub)), [label(p) for p in sub["profile"]], rotation=30,
                       ha="right")
-        low, high = (scales or {}).get(qid, (None, None))
-        if low is not None and high is not None:
-            pad = 0.03 * (high - low)
-            ax.set_ylim(low - pad, high + pad)
-        ax.set_ylabel(qid)
+        _scale_axis(ax, (scales or {}).get(qid, (None, None)), (kinds or {}).get(qid, ""))
+        prompt = (prompts or {}).get(qid) or qid
+        ax.set_ylabel(textwrap.fill(prompt, 40), fontsize=9)
         ax.set_title(f"{qid}: mean of participant means ± 95 % CI", fontsize=10)
     return fig
+
+
+def _scale_axis(ax, scale: tuple[float | None, float | None], kind: str) -> None:
+    low, high = scale
+    if low is None or high is None:
+        return
+    pad = 0.03 * (high - low)
+    ax.set_ylim(low - pad, high + pad)
+    if kind == "likert" and high - low <= 20:
+        ax.set_yticks(np.arange(low, high + 1))
 
 
 def trajectory_plot(trial: pd.DataFrame, title: str = "") -> Figure:
@@ -166,7 +190,7 @@ def amplitude_plot(table: pd.DataFrame) -> Figure:
     fig = Figure(figsize=(5.5, 4.0), layout="constrained")
     ax = fig.subplots()
     mid = (table["low"].to_numpy(float) + table["high"].to_numpy(float)) / 2
-    err = np.vstack([table["accuracy"] - table["ci_low"], table["ci_high"] - table["accuracy"]])
+    err = error_bars(table["accuracy"], table["ci_low"], table["ci_high"])
     ax.errorbar(mid, table["accuracy"], yerr=err, fmt="o-", color="#3182bd", capsize=4)
     ax.set_xlabel("mean distance of the PAD point from the centre (bin centre)")
     ax.set_ylabel("proportion correct")

@@ -22,6 +22,7 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 import yaml
 
+from analysis.cache import read_cached, write_cached
 from analysis.contract import FRAME_COLUMNS, QUESTION_TYPES, STATUSES, TRIAL_COLUMNS
 from analysis.errors import DataError
 
@@ -36,7 +37,9 @@ class Question:
     """One question of a protocol, as far as the analysis needs it.
 
     ``options`` are the option ids of a choice question (in protocol order),
-    ``labels`` their labels; ``low``/``high`` the ends of a slider or Likert scale.
+    ``labels`` their labels; ``low``/``high`` the ends of a slider or Likert scale
+    (a Likert scale of ``points`` runs from 1 to ``points``); ``prompt`` the text
+    the participant read.
     """
 
     id: str
@@ -45,6 +48,7 @@ class Question:
     labels: tuple[str, ...] = ()
     low: float | None = None
     high: float | None = None
+    prompt: str = ""
 
 
 def read_session_json(path: Path) -> dict:
@@ -93,7 +97,35 @@ def read_trials_raw(path: Path, notes: list[str]) -> tuple[list[str], list[list[
     for i, row in enumerate(rows, start=2):
         if len(row) != len(header):
             raise DataError(str(path), f"expected {len(header)} fields, found {len(row)}", i)
-    return header, rows
+    return header, drop_duplicate_trials(path, header, rows, notes)
+
+
+def drop_duplicate_trials(path: Path, header: list[str], rows: list[list[str]],
+                          notes: list[str]) -> list[list[str]]:
+    """Drop repeated identical rows (with a note); two different rows of one trial are an error.
+
+    A row written twice (a copy-paste, a resumed session merged by hand) would count its
+    answer twice and break every per-trial join; it is kept once. Two rows with the same
+    trial number but different content cannot be told apart, so they are refused.
+    """
+    col = header.index("trial")
+    first: dict[str, tuple[int, list[str]]] = {}
+    kept, dropped = [], []
+    for line, row in enumerate(rows, start=2):
+        key = row[col].strip()
+        if key not in first:
+            first[key] = (line, row)
+            kept.append(row)
+        elif first[key][1] == row:
+            dropped.append(line)
+        else:
+            raise DataError(str(path), f"column 'trial': expected each trial once, found trial "
+                                       f"{key} again with different values (first on line "
+                                       f"{first[key][0]})", line)
+    if dropped:
+        notes.append(f"{path}: {len(dropped)} duplicated row(s) dropped (line(s) "
+                     f"{', '.join(map(str, dropped))} repeat an earlier row exactly)")
+    return kept
 
 
 def _convert(path: Path, name: str, values: list[str], kind: str) -> pd.Series:
@@ -144,11 +176,13 @@ def _tail(path: Path, size: int = 65536) -> bytes:
         return fh.read()
 
 
-def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS
-                ) -> pa.Table:
+def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS,
+                cache: bool = True) -> pa.Table:
     """Read ``frames.csv`` with pyarrow: float32 values, float64 times, int32 counters.
 
-    The whole header is checked; only ``columns`` are converted and returned.
+    The whole header is checked; only ``columns`` are converted and returned. With
+    ``cache``, a columnar copy under ``analysis-cache/`` is used when it is current and
+    written otherwise (:mod:`analysis.cache`).
     """
     with open(path, "rb") as fh:
         first = fh.readline().decode("utf-8", "replace").strip()
@@ -160,7 +194,21 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
                 f"unexpected: {', '.join(extra)}" if extra else "the columns are out of order")
         raise DataError(str(path), f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
                                    f"trial, frame, time, ... c_admiration; {what}", 1)
+    cached = read_cached(path, columns) if cache else None
+    if cached is not None:
+        if cached[1]:
+            notes.append(f"{path}: dropped a truncated last line")
+        return cached[0]
+    table, truncated = _parse_frames(path, notes, columns)
+    if cache:
+        write_cached(path, table, truncated)
+    return table
+
+
+def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...]
+                  ) -> tuple[pa.Table, bool]:
     source: str | pa.Buffer = str(path)
+    truncated = False
     tail = _tail(path)
     if tail and not tail.endswith(b"\n"):
         last = tail.rsplit(b"\n", 1)[-1]
@@ -168,11 +216,12 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
             data = path.read_bytes()
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")
+            truncated = True
     convert = pacsv.ConvertOptions(column_types=_FRAME_TYPES, strings_can_be_null=False,
                                    include_columns=list(columns))
     try:
         stream = pa.BufferReader(source) if isinstance(source, pa.Buffer) else source
-        return pacsv.read_csv(stream, convert_options=convert)
+        return pacsv.read_csv(stream, convert_options=convert), truncated
     except pa.ArrowInvalid as exc:
         msg = str(exc)
         col = re.search(r"column #(\d+)", msg)
@@ -214,11 +263,45 @@ def _question(item, i: int, path: Path) -> Question:
     scale = item.get("scale") if isinstance(item.get("scale"), dict) else item
     low = _number(scale.get("min"), f"{where}.min", path)
     high = _number(scale.get("max"), f"{where}.max", path)
-    return Question(str(item["id"]), qtype, tuple(ids), tuple(labels), low, high)
+    if qtype == "likert" and high is None and scale.get("points") is not None:
+        low, high = 1.0, _number(scale.get("points"), f"{where}.points", path)
+    return Question(str(item["id"]), qtype, tuple(ids), tuple(labels), low, high,
+                    str(item.get("prompt") or ""))
 
 
 def read_questions(path: Path) -> tuple[Question, ...]:
     """The ``questions:`` of a resolved ``protocol.yaml``."""
+    data = _protocol_data(path)
+    items = data.get("questions") or []
+    if not isinstance(items, list):
+        raise DataError(str(path), f"questions: expected a list, found {type(items).__name__}")
+    return tuple(_question(item, i, path) for i, item in enumerate(items))
+
+
+def read_agents(path: Path) -> dict[str, dict[str, str]]:
+    """Each agent label's attributes from ``protocol.yaml``: ``face`` and any ``labels:``.
+
+    ``agents: {A: {profile: slow, face: anna, labels: {gender: f}}}`` gives
+    ``{"A": {"face": "anna", "gender": "f"}}`` (the profile is already a trials.csv
+    column). An agent without a face has the default face.
+    """
+    agents = _protocol_data(path).get("agents") or {}
+    if not isinstance(agents, dict):
+        raise DataError(str(path), f"agents: expected a mapping, found {type(agents).__name__}")
+    out: dict[str, dict[str, str]] = {}
+    for label, item in agents.items():
+        item = item if isinstance(item, dict) else {}
+        attrs = {"face": str(item.get("face") or "default")}
+        labels = item.get("labels") or {}
+        if not isinstance(labels, dict):
+            raise DataError(str(path), f"agents.{label}.labels: expected a mapping of "
+                                       f"attribute to value, found {labels!r}")
+        attrs.update({str(k): str(v) for k, v in labels.items()})
+        out[str(label)] = attrs
+    return out
+
+
+def _protocol_data(path: Path) -> dict:
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:
         data = yaml.load(path.read_text(encoding="utf-8"), Loader=loader)  # noqa: S506 (safe)
@@ -228,7 +311,4 @@ def read_questions(path: Path) -> tuple[Question, ...]:
                         mark.line + 1 if mark else 0) from None
     if not isinstance(data, dict):
         raise DataError(str(path), f"expected a mapping, found {type(data).__name__}")
-    items = data.get("questions") or []
-    if not isinstance(items, list):
-        raise DataError(str(path), f"questions: expected a list, found {type(items).__name__}")
-    return tuple(_question(item, i, path) for i, item in enumerate(items))
+    return data

@@ -22,7 +22,8 @@ from statsmodels.stats.proportion import proportion_confint
 from analysis.question import Choice
 
 
-def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, list[str]]:
+def answer_table(trials: pd.DataFrame, choice: Choice, extra: tuple[str, ...] = ()
+                 ) -> tuple[pd.DataFrame, list[str]]:
     """The answered trials of the recognition question, one row each.
 
     Parameters
@@ -31,6 +32,8 @@ def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, li
         ``Study.trials``.
     choice : Choice
         From :func:`analysis.resolve_choice`.
+    extra : tuple of str
+        Further trials columns to carry (agent attributes such as ``face``).
 
     Returns
     -------
@@ -45,6 +48,7 @@ def answer_table(trials: pd.DataFrame, choice: Choice) -> tuple[pd.DataFrame, li
         "trial": trials["trial"].to_numpy(),
         "profile": trials[choice.truth].astype("str"),
         "answer": trials[choice.id].astype("str"),
+        **{name: trials[name].astype("str") for name in extra},
     })
     missing = trials[choice.id].isna()
     if missing.any():
@@ -132,6 +136,18 @@ def unbiased_hit_rate(counts: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out, columns=["profile", "hu", "pc", "answer_used"]).set_index("profile")
 
 
+def wilson(hits: int, n: int) -> tuple[float, float]:
+    """Wilson 95 % score interval of ``hits / n``, clipped to [0, 1] and around the rate.
+
+    ``proportion_confint`` returns 0.9999999999999999 for the upper limit of 7/7 (and
+    of 9/9, 12/12, ...): below the rate itself, which matplotlib refuses as an error
+    bar. The clipping changes the limits by at most a few ulps.
+    """
+    low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+    rate = hits / n
+    return float(min(max(low, 0.0), rate)), float(max(min(high, 1.0), rate))
+
+
 def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> pd.DataFrame:
     """Hit rates with Wilson intervals, binomial tests and Hu, one row per presented profile.
 
@@ -158,7 +174,7 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
         if n == 0:
             rows.append((prof, 0, 0, np.nan, np.nan, np.nan, np.nan, np.nan, np.nan))
             continue
-        low, high = proportion_confint(hits, n, alpha=0.05, method="wilson")
+        low, high = wilson(hits, n)
         p = stats.binomtest(hits, n, 1.0 / k, alternative=alternative).pvalue
         rows.append((prof, n, hits, hits / n, low, high, p,
                      hu.loc[prof, "hu"], hu.loc[prof, "pc"]))
@@ -166,7 +182,7 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
     return pd.DataFrame(rows, columns=cols)
 
 
-def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
+def participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
                         ) -> tuple[list[str], np.ndarray]:
     """Participants (sorted) and their confusion counts, shape (participants, rows, cols)."""
     people = sorted(set(answers["participant"]))
@@ -176,6 +192,12 @@ def _participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
     counts = np.zeros((len(people), len(choice.presented), len(cols)), dtype=np.int64)
     np.add.at(counts, (p, r, a), 1)
     return people, counts
+
+
+def answer_columns(answers: pd.DataFrame, choice: Choice) -> list[str]:
+    """The confusion columns: the options in protocol order, then answers outside them."""
+    return list(confusion(answers.iloc[:0], choice).columns.union(
+        pd.Index(sorted(set(answers["answer"]))), sort=False))
 
 
 def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
@@ -198,9 +220,8 @@ def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "tw
         each participant's own confusion matrix (as :func:`unbiased_hit_rate`), rows
         only where the participant saw the profile.
     """
-    cols = list(confusion(answers.iloc[:0], choice).columns.union(
-        pd.Index(sorted(set(answers["answer"]))), sort=False))
-    people, counts = _participant_counts(answers, choice, cols)
+    cols = answer_columns(answers, choice)
+    people, counts = participant_counts(answers, choice, cols)
     n_row = counts.sum(axis=2)                     # (participants, profiles)
     n_col = counts.sum(axis=1)                     # (participants, answers)
     total = counts.sum(axis=(1, 2))[:, None]
@@ -274,7 +295,9 @@ def kappa(counts: pd.DataFrame) -> dict:
     Returns
     -------
     dict
-        ``kappa, ci_low, ci_high, se``; the interval is asymptotic, clipped to [-1, 1].
+        ``kappa, ci_low, ci_high, se``; the interval is asymptotic, clipped to [-1, 1];
+        under perfect agreement (kappa = 1, where the asymptotic SE is undefined) it is
+        [1, 1] with SE 0.
 
     Notes
     -----
@@ -286,5 +309,7 @@ def kappa(counts: pd.DataFrame) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # a degenerate table gives NaN
         res = cohens_kappa(square)
+    if np.isclose(float(res.kappa), 1.0, rtol=0.0, atol=1e-12):
+        return {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0}
     return {"kappa": float(res.kappa), "ci_low": max(float(res.kappa_low), -1.0),
             "ci_high": min(float(res.kappa_upp), 1.0), "se": float(res.std_kappa)}

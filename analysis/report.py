@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.outputs import fmt
+from analysis.formatting import fmt
 from analysis.pipeline import Results
 
 _CSS = """
@@ -19,7 +19,9 @@ table { border-collapse: collapse; margin: 0.6em 0; font-size: 12px; }
 th, td { border: 1px solid #ddd; padding: 2px 6px; text-align: right; }
 th { background: #f3f3f3; } td:first-child, th:first-child { text-align: left; }
 img { max-width: 100%; display: block; margin: 0.8em 0; }
-.note { color: #8a4b00; } .methods p { text-align: justify; }
+.note { color: #8a4b00; }
+.methods p { text-align: justify; }
+.banner { background: #fff3cd; border: 2px solid #d39e00; padding: 0.6em; font-weight: bold; }
 details summary { cursor: pointer; color: #0645ad; }
 """
 
@@ -27,16 +29,22 @@ details summary { cursor: pointer; color: #0645ad; }
 _TABLES = (
     ("recognition", "Recognition per profile",
      "Pooled over participants: presentations n, hits, raw hit rate with Wilson 95 % interval, "
-     "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc."),
+     "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc (pooled: trials "
+     "treated as independent); *_participants: 95 % percentile intervals from a bootstrap over "
+     "participants."),
     ("confusion", "Confusion matrix (counts)", "Rows: profile presented; columns: answer."),
     ("confusion_percent", "Confusion matrix (row %)", ""),
     ("hu_tests", "Hu against chance across participants",
      "Paired t-test of asin(sqrt(Hu)) against asin(sqrt(pc)), radians, one pair per participant."),
     ("dimensions", "Recognition by dimension",
      "within: answered with either pole; d': pole b as signal, log-linear correction."),
-    ("mixed_model", "Mixed-effects logistic regression (variational Bayes)",
-     "correct ~ profile + (1 | participant); posterior means and SDs on the logit scale; "
-     "probability: predicted P(correct) for a typical participant."),
+    ("mixed_model", "Mixed-effects logistic regression (maximum likelihood)",
+     "correct ~ profile + (1 | participant) on the logit scale: estimates, Wald SEs and 95 % "
+     "intervals, z-test p; method says how each row was obtained (a separated level has no "
+     "number); probability: predicted P(correct) for a typical participant."),
+    ("sessions", "Sessions: how each was run",
+     "Input kind, renderer and clock from session.json; simulated: run by the simulated "
+     "participant; the protocol's name and the sha256 of its file."),
     ("recognition_by_participant", "Recognition per participant", ""),
     ("binomial_by_participant", "Binomial tests per participant", ""),
     ("ratings", "Ratings per profile", "Mean of participant means with a t 95 % interval."),
@@ -48,7 +56,9 @@ _TABLES = (
      "Accuracy per quartile of the mean distance from the centre (trials pooled)."),
     ("profile_fits", "Profiles fitted from the logged N and C",
      "inc/dec: largest observed rate (a lower bound where *_reached* is false); curve: "
-     "Bézier control points fitted on the frames where the rate limit was not active."),
+     "Bézier control points fitted on the frames where the rate limit was not active; "
+     "curve_flag: the range of N the curve is identified on; noise_c: noise SD on C "
+     "estimated from the log (tolerances scale with it)."),
 )
 _LONG = 40  # tables longer than this are folded
 _FIGURES = (
@@ -75,6 +85,12 @@ def _img(path: Path, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
 
+def _boot(s: dict) -> str:
+    b = s.get("bootstrap") or {}
+    return (f"{b['resamples']} resamples, seed {b['seed']}" if b else
+            "not computed: one participant")
+
+
 def methods(results: Results) -> str:
     """The methods paragraphs: how every number in the report was computed."""
     s = results.summary
@@ -89,6 +105,11 @@ def methods(results: Results) -> str:
         f"method 'wilson'), tested against chance 1/k = {s['chance']:.3f} with an exact "
         f"binomial test ({alt}; scipy <code>binomtest</code>), pooled over participants — "
         "which treats trials as independent — and per participant.",
+        "Because a participant's trials are not independent, hit rates, overall accuracy, "
+        "Hu and κ also have 95 % intervals from a participant-cluster bootstrap: participants "
+        "were resampled with replacement (" + _boot(s) + "), each resample's pooled confusion "
+        "matrix recomputed, and the 2.5 and 97.5 percentiles taken (percentile bootstrap); "
+        "these columns end in <code>_participants</code>.",
         "Raw hit rates reward answering one option often. Wagner's (1993) unbiased hit rate "
         "Hu<sub>i</sub> = n<sub>ii</sub>² / (n<sub>i·</sub> n<sub>·i</sub>) — the hit rate "
         "times the precision of answer i — corrects for that bias; its chance value is "
@@ -105,10 +126,15 @@ def methods(results: Results) -> str:
         "(Hautus 1995: 0.5 added to each count, 1 to each total), pooled and per participant "
         "(one-sample t-test of the participants' d′ against 0).",
         "The mixed-effects logistic regression correct ~ profile + (1 | participant) was "
-        "fitted by variational Bayes (statsmodels <code>BinomialBayesMixedGLM.fit_vb</code>); "
-        "its values are approximate posterior means and standard deviations on the logit scale "
-        "(intervals ±1.96 SD), profiles coded against the first one; it is skipped below "
-        "five participants.",
+        "fitted by maximum likelihood, the participant intercept integrated out by adaptive "
+        "Gauss–Hermite quadrature (15 points per participant), profiles coded against the "
+        "first one; standard errors from the inverse Hessian, Wald 95 % intervals and z tests "
+        "on the logit scale; the participant SD's interval is Wald on the log scale. A level "
+        "answered all correctly (or all wrongly) has an infinite estimate (separation): it is "
+        "reported as such and left out of the fit. When the SD is estimated at 0 the model is "
+        "an ordinary logistic regression; when the fit does not converge, a GEE "
+        "(exchangeable working correlation, cluster-robust SEs) is reported instead. It is "
+        "skipped below five participants.",
         "Slider and Likert ratings were averaged within participant and profile; the table "
         "gives the mean of the participant means with a Student t 95 % interval; the two "
         "poles of each dimension were compared across participants with a paired t-test and "
@@ -140,6 +166,9 @@ def render_report(results: Results, pngs: dict[str, Path]) -> str:
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
              f"<title>PADlab analysis</title><style>{_CSS}</style></head><body>",
              "<h1>PADlab analysis report</h1>",
+             *(["<p class='banner'>SIMULATED DATA: every session was run by the simulated "
+                "participant (a demo or pilot). These numbers are not from people.</p>"]
+               if s.get("simulated_only") else []),
              f"<p>{s['n_sessions']} session(s), {s['n_participants']} participants, "
              f"{s['n_trials']} answered trials. Overall accuracy <b>{s['accuracy']:.3f}</b> "
              f"(chance {s['chance']:.3f}); Cohen's κ = <b>{kap['kappa']:.3f}</b> "

@@ -14,7 +14,7 @@ from experiment.cli import main
 TABLES = {"confusion", "confusion_percent", "recognition", "recognition_by_participant",
           "binomial_by_participant", "hu_tests", "dimensions", "mixed_model", "ratings",
           "rating_poles", "trial_metrics", "exploration_by_profile", "amplitude_accuracy",
-          "profile_fits"}
+          "profile_fits", "sessions"}
 FIGURES = {"confusion", "hit_rates", "hu", "ratings", "trajectory", "timecourse", "amplitude"}
 
 
@@ -38,7 +38,9 @@ def test_required_columns(analysed):
         return list(pd.read_csv(analysed / f"{name}.csv").columns)
 
     assert cols("recognition") == ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high",
-                                   "p_binom", "hu", "pc"]
+                                   "ci_low_participants", "ci_high_participants", "p_binom",
+                                   "hu", "hu_ci_low_participants", "hu_ci_high_participants",
+                                   "pc"]
     assert cols("recognition_by_participant") == ["participant", "profile", "n", "hits",
                                                   "hit_rate", "hu", "pc"]
     assert cols("hu_tests") == ["profile", "mean_asin_hu", "mean_asin_pc", "t", "df", "p"]
@@ -55,7 +57,10 @@ def test_summary_json(analysed):
     assert summary["accuracy"] == pytest.approx(rec["hits"].sum() / rec["n"].sum())
     assert summary["k"] == 6 and summary["question"] == "perceived"
     assert summary["kappa"]["kappa"] <= 1
-    assert any("variational Bayes" in n for n in summary["notes"])
+    assert any(n.startswith("mixed model") for n in summary["notes"])
+    mixed = pd.read_csv(analysed / "mixed_model.csv")
+    assert list(mixed.columns) == ["term", "estimate", "se", "ci_low", "ci_high", "p", "method",
+                                   "probability"]
 
 
 def test_figures_are_nonempty_pngs(analysed):
@@ -104,8 +109,11 @@ def test_recognition_report_for_one_session(frames_study):
 
     folder = next(frames_study.rglob("session.json")).parent
     text = analysis.recognition_report(folder)
-    # One participant: 12 trials, the mixed model is skipped and says why.
-    assert text.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
+    # One participant: 12 trials, the mixed model is skipped and says why. Synthetic
+    # sessions are simulated, so the banner comes first.
+    first, second = text.splitlines()[:2]
+    assert first == "SIMULATED DATA (every session was run by the simulated participant)"
+    assert second.startswith("Recognition: question 'perceived', 12 trials, 1 participant(s)")
     assert "mixed model skipped: 1 participant(s), at least 5 needed" in text
 
 
