@@ -90,6 +90,171 @@ def _mirror(p: np.ndarray) -> np.ndarray:
     return q
 
 
+def _skull(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
+    """Cranium, forehead, brow ridge and temples."""
+    W, H, D = g.width, g.height, g.depth
+    cranium = S.ellipsoid(p, (0, 2.6 * H, -1.3 * D), (7.0 * W, 8.6 * H, 9.7 * D))
+    # parietal width above and behind the ears: the skull is not an egg
+    parietal = S.ellipsoid(m, (3.2 * W, 4.4 * H, -2.6 * D), (4.2 * W, 5.8 * H, 6.6 * D))
+    d = S.smin(cranium, parietal, 1.6)
+    forehead = S.ellipsoid(p, (0, 3.7 * H, 3.4 * D), (5.7 * W, 5.1 * H, 5.8 * D))
+    d = S.smin(d, forehead, 2.2)
+    brow = S.ellipsoid(p, (0, 1.5, 7.75 * D), (4.7 * W, 1.05, 1.45 * g.brow_ridge))
+    d = S.smin(d, brow, 1.4)
+    arch = S.ellipsoid(m, (2.6 * g.eye_spacing, 1.7, 7.8 * D), (1.9, 0.75, 1.3 * g.brow_ridge))
+    d = S.smin(d, arch, 0.9)
+    temple = S.ellipsoid(m, (6.9 * W, 1.8, 4.0 * D), (0.5, 1.4, 1.3))
+    return S.smax(d, -temple, 1.2)
+
+
+def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
+    """Midface, cheeks, buccal fat and cheekbones."""
+    W, D, L = g.width, g.depth, g.lower_face
+    midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.5 * W, 4.0 * L, 4.3 * D))
+    cheek = S.ellipsoid(m, (3.3 * W, -3.2 * L, 6.4 * D), (2.0 * W, 1.9 * L, 2.2 * D))
+    d = S.smin(midface, cheek, 2.2)
+    buccal = S.ellipsoid(m, (3.9 * W, -5.6 * L, 4.8 * D), (1.8 * W, 2.1 * L, 2.4 * D))
+    d = S.smin(d, buccal, 2.0)
+    # the zygomatic arch runs back towards the ear below the eye, not a lump under it
+    zyg = S.capsule(m, (4.4 * W, -1.9, 5.8 * D), (6.4 * W, -1.5, 1.6 * D), 0.75 * g.cheekbones)
+    return S.smin(d, zyg, 1.3)
+
+
+def _jaw(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
+    """Mandible with its angle and lower border, the mouth area and the chin."""
+    W, D, L, jw = g.width, g.depth, g.lower_face, g.jaw_width
+    jaw = S.ellipsoid(p, (0, -7.4 * L, 2.8 * D), (4.5 * W * jw, 3.1 * L, 5.8 * D))
+    lower = S.ellipsoid(p, (0, -8.0 * L, 4.4 * D), (3.7 * W * jw, 3.4 * L, 4.7 * D))
+    d = S.smin(jaw, lower, 2.0)
+    # the jaw line: from the angle below the ear to the chin, a rounded edge
+    cy = lm.chin[1] + 0.9
+    gonion = (4.2 * W * jw, -8.9 * L, 0.2 * D)
+    border = S.capsule(m, gonion, (1.5, cy, 7.0 * D), 0.6, 0.8)
+    d = S.smin(d, border, 1.0)
+    muzzle = S.ellipsoid(p, (0, -6.9 * L, 6.9 * D), (3.1 * g.mouth_width, 2.3 * L, 2.75 * D))
+    d = S.smin(d, muzzle, 1.6)
+    chin = S.ellipsoid(p, (0, -9.9 * L * g.chin_length, 8.0 * D), (1.9, 1.45, 1.4))
+    d = S.smin(d, chin, 1.5)
+    # mentolabial sulcus: the hollow between the lower lip and the chin boss
+    sulcus = S.capsule(p, (-1.4, lm.mouth_y - 1.55, 9.55 * D), (1.4, lm.mouth_y - 1.55, 9.55 * D), 0.3)
+    return S.smax(d, -sulcus, 0.5)
+
+
+def _nose(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> tuple[np.ndarray, np.ndarray]:
+    """The nose (bridge, sides, tip, columella, wings) and the nostrils to cut."""
+    D, NL, NW = g.depth, g.nose_length, g.nose_width
+    tip = lm.nose_tip
+    top = np.array([0.0, 0.35, 8.05 * D])
+    bridge = S.capsule(p, top, (0, tip[1] + 0.5, tip[2] - 0.3), 0.45 * NW, 0.58 * NW)
+    mid = 0.5 * (top + tip)
+    side = S.ellipsoid(
+        S.rotate(p, mid, "x", np.arctan2(tip[2] - top[2], top[1] - tip[1])),
+        (0, mid[1] - 0.8, mid[2] - 0.45),
+        (0.95 * NW, 1.8 * NL, 0.7),
+    )
+    nose = S.smin(bridge, side, 0.6)
+    nose = S.smin(nose, S.sphere(p, tip, 0.76 * NW), 0.5)
+    sub_y = tip[1] - 1.0 * NL
+    columella = S.capsule(p, (0, tip[1] - 0.35, tip[2] - 0.25), (0, sub_y, 9.55 * D), 0.34 * NW)
+    nose = S.smin(nose, columella, 0.35)
+    ala = S.ellipsoid(m, (1.2 * NW, tip[1] - 0.5, 9.4 * D), (0.7 * NW, 0.58, 0.85))
+    nose = S.smin(nose, ala, 0.55)
+    nostril = S.ellipsoid(m, (0.6 * NW, tip[1] - 0.85, tip[2] - 1.0), (0.32 * NW, 0.15, 0.48))
+    return nose, nostril
+
+
+def _lips(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
+    D, LF = g.depth, g.lip_fullness
+    my, mw = lm.mouth_y, lm.mouth_half_width
+    upper = S.ellipsoid(
+        S.rotate(p, (0, my + 0.42, 9.45 * D), "x", -0.25),
+        (0, my + 0.42, 9.45 * D),
+        (mw * 0.98, 0.48 * LF, 0.74 * LF),
+    )
+    lower = S.ellipsoid(
+        S.rotate(p, (0, my - 0.5, 9.22 * D), "x", 0.3),
+        (0, my - 0.5, 9.22 * D),
+        (mw * 0.88, 0.56 * LF, 0.74 * LF),
+    )
+    lips = S.smin(upper, lower, 0.25)
+    # philtrum: two low columns from the columella to the peaks of Cupid's bow
+    sub = lm.nose_tip[1] - 1.0 * g.nose_length
+    cols = S.capsule(
+        _abs_x(p), (0.3, sub - 0.1, 9.7 * D), (0.42, my + 0.75 * LF, 9.85 * D + 0.1 * LF), 0.16
+    )
+    return S.smin(lips, cols, 0.35)
+
+
+def _abs_x(p: np.ndarray) -> np.ndarray:
+    return _mirror(p)
+
+
+def _ears(m: np.ndarray, g: Geometry) -> np.ndarray:
+    """Ears: a tilted disc with a rolled helix, a scapha groove, the antihelix and the concha."""
+    W, D, E = g.width, g.depth, g.ear_size
+    c = np.array([7.15 * W, -1.7, -0.8 * D])
+    q = S.rotate(S.rotate(m, c, "x", 0.25), c, "z", -0.3)  # ear plane: y-z, the face side +x
+    disc = S.ellipsoid(q, c, (0.7, 3.0 * E, 1.8 * E))
+    u = (q - c)[:, 1:] / np.array([3.0 * E, 1.8 * E])
+    rho = np.sqrt(np.einsum("ij,ij->i", u, u))
+    lateral = q[:, 0] - c[0]
+    # scapha: a groove running inside the rim, open towards the top and back
+    groove = np.sqrt(((rho - 0.72) * 1.9 * E) ** 2 + (lateral - 0.55) ** 2) - 0.33
+    groove = np.maximum(groove, (q[:, 1] - c[1] + 1.0 * E) * -1.0)
+    d = S.smax(disc, -groove, 0.12)
+    concha = S.ellipsoid(q, (c[0] + 0.7, c[1] - 0.45 * E, c[2] + 0.2), (0.6, 1.05 * E, 0.75 * E))
+    d = S.smax(d, -concha, 0.25)
+    lobe = S.ellipsoid(q, (c[0] - 0.05, c[1] - 2.45 * E, c[2] + 0.15), (0.45, 0.7 * E, 0.65 * E))
+    return S.smin(d, lobe, 0.3)
+
+
+def _neck(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
+    """Neck: elliptical in section, set back under the jaw and leaning forward at the top."""
+    D, NW = g.depth, g.neck_width
+    q = p * np.array([1.0, 1.0, 0.92], dtype=p.dtype)
+    neck = S.capsule(q, (0, -7.0, -2.2 * D), (0, -22.0, -2.6 * D), 4.6 * NW, 5.1 * NW)
+    throat = S.capsule(p, (0, -11.2, 1.0 * D), (0, -20.0, 1.4 * D), 2.5 * NW)
+    neck = S.smin(neck, throat, 1.5)
+    return S.smax(neck, -(p[:, 1] - lm.neck_base_y), 1.2)
+
+
+def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
+    """Signed height above the hairline (cm): positive where the scalp carries hair."""
+    hl = g.hairline
+    cut = p[:, 1] - (1.9 + 0.5 * p[:, 2] * hl + 0.9 * (hl - 1.0) * 4)
+    # temples: the hairline recedes at the front corners
+    return cut - 1.2 * S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(2.0, 7.0, p[:, 2])
+
+
+def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np.ndarray] | None:
+    """Hair as a layer over the scalp: thin at the hairline, full on top, long hair draped.
+
+    Returns the hair's distance field and its cover (1 where a surface point is hair).
+    """
+    if g.hair_volume <= 0:
+        return None
+    t = g.hair_volume
+    above = hairline(p, g)
+    grow = S.smoothstep(-0.3, 4.5, above)
+    # volume: most on the crown, less at the sides and the nape; soft clumps
+    crown = S.smoothstep(-2.0, 9.0, p[:, 1])
+    clumps = 0.08 * np.sin(1.3 * p[:, 0] + 0.5 * p[:, 2]) * np.sin(1.1 * p[:, 2] - 0.7 * p[:, 1])
+    thk = t * (0.45 + 0.85 * crown) * grow * (1.0 + clumps)
+    hair = scalp - thk
+    hair = np.maximum(hair, -above - 0.6)
+    cover = S.smoothstep(-0.35, 0.45, above)
+    if g.hair_length > 0:
+        L = g.hair_length
+        W, D = g.width, g.depth
+        drape = S.ellipsoid(
+            p, (0, -1.5 - 4.0 * L, -2.4 * D), (8.5 * W + 0.3 * t, 9.5 + 4.5 * L, 8.9 * D)
+        )
+        drape = S.smax(drape, p[:, 2] - (1.2 - 0.12 * (p[:, 1] + 4.0)), 0.8)
+        hair = S.smin(hair, drape, 1.2)
+        cover = np.maximum(cover, S.smoothstep(0.4, 0.0, drape - hair))
+    return hair, cover
+
+
 @dataclass(frozen=True)
 class HeadField:
     """The head's distance function and the sub-fields that colour it."""
@@ -99,159 +264,68 @@ class HeadField:
 
     def parts(self, p: np.ndarray) -> dict[str, np.ndarray]:
         g, lm = self.g, self.lm
-        W, H, D = g.width, g.height, g.depth
-        L = g.lower_face
         m = _mirror(p)
-        ez = lm.eye_left[2]
-        ex = lm.eye_left[0]
-
-        # -- skull, forehead, brow ridge
-        cranium = S.ellipsoid(p, (0, 2.4 * H, -1.2 * D), (7.2 * W, 8.8 * H, 9.6 * D))
-        forehead = S.ellipsoid(p, (0, 3.6 * H, 3.5 * D), (5.8 * W, 5.2 * H, 5.7 * D))
-        d = S.smin(cranium, forehead, 2.2)
-        brow = S.ellipsoid(p, (0, 1.45, 7.75 * D), (4.8 * W, 1.1, 1.4 * g.brow_ridge))
-        d = S.smin(d, brow, 1.5)
-        arch = S.ellipsoid(m, (2.7 * g.eye_spacing, 1.75, 7.7 * D), (1.8, 0.8, 1.3 * g.brow_ridge))
-        d = S.smin(d, arch, 1.0)
-        temple = S.ellipsoid(m, (6.95 * W, 1.8, 4.0 * D), (0.5, 1.4, 1.3))
-        d = S.smax(d, -temple, 1.2)
-
-        # -- midface and cheeks
-        midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.6 * W, 4.0 * L, 4.3 * D))
-        d = S.smin(d, midface, 2.2)
-        cheek = S.ellipsoid(m, (3.6 * W, -2.9 * L, 6.4 * D), (2.1 * W, 2.0 * L, 2.3 * D))
-        d = S.smin(d, cheek, 2.4)
-        buccal = S.ellipsoid(m, (4.0 * W, -5.4 * L, 4.9 * D), (1.9 * W, 2.2 * L, 2.5 * D))
-        d = S.smin(d, buccal, 2.2)
-        zyg = S.ellipsoid(m, (4.9 * W, -1.25, 5.1 * D), (1.8 * W, 1.1 * g.cheekbones, 2.1 * D))
-        d = S.smin(d, zyg, 1.3)
-
-        # -- mandible, mouth area and chin
-        jw = g.jaw_width
-        jaw = S.ellipsoid(p, (0, -7.6 * L, 2.6 * D), (4.7 * W * jw, 3.3 * L, 6.0 * D))
-        d = S.smin(d, jaw, 2.4)
-        lower = S.ellipsoid(p, (0, -8.0 * L, 4.3 * D), (3.8 * W * jw, 3.6 * L, 4.8 * D))
-        d = S.smin(d, lower, 2.0)
-        muzzle = S.ellipsoid(p, (0, -6.9 * L, 6.9 * D), (3.1 * g.mouth_width, 2.3 * L, 2.75 * D))
-        d = S.smin(d, muzzle, 1.6)
-        chin = S.ellipsoid(p, (0, -9.9 * L * g.chin_length, 7.95 * D), (2.0, 1.45, 1.35))
-        d = S.smin(d, chin, 1.6)
-
-        # -- nose: a wedge from the nasion to the tip, the tip, columella and wings
-        NL, NW = g.nose_length, g.nose_width
-        tip = lm.nose_tip
-        top = np.array([0.0, 0.45, 8.25 * D])
-        bridge = S.capsule(p, top, (0, tip[1] + 0.5, tip[2] - 0.3), 0.5 * NW, 0.6 * NW)
-        mid = 0.5 * (top + tip)
-        side = S.ellipsoid(
-            S.rotate(p, mid, "x", np.arctan2(tip[2] - top[2], top[1] - tip[1])),
-            (0, mid[1] - 0.8, mid[2] - 0.45),
-            (0.95 * NW, 1.8 * NL, 0.7),
-        )
-        nose = S.smin(bridge, side, 0.6)
-        nose = S.smin(nose, S.sphere(p, tip, 0.78 * NW), 0.5)
-        sub_y = tip[1] - 1.0 * NL
-        columella = S.capsule(p, (0, tip[1] - 0.35, tip[2] - 0.25), (0, sub_y, 9.55 * D), 0.34 * NW)
-        nose = S.smin(nose, columella, 0.35)
-        ala = S.ellipsoid(m, (1.2 * NW, tip[1] - 0.5, 9.4 * D), (0.7 * NW, 0.58, 0.85))
-        nose = S.smin(nose, ala, 0.55)
+        skull = _skull(p, m, g)
+        d = S.smin(skull, _cheeks(p, m, g), 2.2)
+        d = S.smin(d, _jaw(p, m, g, lm), 2.2)
+        nose, nostril = _nose(p, m, g, lm)
         d = S.smin(d, nose, 0.8)
-        nostril = S.ellipsoid(m, (0.6 * NW, tip[1] - 0.85, tip[2] - 1.0), (0.32 * NW, 0.15, 0.48))
         d = S.smax(d, -nostril, 0.12)
-
-        # -- lips
-        LF = g.lip_fullness
-        my = lm.mouth_y
-        mw = lm.mouth_half_width
-        upper = S.ellipsoid(
-            S.rotate(p, (0, my + 0.42, 9.45 * D), "x", -0.25),
-            (0, my + 0.42, 9.45 * D),
-            (mw * 0.98, 0.48 * LF, 0.74 * LF),
-        )
-        lower = S.ellipsoid(
-            S.rotate(p, (0, my - 0.5, 9.22 * D), "x", 0.3),
-            (0, my - 0.5, 9.22 * D),
-            (mw * 0.88, 0.56 * LF, 0.74 * LF),
-        )
-        lips = S.smin(upper, lower, 0.25)
+        lips = _lips(p, g, lm)
         d = S.smin(d, lips, 0.3)
-
-        # -- ears
-        ear_c = (7.2 * W, -1.7, -0.7 * D)
-        ear_p = S.rotate(m, ear_c, "x", 0.25)
-        ear = S.ellipsoid(
-            S.rotate(ear_p, ear_c, "z", -0.15), ear_c, (0.75, 3.0 * g.ear_size, 1.85 * g.ear_size)
-        )
-        concha = S.ellipsoid(
-            ear_p, (ear_c[0] + 0.75, ear_c[1] - 0.3, ear_c[2] + 0.1), (0.55, 1.3, 0.85)
-        )
-        ear = S.smax(ear, -concha, 0.3)
-        d = S.smin(d, ear, 0.45)
-
-        # -- neck (closed, rounded at the bottom)
-        neck = S.capsule(p, (0, -7.5, -2.4 * D), (0, -22.0, -1.4 * D), 5.3 * g.neck_width)
-        neck = S.smax(neck, -(p[:, 1] - lm.neck_base_y), 1.2)
-        d = S.smin(d, neck, 1.4)
-
+        scalp = d
+        if g.hair_length < 0.3:  # long hair covers the ears
+            d = S.smin(d, _ears(m, g), 0.4)
+        d = S.smin(d, _neck(p, g, lm), 0.9)
         skin = d
-
-        # -- hair (a shell over the cranium above a hairline)
-        hair = None
-        if g.hair_volume > 0:
-            t = g.hair_volume
-            # thicker on top than at the sides, as short hair lies
-            shell = S.ellipsoid(
-                p,
-                (0, 2.4 * H + 0.35 * t, -1.2 * D - 0.1 * t),
-                (7.2 * W + 0.38 * t, 8.8 * H + 0.8 * t, 9.6 * D + 0.6 * t),
-            )
-            front = S.ellipsoid(
-                p,
-                (0, 3.6 * H + 0.45 * t, 3.5 * D),
-                (5.8 * W + 0.38 * t, 5.2 * H + 0.5 * t, 5.7 * D + 0.35 * t),
-            )
-            shell = S.smin(shell, front, 1.5)
-            hl = g.hairline
-            cut = p[:, 1] - (1.9 + 0.5 * p[:, 2] * hl + 0.9 * (hl - 1.0) * 4)
-            # temples: the hairline recedes at the front corners
-            cut = cut - 1.2 * S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(
-                2.0, 7.0, p[:, 2]
-            )
-            hair = S.smax(shell, -cut, 0.6)
-            d = S.smin(d, hair, 0.25)
-
+        hair_cover = _hair(p, scalp, g)
+        hair = cover = None
+        if hair_cover is not None:
+            hair, cover = hair_cover
+            d = np.minimum(d, hair)
         solid = d
-        # -- cuts: the eye openings, then the mouth slit and cavity
-        eye_c = np.array([ex, lm.eye_left[1], ez])
-        q = m - eye_c
-        r = np.linalg.norm(q, axis=1)
-        fill = r - (lm.lid_outer + 0.14)
-        d = S.smin(d, fill, 0.45)
-        az = np.degrees(np.arctan2(q[:, 0], q[:, 2]))
-        el = np.degrees(np.arcsin(np.clip(q[:, 1] / np.maximum(r, 1e-6), -1.0, 1.0)))
-        shape = LidShape()
-        d_el = np.maximum(el - (shape.upper(az) + 11.0), (shape.lower(az) - 7.0) - el)
-        d_az = np.maximum(az - (shape.lateral + 4.0), (shape.medial - 4.0) - az)
-        cone = np.maximum(d_el, d_az) * (np.pi / 180.0) * np.maximum(r, 0.3)
-        eyecut = np.maximum(r - (lm.lid_outer + 0.5), cone)
-        d = S.smax(d, -eyecut, 0.12)
+        d = self._eye_openings(d, m)
         before_mouth = d
-        slit = S.ellipsoid(p, (0, my, lm.lip_front_z - 0.9), (mw, 0.05, 1.3))
-        cavity = S.ellipsoid(
-            p, (0, my - 0.2, lm.lip_front_z - 2.75), (2.3 * g.mouth_width, 1.1, 1.85)
-        )
-        mouthcut = S.smin(slit, cavity, 0.2)
-        d = S.smax(d, -mouthcut, 0.08)
+        d, mouthcut = self._mouth(d, p)
         return {
             "d": d,
             "solid": solid,
             "before_mouth": before_mouth,
             "skin": skin,
             "hair": hair,
+            "hair_cover": cover,
             "lips": lips,
-            "eyecut": eyecut,
             "mouthcut": mouthcut,
         }
+
+    def _eye_openings(self, d: np.ndarray, m: np.ndarray) -> np.ndarray:
+        """Wrap the skin over the lid shells, then open it along the lid margins."""
+        lm = self.lm
+        q = m - lm.eye_left
+        r = np.linalg.norm(q, axis=1)
+        az = np.degrees(np.arctan2(q[:, 0], q[:, 2]))
+        el = np.degrees(np.arcsin(np.clip(q[:, 1] / np.maximum(r, 1e-6), -1.0, 1.0)))
+        # the skin meets the lids just outside their outer surface, only in front
+        # of the eyeball (a full sphere would bulge under the outer corner)
+        fill = S.smax(r - (lm.lid_outer + 0.04), 0.35 - q[:, 2], 0.5)
+        d = S.smin(d, fill, 0.35)
+        shape = LidShape()
+        d_el = np.maximum(el - (shape.upper(az) + 9.0), (shape.lower(az) - 6.0) - el)
+        d_az = np.maximum(az - (shape.lateral + 2.0), (shape.medial - 3.0) - az)
+        cone = np.maximum(d_el, d_az) * (np.pi / 180.0) * np.maximum(r, 0.3)
+        eyecut = np.maximum(r - (lm.lid_outer + 0.5), cone)
+        return S.smax(d, -eyecut, 0.1)
+
+    def _mouth(self, d: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The mouth slit (ending inside the lip corners) and the cavity behind it."""
+        g, lm = self.g, self.lm
+        my, mw = lm.mouth_y, lm.mouth_half_width
+        slit = S.ellipsoid(p, (0, my, lm.lip_front_z - 0.9), (0.93 * mw, 0.05, 1.3))
+        cavity = S.ellipsoid(
+            p, (0, my - 0.2, lm.lip_front_z - 2.75), (2.3 * g.mouth_width, 1.1, 1.85)
+        )
+        mouthcut = S.smin(slit, cavity, 0.2)
+        return S.smax(d, -mouthcut, 0.08), mouthcut
 
     def __call__(self, p: np.ndarray) -> np.ndarray:
         return self.parts(p)["d"]

@@ -22,7 +22,7 @@ from experiment.face.params import FaceParams, Geometry
 from experiment.face.parts import LidShape, Part, dental_arch, ellipsoid_mesh, eyeball, eyelid
 from experiment.files.paths import project_root
 
-GENERATOR_VERSION = "face-mesh-1"
+GENERATOR_VERSION = "face-mesh-2"
 
 
 def generator_fingerprint() -> str:
@@ -127,7 +127,9 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     parts = field.parts(v.astype(np.float32))
     hair = np.zeros(len(v))
     if parts["hair"] is not None:
-        hair = smoothstep(-0.12, 0.22, parts["skin"] - parts["hair"])
+        # hair where the point is in the hair's cover and the hair is the outer surface
+        outer = smoothstep(0.35, 0.02, parts["hair"] - parts["solid"])
+        hair = parts["hair_cover"] * outer
     up, lo = lip_contours(v[:, 0], field.lm, field.g)
     y = v[:, 1]
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])

@@ -44,6 +44,7 @@ class Geometry:
     neck_width: float = 1.0
     hair_volume: float = 1.0
     hairline: float = 1.0
+    hair_length: float = 0.0
     spacing_mm: float = 1.5
 
 
@@ -53,6 +54,7 @@ GEOMETRY_RANGES: dict[str, tuple[float, float]] = {
 }
 GEOMETRY_RANGES["spacing_mm"] = (0.8, 6.0)
 GEOMETRY_RANGES["hairline"] = (0.7, 1.4)
+GEOMETRY_RANGES["hair_length"] = (0.0, 1.0)
 
 
 @dataclass(frozen=True)

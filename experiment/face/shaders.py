@@ -168,6 +168,8 @@ uniform vec4 u_eye;         // eye centre x (left eye), y, z, eyeball radius
 uniform vec4 u_mouth;       // mouth y, half width, lip front z, nose tip y
 uniform vec2 u_lips;        // vermilion height of the upper and lower lip (cm)
 uniform vec4 u_brows;       // thickness, density, upper lid margin (deg), iris size
+uniform vec2 u_hair_style;  // hair volume (0-2), hair length (0-1)
+uniform mat4 u_view;        // rest directions (hair flow) to view space
 
 const vec3 KEY_DIR = vec3(-0.52, 0.55, 0.65);
 const vec3 KEY_COL = vec3(2.55, 2.42, 2.25);
@@ -223,36 +225,73 @@ float lip_mask(vec3 p) {
                                  - 0.12 * exp(-pow(ax / 0.2, 2.0)));
     float lo = my - u_lips.y * base * (1.0 - 0.1 * s * s);
     float front = smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.1, p.z);
-    float e = 0.025;
+    float e = 0.045;
     return smoothstep(e, -e, p.y - up) * smoothstep(-e, e, p.y - lo) * front;
 }
 
+// A pattern of frequency k (per unit of x) fades to its mean where it would alias:
+// 1 while a period covers several pixels, 0 once it is under about two.
+float aa(float x, float k) {
+    return 1.0 - smoothstep(0.25, 0.5, k * fwidth(x));
+}
+
 // -- brows: an arched band per side in rest coordinates ---------------------
+// The rest position is a vertex attribute that moves with the vertex, so the brow
+// (like the lips, hairline and wrinkles) is carried by the skin under any blend.
 float brow_mask(vec3 p) {
     float ax = abs(p.x);
     float ex = u_eye.x;
     float inner = ex - 2.0;
-    float outer = ex + 2.3;
+    float outer = ex + 2.35;
     float u = (ax - inner) / (outer - inner);
-    if (u < -0.15 || u > 1.1 || p.z < u_eye.z - 0.2 || abs(p.y - u_eye.y - 1.8) > 1.0) return 0.0;
+    if (u < -0.2 || u > 1.15 || p.z < u_eye.z - 0.2 || abs(p.y - u_eye.y - 1.8) > 1.2) return 0.0;
     float uc = clamp(u, 0.0, 1.0);
-    float centre = u_eye.y + 1.55 + 0.55 * sin(3.14159 * pow(uc, 0.8)) - 0.25 * uc;
-    float half_t = (0.4 - 0.22 * uc) * u_brows.x;
+    float centre = u_eye.y + 1.55 + 0.55 * sin(3.14159 * pow(uc, 0.8)) - 0.3 * uc * uc;
+    // the band is widest at the head of the brow and tapers to a point at the tail
+    float half_t = (0.36 - 0.26 * uc * uc) * u_brows.x;
     float dy = p.y - centre;
-    float band = 1.0 - smoothstep(half_t * 0.45, half_t * 1.1, abs(dy));
-    float ends = smoothstep(-0.1, 0.08, u) * (1.0 - smoothstep(0.9, 1.06, u));
-    // hair strokes: inner hairs point up, the rest sweep outwards
-    float ang = mix(1.3, 0.2, smoothstep(0.0, 0.4, uc));
+    float band = 1.0 - smoothstep(half_t * 0.35, half_t * 1.15, abs(dy));
+    float ends = smoothstep(-0.15, 0.1, u) * (1.0 - smoothstep(0.7, 1.1, u));
+    // hair strokes, filtered: inner hairs point up, the rest sweep outwards
+    float ang = mix(1.3, 0.25, smoothstep(0.0, 0.4, uc));
     vec2 dir = vec2(cos(ang), sin(ang));
     vec2 q = vec2(ax, p.y);
     float along = dot(q, dir);
     float across = dot(q, vec2(-dir.y, dir.x));
-    float strokes = noise(vec3(across * 55.0, along * 5.0, 0.5)) * 0.6
-                  + noise(vec3(across * 120.0, along * 9.0, 2.5)) * 0.4;
-    float fill = mix(0.55, 1.0, smoothstep(0.25, 0.7, strokes));
-    // density thins towards the edges of the band
-    fill *= mix(0.6, 1.0, 1.0 - smoothstep(0.0, half_t, abs(dy)));
-    return clamp(band * ends * fill * u_brows.y * 1.15, 0.0, 1.0);
+    float k1 = aa(across, 24.0);
+    float k2 = aa(across, 48.0);
+    float strokes = 0.5 + (noise(vec3(across * 24.0, along * 3.0, 0.5)) - 0.5) * k1 * 0.9
+                  + (noise(vec3(across * 48.0, along * 5.0, 2.5)) - 0.5) * k2 * 0.6;
+    float fill = mix(0.45, 1.0, smoothstep(0.2, 0.75, strokes));
+    // sparser at the upper and lower edges of the band and at the tail
+    fill *= mix(0.55, 1.0, 1.0 - smoothstep(0.0, half_t, abs(dy)));
+    fill *= 1.0 - 0.35 * smoothstep(0.5, 1.0, uc);
+    return clamp(band * ends * fill * u_brows.y * 1.1, 0.0, 1.0);
+}
+
+// -- hair: strands flowing from the crown -----------------------------------
+const vec3 CROWN = vec3(0.0, 12.5, -2.0);
+float hair_strands(vec3 p, out vec3 flow) {
+    vec3 r = p - CROWN;
+    flow = normalize(vec3(r.x, min(r.y, -1.0), r.z));   // downwards and outwards
+    float az = atan(r.x, r.z + 1e-4);
+    float across = az * max(length(r.xz), 1.0);
+    float along = length(r);
+    float cropped = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
+    // long hair: fine strands in locks; cropped hair: tight grain without a direction
+    float k1 = aa(across, 9.0);
+    float k2 = aa(across, 26.0);
+    float locks = (noise(vec3(across * 2.2, along * 0.35, 1.7)) - 0.5);
+    float st = (noise(vec3(across * 9.0, along * 0.9, 0.3)) - 0.5) * k1
+             + (noise(vec3(across * 26.0, along * 2.0, 4.1)) - 0.5) * k2 * 0.8;
+    float grain = (noise(p * 22.0) - 0.5) * aa(p.x + p.y, 22.0);
+    return 0.5 + mix(0.6 * locks + 0.7 * st, 0.9 * grain, cropped);
+}
+
+// Kajiya-Kay: the highlight of a strand with tangent t for half vector h.
+float strand_spec(vec3 t, vec3 h, float e) {
+    float th = dot(t, h);
+    return pow(sqrt(max(1.0 - th * th, 0.0)), e);
 }
 
 // -- wrinkles: height fields in rest coordinates, gradient by differences ----
@@ -330,16 +369,36 @@ vec3 bump(vec3 n, float h, float k) {
     return normalize(n - g);
 }
 
+// Where blood shows most: a broad flush over cheeks and nose (one connected area,
+// not two spots), ears, forehead, chin and the neck.
 float blush_mask(vec3 p) {
     float ax = abs(p.x);
     vec3 ey = u_eye.xyz;
-    float cheeks = gauss2(vec2(ax - ey.x - 0.5, p.y - (ey.y - 2.7)), vec2(1.7, 1.4));
-    float nose = gauss2(vec2(p.x, p.y - (u_mouth.w + 0.2)), vec2(0.9, 0.9)) * 0.6;
-    float forehead = gauss2(vec2(p.x * 0.35, p.y - (ey.y + 3.6)), vec2(1.6, 1.6)) * 0.45;
-    float ears = smoothstep(6.4, 7.2, ax) * (1.0 - smoothstep(-5.5, -4.0, -p.y - 1.0)) * 0.9;
-    float chin = gauss2(vec2(p.x, p.y - (u_mouth.x - 3.2)), vec2(1.4, 1.0)) * 0.25;
-    float neck = smoothstep(-9.0, -12.0, p.y) * 0.35;
+    float cheeks = gauss2(vec2(ax - ey.x - 0.3, p.y - (ey.y - 2.6)), vec2(2.4, 2.1));
+    float nose = gauss2(vec2(p.x, p.y - (u_mouth.w + 0.8)), vec2(1.3, 1.8)) * 0.75;
+    float forehead = gauss2(vec2(p.x * 0.35, p.y - (ey.y + 3.6)), vec2(1.8, 1.8)) * 0.35;
+    float ears = smoothstep(6.2, 7.2, ax) * (1.0 - smoothstep(-5.5, -4.0, -p.y - 1.0)) * 0.9;
+    float chin = gauss2(vec2(p.x, p.y - (u_mouth.x - 3.2)), vec2(1.6, 1.1)) * 0.3;
+    float neck = smoothstep(-9.0, -12.0, p.y) * 0.3;
     return clamp(cheeks + nose + forehead + ears + chin + neck, 0.0, 1.0);
+}
+
+// -- layered skin: an epidermis (melanin) over a dermis (haemoglobin) ------------
+// Reflectance = T_mel^2 x R_dermis(hb) (a two-chromophore model after Donner &
+// Jensen 2006, reduced to three channels): the face file's tone fixes the melanin
+// transmittance at the resting blood content; blush adds blood, pallor removes it.
+// Blood absorbs green and blue far more than red, so a flush reddens and darkens
+// every skin, and pallor takes the red out (lighter, sallow) without the grey-violet
+// of a mix towards grey; on dark skin the epidermis filters both, as it does.
+const vec3 HB_ABS = vec3(0.12, 1.0, 0.75);
+const vec3 DERMIS = vec3(0.9, 0.78, 0.62);
+const float HB0 = 0.5;
+vec3 dermis(float hb) {
+    return DERMIS * exp(-hb * HB_ABS);
+}
+vec3 layered_skin(vec3 tone, float hb) {
+    vec3 mel = clamp(tone / dermis(HB0), 0.0, 1.0);
+    return mel * dermis(hb);
 }
 
 vec3 tonemap(vec3 x) {
@@ -369,38 +428,61 @@ void main() {
 #if MATERIAL == 0 || MATERIAL == 2
     // ---- skin (head and eyelids)
     float mott = 0.65 * noise(p * 2.2) + 0.35 * noise(p * 4.6) - 0.5;
-    albedo = u_skin * (1.0 + 0.12 * mott);
     float bm = blush_mask(p);
-    albedo *= mix(vec3(1.0), vec3(1.06, 0.9, 0.88), 0.55 * bm);       // natural redness
-    float lower_face = smoothstep(u_mouth.x - 1.0, u_mouth.x - 3.5, p.y);
-    albedo *= mix(vec3(1.0), vec3(0.93, 0.92, 0.95), lower_face * 0.6);
+    float blush = v_skin.x * u_gains.x;
+    float pallor = v_skin.y * u_gains.y;
+    float hair = 0.0;
+    float lip = 0.0;
+    float slit = 0.0;
+    vec3 flow = vec3(0.0, -1.0, 0.0);
 #if MATERIAL == 0
-    // a soft, uneven hairline: the mesh's hair mask broken up by noise
-    float hair = smoothstep(0.2, 0.8, v_mask.x + 0.5 * (noise(p * 3.5) - 0.5) * v_mask.x);
-    float lip = lip_mask(p) * (1.0 - hair);
-    float lipline = 0.92 + 0.08 * sin(p.x * 60.0 + 4.0 * noise(p * 6.0));
-    albedo = mix(albedo, u_lip * lipline, lip);
-    spec_w = mix(spec_w, 0.45, lip);
-    rough = mix(rough, 0.3, lip);
+    // a soft, uneven hairline: the hair mask broken up by the strands themselves
+    float strands = hair_strands(p, flow);
+    hair = smoothstep(0.3, 0.8, v_mask.x + 0.45 * (strands - 0.5) * (1.0 - v_mask.x));
+    lip = lip_mask(p) * (1.0 - hair);
+    slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
+           * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
+           * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z);
+#endif
+    // blood: resting redness where it shows, plus blush, minus pallor
+    float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
+    float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott) + 0.6 * blush * bm * (1.0 - hair)
+             - HB0 * 0.75 * clamp(pallor * pmask, 0.0, 1.0);
+    albedo = layered_skin(u_skin * (1.0 + 0.1 * mott), max(hb, 0.0));
+    // pallor is ashen as well as bloodless: a touch of desaturation
+    float ash = 0.18 * clamp(pallor * pmask, 0.0, 1.0);
+    albedo = mix(albedo, vec3(dot(albedo, vec3(0.3, 0.59, 0.11))), ash);
+    float lower_face = smoothstep(u_mouth.x - 1.0, u_mouth.x - 3.5, p.y);
+    albedo *= mix(vec3(1.0), vec3(0.95, 0.94, 0.96), lower_face * 0.6);
+#if MATERIAL == 0
+    // lips: blood-coloured vermilion, a little darker towards the border and the slit
+    float hb_lip = HB0 * (1.0 - 0.55 * clamp(pallor, 0.0, 1.0)) + 0.15 * blush;
+    vec3 lipc = u_lip * dermis(hb_lip) / dermis(HB0);
+    lipc *= 0.9 + 0.1 * smoothstep(0.2, 0.9, lip_mask(p));
+    albedo = mix(albedo, lipc, lip);
+    spec_w = mix(spec_w, 0.32, lip);
+    rough = mix(rough, 0.34, lip);
+    // the closed slit is a shadowed crease, never a lit line
+    albedo = mix(albedo, albedo * 0.25, slit);
+    spec_w *= 1.0 - slit;
     float b = brow_mask(p) * (1.0 - hair);
     albedo = mix(albedo, u_brow, b);
     spec_w *= 1.0 - 0.8 * b;
-    // hair: strands running back from the hairline
-    float strands = noise(vec3(p.x * 9.0, p.y * 1.2 + p.z * 0.3, p.z * 9.0));
-    float fine_h = noise(vec3(p.x * 31.0, p.y * 3.0, p.z * 31.0));
-    vec3 hc = u_hair * (0.7 + 0.5 * strands) * (0.85 + 0.3 * fine_h);
+    // hair: strands in locks; sparse fine hairs just below the hairline
+    vec3 hc = u_hair * (0.55 + 0.9 * strands);
+    // cropped hair lets the scalp show between the hairs
+    float crop = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
+    hc = mix(hc, albedo * 0.6, crop * 0.3 * smoothstep(0.45, 0.8, strands));
+    albedo = mix(albedo, mix(albedo, u_hair, 0.35), smoothstep(0.05, 0.3, v_mask.x) * (1.0 - hair));
     albedo = mix(albedo, hc, hair);
-    spec_w = mix(spec_w, 0.35, hair);
-    rough = mix(rough, 0.38, hair);
-    wrap_w = mix(wrap_w, 0.2, hair);
+    spec_w = mix(spec_w, 0.0, hair);
+    wrap_w = mix(wrap_w, 0.3, hair);
     // oilier T-zone
     spec_w *= 1.0 + 0.5 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair);
     // mouth interior and the inner sides of the lips
-    albedo = mix(albedo, vec3(0.05, 0.008, 0.01), smoothstep(0.0, 0.6, v_mask.z));
-    spec_w = mix(spec_w, 0.12, v_mask.z);
+    albedo = mix(albedo, vec3(0.035, 0.006, 0.008), smoothstep(0.0, 0.6, v_mask.z));
+    spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
 #else
-    float hair = 0.0;
-    float lip = 0.0;
     if (dot(n, v) < 0.0) n = -n;   // thin lid seen from behind
     // eyelids: lash line along the margin, wet pink margin and inner surface
     float d = v_aux.x;
@@ -417,25 +499,21 @@ void main() {
     // a soft crease shadow high on the upper lid
     if (upper) albedo *= 1.0 - 0.3 * smoothstep(0.35, 0.7, d);
 #endif
-    // blush (hemoglobin) and pallor
-    float blush = v_skin.x * u_gains.x;
-    float pallor = v_skin.y * u_gains.y;
-    float bmask = bm * (1.0 - hair);
-    albedo = mix(albedo, albedo * vec3(1.12, 0.7, 0.68), clamp(blush * bmask, 0.0, 1.0) * 0.7);
-    float lum = dot(albedo, vec3(0.3, 0.59, 0.11));
-    vec3 pale = vec3(lum) * vec3(1.0, 1.02, 1.07) * 1.18;
-    float pmask = (0.65 + 0.35 * bmask + 0.5 * lip) * (1.0 - hair) * (1.0 - v_mask.z);
-    albedo = mix(albedo, pale, clamp(pallor * pmask, 0.0, 1.0) * 0.5);
-    sss = vec3(0.55, 0.17, 0.1) * (1.0 - hair) * (1.0 - 0.6 * pallor);
+    sss = vec3(0.55, 0.17, 0.1) * (1.0 - hair) * (1.0 - 0.6 * clamp(pallor, 0.0, 1.0));
 #if MATERIAL == 0
-    // expression wrinkles and fine skin relief, as one height field for the bump
+    // expression wrinkles and fine skin relief, as one height field for the bump;
+    // creases also darken (cavity), so they read at display size
     float h = 0.0;
     if (u_gains.z > 0.0 && dot(v_wr0 + v_wr1, vec4(1.0)) > 0.0) {
         h = wrinkle_height(p) * u_gains.z;
-        albedo *= 1.0 - 0.22 * clamp(-h, 0.0, 1.0);
+        albedo *= 1.0 - 0.4 * clamp(-h, 0.0, 1.0);
+        ao *= 1.0 - 0.25 * clamp(-h, 0.0, 1.0);
     }
-    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair);
-    n = bump(n, 0.05 * h + 0.006 * fine, 1.0);
+    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair) * aa(p.x + p.y + p.z, 14.0);
+    float hs = (strands - 0.5) * hair * 0.02;
+    n = bump(n, 0.07 * h + 0.006 * fine + hs, 1.0);
+    vec3 tangent = normalize(mat3(u_view) * flow);
+    tangent = normalize(tangent - n * dot(tangent, n));
 #endif
 
 #elif MATERIAL == 1
@@ -471,6 +549,10 @@ void main() {
         albedo = vec3(0.72, 0.68, 0.58) * (1.0 - 0.35 * gap);
         ao *= 0.85;
         albedo = mix(albedo, vec3(0.55, 0.22, 0.22), smoothstep(0.75, 0.95, v_aux.y));
+        // the arch runs back into the cheeks: the back teeth lie in the mouth's shadow
+        float back = smoothstep(1.2, 3.0, abs(v_aux.x));
+        albedo *= 1.0 - 0.85 * back;
+        ao *= 1.0 - 0.7 * back;
         spec_w = 0.4;
         rough = 0.25;
         wrap_w = 0.5;
@@ -502,6 +584,13 @@ void main() {
         float lobe = ggx(ndh, a) * 0.6 + ggx(ndh, min(a * 3.0, 1.0)) * 0.4;
         float rim = i == 2 ? 0.6 : 1.0;
         spec += cols[i] * F * lobe * max(ndl, 0.0) / (4.0 * nv + 0.5) * spec_w * rim;
+#if MATERIAL == 0
+        // hair: a white primary and a hair-coloured secondary strand highlight
+        float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop);
+        vec3 hv2 = normalize(hv + 0.25 * n);
+        spec += cols[i] * lit_h * (0.02 * strand_spec(tangent, hv, 120.0)
+                + 0.05 * u_hair * strand_spec(tangent, hv2, 30.0)) * (0.6 + 0.8 * strands);
+#endif
     }
     vec3 amb = mix(GROUND, SKY, 0.5 + 0.5 * n.y);
     vec3 colour = albedo * (lit * mix(0.55, 1.0, ao) + amb * ao) + spec * mix(0.3, 1.0, ao);

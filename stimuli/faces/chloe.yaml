@@ -19,6 +19,7 @@ face:
     neck_width: 0.9
     hair_volume: 1.4
     hairline: 0.95
+    hair_length: 1.0
     spacing_mm: 3.0
   skin:
     tone: [0.86, 0.68, 0.59]

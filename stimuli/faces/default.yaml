@@ -13,6 +13,8 @@ face:
     mouth_width: 1.0
     lip_fullness: 1.0
     eye_size: 1.0
+    hair_volume: 1.1
+    hair_length: 0.45
     spacing_mm: 3.0
   skin:
     tone: [0.80, 0.60, 0.49]
