@@ -116,7 +116,7 @@ def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     buccal = S.ellipsoid(m, (3.9 * W, -5.6 * L, 4.8 * D), (1.8 * W, 2.1 * L, 2.4 * D))
     d = S.smin(d, buccal, 2.0)
     # the zygomatic arch runs back towards the ear below the eye, not a lump under it
-    zyg = S.capsule(m, (4.4 * W, -1.9, 5.8 * D), (6.4 * W, -1.5, 1.6 * D), 0.75 * g.cheekbones)
+    zyg = S.capsule(m, (4.3 * W, -1.9, 5.8 * D), (5.7 * W, -1.6, 2.8 * D), 0.7 * g.cheekbones)
     return S.smin(d, zyg, 1.3)
 
 
@@ -136,11 +136,14 @@ def _jaw(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray
     chin = S.ellipsoid(p, (0, -9.9 * L * g.chin_length, 8.0 * D), (1.9, 1.45, 1.4))
     d = S.smin(d, chin, 1.5)
     # mentolabial sulcus: the hollow between the lower lip and the chin boss
-    sulcus = S.capsule(p, (-1.4, lm.mouth_y - 1.55, 9.55 * D), (1.4, lm.mouth_y - 1.55, 9.55 * D), 0.3)
+    sy = lm.mouth_y - 1.55
+    sulcus = S.capsule(p, (-1.4, sy, 9.55 * D), (1.4, sy, 9.55 * D), 0.3)
     return S.smax(d, -sulcus, 0.5)
 
 
-def _nose(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> tuple[np.ndarray, np.ndarray]:
+def _nose(
+    p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks
+) -> tuple[np.ndarray, np.ndarray]:
     """The nose (bridge, sides, tip, columella, wings) and the nostrils to cut."""
     D, NL, NW = g.depth, g.nose_length, g.nose_width
     tip = lm.nose_tip
@@ -212,7 +215,7 @@ def _neck(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
     """Neck: elliptical in section, set back under the jaw and leaning forward at the top."""
     D, NW = g.depth, g.neck_width
     q = p * np.array([1.0, 1.0, 0.92], dtype=p.dtype)
-    neck = S.capsule(q, (0, -7.0, -2.2 * D), (0, -22.0, -2.6 * D), 4.6 * NW, 5.1 * NW)
+    neck = S.capsule(q, (0, -7.0, -2.2 * D), (0, -22.0, -2.6 * D), 4.35 * NW, 5.1 * NW)
     throat = S.capsule(p, (0, -11.2, 1.0 * D), (0, -20.0, 1.4 * D), 2.5 * NW)
     neck = S.smin(neck, throat, 1.5)
     return S.smax(neck, -(p[:, 1] - lm.neck_base_y), 1.2)
@@ -226,7 +229,9 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     return cut - 1.2 * S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(2.0, 7.0, p[:, 2])
 
 
-def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np.ndarray] | None:
+def _hair(
+    p: np.ndarray, scalp: np.ndarray, g: Geometry
+) -> tuple[np.ndarray, np.ndarray] | None:
     """Hair as a layer over the scalp: thin at the hairline, full on top, long hair draped.
 
     Returns the hair's distance field and its cover (1 where a surface point is hair).

@@ -176,18 +176,19 @@ def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
     # the right eye mirrors the left: azimuth is measured towards each ear
     front = lm.lip_front_z - 1.12
     my = lm.mouth_y
-    hw = 1.95 * g.mouth_width
+    # the arches run back to the molars, inside the cheeks, so their ends never show
+    hw = 2.2 * g.mouth_width
     parts.append(
         (
             "teeth_upper",
-            dental_arch(front, my + 0.95, my - 0.06, half_width=hw, depth=1.7, upper=True),
+            dental_arch(front, my + 0.95, my - 0.16, half_width=hw, depth=2.7, upper=True),
         )
     )
     parts.append(
         (
             "teeth_lower",
             dental_arch(
-                front - 0.14, my - 0.1, my - 1.0, half_width=hw - 0.12, depth=1.6, upper=False
+                front - 0.14, my - 0.12, my - 1.0, half_width=hw - 0.1, depth=2.85, upper=False
             ),
         )
     )

@@ -374,7 +374,7 @@ vec3 bump(vec3 n, float h, float k) {
 float blush_mask(vec3 p) {
     float ax = abs(p.x);
     vec3 ey = u_eye.xyz;
-    float cheeks = gauss2(vec2(ax - ey.x - 0.3, p.y - (ey.y - 2.6)), vec2(2.4, 2.1));
+    float cheeks = 0.85 * gauss2(vec2(ax - ey.x - 0.1, p.y - (ey.y - 2.5)), vec2(2.6, 2.3));
     float nose = gauss2(vec2(p.x, p.y - (u_mouth.w + 0.8)), vec2(1.3, 1.8)) * 0.75;
     float forehead = gauss2(vec2(p.x * 0.35, p.y - (ey.y + 3.6)), vec2(1.8, 1.8)) * 0.35;
     float ears = smoothstep(6.2, 7.2, ax) * (1.0 - smoothstep(-5.5, -4.0, -p.y - 1.0)) * 0.9;
@@ -446,11 +446,11 @@ void main() {
 #endif
     // blood: resting redness where it shows, plus blush, minus pallor
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
-    float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott) + 0.6 * blush * bm * (1.0 - hair)
-             - HB0 * 0.75 * clamp(pallor * pmask, 0.0, 1.0);
+    float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott) + 0.4 * blush * bm * (1.0 - hair)
+             - HB0 * 0.55 * clamp(pallor * pmask, 0.0, 1.0);
     albedo = layered_skin(u_skin * (1.0 + 0.1 * mott), max(hb, 0.0));
     // pallor is ashen as well as bloodless: a touch of desaturation
-    float ash = 0.18 * clamp(pallor * pmask, 0.0, 1.0);
+    float ash = 0.12 * clamp(pallor * pmask, 0.0, 1.0);
     albedo = mix(albedo, vec3(dot(albedo, vec3(0.3, 0.59, 0.11))), ash);
     float lower_face = smoothstep(u_mouth.x - 1.0, u_mouth.x - 3.5, p.y);
     albedo *= mix(vec3(1.0), vec3(0.95, 0.94, 0.96), lower_face * 0.6);

@@ -1,0 +1,220 @@
+"""The head of every shipped face: shape, hair, teeth, skin, and reference images per view.
+
+Reference images (``tests/face/reference/head-<face>-<view>.png``) are regenerated only
+on request: ``PADLAB_REGEN_REFERENCE=1 pytest tests/face/test_head.py`` (or
+``--regen-reference``); look at them before committing.
+"""
+
+from __future__ import annotations
+
+import colorsys
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+from face_helpers import COARSE_MM, c_of, patch, project
+from PIL import Image
+
+from experiment.face import load_face
+from experiment.face.head import HeadField
+from experiment.face.headless import HeadlessRenderer
+from experiment.face.surface import vertex_normals
+
+FACES = ("default", "ben", "chloe", "dara")
+VIEWS = ("front", "three-quarter")
+REFERENCE = Path(__file__).parent / "reference"
+#: RMS (0-255) tolerated against a reference: Mesa/LLVM versions round edge pixels differently
+#: (the contact sheet's tolerance, tests/face/test_sheet.py).
+TOLERANCE = 4.0
+#: Vertex budget of a shipped face at its 3 mm spacing: software OpenGL runs the vertex
+#: shader for every vertex (33k before the hair and teeth were rebuilt, 32-37k after).
+BUDGET_3MM = 40_000
+
+
+@pytest.fixture(scope="module")
+def faces():
+    return {name: load_face(name, resolution_mm=COARSE_MM) for name in FACES}
+
+
+def _field(face) -> HeadField:
+    return HeadField(face.params.geometry, face.mesh.landmarks)
+
+
+def _render(gl_ctx, face, c, size, view="front"):
+    with HeadlessRenderer(face, size, ctx=gl_ctx, samples=0) as r:
+        return r.render(c, view=view)
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_head_is_closed_finite_and_outward(faces, name):
+    mesh = faces[name].mesh
+    assert np.isfinite(mesh.positions).all() and np.isfinite(mesh.normals).all()
+    sl = mesh.part("head")
+    f = mesh.faces.astype(np.int64)
+    head = f[(f >= sl.start).all(axis=1) & (f < sl.stop).all(axis=1)]
+    edges = np.sort(np.concatenate([head[:, [0, 1]], head[:, [1, 2]], head[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    assert np.all(counts == 2), "the head is a closed surface"
+    # the field's gradient (the stored normal) and the triangles' winding agree: outward
+    wound = vertex_normals(mesh.positions.astype(np.float64), head)[sl]
+    agree = np.einsum("ij,ij->i", wound, mesh.normals[sl]) > 0
+    assert agree.mean() > 0.995
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_feature_points_lie_on_the_skin(faces, name):
+    face = faces[name]
+    field = _field(face)
+    sl = face.mesh.part("head")
+    for code, i in face.rig.fp_index.items():
+        if sl.start <= i < sl.stop:
+            d = float(field(face.mesh.positions[i : i + 1].astype(np.float32))[0])
+            assert abs(d) < 0.05, f"{name} {code}: {d:.3f} cm off the surface"
+
+
+def _profile_z(field, y: float) -> float:
+    """Depth of the skin on the midline at height ``y``: march from the front."""
+    z = np.linspace(16.0, 0.0, 3201)
+    pts = np.stack([np.zeros_like(z), np.full_like(z, y), z], -1).astype(np.float32)
+    d = field(pts)
+    return float(z[np.argmax(d < 0)])
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_profile_has_depth(faces, name):
+    face = faces[name]
+    field, fp = _field(face), face.feature_points
+    glabella = _profile_z(field, 1.5)
+    nasion = max(_profile_z(field, y) for y in np.linspace(0.0, 0.8, 9))
+    assert glabella - nasion > 0.15, "the nose bridge starts behind the brow ridge"
+    assert fp["9.3"][2] - nasion > 1.6, "the nose projects from the nasion"
+    my = face.mesh.landmarks.mouth_y
+    sulcus = min(_profile_z(field, y) for y in np.linspace(my - 2.0, my - 1.2, 9))
+    assert fp["2.10"][2] - sulcus > 0.1 or _profile_z(field, fp["2.10"][1]) - sulcus > 0.1
+
+
+def _half_width(mesh, y: float, hairless: bool = True) -> float:
+    sl = mesh.part("head")
+    p = mesh.positions[sl]
+    keep = np.abs(p[:, 1] - y) < 0.4
+    if hairless:
+        keep &= mesh.masks[sl, 0] < 0.2
+    return float(np.abs(p[keep, 0]).max())
+
+
+@pytest.mark.parametrize("name", ("ben", "dara"))
+def test_the_jaw_overhangs_the_neck(faces, name):
+    mesh = faces[name].mesh
+    jaw = _half_width(mesh, -8.6)
+    neck = _half_width(mesh, -13.5)
+    # measured at 4 mm: ben 0.29-0.6 cm, dara 0.29 cm; the old cylinder neck was wider
+    # than the jaw (negative)
+    assert jaw - neck > 0.25, f"jaw {jaw:.2f} cm vs neck {neck:.2f} cm: a jaw line, not a cylinder"
+
+
+def test_hair_styles(faces):
+    chin_y = {n: faces[n].mesh.landmarks.chin[1] for n in FACES}
+    hair_low = {}
+    for n in FACES:
+        m = faces[n].mesh
+        p = m.positions[m.part("head")]
+        hair = m.masks[m.part("head"), 0] > 0.5
+        hair_low[n] = float(p[hair, 1].min())
+    assert hair_low["chloe"] < chin_y["chloe"], "Chloe's hair falls below the chin"
+    assert hair_low["ben"] > -4.0 and hair_low["dara"] > -4.0, "short hair ends at the nape"
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_hair_is_flush_at_the_hairline_and_full_on_top(faces, name):
+    """No helmet: at the hairline the hair lies on the skin; its volume is on the crown."""
+    face = faces[name]
+    m = face.mesh
+    sl = m.part("head")
+    p = m.positions[sl]
+    h = m.masks[sl, 0]
+    above_skin = _field(face).parts(p.astype(np.float32))["skin"]
+    edge = (h > 0.1) & (h < 0.6) & (p[:, 2] > 3.0)  # the front hairline
+    assert edge.sum() > 10
+    assert float(np.median(above_skin[edge])) < 0.15, "thin where it starts"
+    top = (h > 0.9) & (p[:, 1] > p[:, 1].max() - 1.0)
+    expected = 0.4 * face.params.geometry.hair_volume
+    assert float(np.median(above_skin[top])) > expected, "volume on the crown"
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_teeth_arches_end_inside_the_cheeks(faces, name):
+    face = faces[name]
+    field = _field(face)
+    for part in ("teeth_upper", "teeth_lower"):
+        sl = face.mesh.part(part)
+        u = np.abs(face.mesh.aux[sl, 0])
+        ends = face.mesh.positions[sl][u > u.max() - 1e-3]
+        assert float(field(ends.astype(np.float32)).max()) < 0.0, f"{part}: the ends show"
+
+
+def test_vertex_budget_of_the_shipped_faces():
+    from experiment.face.mesh import load_mesh
+    from experiment.face.params import load_params, resolve_face
+
+    for name in FACES:
+        n = len(load_mesh(load_params(resolve_face(name))).positions)
+        assert 20_000 < n <= BUDGET_3MM, f"{name}: {n} vertices"
+
+
+def _cheeks(face, img, size):
+    m = face.mesh
+    head = m.positions[m.part("head")]
+    lm = m.landmarks
+    out = []
+    for side in (1.0, -1.0):
+        target = np.array([side * (lm.eye_left[0] + 0.4), lm.eye_left[1] - 2.6, 20.0])
+        i = np.argmin(((head - target) * (1, 1, 0.02)) ** 2 @ np.ones(3))
+        out.append(patch(img, project(head[i : i + 1], size)[0], radius=2))
+    return np.concatenate(out).mean(axis=0)
+
+
+def test_pallor_on_dark_skin_takes_out_red_without_turning_violet(gl_ctx, faces):
+    face = faces["dara"]
+    off = dataclasses.replace(
+        face,
+        params=dataclasses.replace(
+            face.params, skin=dataclasses.replace(face.params.skin, pallor=0.0)
+        ),
+    )
+    size = 96
+    pale = _cheeks(face, _render(gl_ctx, face, c_of(fear=1.0), size), size)
+    plain = _cheeks(off, _render(gl_ctx, off, c_of(fear=1.0), size), size)
+    r, g, b = pale
+    r0, g0, _ = plain
+    assert r / g < r0 / g0 - 0.05, "less red"
+    # hue stays orange-yellow (skin), never towards violet (> 250 degrees) or grey-blue
+    hue = 360.0 * colorsys.rgb_to_hsv(*(pale / 255.0))[0]
+    assert 15.0 < hue < 50.0, f"hue {hue:.0f} degrees"
+    assert b / r < 0.75, "blue stays well below red"
+    assert pale.sum() > plain.sum(), "a little lighter, not grey-darker"
+
+
+def test_blush_on_dark_skin_is_visible_and_red(gl_ctx, faces):
+    face = faces["dara"]
+    size = 96
+    flushed = _cheeks(face, _render(gl_ctx, face, c_of(anger=1.0), size), size)
+    neutral = _cheeks(face, _render(gl_ctx, face, np.zeros(8), size), size)
+    assert flushed[0] / flushed[1] > neutral[0] / neutral[1] + 0.08
+
+
+@pytest.mark.parametrize("view", VIEWS)
+@pytest.mark.parametrize("name", FACES)
+def test_reference_image(gl_ctx, faces, name, view, regen_reference):
+    img = _render(gl_ctx, faces[name], np.zeros(8), 96, view)
+    ref_path = REFERENCE / f"head-{name}-{view}.png"
+    if regen_reference:
+        REFERENCE.mkdir(parents=True, exist_ok=True)
+        Image.fromarray(img).save(ref_path)
+    assert ref_path.exists(), (
+        f"{ref_path} is missing: run PADLAB_REGEN_REFERENCE=1 pytest {__file__}"
+    )
+    ref = np.asarray(Image.open(ref_path).convert("RGB")).astype(float)
+    assert ref.shape == img.shape
+    rms = float(np.sqrt(np.mean((ref - img.astype(float)) ** 2)))
+    assert rms < TOLERANCE, f"{name} {view}: RMS {rms:.2f} against the reference"
