@@ -116,6 +116,9 @@ def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     buccal = S.ellipsoid(m, (3.9 * W, -5.6 * L, 4.8 * D), (1.8 * W, 2.1 * L, 2.4 * D))
     d = S.smin(d, buccal, 2.0)
     # the zygomatic arch runs back towards the ear below the eye, not a lump under it
+    # the lateral orbital rim: skin in front of the eyeball's outer side
+    rim = S.ellipsoid(m, (4.35 * W, -0.3, 6.2 * D), (0.9, 1.7, 1.3))
+    d = S.smin(d, rim, 0.9)
     zyg = S.capsule(m, (4.3 * W, -1.9, 5.8 * D), (5.7 * W, -1.6, 2.8 * D), 0.7 * g.cheekbones)
     return S.smin(d, zyg, 1.3)
 
@@ -310,15 +313,18 @@ class HeadField:
         r = np.linalg.norm(q, axis=1)
         az = np.degrees(np.arctan2(q[:, 0], q[:, 2]))
         el = np.degrees(np.arcsin(np.clip(q[:, 1] / np.maximum(r, 1e-6), -1.0, 1.0)))
-        # the skin meets the lids just outside their outer surface, only in front
-        # of the eyeball (a full sphere would bulge under the outer corner)
-        fill = S.smax(r - (lm.lid_outer + 0.04), 0.35 - q[:, 2], 0.5)
-        d = S.smin(d, fill, 0.35)
+        # the skin covers the lids just outside their outer surface (the lateral
+        # orbital rim in _cheeks keeps this from bulging under the outer corner)
         shape = LidShape()
-        d_el = np.maximum(el - (shape.upper(az) + 9.0), (shape.lower(az) - 6.0) - el)
-        d_az = np.maximum(az - (shape.lateral + 2.0), (shape.medial - 3.0) - az)
-        cone = np.maximum(d_el, d_az) * (np.pi / 180.0) * np.maximum(r, 0.3)
-        eyecut = np.maximum(r - (lm.lid_outer + 0.5), cone)
+
+        def cone(up: float, down: float, lat: float, med: float) -> np.ndarray:
+            d_el = np.maximum(el - (shape.upper(az) + up), (shape.lower(az) - down) - el)
+            d_az = np.maximum(az - (shape.lateral + lat), (shape.medial - med) - az)
+            return np.maximum(d_el, d_az) * (np.pi / 180.0) * np.maximum(r, 0.3)
+
+        fill = r - (lm.lid_outer + 0.14)
+        d = S.smin(d, fill, 0.35)
+        eyecut = np.maximum(r - (lm.lid_outer + 0.5), cone(7.0, 5.0, 2.0, 3.0))
         return S.smax(d, -eyecut, 0.1)
 
     def _mouth(self, d: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

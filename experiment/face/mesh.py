@@ -136,6 +136,12 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     lip = smoothstep(0.03, -0.03, y - up) * smoothstep(-0.03, 0.03, y - lo) * front * (1.0 - hair)
     interior = smoothstep(-0.05, -0.45, parts["before_mouth"])
     ao = ambient_occlusion(field, v, n)
+    # the skin's edge where it tucks under the lids is a fold, not a cavity: no black seam
+    q = v.copy()
+    q[:, 0] = np.abs(q[:, 0])
+    near_eye = smoothstep(field.lm.lid_outer + 0.7, field.lm.lid_outer + 0.2,
+                          np.linalg.norm(q - field.lm.eye_left, axis=1))
+    ao = np.maximum(ao, 0.8 * near_eye)
     return np.stack([hair, lip, interior, ao], -1)
 
 
@@ -216,6 +222,10 @@ def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
         normals.append(pn)
         material.append(np.full(len(part.verts), mat_of[name], np.uint8))
         ao = ambient_occlusion(field, part.verts, pn, step=0.2, strength=0.8)
+        if name.startswith("lid_"):
+            # the outer lid slides under the skin: where it peeks out between the skin's
+            # edge and the margin it must look like the skin it joins, not a dark crevice
+            ao = np.maximum(ao, 0.85 * np.clip(part.aux[:, 0] / 0.15, 0.0, 1.0))
         m = np.zeros((len(part.verts), 4))
         m[:, 3] = ao
         masks.append(m)

@@ -104,13 +104,14 @@ def eyelid(
     cols: int = 44,
     rows_surface: int = 12,
     rows_margin: int = 5,
+    swell: float = 0.1,
 ) -> Part:
     """A lid shell: inner surface, rounded margin, outer surface, over azimuths -100..100.
 
     ``aux`` = (distance above the margin along the outer surface in cm (negative on
     the inner side), azimuth in degrees, 1 for upper lid / -1 for lower).
     """
-    az = np.linspace(-105.0, 105.0, cols)
+    az = np.linspace(-100.0, 100.0, cols)
     margin = shape.upper(az) if upper else shape.lower(az)
     far = 88.0 if upper else -80.0
     rows: list[np.ndarray] = []
@@ -134,7 +135,10 @@ def eyelid(
     for k in range(rows_surface):
         t = k / (rows_surface - 1)
         el = margin + (far - margin) * t
-        rows.append(centre + r_out * _sph(az, el, lateral_sign))
+        # the lid thickens away from its margin, up to where the skin meets it, so no
+        # crevice opens between lid and skin
+        r = r_out + swell * min(1.0, 3.0 * t) ** 2 * (3.0 - 2.0 * min(1.0, 3.0 * t))
+        rows.append(centre + r * _sph(az, el, lateral_sign))
         auxd.append(np.radians(np.abs(el - margin)) * r_out)
     verts = np.stack(rows).reshape(-1, 3)
     aux = np.stack(

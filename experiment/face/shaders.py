@@ -244,7 +244,7 @@ float brow_mask(vec3 p) {
     float inner = ex - 2.0;
     float outer = ex + 2.35;
     float u = (ax - inner) / (outer - inner);
-    if (u < -0.2 || u > 1.15 || p.z < u_eye.z - 0.2 || abs(p.y - u_eye.y - 1.8) > 1.2) return 0.0;
+    if (u < -0.2 || u > 1.15 || p.z < u_eye.z - 1.5 || abs(p.y - u_eye.y - 1.8) > 1.2) return 0.0;
     float uc = clamp(u, 0.0, 1.0);
     float centre = u_eye.y + 1.55 + 0.55 * sin(3.14159 * pow(uc, 0.8)) - 0.3 * uc * uc;
     // the band is widest at the head of the brow and tapers to a point at the tail
@@ -266,7 +266,8 @@ float brow_mask(vec3 p) {
     // sparser at the upper and lower edges of the band and at the tail
     fill *= mix(0.55, 1.0, 1.0 - smoothstep(0.0, half_t, abs(dy)));
     fill *= 1.0 - 0.35 * smoothstep(0.5, 1.0, uc);
-    return clamp(band * ends * fill * u_brows.y * 1.1, 0.0, 1.0);
+    float front = smoothstep(u_eye.z - 1.5, u_eye.z - 0.2, p.z);
+    return clamp(band * ends * front * fill * u_brows.y * 1.1, 0.0, 1.0);
 }
 
 // -- hair: strands flowing from the crown -----------------------------------
@@ -391,7 +392,7 @@ float blush_mask(vec3 p) {
 // every skin, and pallor takes the red out (lighter, sallow) without the grey-violet
 // of a mix towards grey; on dark skin the epidermis filters both, as it does.
 const vec3 HB_ABS = vec3(0.12, 1.0, 0.75);
-const vec3 DERMIS = vec3(0.9, 0.78, 0.62);
+const vec3 DERMIS = vec3(0.9, 0.8, 0.7);
 const float HB0 = 0.5;
 vec3 dermis(float hb) {
     return DERMIS * exp(-hb * HB_ABS);
@@ -447,7 +448,7 @@ void main() {
     // blood: resting redness where it shows, plus blush, minus pallor
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
     float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott) + 0.4 * blush * bm * (1.0 - hair)
-             - HB0 * 0.55 * clamp(pallor * pmask, 0.0, 1.0);
+             - HB0 * 0.45 * clamp(pallor * pmask, 0.0, 1.0);
     albedo = layered_skin(u_skin * (1.0 + 0.1 * mott), max(hb, 0.0));
     // pallor is ashen as well as bloodless: a touch of desaturation
     float ash = 0.12 * clamp(pallor * pmask, 0.0, 1.0);
@@ -497,7 +498,7 @@ void main() {
     spec_w = mix(spec_w, 0.05, lash * lash_fade);
     ao *= mix(0.5, 1.0, smoothstep(0.0, 0.04, d));
     // a soft crease shadow high on the upper lid
-    if (upper) albedo *= 1.0 - 0.3 * smoothstep(0.35, 0.7, d);
+    if (upper) albedo *= 1.0 - 0.12 * smoothstep(0.3, 0.6, d) * (1.0 - smoothstep(0.7, 1.0, d));
 #endif
     sss = vec3(0.55, 0.17, 0.1) * (1.0 - hair) * (1.0 - 0.6 * clamp(pallor, 0.0, 1.0));
 #if MATERIAL == 0
