@@ -91,7 +91,7 @@ def _mirror(p: np.ndarray) -> np.ndarray:
 
 
 def _skull(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
-    """Cranium, forehead, brow ridge and temples."""
+    """Cranium, forehead, brow ridge and arches."""
     W, H, D = g.width, g.height, g.depth
     cranium = S.ellipsoid(p, (0, 2.6 * H, -1.3 * D), (7.0 * W, 8.6 * H, 9.7 * D))
     # parietal width above and behind the ears: the skull is not an egg
@@ -103,8 +103,7 @@ def _skull(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     d = S.smin(d, brow, 1.4)
     arch = S.ellipsoid(m, (2.6 * g.eye_spacing, 1.7, 7.8 * D), (1.9, 0.75, 1.3 * g.brow_ridge))
     d = S.smin(d, arch, 0.9)
-    temple = S.ellipsoid(m, (6.9 * W, 1.8, 4.0 * D), (0.5, 1.4, 1.3))
-    return S.smax(d, -temple, 1.2)
+    return d
 
 
 def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
@@ -228,8 +227,11 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     """Signed height above the hairline (cm): positive where the scalp carries hair."""
     hl = g.hairline
     cut = p[:, 1] - (1.9 + 0.5 * p[:, 2] * hl + 0.9 * (hl - 1.0) * 4)
-    # temples: the hairline recedes at the front corners
-    return cut - 1.2 * S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(2.0, 7.0, p[:, 2])
+    # temples: the hairline recedes at the front corners (less so under long hair);
+    # at the sides it comes down in front of the ear
+    temple = S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(2.0, 7.0, p[:, 2])
+    side = S.smoothstep(5.0, 6.8, np.abs(p[:, 0])) * S.smoothstep(4.5, 1.0, p[:, 2])
+    return cut - 1.2 * (1.0 - 0.6 * g.hair_length) * temple + 1.2 * g.hair_length * side
 
 
 def _hair(
@@ -257,9 +259,13 @@ def _hair(
         drape = S.ellipsoid(
             p, (0, -1.5 - 4.0 * L, -2.4 * D), (8.5 * W + 0.3 * t, 9.5 + 4.5 * L, 8.9 * D)
         )
-        drape = S.smax(drape, p[:, 2] - (1.2 - 0.12 * (p[:, 1] + 4.0)), 0.8)
+        # the drape's front edge: behind the jaw low down, forward to the temples above
+        front = 0.6 + 0.4 * np.clip(p[:, 1] + 1.0, 0.0, 6.0)
+        # everything the drape's volume reaches is hair, up to just past its front edge
+        near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
+        drape = S.smax(drape, p[:, 2] - front, 0.8)
         hair = S.smin(hair, drape, 1.2)
-        cover = np.maximum(cover, S.smoothstep(0.4, 0.0, drape - hair))
+        cover = np.maximum(cover, np.maximum(S.smoothstep(0.4, 0.0, drape - hair), near))
     return hair, cover
 
 

@@ -343,11 +343,14 @@ float wrinkle_height(vec3 p) {
         float bulge = 0.45 * exp(-(dist + 0.45) * (dist + 0.45) / 0.12);
         h -= nw * nmask * (crease - bulge);
     }
-    // chin: dimpling of the chin boss
+    // chin raiser: the mentolabial furrow deepens and the chin boss puckers in a few
+    // soft dimples (smooth and low: a clean skin, not a dirty smudge)
     float cy = p.y - (my - 3.0);
-    if (v_wr1.w > 0.0 && abs(cy) < 1.5 && ax < 1.9) {
-        float chin = 1.0 - smoothstep(0.8, 1.5, length(vec2(p.x * 0.8, cy)));
-        h -= v_wr1.w * chin * 0.6 * noise(p * 5.0);
+    if (v_wr1.w > 0.0 && abs(cy) < 2.2 && ax < 2.2) {
+        float chin = 1.0 - smoothstep(0.7, 1.5, length(vec2(p.x * 0.8, cy)));
+        float furrow = exp(-pow(p.y - (my - 1.55), 2.0) / 0.04) * (1.0 - smoothstep(0.9, 1.8, ax));
+        float dimples = smoothstep(0.45, 0.75, noise(vec3(p.x * 2.2, p.y * 2.2, 0.5)));
+        h -= v_wr1.w * (0.7 * furrow + 0.3 * chin * dimples);
     }
     return h;
 }
@@ -440,6 +443,8 @@ void main() {
     // a soft, uneven hairline: the hair mask broken up by the strands themselves
     float strands = hair_strands(p, flow);
     hair = smoothstep(0.3, 0.8, v_mask.x + 0.45 * (strands - 0.5) * (1.0 - v_mask.x));
+    // a ragged, strand-like silhouette: grazing hair fragments drop out by strand
+    if (hair > 0.6 && abs(dot(n, v)) < 0.22 * (1.0 - strands) * hair) discard;
     lip = lip_mask(p) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
@@ -587,7 +592,8 @@ void main() {
         spec += cols[i] * F * lobe * max(ndl, 0.0) / (4.0 * nv + 0.5) * spec_w * rim;
 #if MATERIAL == 0
         // hair: a white primary and a hair-coloured secondary strand highlight
-        float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop);
+        float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop)
+                      * (i == 2 ? 0.25 : 1.0);
         vec3 hv2 = normalize(hv + 0.25 * n);
         spec += cols[i] * lit_h * (0.02 * strand_spec(tangent, hv, 120.0)
                 + 0.05 * u_hair * strand_spec(tangent, hv2, 30.0)) * (0.6 + 0.8 * strands);
