@@ -229,10 +229,12 @@ float lip_mask(vec3 p) {
     return smoothstep(e, -e, p.y - up) * smoothstep(-e, e, p.y - lo) * front;
 }
 
-// A pattern of frequency k (per unit of x) fades to its mean where it would alias:
-// 1 while a period covers several pixels, 0 once it is under about two.
-float aa(float x, float k) {
-    return 1.0 - smoothstep(0.25, 0.5, k * fwidth(x));
+// A pattern of k periods per cm fades to its mean where it would alias: 1 while a
+// period covers several pixels, 0 once it is under about two. g_px (cm of skin per
+// pixel) is measured once per fragment, in uniform control flow, in main().
+float g_px;
+float aa(float k) {
+    return 1.0 - smoothstep(0.25, 0.5, k * g_px);
 }
 
 // -- brows: an arched band per side in rest coordinates ---------------------
@@ -258,8 +260,8 @@ float brow_mask(vec3 p) {
     vec2 q = vec2(ax, p.y);
     float along = dot(q, dir);
     float across = dot(q, vec2(-dir.y, dir.x));
-    float k1 = aa(across, 24.0);
-    float k2 = aa(across, 48.0);
+    float k1 = aa(24.0);
+    float k2 = aa(48.0);
     float strokes = 0.5 + (noise(vec3(across * 24.0, along * 3.0, 0.5)) - 0.5) * k1 * 0.9
                   + (noise(vec3(across * 48.0, along * 5.0, 2.5)) - 0.5) * k2 * 0.6;
     float fill = mix(0.45, 1.0, smoothstep(0.2, 0.75, strokes));
@@ -280,12 +282,12 @@ float hair_strands(vec3 p, out vec3 flow) {
     float along = length(r);
     float cropped = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
     // long hair: fine strands in locks; cropped hair: tight grain without a direction
-    float k1 = aa(across, 9.0);
-    float k2 = aa(across, 26.0);
+    float k1 = aa(9.0);
+    float k2 = aa(26.0);
     float locks = (noise(vec3(across * 2.2, along * 0.35, 1.7)) - 0.5);
     float st = (noise(vec3(across * 9.0, along * 0.9, 0.3)) - 0.5) * k1
              + (noise(vec3(across * 26.0, along * 2.0, 4.1)) - 0.5) * k2 * 0.8;
-    float grain = (noise(p * 22.0) - 0.5) * aa(p.x + p.y, 22.0);
+    float grain = (noise(p * 22.0) - 0.5) * aa(22.0);
     return 0.5 + mix(0.6 * locks + 0.7 * st, 0.9 * grain, cropped);
 }
 
@@ -417,6 +419,7 @@ vec3 tonemap(vec3 x) {
 // its own material's code (a software rasteriser runs both sides of a branch).
 void main() {
     drives();
+    g_px = 0.7 * length(fwidth(v_rest));
     vec3 n = normalize(v_nrm);
     vec3 v = normalize(-v_view);
     float ao = v_mask.w;
@@ -441,10 +444,9 @@ void main() {
     vec3 flow = vec3(0.0, -1.0, 0.0);
 #if MATERIAL == 0
     // a soft, uneven hairline: the hair mask broken up by the strands themselves
-    float strands = hair_strands(p, flow);
+    float strands = 0.5;
+    if (v_mask.x > 0.02) strands = hair_strands(p, flow);
     hair = smoothstep(0.3, 0.8, v_mask.x + 0.45 * (strands - 0.5) * (1.0 - v_mask.x));
-    // a ragged, strand-like silhouette: grazing hair fragments drop out by strand
-    if (hair > 0.6 && abs(dot(n, v)) < 0.22 * (1.0 - strands) * hair) discard;
     lip = lip_mask(p) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
@@ -515,7 +517,7 @@ void main() {
         albedo *= 1.0 - 0.4 * clamp(-h, 0.0, 1.0);
         ao *= 1.0 - 0.25 * clamp(-h, 0.0, 1.0);
     }
-    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair) * aa(p.x + p.y + p.z, 14.0);
+    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair) * aa(14.0);
     float hs = (strands - 0.5) * hair * 0.02;
     n = bump(n, 0.07 * h + 0.006 * fine + hs, 1.0);
     vec3 tangent = normalize(mat3(u_view) * flow);
