@@ -220,6 +220,9 @@ def _neck(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
     neck = S.capsule(q, (0, -7.0, -2.2 * D), (0, -22.0, -2.6 * D), 4.35 * NW, 5.1 * NW)
     throat = S.capsule(p, (0, -11.2, 1.0 * D), (0, -20.0, 1.4 * D), 2.5 * NW)
     neck = S.smin(neck, throat, 1.5)
+    # sternocleidomastoids: from behind the ear down and forward to the sternum
+    scm = S.capsule(_mirror(p), (3.6 * NW, -4.0, -2.8 * D), (1.2, -19.5, 2.6 * D), 0.7, 1.0)
+    neck = S.smin(neck, scm, 1.3)
     return S.smax(neck, -(p[:, 1] - lm.neck_base_y), 1.2)
 
 
