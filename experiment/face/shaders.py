@@ -282,13 +282,18 @@ float hair_strands(vec3 p, out vec3 flow) {
     float along = length(r);
     float cropped = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
     // long hair: fine strands in locks; cropped hair: tight grain without a direction
-    float k1 = aa(9.0);
-    float k2 = aa(26.0);
-    float locks = (noise(vec3(across * 2.2, along * 0.35, 1.7)) - 0.5);
-    float st = (noise(vec3(across * 9.0, along * 0.9, 0.3)) - 0.5) * k1
-             + (noise(vec3(across * 26.0, along * 2.0, 4.1)) - 0.5) * k2 * 0.8;
-    float grain = (noise(p * 22.0) - 0.5) * aa(22.0);
-    return 0.5 + mix(0.6 * locks + 0.7 * st, 0.9 * grain, cropped);
+    // (branches on a uniform: each face pays only for the patterns it shows; a pattern
+    // too fine for the pixel is skipped, not only faded)
+    float st = 0.0;
+    float grain = 0.0;
+    if (cropped < 1.0) {
+        st = 0.6 * (noise(vec3(across * 2.2, along * 0.35, 1.7)) - 0.5)
+           + 0.7 * (noise(vec3(across * 9.0, along * 0.9, 0.3)) - 0.5) * aa(9.0);
+        float k2 = aa(26.0);
+        if (k2 > 0.0) st += 0.56 * (noise(vec3(across * 26.0, along * 2.0, 4.1)) - 0.5) * k2;
+    }
+    if (cropped > 0.0) grain = 0.9 * (noise(p * 22.0) - 0.5) * aa(22.0);
+    return 0.5 + mix(st, grain, cropped);
 }
 
 // Kajiya-Kay: the highlight of a strand with tangent t for half vector h.
@@ -399,11 +404,12 @@ float blush_mask(vec3 p) {
 const vec3 HB_ABS = vec3(0.12, 1.0, 0.75);
 const vec3 DERMIS = vec3(0.9, 0.8, 0.7);
 const float HB0 = 0.5;
+const vec3 DERMIS0 = vec3(0.8476, 0.4852, 0.4811);  // dermis(HB0), precomputed
 vec3 dermis(float hb) {
     return DERMIS * exp(-hb * HB_ABS);
 }
 vec3 layered_skin(vec3 tone, float hb) {
-    vec3 mel = clamp(tone / dermis(HB0), 0.0, 1.0);
+    vec3 mel = clamp(tone / DERMIS0, 0.0, 1.0);
     return mel * dermis(hb);
 }
 
@@ -465,7 +471,7 @@ void main() {
 #if MATERIAL == 0
     // lips: blood-coloured vermilion, a little darker towards the border and the slit
     float hb_lip = HB0 * (1.0 - 0.55 * clamp(pallor, 0.0, 1.0)) + 0.15 * blush;
-    vec3 lipc = u_lip * dermis(hb_lip) / dermis(HB0);
+    vec3 lipc = u_lip * dermis(hb_lip) / DERMIS0;
     lipc *= 0.9 + 0.1 * smoothstep(0.2, 0.9, lip_mask(p));
     albedo = mix(albedo, lipc, lip);
     spec_w = mix(spec_w, 0.32, lip);
@@ -594,11 +600,13 @@ void main() {
         spec += cols[i] * F * lobe * max(ndl, 0.0) / (4.0 * nv + 0.5) * spec_w * rim;
 #if MATERIAL == 0
         // hair: a white primary and a hair-coloured secondary strand highlight
-        float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop)
-                      * (i == 2 ? 0.25 : 1.0);
-        vec3 hv2 = normalize(hv + 0.25 * n);
-        spec += cols[i] * lit_h * (0.02 * strand_spec(tangent, hv, 120.0)
-                + 0.05 * u_hair * strand_spec(tangent, hv2, 30.0)) * (0.6 + 0.8 * strands);
+        if (hair > 0.0) {
+            float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop)
+                          * (i == 2 ? 0.25 : 1.0);
+            vec3 hv2 = normalize(hv + 0.25 * n);
+            spec += cols[i] * lit_h * (0.02 * strand_spec(tangent, hv, 120.0)
+                    + 0.05 * u_hair * strand_spec(tangent, hv2, 30.0)) * (0.6 + 0.8 * strands);
+        }
 #endif
     }
     vec3 amb = mix(GROUND, SKY, 0.5 + 0.5 * n.y);
