@@ -22,7 +22,7 @@ from experiment.face.params import FaceParams, Geometry
 from experiment.face.parts import LidShape, Part, dental_arch, ellipsoid_mesh, eyeball, eyelid
 from experiment.files.paths import project_root
 
-GENERATOR_VERSION = "face-mesh-1"
+GENERATOR_VERSION = "face-mesh-2"
 
 
 def generator_fingerprint() -> str:
@@ -127,13 +127,21 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     parts = field.parts(v.astype(np.float32))
     hair = np.zeros(len(v))
     if parts["hair"] is not None:
-        hair = smoothstep(-0.12, 0.22, parts["skin"] - parts["hair"])
+        # hair where the point is in the hair's cover and the hair is the outer surface
+        outer = smoothstep(0.35, 0.02, parts["hair"] - parts["solid"])
+        hair = parts["hair_cover"] * outer
     up, lo = lip_contours(v[:, 0], field.lm, field.g)
     y = v[:, 1]
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])
     lip = smoothstep(0.03, -0.03, y - up) * smoothstep(-0.03, 0.03, y - lo) * front * (1.0 - hair)
     interior = smoothstep(-0.05, -0.45, parts["before_mouth"])
     ao = ambient_occlusion(field, v, n)
+    # the skin's edge where it tucks under the lids is a fold, not a cavity: no black seam
+    q = v.copy()
+    q[:, 0] = np.abs(q[:, 0])
+    near_eye = smoothstep(field.lm.lid_outer + 0.7, field.lm.lid_outer + 0.2,
+                          np.linalg.norm(q - field.lm.eye_left, axis=1))
+    ao = np.maximum(ao, 0.8 * near_eye)
     return np.stack([hair, lip, interior, ao], -1)
 
 
@@ -174,18 +182,19 @@ def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
     # the right eye mirrors the left: azimuth is measured towards each ear
     front = lm.lip_front_z - 1.12
     my = lm.mouth_y
-    hw = 1.95 * g.mouth_width
+    # the arches run back to the molars, inside the cheeks, so their ends never show
+    hw = 2.2 * g.mouth_width
     parts.append(
         (
             "teeth_upper",
-            dental_arch(front, my + 0.95, my - 0.06, half_width=hw, depth=1.7, upper=True),
+            dental_arch(front, my + 0.95, my - 0.16, half_width=hw, depth=2.7, upper=True),
         )
     )
     parts.append(
         (
             "teeth_lower",
             dental_arch(
-                front - 0.14, my - 0.1, my - 1.0, half_width=hw - 0.12, depth=1.6, upper=False
+                front - 0.14, my - 0.12, my - 1.0, half_width=hw - 0.1, depth=2.85, upper=False
             ),
         )
     )
@@ -213,6 +222,10 @@ def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
         normals.append(pn)
         material.append(np.full(len(part.verts), mat_of[name], np.uint8))
         ao = ambient_occlusion(field, part.verts, pn, step=0.2, strength=0.8)
+        if name.startswith("lid_"):
+            # the outer lid slides under the skin: where it peeks out between the skin's
+            # edge and the margin it must look like the skin it joins, not a dark crevice
+            ao = np.maximum(ao, 0.85 * np.clip(part.aux[:, 0] / 0.15, 0.0, 1.0))
         m = np.zeros((len(part.verts), 4))
         m[:, 3] = ao
         masks.append(m)
