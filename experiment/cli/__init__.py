@@ -31,6 +31,7 @@ COMMANDS: tuple[str, ...] = (
     "recover",
     "replay",
     "render",
+    "design",
     "analyse",
 )
 

@@ -1,0 +1,109 @@
+"""Starting the design window: the Qt application, the input source, the face."""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from experiment.designer.pointer import PointerSource
+from experiment.designer.session import Designer
+
+
+@dataclass(frozen=True)
+class AppOptions:
+    """What ``padlab design`` was asked for."""
+
+    profile: str = "neutral"
+    face: str = "default"
+    input: str = "mouse"
+    compare: str | None = None
+    expressions: Path | None = None
+    size: int = 256
+    mesh_mm: float | None = None
+    frames: int | None = None
+    screenshot: Path | None = None
+
+
+def qt_application():
+    """The running QApplication, or a new one (OpenGL 3.3 core as the default format)."""
+    from PyQt6.QtGui import QSurfaceFormat
+    from PyQt6.QtWidgets import QApplication
+
+    from experiment.designer.qt.faceview import default_format
+
+    app = QApplication.instance()
+    if app is None:
+        QSurfaceFormat.setDefaultFormat(default_format())
+        app = QApplication(sys.argv[:1])
+    return app
+
+
+def open_input(spec: str, clock):
+    """(source, pointer): the designer's pointer for ``mouse``, else the device factory's."""
+    if spec == "mouse":
+        pointer = PointerSource(clock)
+        return pointer, pointer
+    from experiment.devices.factory import open_source
+
+    return open_source(spec, clock=clock), None
+
+
+def build_window(opts: AppOptions):
+    """The designer, its window and the started source, ready to show."""
+    from experiment.designer.qt.window import DesignerWindow
+    from experiment.face import load_face
+
+    qt_application()
+    designer = Designer.open(opts.profile, opts.expressions)
+    if opts.compare:
+        designer.compare(opts.compare)
+    face = load_face(opts.face, resolution_mm=opts.mesh_mm, expressions=opts.expressions)
+    t0 = time.perf_counter()
+    source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0)
+    source.start()
+    window = DesignerWindow(designer, face, source, face_size=opts.size, pointer=pointer)
+    if opts.compare:
+        window.compare_box.setCurrentText(opts.compare)
+        window._changed("compare")
+    return window
+
+
+def run_app(opts: AppOptions) -> int:
+    """Show the window until it is closed (or for ``opts.frames`` frames)."""
+    app = qt_application()
+    window = build_window(opts)
+    window.show()
+    if opts.frames:
+        _quit_after(app, window, opts.frames, opts.screenshot)
+    try:
+        app.exec()
+    finally:
+        window.source.stop()
+    return 0
+
+
+def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
+    from PyQt6.QtCore import QTimer
+
+    start = {"frames": None, "t": 0.0}
+
+    def finish() -> None:
+        if screenshot is not None:
+            window.grab().save(str(screenshot))
+            print(f"wrote {screenshot}")
+        window.close()
+        app.quit()
+
+    def check() -> None:
+        if start["frames"] is None and window.frames >= 10:  # let the first frames settle
+            start["frames"], start["t"] = window.frames, time.perf_counter()
+        if start["frames"] is not None and window.frames - start["frames"] >= frames:
+            rate = (window.frames - start["frames"]) / (time.perf_counter() - start["t"])
+            print(f"padlab design: {frames} frames at {rate:.1f} frames/s "
+                  f"(face {window.faces[0].width()} px)")
+            window.faces[0].painted.disconnect(check)
+            QTimer.singleShot(0, finish)  # not from inside a paint
+
+    window.faces[0].painted.connect(check)
