@@ -33,6 +33,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="quit after N frames and print the frame rate (for measurements)")
     p.add_argument("--screenshot", type=Path, metavar="PNG",
                    help="save the window as a PNG when quitting after --frames")
+    p.add_argument("--surface", choices=("window", "widget"), default="window",
+                   help="how the face is embedded: a QOpenGLWindow container (default, "
+                   "faster) or a QOpenGLWidget (see docs/designer.md)")
     p.set_defaults(handler=run)
 
 
@@ -48,6 +51,7 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--size: expected at least 32 pixels, found {args.size}")
     opts = AppOptions(profile=args.profile, face=args.face, input=args.input,
                       compare=args.compare, expressions=args.expressions, size=args.size,
-                      mesh_mm=args.mesh_mm, frames=args.frames, screenshot=args.screenshot)
+                      mesh_mm=args.mesh_mm, frames=args.frames, screenshot=args.screenshot,
+                      surface=args.surface)
     with virtual_display((1400, 900)):
         return run_app(opts)

@@ -24,6 +24,7 @@ class AppOptions:
     mesh_mm: float | None = None
     frames: int | None = None
     screenshot: Path | None = None
+    surface: str = "window"
 
 
 def qt_application():
@@ -63,7 +64,8 @@ def build_window(opts: AppOptions):
     t0 = time.perf_counter()
     source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0)
     source.start()
-    window = DesignerWindow(designer, face, source, face_size=opts.size, pointer=pointer)
+    window = DesignerWindow(designer, face, source, face_size=opts.size, pointer=pointer,
+                            surface=opts.surface)
     if opts.compare:
         window.compare_box.setCurrentText(opts.compare)
         window._changed("compare")
@@ -91,7 +93,7 @@ def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
 
     def finish() -> None:
         if screenshot is not None:
-            window.grab().save(str(screenshot))
+            window.screenshot().save(str(screenshot))
             print(f"wrote {screenshot}")
         window.close()
         app.quit()
@@ -102,7 +104,7 @@ def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
         if start["frames"] is not None and window.frames - start["frames"] >= frames:
             rate = (window.frames - start["frames"]) / (time.perf_counter() - start["t"])
             print(f"padlab design: {frames} frames at {rate:.1f} frames/s "
-                  f"(face {window.faces[0].width()} px)")
+                  f"(face {window.faces[0].width()} px, {type(window.faces[0]).__name__})")
             window.faces[0].painted.disconnect(check)
             QTimer.singleShot(0, finish)  # not from inside a paint
 

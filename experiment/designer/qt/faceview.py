@@ -1,4 +1,11 @@
-"""The live face in a ``QOpenGLWidget``, drawn by the same moderngl renderer as a session.
+"""The live face in Qt, drawn by the same moderngl renderer as a session.
+
+Two surfaces share the drawing code (:class:`FaceDrawing`): :class:`FaceWindow`, a
+``QOpenGLWindow`` embedded with ``QWidget.createWindowContainer`` (the default: it
+swaps on its own, so the rest of the window is not re-composited through OpenGL
+every frame, which costs most of a frame in software OpenGL), and
+:class:`FaceView`, a ``QOpenGLWidget`` (composited with the window; ``grab()``
+of the whole window includes it).
 
 moderngl attaches to the widget's current OpenGL context
 (``moderngl.create_context()``); each paint binds the widget's framebuffer,
@@ -14,7 +21,9 @@ import time
 import numpy as np
 from PyQt6.QtCore import pyqtSignal
 from PyQt6.QtGui import QSurfaceFormat
+from PyQt6.QtOpenGL import QOpenGLWindow
 from PyQt6.QtOpenGLWidgets import QOpenGLWidget
+from PyQt6.QtWidgets import QWidget
 
 from experiment.face.model import FaceModel
 
@@ -51,13 +60,10 @@ class FrameCounter:
         return (len(self._times) - 1) / span if span > 0 else 0.0
 
 
-class FaceView(QOpenGLWidget):
-    """Draws one face for the C it was last given; ``painted`` fires after each frame."""
+class FaceDrawing:
+    """The drawing shared by both surfaces; the Qt class provides the GL context."""
 
-    painted = pyqtSignal()
-
-    def __init__(self, face: FaceModel, title: str = "", parent=None):
-        super().__init__(parent)
+    def _init_face(self, face: FaceModel, title: str) -> None:
         self.setFormat(default_format())
         self._face = face
         self._pending: FaceModel | None = None
@@ -67,7 +73,6 @@ class FaceView(QOpenGLWidget):
         self.c = np.zeros(8)
         self.title = title
         self.counter = FrameCounter()
-        self.setToolTip(title)
 
     def set_c(self, c: np.ndarray) -> None:
         self.c = np.asarray(c, dtype=np.float64)
@@ -137,3 +142,30 @@ class FaceView(QOpenGLWidget):
             self._renderer.release()
             self._renderer = None
             self.doneCurrent()
+
+
+class FaceView(FaceDrawing, QOpenGLWidget):
+    """The face as a ``QOpenGLWidget``; ``painted`` fires after each frame."""
+
+    painted = pyqtSignal()
+
+    def __init__(self, face: FaceModel, title: str = "", parent=None):
+        super().__init__(parent)
+        self._init_face(face, title)
+
+    def widget(self) -> QWidget:
+        return self
+
+
+class FaceWindow(FaceDrawing, QOpenGLWindow):
+    """The face as a ``QOpenGLWindow``; :meth:`widget` is its container for layouts."""
+
+    painted = pyqtSignal()
+
+    def __init__(self, face: FaceModel, title: str = ""):
+        super().__init__()
+        self._init_face(face, title)
+        self._container = QWidget.createWindowContainer(self)
+
+    def widget(self) -> QWidget:
+        return self._container

@@ -143,9 +143,12 @@ class PadView(QWidget):
     def sizeHint(self) -> QSize:
         return QSize(300, 240)
 
+    TOP = 18  # pixels kept for the P, A, D readout
+
     def _scale(self) -> tuple[float, float, float]:
-        s = min(self.width(), self.height()) / (2 * (1 + self.DEPTH[0]) + 0.6)
-        return self.width() / 2, self.height() / 2, s
+        h = self.height() - self.TOP
+        s = min(self.width(), h) / (2 * (1 + self.DEPTH[0]) + 0.6)
+        return self.width() / 2, self.TOP + h / 2, s
 
     def project(self, m) -> QPointF:
         cx, cy, s = self._scale()

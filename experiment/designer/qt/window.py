@@ -29,7 +29,7 @@ from PyQt6.QtWidgets import (
 )
 
 from experiment.designer.expression_edit import face_with_table
-from experiment.designer.qt.faceview import FaceView
+from experiment.designer.qt.faceview import FaceView, FaceWindow
 from experiment.designer.qt.panels import ExpressionPanel, ProfilePanel
 from experiment.designer.qt.views import BarsView, PadView
 from experiment.designer.session import Designer
@@ -41,6 +41,8 @@ from experiment.model.pad import EMOTIONS
 from experiment.model.profiles import available_profiles
 
 NO_COMPARE = "(no comparison)"
+#: The painted views (bars, cube, curve) redraw at most 30 times a second; the face every frame.
+VIEW_INTERVAL = 1 / 30
 STYLE = """
 QMainWindow, QWidget { background: #15181d; color: #d8dde6; }
 QComboBox, QPushButton { background: #2a2f38; border: 1px solid #3a404a; padding: 3px 8px; }
@@ -57,16 +59,18 @@ class DesignerWindow(QMainWindow):
     """One window for designing a profile and its expressions with the live face."""
 
     def __init__(self, designer: Designer, face: FaceModel, source: AxisSource, *,
-                 face_size: int = 256, pointer=None, axis_map: AxisMap | None = None):
+                 face_size: int = 256, pointer=None, axis_map: AxisMap | None = None,
+                 surface: str = "window"):
         super().__init__()
         self.designer, self.source, self.face = designer, source, face
         self.axis_map = axis_map or AxisMap()
         self.setWindowTitle("padlab design")
         self.setStyleSheet(STYLE)
-        self.faces = [FaceView(face, "A"), FaceView(face, "B")]
+        kind = {"window": FaceWindow, "widget": FaceView}[surface]
+        self.faces = [kind(face, "A"), kind(face, "B")]
         for view in self.faces:
-            view.setFixedSize(face_size, face_size)
-        self.faces[1].hide()
+            view.widget().setFixedSize(face_size, face_size)
+        self.faces[1].widget().hide()
         self.pad = PadView(designer, pointer)
         self.bars = BarsView()
         self.profile_panel = ProfilePanel(designer)
@@ -77,7 +81,7 @@ class DesignerWindow(QMainWindow):
         self.status = QLabel()
         self._layout(face_size)
         self._toolbar()
-        self._last = time.perf_counter()
+        self._last = self._views_at = time.perf_counter()
         self.frames = 0
         self._rebake = QTimer(self, singleShot=True, interval=120)
         self._rebake.timeout.connect(self._apply_tables)
@@ -92,7 +96,7 @@ class DesignerWindow(QMainWindow):
         row = QHBoxLayout()
         for view, label in zip(self.faces, self.face_labels, strict=True):
             col = QVBoxLayout()
-            col.addWidget(view, 0, Qt.AlignmentFlag.AlignHCenter)
+            col.addWidget(view.widget(), 0, Qt.AlignmentFlag.AlignHCenter)
             col.addWidget(label, 0, Qt.AlignmentFlag.AlignHCenter)
             row.addLayout(col)
         self.face_labels[1].hide()
@@ -138,12 +142,13 @@ class DesignerWindow(QMainWindow):
     def _next_frame(self) -> None:
         self.tick()
         self.faces[0].update()
-        if self.faces[1].isVisible():
+        if self.faces[1].widget().isVisible():
             self.faces[1].update()
 
     def tick(self, dt: float | None = None) -> None:
         """One frame: read the input, step the model(s), hand C to the views."""
         now = time.perf_counter()
+        dt_given = dt is not None
         dt = min(now - self._last, 0.1) if dt is None else dt
         self._last = now
         m = self.axis_map.apply(self.source.latest())
@@ -156,16 +161,21 @@ class DesignerWindow(QMainWindow):
             shown = [full for _ in results]
         for view, c in zip(self.faces, shown, strict=False):
             view.set_c(c)
-        a = results[0]
-        self.bars.set_values(a.n, a.target, a.c, shown[1] if len(results) > 1 else None)
+        self.frames += 1
+        if dt_given or now - self._views_at >= VIEW_INTERVAL:
+            self._views_at = now
+            self._show(results[0], m, shown[1] if len(results) > 1 else None)
+        if self.frames % 15 == 0:
+            self.status.setText(f"{self.faces[0].counter.fps:.0f} frames/s · input: "
+                                f"{self.source.describe().get('name', '?')}")
+
+    def _show(self, a, m, c_compare) -> None:
+        """The painted views (bars, cube, curve's live N), at most every VIEW_INTERVAL."""
+        self.bars.set_values(a.n, a.target, a.c, c_compare)
         self.pad.set_point(m)
         curve = self.profile_panel.curve
         curve.live_n = float(a.n[EMOTIONS.index(curve.emotion)])
         curve.update()
-        self.frames += 1
-        if self.frames % 15 == 0:
-            self.status.setText(f"{self.faces[0].counter.fps:.0f} frames/s · input: "
-                                f"{self.source.describe().get('name', '?')}")
 
     # -- reactions to the model ---------------------------------------------------
     def _changed(self, topic: str) -> None:
@@ -173,7 +183,7 @@ class DesignerWindow(QMainWindow):
             self.profile_panel.refresh()
         if topic == "compare":
             on = self.designer.compare_profile is not None
-            self.faces[1].setVisible(on)
+            self.faces[1].widget().setVisible(on)
             self.face_labels[1].setVisible(on)
         if topic in ("expression", "history"):
             self.expression_panel.refresh()
@@ -232,6 +242,21 @@ class DesignerWindow(QMainWindow):
             action()
         except InputError as exc:
             self._say("\n".join(str(p) for p in exc.problems))
+
+    def screenshot(self):
+        """The whole window as a QImage, the faces' frames painted in (a window container
+        is a native window that ``grab()`` leaves blank)."""
+        from PyQt6.QtCore import QPoint
+        from PyQt6.QtGui import QPainter
+
+        image = self.grab().toImage()
+        p = QPainter(image)
+        for view in self.faces:
+            w = view.widget()
+            if w.isVisible() and isinstance(view, FaceWindow):
+                p.drawImage(w.mapTo(self, QPoint(0, 0)), view.grabFramebuffer())
+        p.end()
+        return image
 
     def closeEvent(self, event) -> None:
         for view in self.faces:

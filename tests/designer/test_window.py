@@ -1,0 +1,155 @@
+"""The design window under a virtual display: a drag changes the curve, the saved YAML and
+the live C; the pointer drives the model; the FAP sliders edit the table. Tiny GL sizes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experiment.model.pad import EMOTIONS
+from experiment.model.profiles import load_profile
+
+pytest.importorskip("PyQt6.QtWidgets")
+
+JOY = EMOTIONS.index("joy")
+
+
+@pytest.fixture(scope="module")
+def app(virtual_display):
+    from PyQt6 import sip
+
+    from experiment.designer.app import qt_application
+
+    app = qt_application()
+    yield app
+    # close Qt's X connection before the session's virtual display stops
+    app.closeAllWindows()
+    app.processEvents()
+    sip.delete(app)
+
+
+@pytest.fixture()
+def window(app):
+    import time
+
+    from experiment.designer.pointer import PointerSource
+    from experiment.designer.qt.window import DesignerWindow
+    from experiment.designer.session import Designer
+    from experiment.face import load_face
+
+    designer = Designer.open("neutral")
+    face = load_face("default", resolution_mm=6)
+    pointer = PointerSource(time.perf_counter)
+    win = DesignerWindow(designer, face, pointer, face_size=48, pointer=pointer)
+    win.resize(900, 600)
+    win.show()
+    app.processEvents()
+    yield win
+    win.close()
+    app.processEvents()
+
+
+def drag(widget, start, end, steps: int = 5) -> None:
+    from PyQt6.QtCore import QEvent, QPointF, Qt
+    from PyQt6.QtGui import QMouseEvent
+    from PyQt6.QtWidgets import QApplication
+
+    left, none = Qt.MouseButton.LeftButton, Qt.MouseButton.NoButton
+    mods = Qt.KeyboardModifier.NoModifier
+
+    def send(kind, pos, button, buttons):
+        local = QPointF(pos)
+        glob = QPointF(widget.mapToGlobal(local.toPoint()))
+        QApplication.sendEvent(widget, QMouseEvent(kind, local, glob, button, buttons, mods))
+
+    send(QEvent.Type.MouseButtonPress, start, left, left)
+    for k in range(1, steps + 1):
+        f = k / steps
+        p = QPointF(start.x() + f * (end.x() - start.x()), start.y() + f * (end.y() - start.y()))
+        send(QEvent.Type.MouseMove, p, none, left)
+    send(QEvent.Type.MouseButtonRelease, end, left, none)
+
+
+def test_dragging_the_end_point_changes_curve_yaml_and_live_c(window, tmp_path):
+    d = window.designer
+    curve = window.profile_panel.curve
+    assert curve.emotion == "joy"
+    window.source.move(1.0, 1.0)  # joy corner needs z = 1 too
+    window.source.set_z(1.0)
+    for _ in range(60):
+        window.tick(1 / 60)
+    assert window.bars.c[JOY] == 1.0  # linear curve, settled at the apex
+    start = curve.point_px(1)
+    end = curve.box().to_px(1.0, 0.25)
+    drag(curve, start, end)
+    assert d.points("joy") == ((0.0, 0.0), (1.0, 0.25))
+    assert d.history.can_undo
+    for _ in range(60):
+        window.tick(1 / 60)
+    assert window.bars.c[JOY] == pytest.approx(0.25, abs=1e-12)
+    assert window.faces[0].c[JOY] == pytest.approx(0.25, abs=1e-12)
+    saved = d.save(tmp_path / "felt.yaml")
+    assert "curve: [[0, 0], [1, 0.25]]" in saved.read_text()
+    assert load_profile(saved).emotions["joy"].curve.points == ((0.0, 0.0), (1.0, 0.25))
+
+
+def test_pointer_over_the_cube_drives_pleasure_and_arousal(window):
+    from PyQt6.QtCore import QEvent, QPointF, Qt
+    from PyQt6.QtGui import QMouseEvent
+    from PyQt6.QtWidgets import QApplication
+
+    pad = window.pad
+    target = pad.project((0.5, -0.5, 0.0))
+    ev = QMouseEvent(QEvent.Type.MouseMove, QPointF(target), QPointF(target),
+                     Qt.MouseButton.NoButton, Qt.MouseButton.NoButton,
+                     Qt.KeyboardModifier.NoModifier)
+    QApplication.sendEvent(pad, ev)
+    s = window.source.latest()
+    assert (s.x, s.y) == (pytest.approx(0.5, abs=0.02), pytest.approx(-0.5, abs=0.02))
+
+
+def test_rate_slider_edits_the_rate_and_shows_the_apex_time(window):
+    inc = window.profile_panel.rates[0]
+    inc.slider.setValue(600)  # ticks of 1/1000
+    assert window.designer.rate("joy", "inc") == 0.6
+    assert inc.label.text() == "0.600: 0.28 s = 17 frames at 60 Hz"
+
+
+def test_fap_slider_with_mirror_edits_both_sides(window):
+    panel = window.expression_panel
+    window.tabs.setCurrentWidget(panel)
+    panel.rows[12].slider.setValue(321)
+    assert window.designer.expressions.value("joy", 12) == 321.0
+    assert window.designer.expressions.value("joy", 13) == 321.0
+    assert panel.rows[13].slider.value() == 321
+    window.tick(1 / 60)
+    assert list(window.faces[0].c) == [0, 0, 0, 0, 1, 0, 0, 0]  # the table shown at full
+
+
+def test_the_face_draws_and_the_window_grabs(window, app):
+    for _ in range(5):
+        window.faces[0].update()
+        app.processEvents()
+    image = window.faces[0].grabFramebuffer()
+    assert (image.width(), image.height()) == (48, 48)
+    centre = image.pixelColor(24, 24)
+    corner = image.pixelColor(1, 1)
+    # the background is the session grey (0.46, 0.47, 0.49); the face is not
+    assert (corner.red(), corner.green()) == (round(0.46 * 255), round(0.47 * 255))
+    assert (centre.red(), centre.green(), centre.blue()) != (corner.red(), corner.green(),
+                                                             corner.blue())
+    shot = window.screenshot()
+    face_at = window.faces[0].widget().mapTo(window, window.faces[0].widget().rect().topLeft())
+    assert shot.pixelColor(face_at.x() + 24, face_at.y() + 24) == centre
+
+
+def test_compare_shows_the_second_face(window, app):
+    window._compare("slow")
+    assert window.faces[1].widget().isVisibleTo(window)
+    window.source.move(1.0, 1.0)
+    window.source.set_z(1.0)
+    for _ in range(10):
+        window.tick(1 / 60)
+    a, b = window.faces[0].c[JOY], window.faces[1].c[JOY]
+    assert (a, b) == (pytest.approx(0.3), pytest.approx(0.03))
+    assert np.isclose(window.bars.c_compare[JOY], 0.03)
