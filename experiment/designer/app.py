@@ -89,7 +89,7 @@ def run_app(opts: AppOptions) -> int:
 def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
     from PyQt6.QtCore import QTimer
 
-    start = {"frames": None, "t": 0.0}
+    start = {"frames": None, "t": 0.0, "cpu": 0.0}
 
     def finish() -> None:
         if screenshot is not None:
@@ -101,10 +101,15 @@ def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
     def check() -> None:
         if start["frames"] is None and window.frames >= 10:  # let the first frames settle
             start["frames"], start["t"] = window.frames, time.perf_counter()
+            start["cpu"] = time.process_time()
         if start["frames"] is not None and window.frames - start["frames"] >= frames:
-            rate = (window.frames - start["frames"]) / (time.perf_counter() - start["t"])
-            print(f"padlab design: {frames} frames at {rate:.1f} frames/s "
-                  f"(face {window.faces[0].width()} px, {type(window.faces[0]).__name__})")
+            n = window.frames - start["frames"]
+            rate = n / (time.perf_counter() - start["t"])
+            cpu = (time.process_time() - start["cpu"]) / n * 1000
+            # CPU time (all threads, software OpenGL's included) is what a busy machine
+            # cannot hide: on an idle one the frame rate is about cores / CPU per frame
+            print(f"padlab design: {n} frames at {rate:.1f} frames/s, {cpu:.1f} ms CPU per "
+                  f"frame (face {window.faces[0].width()} px, {type(window.faces[0]).__name__})")
             window.faces[0].painted.disconnect(check)
             QTimer.singleShot(0, finish)  # not from inside a paint
 

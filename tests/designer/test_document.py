@@ -20,9 +20,10 @@ def test_resolves_every_shipped_profile_like_the_loader(name):
     assert doc.profile().emotions == load_profile(name).emotions
 
 
-def test_saving_unchanged_keeps_the_file_byte_for_byte(tmp_path):
-    src = profiles_dir() / "negative.yaml"
-    out = ProfileDocument.load(src).save(tmp_path / "negative.yaml")
+@pytest.mark.parametrize("name", sorted(p.stem for p in profiles_dir().glob("*.yaml")))
+def test_saving_unchanged_keeps_the_file_byte_for_byte(tmp_path, name):
+    src = profiles_dir() / f"{name}.yaml"
+    out = ProfileDocument.load(src).save(tmp_path / f"{name}.yaml")
     assert out.read_text() == src.read_text()
 
 

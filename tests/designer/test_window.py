@@ -153,3 +153,15 @@ def test_compare_shows_the_second_face(window, app):
     a, b = window.faces[0].c[JOY], window.faces[1].c[JOY]
     assert (a, b) == (pytest.approx(0.3), pytest.approx(0.03))
     assert np.isclose(window.bars.c_compare[JOY], 0.03)
+
+
+def test_padlab_design_runs_frames_and_writes_a_screenshot(app, tmp_path, capsys):
+    from experiment.cli import main
+
+    shot = tmp_path / "shot.png"
+    code = main(["design", "fast", "--input", "simulated", "--size", "48", "--mesh-mm", "6",
+                 "--frames", "5", "--screenshot", str(shot)])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "padlab design: 5 frames at" in out
+    assert shot.stat().st_size > 10_000  # a PNG of the whole window
