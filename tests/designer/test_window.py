@@ -165,3 +165,20 @@ def test_padlab_design_runs_frames_and_writes_a_screenshot(app, tmp_path, capsys
     assert code == 0
     assert "padlab design: 5 frames at" in out
     assert shot.stat().st_size > 10_000  # a PNG of the whole window
+
+
+def test_an_edited_table_reaches_the_drawn_face(window, app):
+    window.tabs.setCurrentWidget(window.expression_panel)
+    window.expression_panel.rows[59].slider.setValue(333)
+    window._apply_tables()  # what the 120 ms timer calls after the last move
+    for _ in range(3):
+        window.faces[0].update()
+        app.processEvents()
+    drawn = window.faces[0].face
+    assert (drawn.tables["joy"].values[59], drawn.tables["joy"].values[60]) == (333.0, 333.0)
+    window.designer.undo()
+    window._apply_tables()
+    window.faces[0].update()
+    app.processEvents()
+    assert window.faces[0].face.tables["joy"].values[59] == 250.0  # stimuli/expressions/joy.xml
+    assert window.expression_panel.rows[59].slider.value() == 250

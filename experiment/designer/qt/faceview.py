@@ -74,6 +74,11 @@ class FaceDrawing:
         self.title = title
         self.counter = FrameCounter()
 
+    @property
+    def face(self) -> FaceModel:
+        """The face drawn now (a face given to :meth:`set_face` is drawn from the next frame)."""
+        return self._face
+
     def set_c(self, c: np.ndarray) -> None:
         self.c = np.asarray(c, dtype=np.float64)
 
