@@ -64,8 +64,9 @@ def build_window(opts: AppOptions):
     t0 = time.perf_counter()
     source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0)
     source.start()
-    window = DesignerWindow(designer, face, source, face_size=opts.size, pointer=pointer,
-                            surface=opts.surface)
+    window = DesignerWindow(
+        designer, face, source, face_size=opts.size, pointer=pointer, surface=opts.surface
+    )
     if opts.compare:
         window.compare_box.setCurrentText(opts.compare)
         window._changed("compare")
@@ -108,8 +109,10 @@ def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
             cpu = (time.process_time() - start["cpu"]) / n * 1000
             # CPU time (all threads, software OpenGL's included) is what a busy machine
             # cannot hide: on an idle one the frame rate is about cores / CPU per frame
-            print(f"padlab design: {n} frames at {rate:.1f} frames/s, {cpu:.1f} ms CPU per "
-                  f"frame (face {window.faces[0].width()} px, {type(window.faces[0]).__name__})")
+            print(
+                f"padlab design: {n} frames at {rate:.1f} frames/s, {cpu:.1f} ms CPU per "
+                f"frame (face {window.faces[0].width()} px, {type(window.faces[0]).__name__})"
+            )
             window.faces[0].painted.disconnect(check)
             QTimer.singleShot(0, finish)  # not from inside a paint
 

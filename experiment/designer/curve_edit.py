@@ -55,14 +55,16 @@ def remove_point(points: Sequence[Sequence[float]], index: int) -> Points:
     """``points`` without inner point ``index`` (the end points stay)."""
     pts = [(float(px), float(py)) for px, py in points]
     if not 0 < index < len(pts) - 1:
-        raise ValueError(f"only inner control points can be removed (1..{len(pts) - 2}), "
-                         f"found {index}")
+        raise ValueError(
+            f"only inner control points can be removed (1..{len(pts) - 2}), found {index}"
+        )
     del pts[index]
     return tuple(pts)
 
 
-def nearest_point(points: Sequence[Sequence[float]], x: float, y: float,
-                  radius: float) -> int | None:
+def nearest_point(
+    points: Sequence[Sequence[float]], x: float, y: float, radius: float
+) -> int | None:
     """The index of the control point nearest ``(x, y)`` within ``radius``, else None."""
     best, best_d2 = None, radius * radius
     for i, (px, py) in enumerate(points):

@@ -48,6 +48,7 @@ def group_of(emotion: str) -> str:
 
 def curve_node(points: Sequence[Sequence[float]]) -> CommentedSeq:
     """A flow-style ``[[x, y], ...]`` list, ints where the value is whole."""
+
     def num(v: float) -> float | int:
         return int(v) if float(v).is_integer() else float(v)
 
@@ -117,14 +118,16 @@ class ProfileDocument:
         return tuple((float(x), float(y)) for x, y in curve)
 
     def emotion_profile(self, emotion: str) -> EmotionProfile:
-        return EmotionProfile(self.rate(emotion, "inc"), self.rate(emotion, "dec"),
-                              BezierCurve(self.points(emotion)))
+        return EmotionProfile(
+            self.rate(emotion, "inc"), self.rate(emotion, "dec"), BezierCurve(self.points(emotion))
+        )
 
     def profile(self) -> Profile:
         """The resolved :class:`Profile` the model runs (raises ValueError when invalid)."""
         source = str(self.path) if self.path else "designer"
-        return Profile(self.name, self.description,
-                       {e: self.emotion_profile(e) for e in EMOTIONS}, source)
+        return Profile(
+            self.name, self.description, {e: self.emotion_profile(e) for e in EMOTIONS}, source
+        )
 
     # -- editing -------------------------------------------------------------
     def _section(self, name: str) -> CommentedMap:
@@ -150,8 +153,9 @@ class ProfileDocument:
             raise KeyError(f"unknown field '{field}'; expected one of {', '.join(FIELDS)}")
         self._entry("emotions", emotion)[field] = self._encode(field, value)
 
-    def copy_to_group(self, emotion: str, target: str,
-                      fields: Sequence[str] = FIELDS) -> tuple[str, ...]:
+    def copy_to_group(
+        self, emotion: str, target: str, fields: Sequence[str] = FIELDS
+    ) -> tuple[str, ...]:
         """Give ``target`` (a valence group or ``all``) ``emotion``'s settings.
 
         The settings go to ``groups.<target>`` (``defaults`` for ``all``) and the
@@ -160,8 +164,9 @@ class ProfileDocument:
         """
         if target not in TARGETS:
             raise KeyError(f"unknown group '{target}'; expected one of {', '.join(TARGETS)}")
-        values = {f: (self.points(emotion) if f == "curve" else self.rate(emotion, f))
-                  for f in fields}
+        values = {
+            f: (self.points(emotion) if f == "curve" else self.rate(emotion, f)) for f in fields
+        }
         members = EMOTIONS if target == "all" else GROUPS[target]
         dest = self._section("defaults") if target == "all" else self._entry("groups", target)
         for f, v in values.items():
@@ -214,8 +219,9 @@ class ProfileDocument:
             try:
                 validate_path(trial, "profile")
             except InputError as exc:
-                raise InputError([Problem(str(target), p.line, p.col, p.message)
-                                  for p in exc.problems]) from None
+                raise InputError(
+                    [Problem(str(target), p.line, p.col, p.message) for p in exc.problems]
+                ) from None
         target.parent.mkdir(parents=True, exist_ok=True)
         fd, partial = tempfile.mkstemp(dir=target.parent, suffix=".partial")
         with os.fdopen(fd, "w", encoding="utf-8") as fh:

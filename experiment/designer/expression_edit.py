@@ -52,8 +52,9 @@ class ExpressionEditor:
     def value(self, emotion: str, fap_id: int) -> float:
         return float(self.tables[emotion].values.get(fap_id, 0.0))
 
-    def set_fap(self, emotion: str, fap_id: int, value: float, *, mirrored: bool = True
-                ) -> dict[int, float]:
+    def set_fap(
+        self, emotion: str, fap_id: int, value: float, *, mirrored: bool = True
+    ) -> dict[int, float]:
         """Set one FAP (clamped into its range) and its mirror; returns what was set."""
         fdef = BY_ID[fap_id]
         v = round(min(max(float(value), fdef.low), fdef.high), 1)
@@ -67,8 +68,9 @@ class ExpressionEditor:
                 values.pop(i, None)
             else:
                 values[i] = x
-        self.tables[emotion] = dataclasses.replace(self.tables[emotion],
-                                                   values=dict(sorted(values.items())))
+        self.tables[emotion] = dataclasses.replace(
+            self.tables[emotion], values=dict(sorted(values.items()))
+        )
         return changed
 
     def snapshot(self) -> dict[str, ExpressionTable]:
@@ -89,8 +91,9 @@ class ExpressionEditor:
             try:
                 validate_path(trial, "expression")
             except InputError as exc:
-                raise InputError([Problem(str(path), p.line, p.col, p.message)
-                                  for p in exc.problems]) from None
+                raise InputError(
+                    [Problem(str(path), p.line, p.col, p.message) for p in exc.problems]
+                ) from None
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, partial = tempfile.mkstemp(dir=path.parent, suffix=".partial")
         with os.fdopen(fd, "w", encoding="utf-8") as fh:

@@ -15,8 +15,7 @@ from typing import Any
 class History:
     """Undo and redo stacks of opaque snapshots taken and restored by two callables."""
 
-    def __init__(self, take: Callable[[], Any], restore: Callable[[Any], None],
-                 limit: int = 200):
+    def __init__(self, take: Callable[[], Any], restore: Callable[[Any], None], limit: int = 200):
         self._take = take
         self._restore = restore
         self._limit = limit
@@ -37,7 +36,7 @@ class History:
         if key == self._open:
             return
         self._undo.append(self._take())
-        del self._undo[:-self._limit]
+        del self._undo[: -self._limit]
         self._redo.clear()
         self._open = key
 

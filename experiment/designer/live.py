@@ -28,8 +28,9 @@ def _rebuilt(old: ExpressiveModel | None, profile: Profile, corners: Corners) ->
 class LiveRig:
     """Models for profile A and (optionally) profile B, stepped together."""
 
-    def __init__(self, profile: Profile, compare: Profile | None = None,
-                 corners: Corners | None = None):
+    def __init__(
+        self, profile: Profile, compare: Profile | None = None, corners: Corners | None = None
+    ):
         self.corners = corners if corners is not None else load_corners()
         self.models: list[ExpressiveModel] = [_rebuilt(None, profile, self.corners)]
         if compare is not None:

@@ -32,8 +32,12 @@ class PointerSource(AxisSource):
         return None
 
     def describe(self) -> dict[str, Any]:
-        return {"kind": "mouse", "name": "designer PAD pad (wheel: dominance)",
-                "vid_pid": None, "calibration": None}
+        return {
+            "kind": "mouse",
+            "name": "designer PAD pad (wheel: dominance)",
+            "vid_pid": None,
+            "calibration": None,
+        }
 
     def move(self, x: float, y: float, buttons: int | None = None) -> None:
         self._xyz[0], self._xyz[1] = _clip(x), _clip(y)

@@ -26,8 +26,9 @@ class ApexTime:
     fps: float
 
     def label(self) -> str:
-        return (f"{self.rate:.3f}: {self.seconds:.2f} s = {self.frames:.0f} frames "
-                f"at {self.fps:g} Hz")
+        return (
+            f"{self.rate:.3f}: {self.seconds:.2f} s = {self.frames:.0f} frames at {self.fps:g} Hz"
+        )
 
 
 def apex_time(rate: float, fps: float = 60.0) -> ApexTime:

@@ -39,8 +39,9 @@ Listener = Callable[[str], None]
 class Designer:
     """A profile being designed, its comparison profile, expression tables and live model."""
 
-    def __init__(self, document: ProfileDocument, tables: dict[str, ExpressionTable],
-                 fps: float = 60.0):
+    def __init__(
+        self, document: ProfileDocument, tables: dict[str, ExpressionTable], fps: float = 60.0
+    ):
         self.document = document
         self.expressions = ExpressionEditor(tables)
         self.compare_document: ProfileDocument | None = None
@@ -51,8 +52,12 @@ class Designer:
         self._drag: tuple[str, int] | None = None
 
     @classmethod
-    def open(cls, profile: str | Path = "neutral", expressions: str | Path | None = None,
-             fps: float = 60.0) -> Designer:
+    def open(
+        cls,
+        profile: str | Path = "neutral",
+        expressions: str | Path | None = None,
+        fps: float = 60.0,
+    ) -> Designer:
         """Start from a shipped profile (by name) or a file, and an expression folder."""
         doc = ProfileDocument.load(resolve_profile_path(profile))
         return cls(doc, load_tables(expressions), fps)
@@ -94,13 +99,13 @@ class Designer:
         """Time to the apex of ``inc`` (rise) or ``dec`` (fall) at the display's rate."""
         return apex_time(self.rate(emotion, field), self.fps)
 
-    def step_response(self, emotion: str, profile: Profile | None = None
-                      ) -> tuple[np.ndarray, np.ndarray, float]:
+    def step_response(
+        self, emotion: str, profile: Profile | None = None
+    ) -> tuple[np.ndarray, np.ndarray, float]:
         """(times, C, hold): the corner pushed at t = 0, held ``hold`` s, released."""
         profile = profile or self.profile
         hold = response_window(profile)
-        t, c = step_response(profile, emotion, hold, hold, rate=self.fps,
-                             corners=self.rig.corners)
+        t, c = step_response(profile, emotion, hold, hold, rate=self.fps, corners=self.rig.corners)
         return t, c, hold
 
     # -- curve edits -----------------------------------------------------------
@@ -161,8 +166,9 @@ class Designer:
             self._profile_changed()
         return v
 
-    def copy_to_group(self, emotion: str, target: str,
-                      fields: Sequence[str] = ("inc", "dec", "curve")) -> tuple[str, ...]:
+    def copy_to_group(
+        self, emotion: str, target: str, fields: Sequence[str] = ("inc", "dec", "curve")
+    ) -> tuple[str, ...]:
         """Give a group (``negative``, ``positive`` or ``all``) this emotion's settings."""
         self.history.close()
         self.history.record(f"group:{target}")
@@ -196,8 +202,9 @@ class Designer:
         return out
 
     # -- expression tables ---------------------------------------------------------
-    def set_fap(self, emotion: str, fap_id: int, value: float, *, mirrored: bool = True
-                ) -> dict[int, float]:
+    def set_fap(
+        self, emotion: str, fap_id: int, value: float, *, mirrored: bool = True
+    ) -> dict[int, float]:
         key = f"fap:{emotion}:{fap_id}:{mirrored}"
         self.history.record(key)
         changed = self.expressions.set_fap(emotion, fap_id, value, mirrored=mirrored)

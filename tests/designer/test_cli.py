@@ -7,8 +7,10 @@ from experiment.cli import main
 
 def test_unknown_input_exits_2(capsys):
     assert main(["design", "--input", "mouze"]) == 2
-    assert "unknown input 'mouze'; expected one of mouse, joystick, hid, simulated" in \
-        capsys.readouterr().err
+    assert (
+        "unknown input 'mouze'; expected one of mouse, joystick, hid, simulated"
+        in capsys.readouterr().err
+    )
 
 
 def test_tiny_face_exits_2(capsys):

@@ -59,15 +59,19 @@ def test_copy_to_all_sets_the_defaults():
     assert "groups" not in doc.data and "emotions" not in doc.data
     prof = doc.profile()
     assert {(s.inc, s.dec, s.curve.points) for s in prof.ordered()} == {
-        (prof.emotions["joy"].inc, prof.emotions["joy"].dec, prof.emotions["joy"].curve.points)}
+        (prof.emotions["joy"].inc, prof.emotions["joy"].dec, prof.emotions["joy"].curve.points)
+    }
 
 
 def test_an_invalid_document_is_not_saved(tmp_path):
     doc = ProfileDocument.load(profiles_dir() / "fast.yaml")
     doc.data["defaults"]["inc"] = 1.5  # only possible by hand: the designer clamps
     target = tmp_path / "broken.yaml"
-    with pytest.raises(InputError, match=r"broken\.yaml:\d+:\d+: defaults\.inc: expected a "
-                                         r"number in \(0, 1\], found 1\.5"):
+    with pytest.raises(
+        InputError,
+        match=r"broken\.yaml:\d+:\d+: defaults\.inc: expected a "
+        r"number in \(0, 1\], found 1\.5",
+    ):
         doc.save(target)
     assert not target.exists()
 

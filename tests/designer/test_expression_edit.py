@@ -52,8 +52,11 @@ def test_save_keeps_the_header_comment_and_validates(editor, tmp_path):
 
 def test_a_table_that_fails_the_checks_is_not_written(editor, tmp_path):
     # the emotion must match the file name (expressions.py): saving joy as anger.xml fails
-    with pytest.raises(InputError, match=r"anger\.xml:\d+:\d+: <expression>: emotion 'joy' "
-                                         r"does not match the file name"):
+    with pytest.raises(
+        InputError,
+        match=r"anger\.xml:\d+:\d+: <expression>: emotion 'joy' "
+        r"does not match the file name",
+    ):
         editor.save("joy", tmp_path / "anger.xml")
     assert not (tmp_path / "anger.xml").exists()
 

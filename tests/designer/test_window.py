@@ -100,9 +100,14 @@ def test_pointer_over_the_cube_drives_pleasure_and_arousal(window):
 
     pad = window.pad
     target = pad.project((0.5, -0.5, 0.0))
-    ev = QMouseEvent(QEvent.Type.MouseMove, QPointF(target), QPointF(target),
-                     Qt.MouseButton.NoButton, Qt.MouseButton.NoButton,
-                     Qt.KeyboardModifier.NoModifier)
+    ev = QMouseEvent(
+        QEvent.Type.MouseMove,
+        QPointF(target),
+        QPointF(target),
+        Qt.MouseButton.NoButton,
+        Qt.MouseButton.NoButton,
+        Qt.KeyboardModifier.NoModifier,
+    )
     QApplication.sendEvent(pad, ev)
     s = window.source.latest()
     assert (s.x, s.y) == (pytest.approx(0.5, abs=0.02), pytest.approx(-0.5, abs=0.02))
@@ -136,8 +141,11 @@ def test_the_face_draws_and_the_window_grabs(window, app):
     corner = image.pixelColor(1, 1)
     # the background is the session grey (0.46, 0.47, 0.49); the face is not
     assert (corner.red(), corner.green()) == (round(0.46 * 255), round(0.47 * 255))
-    assert (centre.red(), centre.green(), centre.blue()) != (corner.red(), corner.green(),
-                                                             corner.blue())
+    assert (centre.red(), centre.green(), centre.blue()) != (
+        corner.red(),
+        corner.green(),
+        corner.blue(),
+    )
     shot = window.screenshot()
     face_at = window.faces[0].widget().mapTo(window, window.faces[0].widget().rect().topLeft())
     assert shot.pixelColor(face_at.x() + 24, face_at.y() + 24) == centre
@@ -159,8 +167,22 @@ def test_padlab_design_runs_frames_and_writes_a_screenshot(app, tmp_path, capsys
     from experiment.cli import main
 
     shot = tmp_path / "shot.png"
-    code = main(["design", "fast", "--input", "simulated", "--size", "48", "--mesh-mm", "6",
-                 "--frames", "5", "--screenshot", str(shot)])
+    code = main(
+        [
+            "design",
+            "fast",
+            "--input",
+            "simulated",
+            "--size",
+            "48",
+            "--mesh-mm",
+            "6",
+            "--frames",
+            "5",
+            "--screenshot",
+            str(shot),
+        ]
+    )
     out = capsys.readouterr().out
     assert code == 0
     assert "padlab design: 5 frames at" in out

@@ -71,8 +71,13 @@ class CurveEditor(QWidget):
             polyline(p, box, SAMPLES, curve(SAMPLES), QPen(COMPARE, 1.5, Qt.PenStyle.DashLine))
         curve = self.designer.profile.emotions[self.emotion].curve
         pts = self.designer.points(self.emotion)
-        polyline(p, box, [x for x, _ in pts], [y for _, y in pts],
-                 QPen(QColor(255, 255, 255, 90), 1, Qt.PenStyle.DashLine))
+        polyline(
+            p,
+            box,
+            [x for x, _ in pts],
+            [y for _, y in pts],
+            QPen(QColor(255, 255, 255, 90), 1, Qt.PenStyle.DashLine),
+        )
         polyline(p, box, SAMPLES, curve(SAMPLES), QPen(colour(i), 2.5))
         if self.live_n is not None:
             n = float(self.live_n)

@@ -50,7 +50,7 @@ class FrameCounter:
 
     def tick(self, now: float | None = None) -> None:
         self._times.append(time.perf_counter() if now is None else now)
-        del self._times[:-self._window - 1]
+        del self._times[: -self._window - 1]
 
     @property
     def fps(self) -> float:

@@ -46,8 +46,14 @@ def plot_area(width: int, height: int, left: int = 34, bottom: int = 22, pad: in
     return QRectF(left, pad, max(width - left - pad, 10), max(height - bottom - pad, 10))
 
 
-def frame(p: QPainter, box: UnitBox, xlabel: str, ylabel: str, ticks=(0.0, 0.5, 1.0),
-          xticks: Sequence[float] | None = None) -> None:
+def frame(
+    p: QPainter,
+    box: UnitBox,
+    xlabel: str,
+    ylabel: str,
+    ticks=(0.0, 0.5, 1.0),
+    xticks: Sequence[float] | None = None,
+) -> None:
     """Background, grid lines, tick labels and axis names."""
     p.fillRect(box.rect, PANEL)
     p.setPen(QPen(GRID, 1))
@@ -62,15 +68,22 @@ def frame(p: QPainter, box: UnitBox, xlabel: str, ylabel: str, ticks=(0.0, 0.5, 
     p.setFont(font)
     for t in ticks:
         pt = box.to_px(box.x0, t)
-        p.drawText(QRectF(0, pt.y() - 7, box.rect.left() - 4, 14),
-                   Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter, f"{t:g}")
+        p.drawText(
+            QRectF(0, pt.y() - 7, box.rect.left() - 4, 14),
+            Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter,
+            f"{t:g}",
+        )
     for t in xticks if xticks is not None else ticks:
         pt = box.to_px(t, box.y0)
-        p.drawText(QRectF(pt.x() - 20, box.rect.bottom() + 2, 40, 12),
-                   Qt.AlignmentFlag.AlignCenter, f"{t:g}")
+        p.drawText(
+            QRectF(pt.x() - 20, box.rect.bottom() + 2, 40, 12),
+            Qt.AlignmentFlag.AlignCenter,
+            f"{t:g}",
+        )
     r = box.rect
-    p.drawText(QRectF(r.right() - 160, r.bottom() - 16, 156, 14),
-               Qt.AlignmentFlag.AlignRight, xlabel)
+    p.drawText(
+        QRectF(r.right() - 160, r.bottom() - 16, 156, 14), Qt.AlignmentFlag.AlignRight, xlabel
+    )
     p.drawText(QRectF(r.left() + 4, r.top() + 2, 200, 14), Qt.AlignmentFlag.AlignLeft, ylabel)
 
 

@@ -115,9 +115,11 @@ class ProfilePanel(QWidget):
         for r in self.rates:
             r.refresh(self.emotion)
         pts = self.designer.points(self.emotion)
-        self.point_label.setText("control points: " + "  ".join(
-            f"({x:.{DECIMALS - 1}f}, {y:.{DECIMALS - 1}f})" for x, y in pts)
-            + "   (drag · double-click adds · right-click removes)")
+        self.point_label.setText(
+            "control points: "
+            + "  ".join(f"({x:.{DECIMALS - 1}f}, {y:.{DECIMALS - 1}f})" for x, y in pts)
+            + "   (drag · double-click adds · right-click removes)"
+        )
         self.curve.update()
         self.step.refresh()
 

@@ -58,8 +58,14 @@ class StepPlot(QWidget):
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         box = UnitBox(plot_area(self.width(), self.height()), (0.0, span), (0.0, 1.05))
-        frame(p, box, "time (s)", "displayed C", ticks=(0.0, 0.5, 1.0),
-              xticks=[round(x, 1) for x in np.linspace(0, span, 5)])
+        frame(
+            p,
+            box,
+            "time (s)",
+            "displayed C",
+            ticks=(0.0, 0.5, 1.0),
+            xticks=[round(x, 1) for x in np.linspace(0, span, 5)],
+        )
         polyline(p, box, [hold, hold], [0, 1.05], QPen(MUTED, 1, Qt.PenStyle.DotLine))
         if b is not None:
             polyline(p, box, b[0], b[1], QPen(COMPARE, 1.5, Qt.PenStyle.DashLine))
@@ -115,11 +121,17 @@ class BarsView(QWidget):
                 cb = bar(self.c_compare[i], x0, w)
                 p.drawLine(QPointF(cb.left(), cb.top()), QPointF(cb.right(), cb.top()))
             p.setPen(MUTED)
-            p.drawText(QRectF(r.left() + i * slot, r.bottom() + 2, slot, 14),
-                       Qt.AlignmentFlag.AlignCenter, e[:5])
+            p.drawText(
+                QRectF(r.left() + i * slot, r.bottom() + 2, slot, 14),
+                Qt.AlignmentFlag.AlignCenter,
+                e[:5],
+            )
         p.setPen(MUTED)
-        p.drawText(QRectF(r.left() + 4, r.top() + 2, r.width(), 12), Qt.AlignmentFlag.AlignLeft,
-                   "C filled · T white line · N outline")
+        p.drawText(
+            QRectF(r.left() + 4, r.top() + 2, r.width(), 12),
+            Qt.AlignmentFlag.AlignLeft,
+            "C filled · T white line · N outline",
+        )
         p.end()
 
 
@@ -186,8 +198,11 @@ class PadView(QWidget):
             p.setBrush(colour(i))
             p.drawEllipse(q, 4 + 6 * float(c[i]), 4 + 6 * float(c[i]))
             p.setPen(TEXT)
-            p.drawText(QRectF(q.x() - 40, q.y() + (6 if vectors[i][1] < 0 else -20), 80, 14),
-                       Qt.AlignmentFlag.AlignCenter, e)
+            p.drawText(
+                QRectF(q.x() - 40, q.y() + (6 if vectors[i][1] < 0 else -20), 80, 14),
+                Qt.AlignmentFlag.AlignCenter,
+                e,
+            )
         m = self.m
         p.setPen(QPen(MUTED, 1, Qt.PenStyle.DotLine))
         p.drawLine(self.project((m[0], m[1], -1)), self.project((m[0], m[1], 1)))
@@ -195,8 +210,11 @@ class PadView(QWidget):
         p.setBrush(QColor("#ffd166"))
         p.drawEllipse(self.project(m), 6, 6)
         p.setPen(MUTED)
-        p.drawText(QRectF(6, 4, self.width() - 12, 14), Qt.AlignmentFlag.AlignLeft,
-                   f"P {m[0]:+.2f}  A {m[1]:+.2f}  D {m[2]:+.2f}")
+        p.drawText(
+            QRectF(6, 4, self.width() - 12, 14),
+            Qt.AlignmentFlag.AlignLeft,
+            f"P {m[0]:+.2f}  A {m[1]:+.2f}  D {m[2]:+.2f}",
+        )
         p.end()
 
     def mouseMoveEvent(self, event: QMouseEvent) -> None:

@@ -58,9 +58,17 @@ QSlider::handle:horizontal { background: #ffd166; width: 12px; margin: -5px 0; b
 class DesignerWindow(QMainWindow):
     """One window for designing a profile and its expressions with the live face."""
 
-    def __init__(self, designer: Designer, face: FaceModel, source: AxisSource, *,
-                 face_size: int = 256, pointer=None, axis_map: AxisMap | None = None,
-                 surface: str = "window"):
+    def __init__(
+        self,
+        designer: Designer,
+        face: FaceModel,
+        source: AxisSource,
+        *,
+        face_size: int = 256,
+        pointer=None,
+        axis_map: AxisMap | None = None,
+        surface: str = "window",
+    ):
         super().__init__()
         self.designer, self.source, self.face = designer, source, face
         self.axis_map = axis_map or AxisMap()
@@ -129,10 +137,12 @@ class DesignerWindow(QMainWindow):
         bar.addWidget(QLabel(" compare with "))
         bar.addWidget(self.compare_box)
         bar.addSeparator()
-        for text, keys, slot in (("Undo", QKeySequence.StandardKey.Undo, self.designer.undo),
-                                 ("Redo", QKeySequence.StandardKey.Redo, self.designer.redo),
-                                 ("Save", QKeySequence.StandardKey.Save, self._save),
-                                 ("Save as…", QKeySequence.StandardKey.SaveAs, self._save_as)):
+        for text, keys, slot in (
+            ("Undo", QKeySequence.StandardKey.Undo, self.designer.undo),
+            ("Redo", QKeySequence.StandardKey.Redo, self.designer.redo),
+            ("Save", QKeySequence.StandardKey.Save, self._save),
+            ("Save as…", QKeySequence.StandardKey.SaveAs, self._save_as),
+        ):
             action = QAction(text, self)
             action.setShortcut(keys)
             action.triggered.connect(slot)
@@ -166,8 +176,10 @@ class DesignerWindow(QMainWindow):
             self._views_at = now
             self._show(results[0], m, shown[1] if len(results) > 1 else None)
         if self.frames % 15 == 0:
-            self.status.setText(f"{self.faces[0].counter.fps:.0f} frames/s · input: "
-                                f"{self.source.describe().get('name', '?')}")
+            self.status.setText(
+                f"{self.faces[0].counter.fps:.0f} frames/s · input: "
+                f"{self.source.describe().get('name', '?')}"
+            )
 
     def _show(self, a, m, c_compare) -> None:
         """The painted views (bars, cube, curve's live N), at most every VIEW_INTERVAL."""
@@ -207,8 +219,7 @@ class DesignerWindow(QMainWindow):
         if d.compare_document is not None:
             self.face_labels[1].setText(f"B: {d.compare_document.name}")
         path = d.document.path
-        self.setWindowTitle(f"padlab design: {d.document.name}"
-                            + (f" ({path})" if path else ""))
+        self.setWindowTitle(f"padlab design: {d.document.name}" + (f" ({path})" if path else ""))
 
     # -- commands -------------------------------------------------------------------
     def _open(self, name: str) -> None:
@@ -228,11 +239,13 @@ class DesignerWindow(QMainWindow):
 
     def _save_table(self, emotion: str) -> None:
         start = self.designer.expressions.tables[emotion].source
-        path, _ = QFileDialog.getSaveFileName(self, f"Save {emotion} table", start,
-                                              "Expression tables (*.xml)")
+        path, _ = QFileDialog.getSaveFileName(
+            self, f"Save {emotion} table", start, "Expression tables (*.xml)"
+        )
         if path:
-            self._guard(lambda: self._say(
-                f"saved {self.designer.save_expression(emotion, Path(path))}"))
+            self._guard(
+                lambda: self._say(f"saved {self.designer.save_expression(emotion, Path(path))}")
+            )
 
     def _say(self, text: str) -> None:
         self.status.setText(text)
