@@ -32,6 +32,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="mouse (the pointer over the PAD cube, wheel = dominance), joystick, "
         "hid or simulated; also hid:VID:PID, joystick:N (default mouse)",
     )
+    p.add_argument(
+        "--calibration",
+        type=Path,
+        metavar="FILE",
+        help="stick calibration for hid/joystick (from padlab calibrate)",
+    )
     p.add_argument("--compare", metavar="PROFILE", help="show a second profile's face too")
     p.add_argument(
         "--expressions",
@@ -99,6 +105,7 @@ def run(args: argparse.Namespace) -> int:
         frames=args.frames,
         screenshot=args.screenshot,
         surface=args.surface,
+        calibration=args.calibration,
     )
     with virtual_display((1400, 900)):
         return run_app(opts)

@@ -25,6 +25,7 @@ class AppOptions:
     frames: int | None = None
     screenshot: Path | None = None
     surface: str = "window"
+    calibration: Path | None = None
 
 
 def qt_application():
@@ -41,14 +42,16 @@ def qt_application():
     return app
 
 
-def open_input(spec: str, clock):
+def open_input(spec: str, clock, calibration: Path | None = None):
     """(source, pointer): the designer's pointer for ``mouse``, else the device factory's."""
     if spec == "mouse":
         pointer = PointerSource(clock)
         return pointer, pointer
+    from experiment.devices.calibration import load_calibration
     from experiment.devices.factory import open_source
 
-    return open_source(spec, clock=clock), None
+    cal = load_calibration(calibration) if calibration is not None else None
+    return open_source(spec, clock=clock, calibration=cal), None
 
 
 def build_window(opts: AppOptions):
@@ -62,7 +65,7 @@ def build_window(opts: AppOptions):
         designer.compare(opts.compare)
     face = load_face(opts.face, resolution_mm=opts.mesh_mm, expressions=opts.expressions)
     t0 = time.perf_counter()
-    source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0)
+    source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0, opts.calibration)
     source.start()
     window = DesignerWindow(
         designer, face, source, face_size=opts.size, pointer=pointer, surface=opts.surface

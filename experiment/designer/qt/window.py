@@ -161,6 +161,9 @@ class DesignerWindow(QMainWindow):
         dt_given = dt is not None
         dt = min(now - self._last, 0.1) if dt is None else dt
         self._last = now
+        pump = getattr(self.source, "pump", None)
+        if pump is not None:  # a pyglet joystick outside a PsychoPy window
+            pump()
         m = self.axis_map.apply(self.source.latest())
         results = self.designer.rig.step(m, max(dt, 1e-6))
         shown = [r.c for r in results]
