@@ -88,7 +88,10 @@ def test_dragging_the_end_point_changes_curve_yaml_and_live_c(window, tmp_path):
         window.tick(1 / 60)
     assert window.bars.c[JOY] == pytest.approx(0.25, abs=1e-12)
     assert window.faces[0].c[JOY] == pytest.approx(0.25, abs=1e-12)
-    saved = d.save(tmp_path / "felt.yaml")
+    d.document.path = tmp_path / "felt.yaml"  # not over the shipped neutral.yaml
+    window.actions["Save"].trigger()
+    saved = tmp_path / "felt.yaml"
+    assert window.status.text() == f"saved {saved}"
     assert "curve: [[0, 0], [1, 0.25]]" in saved.read_text()
     assert load_profile(saved).emotions["joy"].curve.points == ((0.0, 0.0), (1.0, 0.25))
 

@@ -121,6 +121,7 @@ class DesignerWindow(QMainWindow):
         self.setCentralWidget(split)
 
     def _toolbar(self) -> None:
+        self.actions: dict[str, QAction] = {}
         bar = QToolBar("design")
         bar.setMovable(False)
         self.addToolBar(bar)
@@ -147,6 +148,7 @@ class DesignerWindow(QMainWindow):
             action.setShortcut(keys)
             action.triggered.connect(slot)
             bar.addAction(action)
+            self.actions[text] = action
 
     # -- the frame loop --------------------------------------------------------
     def _next_frame(self) -> None:
