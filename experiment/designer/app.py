@@ -59,8 +59,10 @@ def build_window(opts: AppOptions):
     from experiment.designer.qt.window import DesignerWindow
     from experiment.face import load_face
 
-    qt_application()
-    designer = Designer.open(opts.profile, opts.expressions)
+    app = qt_application()
+    screen = app.primaryScreen()
+    fps = screen.refreshRate() if screen is not None and screen.refreshRate() > 1 else 60.0
+    designer = Designer.open(opts.profile, opts.expressions, fps=round(fps, 2))
     if opts.compare:
         designer.compare(opts.compare)
     face = load_face(opts.face, resolution_mm=opts.mesh_mm, expressions=opts.expressions)
@@ -70,6 +72,7 @@ def build_window(opts: AppOptions):
     window = DesignerWindow(
         designer, face, source, face_size=opts.size, pointer=pointer, surface=opts.surface
     )
+    window.app = app  # the QApplication lives as long as its window
     if opts.compare:
         window.compare_box.setCurrentText(opts.compare)
         window._changed("compare")
