@@ -36,7 +36,7 @@ from experiment.designer.session import Designer
 from experiment.devices.calibration import AxisMap
 from experiment.devices.sample import AxisSource
 from experiment.face.model import FaceModel
-from experiment.files.errors import InputError
+from experiment.files.errors import InputError, UsageError
 from experiment.model.pad import EMOTIONS
 from experiment.model.profiles import available_profiles
 
@@ -260,6 +260,8 @@ class DesignerWindow(QMainWindow):
             action()
         except InputError as exc:
             self._say("\n".join(str(p) for p in exc.problems))
+        except UsageError as exc:
+            self._say(str(exc))
 
     def screenshot(self):
         """The whole window as a QImage, the faces' frames painted in (a window container
