@@ -93,6 +93,10 @@ class ExpressiveModel:
         """Back to the neutral face: C = 0 (and N = T = 0)."""
         self._state[:] = 0.0
 
+    def continue_from(self, other: ExpressiveModel) -> None:
+        """Take over ``other``'s N, T and C (a profile edited live keeps the face it shows)."""
+        self._state[:] = other._state
+
     @property
     def c(self) -> np.ndarray:
         """A copy of the current displayed values C."""

@@ -168,3 +168,18 @@ def test_step_into_equals_step():
         r = a.step(m, 0.013)
         b.step_into(m, 0.013, out)
         assert np.array_equal(out, np.vstack([r.n, r.target, r.c]))
+
+
+def test_continue_from_takes_over_the_face_and_then_follows_the_new_profile():
+    """A profile swapped live (padlab design) starts from the C the old one showed."""
+    slow, fast = load_profile("slow"), load_profile("fast")
+    m = load_corners().vectors[EMOTIONS.index("joy")]
+    old = ExpressiveModel(slow)
+    for _ in range(30):
+        shown = old.step(m, 1 / 60).c
+    new = ExpressiveModel(fast)
+    new.continue_from(old)
+    assert np.array_equal(new.c, shown)
+    fresh = ExpressiveModel(fast)
+    # both step with the fast profile; only the one that took over starts from `shown`
+    assert not np.array_equal(new.step(m, 1 / 60).c, fresh.step(m, 1 / 60).c)
