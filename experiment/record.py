@@ -34,6 +34,7 @@ import numpy as np
 from experiment.vocabulary import AXES, EMOTIONS
 
 __all__ = [
+    "AGENT_COLUMNS",
     "EVENT_COLUMNS",
     "EVENT_KINDS",
     "FRAME_COLUMNS",
@@ -53,7 +54,9 @@ FRAME_COLUMNS: tuple[str, ...] = (
     + tuple(f"c_{e}" for e in EMOTIONS)
 )
 
-#: ``trials.csv`` columns before the per-question ``<q>, <q>_rt`` pairs.
+#: The fixed ``trials.csv`` columns (every file has them; the analysis requires them).
+#: :func:`trial_columns` inserts the agent's attributes after ``agent`` and adds the
+#: per-question ``<q>, <q>_rt`` pairs at the end.
 TRIAL_COLUMNS: tuple[str, ...] = (
     "trial",
     "block",
@@ -95,12 +98,25 @@ EVENT_KINDS: tuple[str, ...] = (
 )
 
 
-def trial_columns(question_ids: tuple[str, ...] | list[str]) -> tuple[str, ...]:
-    """All ``trials.csv`` columns for a protocol with these question ids."""
+#: Agent attributes every ``trials.csv`` has after ``agent`` (before the protocol's labels).
+AGENT_COLUMNS: tuple[str, ...] = ("face",)
+
+
+def trial_columns(
+    question_ids: tuple[str, ...] | list[str], labels: tuple[str, ...] | list[str] = ()
+) -> tuple[str, ...]:
+    """All ``trials.csv`` columns for a protocol with these question ids and agent labels.
+
+    Order: the :data:`TRIAL_COLUMNS` up to ``agent``, then ``face`` and each agent
+    label (the protocol's ``agents: {X: {labels: ...}}`` names), then the rest of
+    :data:`TRIAL_COLUMNS`, then ``<q>, <q>_rt`` per question.
+    """
+    cut = TRIAL_COLUMNS.index("agent") + 1
     extra: list[str] = []
     for q in question_ids:
         extra += [q, f"{q}_rt"]
-    return TRIAL_COLUMNS + tuple(extra)
+    return (TRIAL_COLUMNS[:cut] + AGENT_COLUMNS + tuple(labels) + TRIAL_COLUMNS[cut:]
+            + tuple(extra))
 
 
 class StickReading(Protocol):

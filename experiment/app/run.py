@@ -50,9 +50,10 @@ def _run_built(b: Built) -> int:
     status = "crashed"
     try:
         status = run_session(b.spec, b.io)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         status = "aborted"
-        print("padlab: interrupted; the session was saved as aborted", file=sys.stderr)
+        print(f"padlab: {exc or 'interrupted (Ctrl-C)'}; the session was saved as aborted",
+              file=sys.stderr)
     except Exception:  # noqa: BLE001 - saved by the runner; now show the error
         traceback.print_exc()
         print(f"padlab: the session crashed; everything recorded is saved in {b.root} "

@@ -105,7 +105,8 @@ def _spec(prep: Prepared, participant: Participant, observers: list[SessionObser
     return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
                        models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
                        observers=tuple(observers), info=info,
-                       first_trial=resume.first_trial if resume else 0)
+                       first_trial=resume.first_trial if resume else 0,
+                       resumed=resume is not None)
 
 
 class ModelCache:
@@ -198,13 +199,13 @@ def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:
     files = {a.profile: a.profile_path for a in protocol.agents.values()
              if a.profile_path is not None and a.profile in protocol.profiles_used}
     return create_session_folder(prep.root, protocol_to_yaml(protocol), files,
-                                 [q.id for q in protocol.questions])
+                                 [q.id for q in protocol.questions], protocol.label_names)
 
 
 def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
     from experiment.datalog.logger import DataLog
 
-    return DataLog(paths, [q.id for q in protocol.questions])
+    return DataLog(paths, [q.id for q in protocol.questions], protocol.label_names)
 
 
 def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:

@@ -70,8 +70,11 @@ def session_dir(data_root: Path, protocol: str, participant: str, session: int) 
 
 
 def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[str, Path],
-                          question_ids: list[str]) -> SessionPaths:
+                          question_ids: list[str],
+                          labels: tuple[str, ...] = ()) -> SessionPaths:
     """Create the folder with protocol.yaml, profiles/ and the CSV headers.
+
+    ``labels`` are the agents' label names (trials.csv columns after ``face``).
 
     Raises UsageError (nothing touched) when the folder already exists.
     """
@@ -87,6 +90,6 @@ def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[st
     paths.profiles.mkdir()
     for name, src in sorted(profile_files.items()):
         shutil.copyfile(src, paths.profiles / f"{name}.yaml")
-    create_csv(paths.trials_csv, trial_columns(question_ids))
+    create_csv(paths.trials_csv, trial_columns(question_ids, labels))
     create_csv(paths.frames_csv, FRAME_COLUMNS)
     return paths

@@ -25,9 +25,10 @@ UNFINISHED = ("aborted", "crashed")
 class DataLog(SessionObserver):
     """Writes ``paths`` (an existing session folder made by ``create_session_folder``)."""
 
-    def __init__(self, paths: SessionPaths, question_ids: list[str]):
+    def __init__(self, paths: SessionPaths, question_ids: list[str],
+                 labels: tuple[str, ...] = ()):
         self.paths = paths
-        self.columns = trial_columns(question_ids)
+        self.columns = trial_columns(question_ids, labels)
         self.journal = FrameJournal(paths.journal)
         self.events = EventWriter(paths.events_csv)
         self.info: dict[str, Any] = {}

@@ -100,7 +100,9 @@ def _partial_row(f: Folder, trial: int) -> tuple[dict[str, Any], PartialTrial]:
     dropped = int(np.maximum(np.round(np.diff(times) / period) - 1, 0).sum()) if len(times) else 0
     row: dict[str, Any] = {
         "trial": trial, "block": meta.get("block"), "practice": meta.get("practice"),
-        "profile": meta.get("profile"), "agent": meta.get("agent"), "start_time": start,
+        "profile": meta.get("profile"), "agent": meta.get("agent"),
+        **{c: meta.get(c) for c in f.header if c in meta and c not in ("trial", "block")},
+        "start_time": start,
         "end_time": end, "duration": None if start is None or end is None else end - start,
         "n_frames": len(frames), "dropped_frames": dropped, "end_reason": "crashed",
     }

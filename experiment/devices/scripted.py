@@ -89,6 +89,23 @@ def load_trajectory(path: str | Path) -> Trajectory:
     return Trajectory(arr[:, 0], arr[:, 1:4], arr[:, 4].astype(np.int64), str(path))
 
 
+def looks_like(path: Path, data: Any) -> bool:
+    """``padlab validate`` detection: a ``.csv`` file whose header names time, x, y and z."""
+    if path.suffix.lower() != ".csv" or not path.is_file():
+        return False
+    try:
+        with open(path, encoding="utf-8", newline="") as fh:
+            header = next(csv.reader(fh), [])
+    except (OSError, UnicodeDecodeError):
+        return False
+    return set(COLUMNS) <= {h.strip() for h in header}
+
+
+def validate_file(path: Path) -> None:
+    """``padlab validate``: a trajectory file, every bad cell as FILE:LINE:COL."""
+    load_trajectory(path)
+
+
 def _char_col(row: list[str], index: int) -> int:
     """1-based character column where cell ``index`` starts (unquoted CSV)."""
     return 1 + sum(len(cell) + 1 for cell in row[:index])

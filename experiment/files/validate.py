@@ -23,6 +23,7 @@ KINDS: tuple[tuple[str, str], ...] = (
     ("corners", "experiment.model.pad"),
     ("expression", "experiment.face.expressions"),
     ("face", "experiment.face.params"),
+    ("trajectory", "experiment.devices.scripted"),
 )
 
 

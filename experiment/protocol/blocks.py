@@ -6,8 +6,11 @@ labelled with the profile's name and shown with the default face.
 
 from __future__ import annotations
 
+import re
 from collections import Counter
+from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 from experiment.files.checks import Checker, describe
@@ -16,10 +19,14 @@ from experiment.files.yamlio import Key
 from experiment.protocol.fields import Section
 from experiment.protocol.references import check_face, check_profile
 from experiment.protocol.schema import ORDERS, Agent, Block, Constraints
+from experiment.record import AGENT_COLUMNS, TRIAL_COLUMNS
 
 DEFAULT_FACE = "default"
 BLOCK_KEYS = ("name", "practice", "trials", "profiles", "repetitions", "order", "constraints")
 LATIN = ("latin_square", "balanced_latin_square")
+_LABEL_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+#: Column names an agent label cannot take.
+RESERVED_COLUMNS = frozenset(TRIAL_COLUMNS + AGENT_COLUMNS)
 
 
 def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Agent]:
@@ -38,14 +45,51 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
             ck.error(path, f"expected a profile name or a mapping with profile (and face), "
                            f"found {describe(spec)}")
             continue
-        s = Section.of(ck, spec, path, required=("profile",), optional=("face",))
+        s = Section.of(ck, spec, path, required=("profile",), optional=("face", "labels"))
         if "profile" not in s.data:
             continue
         profile, profile_path = check_profile(ck, s.data["profile"], s.at("profile"), base, seen)
         face, face_path = check_face(ck, s.data.get("face", DEFAULT_FACE), s.at("face"), base,
                                      seen)
-        agents[str(label)] = Agent(str(label), profile, face, profile_path, face_path)
+        agents[str(label)] = Agent(str(label), profile, face, profile_path, face_path,
+                                   read_labels(s))
+    _check_same_labels(ck, agents)
     return agents
+
+
+def read_labels(s: Section) -> Mapping[str, str]:
+    """An agent's ``labels:``: name -> a short text (numbers and booleans are written as text)."""
+    out: dict[str, str] = {}
+    lab = s.sub("labels", optional=None)
+    for name, value in lab.data.items():
+        key = str(name)
+        if not _LABEL_NAME.match(key):
+            lab.error(name, f"expected a label name of letters, digits and '_' (it is a "
+                            f"trials.csv column), found {describe(name)}", key_pos=True)
+        elif key in RESERVED_COLUMNS or key.endswith("_rt"):
+            lab.error(name, f"'{key}' is already a trials.csv column (or looks like a response "
+                            "time column); choose another label name", key_pos=True)
+        elif isinstance(value, bool):
+            out[key] = "1" if value else "0"
+        elif isinstance(value, str | int | float) and str(value).strip():
+            out[key] = str(value)
+        else:
+            lab.error(name, f"expected a short text or number, found {describe(value)}")
+    return MappingProxyType(out)
+
+
+def _check_same_labels(ck: Checker, agents: dict[str, Agent]) -> None:
+    """Every agent gives the same label names (a column empty for one agent is a typo)."""
+    names: dict[str, str] = {}  # label name -> first agent that has it
+    for a in agents.values():
+        for name in a.labels:
+            names.setdefault(name, a.label)
+    for a in agents.values():
+        for name, first in names.items():
+            if name not in a.labels:
+                ck.error(("agents", a.label, "labels"),
+                         f"agent '{a.label}' has no label '{name}' (agent '{first}' has it)"
+                         f"{suggest(name, list(a.labels))}; give every agent the same labels")
 
 
 def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[str, Agent]:

@@ -83,9 +83,12 @@ def _reference(name: str, path: Path | None, folder: Path) -> str:
     return str(path)
 
 
-def _agent(a: Agent) -> dict[str, str]:
-    return {"profile": _reference(a.profile, a.profile_path, profiles_dir()),
-            "face": _reference(a.face, a.face_path, faces_dir())}
+def _agent(a: Agent) -> dict[str, Any]:
+    out: dict[str, Any] = {"profile": _reference(a.profile, a.profile_path, profiles_dir()),
+                           "face": _reference(a.face, a.face_path, faces_dir())}
+    if a.labels:
+        out["labels"] = dict(a.labels)
+    return out
 
 
 def _block(b: Block) -> dict[str, Any]:

@@ -95,6 +95,8 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     main = [b for b in blocks if not b.practice] or blocks
     used = [agents[label] for b in main for label in b.agents]
     strings = read_strings(ck, top.data.get("strings"))
+    questions = tuple(read_questions(ck, top.data.get("questions"), used))
+    _check_label_columns(ck, agents, questions)
     return Protocol(
         name=_name(top), version=_version(top), seed=top.integer("seed", 0, low=0),
         description=top.text("description", "") or "",
@@ -102,11 +104,22 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         display=read_display(ck, top.data.get("display")),
         input=read_input(ck, top.data.get("input"), base),
         trial=read_trial(ck, top.data.get("trial")),
-        questions=tuple(read_questions(ck, top.data.get("questions"), used)),
+        questions=questions,
         instructions=read_instructions(ck, top.data.get("instructions"), blocks, strings),
         strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
     )
+
+
+def _check_label_columns(ck: Checker, agents: dict, questions: tuple) -> None:
+    """An agent label and a question cannot share a trials.csv column."""
+    ids = {q.id for q in questions}
+    for a in agents.values():
+        for name in a.labels:
+            if name in ids:
+                ck.error(("agents", a.label, "labels", name),
+                         f"label '{name}' has the name of a question (both would be the "
+                         "trials.csv column); rename one of them", key=True)
 
 
 def _name(top: Section) -> str:

@@ -61,13 +61,18 @@ class InputSettings:
 
 @dataclass(frozen=True)
 class Agent:
-    """What the participant sees: a label, the expressive profile and the face."""
+    """What the participant sees: a label, the expressive profile and the face.
+
+    ``labels`` are the protocol's own attributes of the agent (``condition``,
+    ``gender``, ...): each is a ``trials.csv`` column (see ``docs/data-format.md``).
+    """
 
     label: str
     profile: str  # profile name (file stem), as written in trials.csv
     face: str = "default"
     profile_path: Path | None = None
     face_path: Path | None = None
+    labels: Mapping[str, str] = field(default_factory=_frozen_map)
 
 
 @dataclass(frozen=True)
@@ -228,3 +233,12 @@ class Protocol:
     @property
     def n_trials(self) -> int:
         return sum(b.n_trials for b in self.blocks)
+
+    @property
+    def label_names(self) -> tuple[str, ...]:
+        """The agents' ``labels:`` names, in order of first appearance (trials.csv columns)."""
+        seen: dict[str, None] = {}
+        for a in self.agents.values():
+            for name in a.labels:
+                seen.setdefault(name, None)
+        return tuple(seen)

@@ -71,7 +71,9 @@ class SessionSpec:
     ``models(profile_name)`` returns an ``ExpressiveModel``-like object
     (``reset()``, ``step_into(m, dt, out)``); ``axis_map(sample)`` the PAD point;
     ``info`` is session.json's content at start; ``first_trial`` the position
-    in ``plan.trials`` to start at (``--resume``).
+    in ``plan.trials`` to start at and ``resumed`` whether this continues an
+    earlier attempt (``--resume``; logged as ``resume``, not ``session_start``,
+    even when no trial had finished).
     """
 
     protocol: Protocol
@@ -82,4 +84,5 @@ class SessionSpec:
     observers: tuple[SessionObserver, ...] = ()
     info: dict[str, Any] = field(default_factory=dict)
     first_trial: int = 0
+    resumed: bool = False
     control_keys: ControlKeys = field(default_factory=ControlKeys)

@@ -80,7 +80,7 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
         i = step.inputs
         inputs = Inputs(t, sample, i.pressed, i.keys, i.text, i.pointer)
         reason = _end_reason(loop.participant, settings, t - progress.start_time - excluded,
-                             inputs)
+                             inputs, period)
         if reason:
             progress.end_reason = reason
             loop.events.emit("exploration_end", reason, time=t)
@@ -88,9 +88,16 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
 
 
 def _end_reason(participant: Participant, settings: TrialSettings, explored: float,
-                inputs: Inputs) -> str:
+                inputs: Inputs, period: float) -> str:
+    """Why the exploration ends after the frame just shown ('' = it goes on).
+
+    A timed trial shows the frames whose display interval starts before
+    ``duration``: it ends after the frame whose interval (``period``) reaches
+    it, so a 20 s trial at 60 Hz shows exactly 1,200 frames (``explored`` is the
+    time since the first frame's flip, pauses excluded).
+    """
     if settings.end in ("time", "either") and settings.duration is not None \
-            and explored >= settings.duration - 1e-9:
+            and explored + period >= settings.duration - 1e-9:
         return "time"
     if settings.end in ("button", "either") and explored >= settings.min_duration:
         if participant.end_trial(inputs, explored):

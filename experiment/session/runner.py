@@ -41,7 +41,8 @@ class Session:
         frame = Frame(io.display, io.screen, reader, self.events, io.clock)
         controls = Controls(frame, io.source, self.strings, spec.control_keys)
         self.loop = ScreenLoop(frame, controls, spec.participant)
-        self.columns = trial_columns([q.id for q in spec.protocol.questions])
+        self.columns = trial_columns([q.id for q in spec.protocol.questions],
+                                     spec.protocol.label_names)
         self.current: TrialProgress | None = None
 
     # -- the whole session --------------------------------------------------------------
@@ -52,8 +53,8 @@ class Session:
         except SessionAborted:
             self._close("aborted")
             return "aborted"
-        except KeyboardInterrupt:
-            self.events.emit("abort", "interrupted (Ctrl-C)")
+        except KeyboardInterrupt as exc:
+            self.events.emit("abort", str(exc) or "interrupted (Ctrl-C)")
             self._close("aborted")
             raise
         except BaseException as exc:
@@ -72,7 +73,8 @@ class Session:
         plan, proto = self.spec.plan, self.spec.protocol
         trials = plan.trials[self.spec.first_trial:]
         self._warm_up(trials)
-        mode = "resume" if self.spec.first_trial else "session_start"
+        resumed = self.spec.resumed or self.spec.first_trial > 0
+        mode = "resume" if resumed else "session_start"
         self.events.emit(mode, f"first trial {trials[0].index}" if trials else "no trials left")
         if not self.spec.first_trial:
             show_instructions(self.loop, proto.instructions.start or self.strings.start,
@@ -118,7 +120,7 @@ class Session:
         renderer = self.io.renderers(trial.face)
         self.events.emit("trial_start", json.dumps({
             "block": trial.block, "practice": int(trial.practice), "agent": trial.agent,
-            "profile": trial.profile, "face": trial.face}))
+            "profile": trial.profile, "face": trial.face, **self._labels(trial.agent)}))
         self._notify("trial_started", trial, trial.profile)
         hint = strings.end_trial_hint if settings.end != "time" else strings.explore_hint
         explore(self.loop, settings, hint, self.spec.axis_map, progress, model, renderer)
@@ -132,7 +134,8 @@ class Session:
         start, end = p.start_time, p.end_time
         row: dict[str, Any] = {
             "trial": t.index, "block": t.block, "practice": int(t.practice),
-            "profile": t.profile, "agent": t.agent, "start_time": start, "end_time": end,
+            "profile": t.profile, "agent": t.agent, "face": t.face,
+            **self._labels(t.agent), "start_time": start, "end_time": end,
             "duration": None if start is None or end is None else end - start,
             "n_frames": p.n_frames, "dropped_frames": p.dropped, "end_reason": end_reason,
         }
@@ -140,6 +143,10 @@ class Session:
             value, rt = p.answers.get(q.id, (None, None))
             row[q.id], row[f"{q.id}_rt"] = value, rt
         return row
+
+    def _labels(self, agent: str) -> dict[str, str]:
+        found = self.spec.protocol.agents.get(agent)
+        return dict(found.labels) if found is not None else {}
 
     def _send_row(self, p: TrialProgress, end_reason: str) -> None:
         p.row_sent = True

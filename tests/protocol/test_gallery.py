@@ -22,7 +22,7 @@ EXPECTED: dict[str, list[str]] = {
     "agent_specs": [
         '3:6: agents.A: expected a profile name or a mapping with profile (and face), '
         'found number 3',
-        "4:22: agents.B.colour: unknown key 'colour'; allowed keys: profile, face",
+        "4:22: agents.B.colour: unknown key 'colour'; allowed keys: profile, face, labels",
     ],
     "axis_used_twice": [
         '3:36: input.axis_map.arousal: stick axis x already drives pleasure; each of x, '

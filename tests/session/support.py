@@ -67,14 +67,14 @@ def axis_map(sample):
 
 def headless_session(tmp_path: Path, protocol=None, keys=(), outages=None,
                      first_trial=0, extra_observers=(), participant_id="1", create=True,
-                     start=0.0, noise=0.0):
+                     start=0.0, noise=0.0, resumed=False):
     """A whole headless session (fake clock, no window) writing into ``tmp_path``."""
     protocol = protocol or tiny_protocol()
     plan = make_plan(protocol, participant_id, 1)
     root = tmp_path / "tiny" / f"sub-{participant_id}" / "ses-1"
     qids = [q.id for q in protocol.questions]
     if create:
-        paths = create_session_folder(root, "name: tiny\n", {}, qids)
+        paths = create_session_folder(root, "name: tiny\n", {}, qids, protocol.label_names)
     else:
         paths = SessionPaths(root)
     clock = FakeClock(start)
@@ -82,12 +82,12 @@ def headless_session(tmp_path: Path, protocol=None, keys=(), outages=None,
     sim = SimulatedParticipant(protocol, Models(), clock, seed=plan.seed, noise=noise)
     source = SimulatedStick(sim, clock, outages)
     source.start()
-    log = DataLog(paths, qids)
+    log = DataLog(paths, qids, protocol.label_names)
     io = SessionIO(display=HeadlessDisplay(clock), screen=RecordingScreen(),
                    renderers=lambda face: NullRenderer(), source=source,
                    keys=ScriptedKeys(keys, clock), pointer=NoPointer(), clock=clock)
     info = {"participant": participant_id, "session": 1, "seed": plan.seed}
     spec = SessionSpec(protocol=protocol, plan=plan, participant=sim, models=models,
                        axis_map=axis_map, observers=(log, sim, *extra_observers), info=info,
-                       first_trial=first_trial)
+                       first_trial=first_trial, resumed=resumed)
     return spec, io, paths, log

@@ -49,9 +49,10 @@ def test_complete_session_writes_every_trial_and_frame(tmp_path):
     assert read_rows(paths.trials_csv)[0] == list(trial_columns(["profile_choice",
                                                                  "expressivity"]))
     f = frames(paths)
-    # 1 s of exploration at 60 Hz: frames at 0, 1/60, ..., 1 s -> 61 frames per trial
-    assert [int(r["n_frames"]) for r in rows] == [61, 61, 61]
-    assert len(f) == 183 == len(read_journal(paths.journal))
+    # 1 s of exploration at 60 Hz: frames shown at 0, 1/60, ..., 59/60 s, each for one
+    # period (the last one's ends at 1 s) -> 60 frames per trial (docs/session.md)
+    assert [int(r["n_frames"]) for r in rows] == [60, 60, 60]
+    assert len(f) == 180 == len(read_journal(paths.journal))
     times = np.array([float(r["time"]) for r in f])
     assert np.all(np.diff(times) > 0)
     assert {float(r["dt"]) for r in f} == {float(f"{PERIOD:.10g}")}
@@ -97,7 +98,7 @@ def test_escape_cancelled_goes_on_and_the_wait_is_not_exploration(tmp_path):
     assert status == "complete"
     row = trial_rows(paths)[1]
     assert "escape_cancelled" in kinds(paths, 2)
-    assert int(row["n_frames"]) == 61
+    assert int(row["n_frames"]) == 60
     assert float(row["duration"]) == pytest.approx(2.0, abs=0.05)  # 1 s explored + 1 s asked
 
 
@@ -114,7 +115,7 @@ class Exploding:
 
 def test_an_exception_saves_everything_and_marks_crashed(tmp_path):
     spec, io, paths, log = headless_session(tmp_path)
-    boom = Exploding(after=61 + 10)  # 10 frames into trial 2
+    boom = Exploding(after=60 + 10)  # 10 frames into trial 2
     io = type(io)(**{**io.__dict__, "renderers": lambda face: boom})
     with pytest.raises(RuntimeError, match="renderer failed"):
         run_session(spec, io)
@@ -135,7 +136,7 @@ def test_pause_key_pauses_and_resumes(tmp_path):
     assert status == "complete"
     row = trial_rows(paths)[0]
     assert ["pause", "resume_pause"] == [k for k in kinds(paths, 1) if "pause" in k]
-    assert int(row["n_frames"]) == 61
+    assert int(row["n_frames"]) == 60
     assert float(row["duration"]) == pytest.approx(3.0, abs=0.05)
 
 
@@ -146,7 +147,7 @@ def test_unplugged_stick_pauses_the_trial_until_it_is_back(tmp_path):
     ev = [k for k in kinds(paths, 2) if k.startswith("device")]
     assert ev == ["device_lost", "device_found"]
     row = trial_rows(paths)[1]
-    assert int(row["n_frames"]) == 61 and row["end_reason"] == "time"
+    assert int(row["n_frames"]) == 60 and row["end_reason"] == "time"
     times = np.array([float(r["time"]) for r in frames(paths) if r["trial"] == "2"])
     assert np.diff(times).max() == pytest.approx(1.5, abs=0.05)
     ev_rows = read_rows(paths.events_csv)[1]
@@ -209,13 +210,13 @@ def test_resume_continues_at_the_first_unfinished_trial_with_the_same_plan(tmp_p
     assert [r["trial"] for r in rows] == ["1", "2", "3"]
     assert [r["profile"] for r in rows] == [tr.profile for tr in spec.plan.trials]
     f = frames(paths)
-    assert len(f) == 3 * 61 and len({(r["trial"], r["frame"]) for r in f}) == 3 * 61
+    assert len(f) == 3 * 60 and len({(r["trial"], r["frame"]) for r in f}) == 3 * 60
     info = read_session(paths.session_json)
     assert info["status"] == "complete" and info["trials_completed"] == 3
     assert info["resumed"][0]["restarted"] == [2]
     assert "resume" in kinds(paths)
     # the set-aside attempt stays in the journal
-    assert len(read_journal(paths.journal)) == 3 * 61 + 32
+    assert len(read_journal(paths.journal)) == 3 * 60 + 32
 
 
 def test_resume_refuses_a_complete_session(tmp_path):
@@ -281,7 +282,7 @@ def test_a_failing_observer_crashes_the_session_but_the_data_are_saved(tmp_path)
     rows = trial_rows(paths)
     assert [r["end_reason"] for r in rows] == ["time", "crashed"]
     n = sum(1 for r in frames(paths) if r["trial"] == "2")
-    assert int(rows[1]["n_frames"]) == n == 100 - 61  # the 100th frame was logged first
+    assert int(rows[1]["n_frames"]) == n == 100 - 60  # the 100th frame was logged first
     assert read_session(paths.session_json)["status"] == "crashed"
 
 

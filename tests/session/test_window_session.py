@@ -87,8 +87,9 @@ def test_trials_csv_columns_rows_and_types(finished):
         assert df[col].dtype == np.int64, col
     for col in ("start_time", "end_time", "duration", "agent_choice_rt", "speed", "speed_rt"):
         assert df[col].dtype == np.float64, col
-    assert df["n_frames"].tolist() == [91] * 4  # 1.5 s at 60 Hz, both ends included
-    assert np.allclose(df["duration"], 1.5)
+    # 1.5 s at 60 Hz: 90 frames, the last shown at 89/60 s (its period ends at 1.5 s)
+    assert df["n_frames"].tolist() == [90] * 4
+    assert np.allclose(df["duration"], 1.5 - 1 / 60)
     assert set(df["agent_choice"]) <= {"A", "B", "C"}
     assert df["speed"].between(0, 10).all() and (df["agent_choice_rt"] > 0).all()
     assert (df["end_reason"] == "time").all()
