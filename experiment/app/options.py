@@ -30,6 +30,7 @@ class RunOptions:
     osc: str | None = None
     lsl: bool = False
     screenshot: Path | None = None  # save one exploration frame here (docs, demo)
+    info: tuple[tuple[str, str], ...] = ()  # --info id=value, in the order given
     extra_observers: tuple[Any, ...] = field(default=())
 
 
@@ -41,6 +42,7 @@ class Prepared:
     plan: Plan
     root: Path
     resume: Any = None  # ResumePoint
+    participant_info: dict[str, Any] = field(default_factory=dict)  # the form's values
 
 
 @dataclass

@@ -16,7 +16,7 @@ import warnings
 from types import FrameType
 
 from experiment.app import wiring
-from experiment.app.options import Built, RunOptions
+from experiment.app.options import Built, Prepared, RunOptions
 from experiment.app.prepare import prepare
 from experiment.files.errors import UsageError
 from experiment.session.context import SessionWarning
@@ -29,10 +29,20 @@ def run_command(opts: RunOptions) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         built = wiring.build(opts, prep)
+    if not opts.resume:
+        _record_participant(opts, prep)
     for w in caught:
         if issubclass(w.category, SessionWarning):
             print(f"padlab: warning: {w.message}", file=sys.stderr)
     return _run_built(built)
+
+
+def _record_participant(opts: RunOptions, prep: Prepared) -> None:
+    """The participant's row of participants.tsv at the protocol's data root."""
+    from experiment.datalog.participants import record_participant
+
+    record_participant(prep.root.parent.parent, prep.plan.participant, prep.participant_info,
+                       prep.protocol.participant_info)
 
 
 def _need_display() -> None:

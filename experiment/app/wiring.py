@@ -234,6 +234,7 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
                      "sha256": protocol.sha256, "file": str(protocol.source_path or "")},
         "seed": plan.seed,
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
+        "participant_info": dict(prep.participant_info),
         "start": None, "end": None,
         "versions": versions(), "os": platform.platform(),
         "screen": [int(v) for v in win.size], "fullscreen": bool(win.fullscr),

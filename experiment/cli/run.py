@@ -21,6 +21,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("protocol", metavar="PROTOCOL", help="protocol file (or name in protocols/)")
     p.add_argument("--participant", metavar="ID", help="participant ID (dialog if omitted)")
     p.add_argument("--session", metavar="N", type=int, help="session number (default 1)")
+    p.add_argument("--info", metavar="ID=VALUE", action="append", default=[], type=_info,
+                   help="a participant_info value of the protocol's form (repeatable), e.g. "
+                   "--info age=27 --info handedness=right")
     p.add_argument("--input", metavar="SOURCE",
                    help="hid[:VID:PID] | joystick[:N] | mouse | scripted:FILE | simulated "
                    "(default: the protocol's input.source)")
@@ -42,6 +45,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--screenshot", metavar="PNG", type=Path,
                    help="save one frame of the first trial as a PNG")
     p.set_defaults(handler=run)
+
+
+def _info(text: str) -> tuple[str, str]:
+    key, sep, value = text.partition("=")
+    if not sep or not key.strip():
+        raise argparse.ArgumentTypeError(f"expected ID=VALUE like age=27, found {text!r}")
+    return key.strip(), value
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -66,7 +76,8 @@ def options(args: argparse.Namespace) -> RunOptions:
         protocol=_protocol_path(args.protocol), participant=args.participant,
         session=args.session, input=args.input, data=args.data, windowed=args.windowed,
         resume=args.resume, size=args.size, fast_forward=args.fast_forward, noise=args.noise,
-        renderer=args.renderer, osc=args.osc, lsl=args.lsl, screenshot=args.screenshot)
+        renderer=args.renderer, osc=args.osc, lsl=args.lsl, screenshot=args.screenshot,
+        info=tuple(args.info))
 
 
 def _protocol_path(name: str) -> Path:

@@ -65,8 +65,10 @@ def check_label(value: str, what: str) -> str:
 
 def session_dir(data_root: Path, protocol: str, participant: str, session: int) -> Path:
     """Where a session's data go."""
+    label = check_label(participant, "participant")
+    label = label[4:] if label.startswith("sub-") else label  # never sub-sub-07
     return (Path(data_root) / check_label(protocol, "protocol name")
-            / f"sub-{check_label(participant, 'participant')}" / f"ses-{int(session)}")
+            / f"sub-{check_label(label, 'participant')}" / f"ses-{int(session)}")
 
 
 def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[str, Path],

@@ -15,6 +15,7 @@ import yaml
 
 from experiment.files.paths import profiles_dir
 from experiment.protocol.kinds import kind_of
+from experiment.protocol.participants import InfoField
 from experiment.protocol.references import faces_dir
 from experiment.protocol.schema import Agent, Block, Protocol, Question, TrialSettings
 
@@ -66,6 +67,7 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
         "strings": {f.name: getattr(p.strings, f.name) for f in fields(p.strings)},
         "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
                     "lsl": p.streams.lsl, "external_face": p.streams.external_face},
+        "participant_info": [_info_field(f) for f in p.participant_info],
     }
 
 
@@ -103,6 +105,19 @@ def _trial(t: TrialSettings) -> dict[str, Any]:
         out["duration"] = t.duration
     out.update(min_duration=t.min_duration, centre_gate=asdict(t.centre_gate),
                countdown=t.countdown)
+    return out
+
+
+def _info_field(f: InfoField) -> dict[str, Any]:
+    out: dict[str, Any] = {"id": f.id, "type": f.type, "required": f.required}
+    for key in ("label", "description"):
+        if getattr(f, key):
+            out[key] = getattr(f, key)
+    if f.choices:
+        out["choices"] = list(f.choices)
+    for key in ("min", "max"):
+        if getattr(f, key) is not None:
+            out[key] = getattr(f, key)
     return out
 
 

@@ -19,6 +19,7 @@ from experiment.files.errors import InputError, Problem, suggest
 from experiment.files.yamlio import parse_located
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
+from experiment.protocol.participants import read_info_fields
 from experiment.protocol.questions import read_questions
 from experiment.protocol.schema import Block, Instructions, Protocol
 from experiment.protocol.settings import (
@@ -31,13 +32,13 @@ from experiment.protocol.settings import (
 from experiment.protocol.strings import Strings
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
-            "trial", "questions", "instructions", "strings", "streams")
+            "trial", "questions", "instructions", "strings", "streams", "participant_info")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
 #: Keys only a protocol has: a file with one of them (but no ``blocks``) is a broken protocol.
 PROTOCOL_ONLY = ("blocks", "agents", "trial", "questions", "instructions", "display", "input",
-                 "streams", "strings")
+                 "streams", "strings", "participant_info")
 
 
 def looks_like(path: Path, data: Any) -> bool:
@@ -108,6 +109,7 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         instructions=read_instructions(ck, top.data.get("instructions"), blocks, strings),
         strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
+        participant_info=read_info_fields(ck, top.data.get("participant_info")),
     )
 
 

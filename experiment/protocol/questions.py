@@ -13,11 +13,11 @@ from experiment.protocol.fields import Section
 from experiment.protocol.kinds import KINDS, QUESTION_TYPES
 from experiment.protocol.kinds.choice import SHORTHANDS, shorthand_options
 from experiment.protocol.schema import RESPONSE_DEVICES, Agent, Question
+from experiment.record import trial_columns
 
 _ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 #: trials.csv columns a question id must not shadow (the data contract, docs/data-format.md).
-RESERVED_IDS = ("trial", "block", "practice", "profile", "agent", "start_time", "end_time",
-                "duration", "n_frames", "dropped_frames", "end_reason")
+RESERVED_IDS = trial_columns(())
 COMMON_KEYS = ("id", "type", "prompt", "response")
 #: Each kind's own keys (from the registry, :mod:`experiment.protocol.kinds`).
 TYPE_KEYS: Mapping[str, tuple[str, ...]] = MappingProxyType(

@@ -13,6 +13,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from experiment.devices.calibration import AxisMap  # the devices package owns it
+from experiment.protocol.participants import InfoField
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
 
 #: Allowed values, shared by the loader, the docs and the tests.
@@ -204,6 +205,7 @@ class Protocol:
     instructions: Instructions = field(default_factory=Instructions)
     strings: Strings = field(default_factory=Strings)
     streams: StreamSettings = field(default_factory=StreamSettings)
+    participant_info: tuple[InfoField, ...] = ()
     source_path: Path | None = None
     sha256: str = ""
 

@@ -135,7 +135,7 @@ EXPECTED: dict[str, list[str]] = {
     ],
     "question_ids": [
         "5:10: questions[0].id: 'duration' is a trials.csv column already; reserved: "
-        'trial, block, practice, profile, agent, start_time, end_time, duration, '
+        'trial, block, practice, profile, agent, face, start_time, end_time, duration, '
         'n_frames, dropped_frames, end_reason',
         '6:10: questions[1].id: expected a name of letters, digits and _ (it becomes a '
         "trials.csv column), found string 'my answer'",
@@ -201,7 +201,7 @@ EXPECTED: dict[str, list[str]] = {
         "1:1: (top level): missing required key 'blocks'",
         "2:1: blokcs: unknown key 'blokcs' (did you mean 'blocks'?); allowed keys: name, "
         'blocks, version, seed, description, display, input, agents, trial, questions, '
-        'instructions, strings, streams',
+        'instructions, strings, streams, participant_info',
     ],
     "yaml_booleans": [
         "9:14: questions[0].labels[0]: expected a string, found boolean False; YAML reads "
