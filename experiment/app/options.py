@@ -31,6 +31,8 @@ class RunOptions:
     lsl: bool = False
     screenshot: Path | None = None  # save one exploration frame here (docs, demo)
     info: tuple[tuple[str, str], ...] = ()  # --info id=value, in the order given
+    calibration: Path | None = None  # --calibration: replaces the protocol's input.calibration
+    answers: str | None = None  # --answers simulated | FILE (scripted answers)
     extra_observers: tuple[Any, ...] = field(default=())
 
 

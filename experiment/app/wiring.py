@@ -12,7 +12,7 @@ import os
 import platform
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
@@ -52,8 +52,8 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
     try:
         display = _display(opts, win, clock)
         spec_text = opts.input or prep.protocol.input.source
-        participant, source, sim = _input(spec_text, prep.protocol, prep.plan, clock, win, opts)
-        observers = ([sim] if sim is not None else [])
+        participant, source, observers = _input(spec_text, prep.protocol, prep.plan, clock,
+                                                win, opts)
         observers += _streams(prep.protocol, opts) + list(opts.extra_observers)
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
@@ -146,32 +146,62 @@ def _resume_point(opts: RunOptions, prep: Prepared) -> ResumePoint | None:
 
 
 def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
-           opts: RunOptions) -> tuple[Participant, StickSource, SessionObserver | None]:
-    """(participant driver, AxisSource, simulated participant or None)."""
-    from experiment.session.layout import Layout
-    from experiment.session.participant import HumanParticipant
+           opts: RunOptions) -> tuple[Participant, StickSource, list[SessionObserver]]:
+    """(participant driver, AxisSource, the observers among them).
 
-    if spec == "simulated":
-        from experiment.simulate import SimulatedParticipant, SimulatedStick
+    ``--answers simulated`` lets the simulated participant answer whatever moves
+    the stick; ``--answers FILE`` plays a scripted answers file. A scripted
+    source with a ``trial`` column listens to the session (per-trial timing).
+    """
+    sim = None
+    if spec == "simulated" or opts.answers == "simulated":
+        from experiment.simulate import SimulatedParticipant
 
         sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
                                    noise=opts.noise)
+    participant = _answerer(protocol, plan, win, opts, sim)  # a bad answers file: no source
+    source = _source(spec, protocol, plan, clock, win, opts, sim)
+    observers: list[SessionObserver] = [o for o in (sim, source)
+                                        if isinstance(o, SessionObserver)]
+    return participant, source, observers
+
+
+def _source(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opts: RunOptions,
+            sim: Any) -> StickSource:
+    if spec == "simulated":
+        from experiment.simulate import SimulatedStick
+
         stick = SimulatedStick(sim, clock)
         stick.start()
-        return sim, stick, sim
+        return stick
     from experiment.devices.factory import open_source
 
     calibration = None
-    if protocol.input.calibration is not None:
+    path = opts.calibration or protocol.input.calibration
+    if path is not None:
         from experiment.devices.calibration import load_calibration
 
-        calibration = load_calibration(protocol.input.calibration)
+        calibration = load_calibration(path)
     source = open_source(spec, clock=clock, window=win, calibration=calibration, seed=plan.seed)
     source.start()
+    return source
+
+
+def _answerer(protocol: Protocol, plan: Plan, win: Any, opts: RunOptions,
+              sim: Any) -> Participant:
+    from experiment.session.layout import Layout
+    from experiment.session.participant import HumanParticipant
+
+    if opts.answers not in (None, "simulated"):
+        from experiment.simulate.answers import ScriptedParticipant, load_answers
+
+        answers = load_answers(opts.answers, protocol, plan)
+        return ScriptedParticipant(answers, protocol.trial.min_duration)
+    if sim is not None:
+        return cast(Participant, sim)
     w, h = win.size
-    human = HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
-                             Layout(w / h))
-    return human, source, None
+    return HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
+                            Layout(w / h))
 
 
 def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
@@ -245,7 +275,9 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
         "clock": "fast-forward" if opts.fast_forward else "real-time",
         "dropped_frames": 0, "n_trials": len(plan.trials), "trials_completed": 0,
         "input": {"device": spec, "description": described,
-                  "calibration": str(protocol.input.calibration or "") or None,
+                  "calibration": str(opts.calibration or protocol.input.calibration or "")
+                  or None,
+                  "answers": opts.answers,
                   "axis_map": _axis_names(protocol.input.axis_map)},
         "host": os.uname().nodename if hasattr(os, "uname") else None,
     }

@@ -34,6 +34,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Walk through a joystick calibration on the terminal and "
                        "save it as a YAML file (use it with --calibration).")
     p.add_argument("--device", metavar="VID:PID", help="the controller (default: the first)")
+    p.add_argument("--input", metavar="SOURCE", default="hid",
+                   help="hid (the stick, default) | simulated (a stick that makes every move "
+                   "by itself) | scripted:FILE.csv (a trajectory time,x,y,z: its first and "
+                   "last second at rest); the last two answer the prompts by themselves")
     p.add_argument("--out", required=True, metavar="FILE", help="calibration file to write")
     p.add_argument("--force", action="store_true", help="replace FILE if it exists")
     p.add_argument("--dead-zone", type=float, default=0.05, metavar="F",
@@ -124,12 +128,39 @@ def run(args: argparse.Namespace, transport: Any = None,
         raise UsageError(f"{out} already exists; choose another --out or pass --force")
     if not 0.0 <= args.dead_zone < 1.0:
         raise UsageError(f"--dead-zone: expected a number in [0, 1), found {args.dead_zone}")
-    spec = f"hid:{args.device}" if args.device else "hid"
-    source = open_source(spec, clock=time.perf_counter, transport=transport)
+    wanted = getattr(args, "input", "hid")  # callers building their own Namespace: the stick
+    if wanted != "hid":
+        source, ask = _without_hardware(wanted)
+    else:
+        spec = f"hid:{args.device}" if args.device else "hid"
+        source = open_source(spec, clock=time.perf_counter, transport=transport)
     with source:
-        print(f"Calibrating {source.describe()['name']} ({source.describe()['vid_pid']}).")
+        d = source.describe()
+        print(f"Calibrating {d['name']}" + (f" ({d['vid_pid']})." if d["vid_pid"] else "."))
         cal = calibrate(source, lambda text: ask(text + " "), min_dead_zone=args.dead_zone,
                         rest_s=REST_S)
     save_calibration(cal, out, overwrite=args.force)
     print(f"saved {out}; use it with --calibration {out}")
     return 0
+
+
+def _without_hardware(spec: str) -> tuple[Any, Callable[[str], Any]]:
+    """A simulated or scripted stick and the prompt answerer that goes with it."""
+    from experiment.devices import raw_stick
+
+    kind, _, arg = spec.partition(":")
+    if kind == "simulated" and not arg:
+        stick = raw_stick.RawStick("simulated", "simulated stick", raw_stick.SimulatedMovement())
+        return stick, raw_stick.AutoSteps(stick)
+    if kind == "scripted" and arg:
+        from experiment.devices.scripted import load_trajectory
+
+        trajectory = load_trajectory(arg)
+        duration = float(trajectory.times[-1] - trajectory.times[0])
+        least = 2 * raw_stick.REST_S + 0.5
+        if duration < least:
+            raise UsageError(f"{arg}: a calibration trajectory needs at least {least:g} s "
+                             f"(rest, movement, rest); it lasts {duration:g} s")
+        stick = raw_stick.RawStick("scripted", str(arg), raw_stick.scripted_movement(trajectory))
+        return stick, raw_stick.AutoSteps(stick, duration)
+    raise UsageError(f"--input: expected hid, simulated or scripted:FILE.csv, found {spec!r}")

@@ -27,6 +27,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--input", metavar="SOURCE",
                    help="hid[:VID:PID] | joystick[:N] | mouse | scripted:FILE | simulated "
                    "(default: the protocol's input.source)")
+    p.add_argument("--calibration", metavar="FILE", type=Path,
+                   help="a stick calibration file from padlab calibrate (default: the "
+                   "protocol's input.calibration)")
+    p.add_argument("--answers", metavar="simulated|FILE",
+                   help="who answers the questions and continues the screens: 'simulated' "
+                   "(the simulated participant, e.g. with --input scripted:F) or a scripted "
+                   "answers CSV (trial,question,value[,rt])")
     p.add_argument("--data", metavar="DIR", type=Path, default=Path("data"),
                    help="data folder (default: ./data)")
     p.add_argument("--windowed", action="store_true", help="a window instead of full screen")
@@ -77,7 +84,17 @@ def options(args: argparse.Namespace) -> RunOptions:
         session=args.session, input=args.input, data=args.data, windowed=args.windowed,
         resume=args.resume, size=args.size, fast_forward=args.fast_forward, noise=args.noise,
         renderer=args.renderer, osc=args.osc, lsl=args.lsl, screenshot=args.screenshot,
-        info=tuple(args.info))
+        info=tuple(args.info), calibration=_calibration(args.calibration),
+        answers=args.answers)
+
+
+def _calibration(path: Path | None) -> Path | None:
+    if path is None:
+        return None
+    from experiment.devices.calibration import load_calibration
+
+    load_calibration(path)  # FILE:LINE:COL problems, exit 2, before anything opens
+    return path.resolve()
 
 
 def _protocol_path(name: str) -> Path:

@@ -127,3 +127,11 @@ class QuestionKind:
     def enter(self, state: Answer, planned: Any) -> None:
         """Put the simulated participant's planned answer into the answer state."""
         raise NotImplementedError
+
+    def scripted(self, q: Question, text: str) -> Any:
+        """The planned answer (as :meth:`enter` takes it) of an answer written as logged.
+
+        ``text`` is what ``trials.csv`` would hold (option id, number, text);
+        raises ValueError saying what was expected.
+        """
+        raise NotImplementedError

@@ -71,6 +71,13 @@ class ChoiceKind(QuestionKind):
     def enter(self, state: Answer, planned: Any) -> None:
         state.choice = planned
 
+    def scripted(self, q: Question, text: str) -> int:
+        ids = [o.id for o in q.options]
+        if text not in ids:
+            raise ValueError(f"expected an option id of '{q.id}' ({', '.join(ids)}), "
+                             f"found {text!r}")
+        return ids.index(text)
+
 
 def _shorthand(s: Section, base: Question, value: str, used: list[Agent]) -> Question:
     if value not in SHORTHANDS:

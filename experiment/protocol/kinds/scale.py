@@ -36,6 +36,19 @@ class ScaleKind(QuestionKind):
     def enter(self, state: Answer, planned: Any) -> None:
         state.set_fraction(planned)
 
+    def scripted(self, q: Question, text: str) -> float:
+        """A number on the scale, as a fraction of it (snapped when entered)."""
+        s = q.scale
+        assert s is not None
+        try:
+            value = float(text)
+        except ValueError:
+            value = float("nan")
+        if not s.min <= value <= s.max:
+            raise ValueError(f"expected a number in [{s.min:g}, {s.max:g}] for '{q.id}', "
+                             f"found {text!r}")
+        return (value - s.min) / ((s.max - s.min) or 1.0)
+
 
 def labels(s: Section, n_ticks: int) -> tuple[str, ...]:
     """``labels``: none, the two ends, or one per tick."""

@@ -51,5 +51,11 @@ class TextKind(QuestionKind):
     def enter(self, state: Answer, planned: Any) -> None:
         state.text = planned
 
+    def scripted(self, q: Question, text: str) -> str:
+        if len(text) > q.max_length:
+            raise ValueError(f"expected at most {q.max_length} characters for '{q.id}', "
+                             f"found {len(text)}")
+        return text
+
 
 TEXT = TextKind()
