@@ -62,18 +62,21 @@ questions:
       - {id: positive, label: "Shows positive emotions more readily"}
   - id: expressivity
     type: slider
+    measures: expressivity  # what the simulated participant rates, in any prompt language
     prompt: How expressive was this agent?
     min: 0
     max: 1
     labels: [not expressive, very expressive]
   - id: speed
     type: slider
+    measures: speed  # what the simulated participant rates, in any prompt language
     prompt: How fast did this agent react?
     min: 0
     max: 1
     labels: [very slowly, very quickly]
   - id: valence
     type: slider
+    measures: valence  # what the simulated participant rates, in any prompt language
     prompt: Which emotions did this agent show more readily?
     min: -1
     max: 1

@@ -32,6 +32,7 @@ questions:
     options: profiles
   - id: expressivity
     type: slider
+    measures: expressivity  # what the simulated participant rates, in any prompt language
     prompt: How expressive was the face?
     min: 0
     max: 1

@@ -38,6 +38,7 @@ questions:
     response: mouse
   - id: expressivity
     type: slider
+    measures: expressivity  # what the simulated participant rates, in any prompt language
     prompt: How expressive was the face?
     labels: [not expressive, very expressive]
     response: mouse

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Install the system packages PADlab needs on a headless Debian/Ubuntu machine:
-# a virtual X display (Xvfb) and Mesa's software OpenGL/EGL. As root it
+# a virtual X display (Xvfb), Mesa's software OpenGL/EGL and the DejaVu fonts
+# (every Latin-1 / Latin Extended glyph for localised texts). As root it
 # installs what is missing; otherwise it prints the command to run.
 set -euo pipefail
-PKGS=(xvfb xauth libgl1-mesa-dri libegl1 libegl-mesa0 libgl1 libglx-mesa0 libglu1-mesa libxkbcommon-x11-0)
+PKGS=(xvfb xauth libgl1-mesa-dri libegl1 libegl-mesa0 libgl1 libglx-mesa0 libglu1-mesa libxkbcommon-x11-0 fonts-dejavu-core)
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "system-deps: not a Debian-like system; install Xvfb and Mesa OpenGL/EGL yourself" >&2
   exit 0

@@ -79,7 +79,8 @@ def _run_built(b: Built) -> int:
 
 
 def _announce(b: Built) -> None:
-    plan, keys = b.spec.plan, b.spec.control_keys
+    plan, strings = b.spec.plan, b.spec.protocol.strings
+    keys = b.spec.control_keys.answering(strings.escape_yes, strings.escape_no)
     left = len(plan.trials) - b.spec.first_trial
     print(f"padlab run: {plan.protocol}, participant {plan.participant}, session "
           f"{plan.session}: {left} trial(s) -> {b.root}\n"

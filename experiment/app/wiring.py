@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import platform
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
@@ -17,10 +18,11 @@ from typing import TYPE_CHECKING, Any, cast
 from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
+from experiment.fonts import font_note
 from experiment.protocol.plan import Plan
 from experiment.protocol.schema import Protocol
 from experiment.record import SessionObserver
-from experiment.session.context import SessionIO, SessionSpec
+from experiment.session.context import SessionIO, SessionSpec, SessionWarning
 from experiment.session.interfaces import Clock, Display, StickSource
 from experiment.session.participant import Participant
 
@@ -93,6 +95,9 @@ def _io(win: Any, display: Display, source: StickSource, clock: Clock, protocol:
     from experiment.session.inputs import PsychoPyPointer
     from experiment.session.keys import PsychoPyKeys
 
+    note = font_note()
+    if note:
+        warnings.warn(note, SessionWarning, stacklevel=2)
     return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
                      renderers=_renderers(win, protocol, opts), source=source,
                      keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)

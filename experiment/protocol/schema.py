@@ -160,6 +160,8 @@ class Question:
     options_from: str | None = None  # "profiles" or "agents" when given as the shorthand
     scale: Scale | None = None  # slider and likert only
     max_length: int = 200  # text only
+    show_value: bool = False  # slider and likert: show the marker's value, rounded to the step
+    measures: str | None = None  # slider and likert: what the scale rates (see MEASURES)
 
 
 @dataclass(frozen=True)

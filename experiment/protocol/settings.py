@@ -25,9 +25,16 @@ from experiment.protocol.schema import (
     StreamSettings,
     TrialSettings,
 )
-from experiment.protocol.strings import PLACEHOLDERS, Strings, placeholders_in, string_keys
+from experiment.protocol.strings import (
+    KEY_STRINGS,
+    PLACEHOLDERS,
+    Strings,
+    placeholders_in,
+    string_keys,
+)
 
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+_KEY_NAME = re.compile(r"^(?!escape$)[a-z0-9_]+$")  # Escape always means "go on"
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
 SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
                 "simulated")
@@ -187,7 +194,15 @@ def read_strings(ck: Checker, value: Any) -> Strings:
     for key in keys:
         if key in s.data:
             out[key] = check_placeholders(ck, s.data[key], s.at(key), PLACEHOLDERS.get(key))
-    return Strings(**{k: v for k, v in out.items() if v is not None})
+    for key in KEY_STRINGS:
+        if out.get(key) is not None and not _KEY_NAME.match(str(out[key])):
+            s.error(key, f"expected a key name like y, o or return (lower case), found "
+                         f"{describe(out[key])}")
+            out[key] = None
+    strings = Strings(**{k: v for k, v in out.items() if v is not None})
+    if strings.escape_yes == strings.escape_no:
+        s.error("escape_no", f"expected another key than escape_yes ('{strings.escape_yes}')")
+    return strings
 
 
 def check_placeholders(ck: Checker, value: Any, path: Key, allowed: frozenset | None) -> str | None:

@@ -43,7 +43,9 @@ class Strings:
     confirm: str = "Confirm"
     pause: str = "Paused. The experimenter will resume the session."
     device_lost: str = "The stick is disconnected. Please ask the experimenter."
-    escape_confirm: str = "End the session now? Press Y to end it, N to go on."
+    escape_confirm: str = "End the session now? Press {yes} to end it, {no} to go on."
+    escape_yes: str = "y"  # the key that confirms ending the session (French: "o")
+    escape_no: str = "n"  # the key that goes on (Escape also goes on)
     block_intro: str = "Block {block}"
     start: str = DEFAULT_START
     break_text: str = DEFAULT_BREAK
@@ -56,7 +58,11 @@ PLACEHOLDERS: Mapping[str, frozenset[str]] = MappingProxyType({
     "trial_title": frozenset({"trial", "total"}),
     "agent_intro": frozenset({"agent"}),
     "block_intro": frozenset({"block"}),
+    "escape_confirm": frozenset({"yes", "no"}),
 })
+
+#: Strings that name a key (lower-case PsychoPy key names), not texts.
+KEY_STRINGS: tuple[str, ...] = ("escape_yes", "escape_no")
 
 
 def string_keys() -> tuple[str, ...]:

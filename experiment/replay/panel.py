@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
+from experiment.fonts import text_font
 from experiment.model.pad import EMOTIONS
 
 BACKGROUND = (28, 29, 33)
@@ -26,7 +27,12 @@ AXIS_DIRS.setflags(write=False)
 
 
 def _font(size: float) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
-    return ImageFont.load_default(size=max(8, round(size)))
+    """DejaVu Sans (every Latin-1 / Latin Extended glyph), else Pillow's default font."""
+    px = max(8, round(size))
+    path = text_font()
+    if path is not None:
+        return ImageFont.truetype(str(path), px)
+    return ImageFont.load_default(size=px)
 
 
 class Panel:

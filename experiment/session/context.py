@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from experiment.protocol.plan import Plan
@@ -41,6 +41,10 @@ class ControlKeys:
     pause: str = "p"
     yes: tuple[str, ...] = ("y",)
     no: tuple[str, ...] = ("n", "escape")
+
+    def answering(self, yes: str, no: str) -> ControlKeys:
+        """These keys with the protocol's confirm/deny keys (``strings.escape_yes/no``)."""
+        return replace(self, yes=(yes,), no=(no, "escape"))
 
 
 @dataclass(frozen=True)

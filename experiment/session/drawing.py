@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from experiment.fonts import FAMILY, text_font
 from experiment.protocol.kinds import kind_of
+from experiment.protocol.kinds.scale import value_text
 from experiment.session.answers import AnswerState
 from experiment.session.layout import (
     CONFIRM_POS,
@@ -66,6 +68,8 @@ class PsychoPyScreen:
         self.layout = Layout(w / h)
         self._stims: dict[str, Any] = {}
         self.confirm_label = confirm_label
+        found = text_font()  # DejaVu Sans: accented letters of localised protocols
+        self._font = {"font": FAMILY, "fontFiles": [str(found)]} if found else {}
 
     # -- stimuli ----------------------------------------------------------------------
     def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
@@ -74,7 +78,7 @@ class PsychoPyScreen:
         if stim is None:
             stim = self._visual.TextStim(
                 self.win, text=text, pos=pos, height=height, units="height", color=colour,
-                wrapWidth=wrap or self.layout.aspect * 0.85, alignText="center")
+                wrapWidth=wrap or self.layout.aspect * 0.85, alignText="center", **self._font)
             self._stims[role] = stim
         else:
             if stim.text != text:
@@ -171,7 +175,7 @@ class PsychoPyScreen:
         if marker is not None:
             self._circle("marker", (lay.scale_x(marker), SCALE_Y), 0.018, fill=HIGHLIGHT,
                          line=HIGHLIGHT)
-            shown = state.result()
-            label = f"{shown:g}" if isinstance(shown, float) else str(shown)
-            self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)
+            if state.question.show_value and state.value is not None:
+                label = value_text(state.question, state.value)
+                self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)
 

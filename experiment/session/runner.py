@@ -39,7 +39,8 @@ class Session:
         self.events = EventLog(spec.observers, io.clock)
         reader = InputReader(io.source, io.keys, io.pointer, io.clock)
         frame = Frame(io.display, io.screen, reader, self.events, io.clock)
-        controls = Controls(frame, io.source, self.strings, spec.control_keys)
+        keys = spec.control_keys.answering(self.strings.escape_yes, self.strings.escape_no)
+        controls = Controls(frame, io.source, self.strings, keys)
         self.loop = ScreenLoop(frame, controls, spec.participant)
         self.columns = trial_columns([q.id for q in spec.protocol.questions],
                                      spec.protocol.label_names)

@@ -8,21 +8,12 @@ candidates, after adding decision noise ``noise`` (in those units).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
 from experiment.protocol.schema import Question
 from experiment.simulate.features import FEATURES, Observation
-
-#: Words in a question's id or prompt that say which feature a scale asks about.
-FEATURE_WORDS: Mapping[str, tuple[str, ...]] = MappingProxyType({
-    "expressivity": ("express", "intens", "amplitude", "how far", "strong"),
-    "speed": ("speed", "fast", "slow", "quick", "reactiv", "rapid"),
-    "valence": ("valence", "positive", "negative", "pleasant", "mood"),
-})
 
 
 @dataclass(frozen=True)
@@ -70,9 +61,5 @@ def judge(obs: Observation, prototypes: dict[str, Observation], noise: float,
 
 
 def feature_of(question: Question) -> str | None:
-    """The feature a scale question asks about, from words in its id and prompt."""
-    text = f"{question.id} {question.prompt}".lower()
-    for feature, words in FEATURE_WORDS.items():
-        if any(w in text for w in words):
-            return feature
-    return None
+    """The feature a scale question rates: its ``measures:`` (never words of its prompt)."""
+    return question.measures if question.measures in FEATURES else None

@@ -85,7 +85,7 @@ EXPECTED: dict[str, list[str]] = {
     "key_for_other_type": [
         "5:43: questions[0].points: 'points' is not a key of a slider question (it is "
         'for likert); a slider question takes: min, max, ticks, labels, start, '
-        'granularity',
+        'granularity, show_value, measures',
     ],
     "latin_with_duplicates": [
         '4:13: blocks[0].trials: a latin_square needs each agent once (use repetitions '

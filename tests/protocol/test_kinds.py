@@ -29,8 +29,9 @@ def test_how_the_analysis_reads_each_answer_column():
 @pytest.mark.parametrize(("question", "keys"), [
     (CHOICE, {"options": [{"id": "a", "label": "A"}, {"id": "b", "label": "B"}]}),
     (SLIDER, {"min": 0.0, "max": 10.0, "ticks": [0.0, 10.0], "labels": [], "start": None,
-              "granularity": 0.0}),
-    (LIKERT, {"points": 5, "labels": [], "start": None}),
+              "granularity": 0.0, "show_value": False, "measures": None}),
+    (LIKERT, {"points": 5, "labels": [], "start": None, "show_value": False,
+              "measures": None}),
     (TEXT, {"max_length": 5}),
 ])
 def test_each_kind_writes_its_own_keys(question, keys):

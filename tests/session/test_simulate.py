@@ -75,11 +75,12 @@ def test_noise_makes_mistakes_at_a_rate_that_grows_with_it():
     assert high > 40  # of 240 answers
 
 
-def test_scale_questions_map_to_features_by_their_words():
-    def q(qid, prompt):
-        return Question(qid, "slider", prompt, scale=Scale(0, 1, (), ()))
+def test_scale_questions_map_to_features_by_measures_not_words():
+    def q(qid, prompt, measures=None):
+        return Question(qid, "slider", prompt, scale=Scale(0, 1, (), ()), measures=measures)
 
-    assert feature_of(q("expressivity", "How expressive?")) == "expressivity"
-    assert feature_of(q("s2", "How fast did it follow?")) == "speed"
-    assert feature_of(q("v", "Was it pleasant?")) == "valence"
-    assert feature_of(q("x", "Did you like it?")) is None
+    assert feature_of(q("e", "Quelle expressivité ?", "expressivity")) == "expressivity"
+    assert feature_of(q("s2", "Wie schnell?", "speed")) == "speed"
+    assert feature_of(q("v", "¿Agradable?", "valence")) == "valence"
+    # English words in the prompt no longer decide anything
+    assert feature_of(q("expressivity", "How expressive and fast?")) is None

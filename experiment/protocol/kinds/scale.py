@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -10,6 +12,32 @@ from experiment.protocol.fields import Section, string_list
 from experiment.protocol.kinds.base import Answer, Canvas, Hands, QuestionKind, Responder
 from experiment.protocol.schema import Question
 from experiment.protocol.strings import Strings
+
+#: What a scale may say it rates (``measures:``), in any language of the prompt: the
+#: simulated participant answers it from the face it saw; other scales get the middle.
+MEASURES: tuple[str, ...] = ("expressivity", "speed", "valence")
+#: Keys both scale kinds have besides their own.
+SHARED_KEYS: tuple[str, ...] = ("show_value", "measures")
+
+
+def read_shared(s: Section, q: Question) -> Question:
+    """``show_value`` and ``measures`` of a scale question."""
+    measures = None if s.data.get("measures") is None else s.choice("measures", "", MEASURES)
+    return replace(q, show_value=s.boolean("show_value", False), measures=measures or None)
+
+
+def shared_yaml(q: Question) -> dict[str, Any]:
+    return {"show_value": q.show_value, "measures": q.measures}
+
+
+def value_text(q: Question, value: float) -> str:
+    """The marker's value as shown: rounded to the scale's step (granularity, else 1/100)."""
+    s = q.scale
+    assert s is not None
+    step = s.granularity or (s.max - s.min) / 100
+    decimals = max(0, -math.floor(math.log10(step) + 1e-9)) if step > 0 else 2
+    shown = round(round(value / step) * step, decimals) if step > 0 else value
+    return f"{shown:.{decimals}f}"
 
 
 class ScaleKind(QuestionKind):

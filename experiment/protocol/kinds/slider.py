@@ -7,7 +7,14 @@ from typing import Any
 
 from experiment.protocol.fields import Section, number_list
 from experiment.protocol.kinds.base import Answer
-from experiment.protocol.kinds.scale import ScaleKind, labels, start
+from experiment.protocol.kinds.scale import (
+    SHARED_KEYS,
+    ScaleKind,
+    labels,
+    read_shared,
+    shared_yaml,
+    start,
+)
 from experiment.protocol.schema import Agent, Question, Scale
 
 
@@ -15,7 +22,7 @@ class SliderKind(ScaleKind):
     """``type: slider``: logs the marker's value (a float)."""
 
     name = "slider"
-    keys = ("min", "max", "ticks", "labels", "start", "granularity")
+    keys = ("min", "max", "ticks", "labels", "start", "granularity", *SHARED_KEYS)
 
     def read(self, s: Section, base: Question, used: list[Agent]) -> Question:
         low = s.number("min", 0.0)
@@ -33,14 +40,14 @@ class SliderKind(ScaleKind):
                 ticks = tuple(got)
         granularity = s.number("granularity", 0.0, low=0, high=high - low)
         scale = Scale(low, high, ticks, labels(s, len(ticks)), start(s, low, high), granularity)
-        return replace(base, scale=scale)
+        return read_shared(s, replace(base, scale=scale))
 
     def to_yaml(self, q: Question) -> dict[str, Any]:
         s = q.scale
         if s is None:
             return {}
         return {"min": s.min, "max": s.max, "ticks": list(s.ticks), "labels": list(s.labels),
-                "start": s.start, "granularity": s.granularity}
+                "start": s.start, "granularity": s.granularity, **shared_yaml(q)}
 
     def result(self, state: Answer) -> float | None:
         return state.value
