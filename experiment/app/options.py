@@ -33,6 +33,9 @@ class RunOptions:
     info: tuple[tuple[str, str], ...] = ()  # --info id=value, in the order given
     calibration: Path | None = None  # --calibration: replaces the protocol's input.calibration
     answers: str | None = None  # --answers simulated | FILE (scripted answers)
+    console: str = "auto"  # the experimenter's status line: auto (on a terminal) | on | off
+    status: Path | None = None  # --status FILE: the same status as JSON, for a second screen
+    blind: bool = False  # hide agent and profile from the console
     extra_observers: tuple[Any, ...] = field(default=())
 
 

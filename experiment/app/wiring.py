@@ -56,7 +56,8 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
         spec_text = opts.input or prep.protocol.input.source
         participant, source, observers = _input(spec_text, prep.protocol, prep.plan, clock,
                                                 win, opts)
-        observers += _streams(prep.protocol, opts) + list(opts.extra_observers)
+        streams = _streams(prep.protocol, opts)
+        observers += streams + _console(prep.plan, streams, opts) + list(opts.extra_observers)
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
 
@@ -251,6 +252,16 @@ def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     from experiment.streams import make_observers
 
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
+
+
+def _console(plan: Plan, streams: list[SessionObserver],
+             opts: RunOptions) -> list[SessionObserver]:
+    from experiment.app.console import make_console
+
+    names = tuple(type(s).__name__.removesuffix("Stream").removesuffix("Streams").lower()
+                  for s in streams)
+    console = make_console(len(plan.trials), names, opts.console, opts.blind, opts.status)
+    return [console] if console is not None else []
 
 
 def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, spec: str,

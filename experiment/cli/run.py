@@ -49,6 +49,13 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="how the agent is drawn (default: the face when installed)")
     p.add_argument("--osc", metavar="HOST:PORT", help="stream frames over OSC/UDP")
     p.add_argument("--lsl", action="store_true", help="open LSL marker and frame outlets")
+    p.add_argument("--console", choices=("auto", "on", "off"), default="auto",
+                   help="the experimenter's live status line on stderr (auto: when it is a "
+                   "terminal)")
+    p.add_argument("--status", metavar="FILE", type=Path,
+                   help="keep the live status in this JSON file too (for a second screen)")
+    p.add_argument("--blind", action="store_true",
+                   help="hide the agent and profile from the status line and file")
     p.add_argument("--screenshot", metavar="PNG", type=Path,
                    help="save one frame of the first trial as a PNG")
     p.set_defaults(handler=run)
@@ -85,7 +92,7 @@ def options(args: argparse.Namespace) -> RunOptions:
         resume=args.resume, size=args.size, fast_forward=args.fast_forward, noise=args.noise,
         renderer=args.renderer, osc=args.osc, lsl=args.lsl, screenshot=args.screenshot,
         info=tuple(args.info), calibration=_calibration(args.calibration),
-        answers=args.answers)
+        answers=args.answers, console=args.console, status=args.status, blind=args.blind)
 
 
 def _calibration(path: Path | None) -> Path | None:
