@@ -95,6 +95,7 @@ EVENT_KINDS: tuple[str, ...] = (
     "error",  # [exception]
     "session_end",  # [status]
     "recover",  # [what was rebuilt]
+    "trigger",  # [code and event kind, e.g. "10 trial_start"], at the flip it was sent on
 )
 
 

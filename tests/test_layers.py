@@ -43,6 +43,7 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("experiment.datalog", ("experiment.session", "experiment.app")),
     ("experiment.streams", ("experiment.session", "experiment.app")),
     ("experiment.simulate", ("experiment.session", "experiment.app")),
+    ("experiment.triggers", ("experiment.session", "experiment.app", "experiment.datalog")),
     ("experiment.protocol", ("experiment.session", "experiment.app")),
     # the question kinds: pure rules; the screen and the participants pass themselves in
     ("experiment.protocol.kinds", ("experiment.session", "experiment.app", "experiment.simulate",

@@ -32,6 +32,7 @@ if TYPE_CHECKING:
     from experiment.datalog.logger import DataLog
     from experiment.datalog.resume import ResumePoint
     from experiment.model.step import ExpressiveModel
+    from experiment.triggers import TriggerObserver
 
 FAST_FORWARD_PERIOD = 1 / 60
 
@@ -50,7 +51,7 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
     zero_utc = iso_at(utc_now(), -start)  # the UTC time of session-clock zero
     win = open_window(WindowOptions.from_protocol(prep.protocol.display, opts.windowed,
                                                   opts.size), wait_blanking=not opts.fast_forward)
-    source = None
+    source = trigger = None
     try:
         display = _display(opts, win, clock)
         spec_text = opts.input or prep.protocol.input.source
@@ -58,6 +59,7 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
                                                 win, opts)
         streams = _streams(prep.protocol, opts)
         observers += streams + _console(prep.plan, streams, opts) + list(opts.extra_observers)
+        trigger = _triggers(prep.protocol, win, clock, opts.fast_forward)
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
 
@@ -68,10 +70,16 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc
         io = _io(win, display, source, clock, prep.protocol, opts)
-        observers.insert(0, _datalog(_folder(prep, resume), prep.protocol))  # the last step
+        datalog = _datalog(_folder(prep, resume), prep.protocol)  # the last step
+        observers.insert(0, datalog)
+        if trigger is not None:
+            trigger.log = datalog.event  # trigger rows go to events.csv only
+            observers.append(trigger)
     except BaseException:
         if source is not None:
             source.stop()
+        if trigger is not None:
+            trigger.output.close()
         win.close()
         raise
     spec = _spec(prep, participant, observers, info, resume)
@@ -252,6 +260,22 @@ def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     from experiment.streams import make_observers
 
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
+
+
+def _triggers(protocol: Protocol, win: Any, clock: Clock,
+              fast_forward: bool) -> TriggerObserver | None:
+    """The protocol's trigger output, sending on the window's flips (None: no triggers).
+
+    In fast-forward the display advances its clock by one period after the
+    window's flip, so the flip the callbacks run on is logged at that time.
+    """
+    if protocol.triggers is None:
+        return None
+    from experiment.triggers import TriggerObserver, open_output
+
+    flip_time = (lambda: clock() + FAST_FORWARD_PERIOD) if fast_forward else clock
+    output = open_output(protocol.triggers)
+    return TriggerObserver(output, protocol.triggers.codes, win.callOnFlip, flip_time)
 
 
 def _console(plan: Plan, streams: list[SessionObserver],

@@ -27,6 +27,7 @@ COMMANDS: tuple[str, ...] = (
     "calibrate",
     "plan",
     "run",
+    "triggers",
     "demo",
     "recover",
     "replay",

@@ -18,6 +18,7 @@ from experiment.protocol.kinds import kind_of
 from experiment.protocol.participants import InfoField
 from experiment.protocol.references import faces_dir
 from experiment.protocol.schema import Agent, Block, Protocol, Question, TrialSettings
+from experiment.protocol.triggers import triggers_to_yaml
 
 
 def protocol_to_yaml(p: Protocol) -> str:
@@ -68,6 +69,7 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
         "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
                     "lsl": p.streams.lsl, "external_face": p.streams.external_face},
         "participant_info": [_info_field(f) for f in p.participant_info],
+        "triggers": triggers_to_yaml(p.triggers),
     }
 
 

@@ -30,15 +30,17 @@ from experiment.protocol.settings import (
     read_trial,
 )
 from experiment.protocol.strings import Strings
+from experiment.protocol.triggers import read_triggers
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
-            "trial", "questions", "instructions", "strings", "streams", "participant_info")
+            "trial", "questions", "instructions", "strings", "streams", "participant_info",
+            "triggers")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
 #: Keys only a protocol has: a file with one of them (but no ``blocks``) is a broken protocol.
 PROTOCOL_ONLY = ("blocks", "agents", "trial", "questions", "instructions", "display", "input",
-                 "streams", "strings", "participant_info")
+                 "streams", "strings", "participant_info", "triggers")
 
 
 def looks_like(path: Path, data: Any) -> bool:
@@ -110,6 +112,7 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
         participant_info=read_info_fields(ck, top.data.get("participant_info")),
+        triggers=read_triggers(ck, top.data.get("triggers")),
     )
 
 

@@ -15,6 +15,7 @@ from types import MappingProxyType
 from experiment.devices.calibration import AxisMap  # the devices package owns it
 from experiment.protocol.participants import InfoField
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
+from experiment.protocol.triggers import TriggerSettings
 
 #: Allowed values, shared by the loader, the docs and the tests.
 ORDERS: tuple[str, ...] = ("fixed", "random", "latin_square", "balanced_latin_square")
@@ -208,6 +209,7 @@ class Protocol:
     strings: Strings = field(default_factory=Strings)
     streams: StreamSettings = field(default_factory=StreamSettings)
     participant_info: tuple[InfoField, ...] = ()
+    triggers: TriggerSettings | None = None
     source_path: Path | None = None
     sha256: str = ""
 
