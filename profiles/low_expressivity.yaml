@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/profile.schema.json
 # Low expressivity: the face moves at the neutral speed but never reaches the
 # apex. The curve rises gently and caps at 0.4 of the full expression at the
 # corner (B(1) = 0.4), so even the largest gesture shows a subdued face.

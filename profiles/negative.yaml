@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/profile.schema.json
 # Negative: the agent favours negative emotions. Fear, distress, anger and
 # reproach react like neutral (linear, 30 %). The positive emotions attack
 # slowly (5 %: 200 frames = 3.3 s to the apex) and their curve stays at zero

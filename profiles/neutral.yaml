@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/profile.schema.json
 # The practice / reference profile: the face follows the stick faithfully.
 # Linear curves (target = activation) and medium rates: 10 / 0.3 = 33 frames,
 # about 0.56 s from neutral to the full expression at 60 Hz, and the same back.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/profile.schema.json
 # Positive: the agent favours positive emotions. Joy, relief, satisfaction and
 # admiration react like neutral (linear, 30 %). The negative emotions attack
 # slowly (5 %: 200 frames = 3.3 s to the apex) and their curve stays at zero

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/profile.schema.json
 # Slow: every emotion attacks and decays at 3 % per frame-rule step, i.e.
 # 10 / 0.03 = 333 frames = 5.6 s from neutral to the apex at 60 Hz. The curve
 # is linear so that only the timing differs from fast (dimension: speed).

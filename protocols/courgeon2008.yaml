@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/protocol.schema.json
 # Replication of Courgeon, Martin & Jacquemin, "User's gestural exploration of
 # different virtual agents' expressive profiles" (AAMAS 2008).
 #

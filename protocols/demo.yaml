@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/protocol.schema.json
 # The PADlab demo: each of the six expressive profiles once, in a random order,
 # with short explorations so that `padlab demo` (the simulated participant)
 # finishes in about a minute. After each trial: which profile was it, and how

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/protocol.schema.json
 # Piloting without a joystick: the mouse drives pleasure (x) and arousal (y);
 # dominance comes from the input device's third axis (the mouse wheel, where the
 # device supports it). Windowed, shorter explorations that the pilot participant

@@ -20,6 +20,7 @@ from experiment.files.errors import InputError, UsageError
 #: Command modules under ``experiment.cli``, in the order ``padlab --help`` lists them.
 COMMANDS: tuple[str, ...] = (
     "validate",
+    "schema",
     "profiles",
     "simulate",
     "devices",

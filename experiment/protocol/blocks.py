@@ -22,6 +22,8 @@ from experiment.protocol.schema import ORDERS, Agent, Block, Constraints
 from experiment.record import AGENT_COLUMNS, TRIAL_COLUMNS
 
 DEFAULT_FACE = "default"
+AGENT_KEYS = ("profile", "face", "labels")
+CONSTRAINT_KEYS = ("no_immediate_repeat",)
 BLOCK_KEYS = ("name", "practice", "trials", "profiles", "repetitions", "order", "constraints")
 LATIN = ("latin_square", "balanced_latin_square")
 _LABEL_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
@@ -45,7 +47,7 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
             ck.error(path, f"expected a profile name or a mapping with profile (and face), "
                            f"found {describe(spec)}")
             continue
-        s = Section.of(ck, spec, path, required=("profile",), optional=("face", "labels"))
+        s = Section.of(ck, spec, path, required=("profile",), optional=AGENT_KEYS[1:])
         if "profile" not in s.data:
             continue
         profile, profile_path = check_profile(ck, s.data["profile"], s.at("profile"), base, seen)
@@ -142,7 +144,7 @@ def _read_block(s: Section, name: str, agents: dict[str, Agent], explicit: bool)
     else:
         labels = _profile_labels(s, agents, explicit)
     order = s.choice("order", "fixed", ORDERS)
-    c = s.sub("constraints", optional=("no_immediate_repeat",))
+    c = s.sub("constraints", optional=CONSTRAINT_KEYS)
     block = Block(
         name=name, agents=tuple(labels or ()),
         repetitions=s.integer("repetitions", 1, low=1),

@@ -35,6 +35,8 @@ from experiment.protocol.triggers import read_triggers
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
             "trial", "questions", "instructions", "strings", "streams", "participant_info",
             "triggers")
+INSTRUCTION_KEYS = ("start", "blocks", "break", "end")
+BREAK_KEYS = ("every", "text")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
@@ -147,7 +149,7 @@ def read_instructions(
     ck: Checker, value: Any, blocks: list[Block], strings: Strings
 ) -> Instructions:
     """The instruction texts; those not given come from ``strings``."""
-    s = Section.of(ck, value, ("instructions",), optional=("start", "blocks", "break", "end"))
+    s = Section.of(ck, value, ("instructions",), optional=INSTRUCTION_KEYS)
     names = [b.name for b in blocks]
     intro = s.sub("blocks", optional=None)
     texts = {}
@@ -159,7 +161,7 @@ def read_instructions(
             texts[name] = intro.string(name, "")
     every, break_text = 0, strings.break_text
     if s.data.get("break") is not None:
-        b = s.sub("break", required=("every",), optional=("text",))
+        b = s.sub("break", required=("every",), optional=("text",))  # BREAK_KEYS
         every = b.integer("every", 0, low=0)
         break_text = b.string("text", strings.break_text)
     return Instructions(

@@ -36,19 +36,27 @@ from experiment.protocol.strings import (
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 _KEY_NAME = re.compile(r"^(?!escape$)[a-z0-9_]+$")  # Escape always means "go on"
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
+#: The keys of each section (the loader's and the JSON Schema's, experiment/schemas/).
+DISPLAY_KEYS = ("fullscreen", "size", "screen", "background", "units", "monitor")
+MONITOR_KEYS = ("width_cm", "distance_cm")
+INPUT_KEYS = ("source", "axis_map", "calibration", "end_button", "confirm_button")
+AXIS_MAP_KEYS = ("pleasure", "arousal", "dominance")
+TRIAL_KEYS = ("duration", "min_duration", "end", "centre_gate", "countdown")
+GATE_KEYS = ("enabled", "radius", "hold")
+STREAM_KEYS = ("osc", "lsl", "external_face")
+OSC_KEYS = ("host", "port")
 SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
                 "simulated")
 
 
 def read_display(ck: Checker, value: Any) -> DisplaySettings:
-    s = Section.of(ck, value, ("display",),
-                   optional=("fullscreen", "size", "screen", "background", "units", "monitor"))
+    s = Section.of(ck, value, ("display",), optional=DISPLAY_KEYS)
     d = DisplaySettings()
     size = d.size
     if s.has("size"):
         got = number_list(ck, s.data["size"], s.at("size"), length=2, low=1, integer=True)
         size = (int(got[0]), int(got[1])) if got else size
-    mon = s.sub("monitor", optional=("width_cm", "distance_cm"))
+    mon = s.sub("monitor", optional=MONITOR_KEYS)
     return DisplaySettings(
         fullscreen=s.boolean("fullscreen", d.fullscreen),
         size=size,
@@ -78,8 +86,7 @@ def _colour(ck: Checker, s: Section, default: tuple[float, float, float]):
 
 
 def read_input(ck: Checker, value: Any, base: Path) -> InputSettings:
-    s = Section.of(ck, value, ("input",),
-                   optional=("source", "axis_map", "calibration", "end_button", "confirm_button"))
+    s = Section.of(ck, value, ("input",), optional=INPUT_KEYS)
     d = InputSettings()
     calibration = None
     if s.text("calibration", None) is not None:
@@ -120,7 +127,7 @@ def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
 
 
 def _axis_map(ck: Checker, s: Section) -> AxisMap:
-    m = s.sub("axis_map", optional=("pleasure", "arousal", "dominance"))
+    m = s.sub("axis_map", optional=AXIS_MAP_KEYS)
     d = AxisMap()
     out = {axis: m.choice(axis, getattr(d, axis), AXIS_NAMES) for axis in d.to_dict()}
     used: dict[str, str] = {}
@@ -135,8 +142,7 @@ def _axis_map(ck: Checker, s: Section) -> AxisMap:
 
 
 def read_trial(ck: Checker, value: Any) -> TrialSettings:
-    s = Section.of(ck, value, ("trial",),
-                   optional=("duration", "min_duration", "end", "centre_gate", "countdown"))
+    s = Section.of(ck, value, ("trial",), optional=TRIAL_KEYS)
     d = TrialSettings()
     end = s.choice("end", d.end, TRIAL_ENDS)
     duration: float | None = d.duration
@@ -165,7 +171,7 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
     value = s.data.get("centre_gate")
     if isinstance(value, bool):
         return CentreGate(enabled=value)
-    g = s.sub("centre_gate", optional=("enabled", "radius", "hold"))
+    g = s.sub("centre_gate", optional=GATE_KEYS)
     return CentreGate(
         enabled=g.boolean("enabled", d.enabled),
         radius=g.number("radius", d.radius, low=0, high=1, low_open=True),
@@ -174,10 +180,10 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
 
 
 def read_streams(ck: Checker, value: Any) -> StreamSettings:
-    s = Section.of(ck, value, ("streams",), optional=("osc", "lsl", "external_face"))
+    s = Section.of(ck, value, ("streams",), optional=STREAM_KEYS)
     osc = None
     if s.data.get("osc") not in (None, False):
-        o = s.sub("osc", optional=("host", "port"))
+        o = s.sub("osc", optional=OSC_KEYS)
         d = OscSettings()
         osc = OscSettings(host=o.string("host", d.host),
                           port=o.integer("port", d.port, low=1, high=65535))
