@@ -60,5 +60,7 @@ def font_note() -> str | None:
     wanted = os.environ.get("PADLAB_FONT")
     if wanted:
         return f"PADLAB_FONT={wanted} is not a font file; texts use the default font"
-    return ("DejaVu Sans not found (install fonts-dejavu-core, or set PADLAB_FONT to a .ttf): "
-            "texts use the default font, which may lack accented letters")
+    return (
+        "DejaVu Sans not found (install fonts-dejavu-core, or set PADLAB_FONT to a .ttf): "
+        "texts use the default font, which may lack accented letters"
+    )

@@ -25,9 +25,17 @@ INTERVAL_S = 0.5
 class ExperimenterConsole(SessionObserver):
     """What the experimenter sees while a session runs (see the module)."""
 
-    def __init__(self, n_trials: int, *, streams: tuple[str, ...] = (), blind: bool = False,
-                 status_file: Path | None = None, out: TextIO | None = None,
-                 interval: float = INTERVAL_S, clock: Callable[[], float] | None = None):
+    def __init__(
+        self,
+        n_trials: int,
+        *,
+        streams: tuple[str, ...] = (),
+        blind: bool = False,
+        status_file: Path | None = None,
+        out: TextIO | None = None,
+        interval: float = INTERVAL_S,
+        clock: Callable[[], float] | None = None,
+    ):
         self.n_trials = n_trials
         self.streams = streams
         self.blind = blind
@@ -35,10 +43,18 @@ class ExperimenterConsole(SessionObserver):
         self.out = out
         self.interval = interval
         self._lock = threading.Lock()
-        self._state: dict[str, Any] = {"state": "starting", "trial": 0, "block": "",
-                                       "agent": "", "profile": "", "last_answer": None,
-                                       "dropped_frames": 0, "stick": "connected",
-                                       "session_time": 0.0, "trials_done": 0}
+        self._state: dict[str, Any] = {
+            "state": "starting",
+            "trial": 0,
+            "block": "",
+            "agent": "",
+            "profile": "",
+            "last_answer": None,
+            "dropped_frames": 0,
+            "stick": "connected",
+            "session_time": 0.0,
+            "trials_done": 0,
+        }
         self._durations: list[float] = []
         self._trial_started_at: float | None = None
         self._frames = 0
@@ -57,8 +73,13 @@ class ExperimenterConsole(SessionObserver):
 
     def trial_started(self, trial: Any, profile_name: str) -> None:
         with self._lock:
-            self._state.update(trial=int(trial.index), block=str(trial.block),
-                               agent=str(trial.agent), profile=profile_name, state="exploring")
+            self._state.update(
+                trial=int(trial.index),
+                block=str(trial.block),
+                agent=str(trial.agent),
+                profile=profile_name,
+                state="exploring",
+            )
             self._trial_started_at = self._last_time
             self._frames = 0
 
@@ -84,8 +105,11 @@ class ExperimenterConsole(SessionObserver):
 
     def answer(self, trial: Any, question_id: str, value: Any, rt: float) -> None:
         with self._lock:
-            self._state["last_answer"] = {"question": question_id, "value": value,
-                                          "rt": round(float(rt), 3)}
+            self._state["last_answer"] = {
+                "question": question_id,
+                "value": value,
+                "rt": round(float(rt), 3),
+            }
 
     def trial_ended(self, row: dict[str, Any]) -> None:
         with self._lock:
@@ -134,10 +158,12 @@ class ExperimenterConsole(SessionObserver):
         left = "?" if s["remaining_s"] is None else _clock(s["remaining_s"])
         who = f"{s['agent']}/{s['profile']}" if s["agent"] else "-"
         streams = ",".join(s["streams"]) or "none"
-        return (f"trial {s['trial']}/{s['n_trials']} [{s['block'] or '-'}] {who} | "
-                f"{s['state']} | {_clock(s['session_time'])} elapsed, ~{left} left | "
-                f"last {last} | dropped {s['dropped_frames']} | stick {s['stick']} | "
-                f"streams {streams}")
+        return (
+            f"trial {s['trial']}/{s['n_trials']} [{s['block'] or '-'}] {who} | "
+            f"{s['state']} | {_clock(s['session_time'])} elapsed, ~{left} left | "
+            f"last {last} | dropped {s['dropped_frames']} | stick {s['stick']} | "
+            f"streams {streams}"
+        )
 
     def _run(self) -> None:
         while not self._stop.wait(self.interval):
@@ -160,14 +186,20 @@ def _clock(seconds: float) -> str:
     return f"{m}:{s:02d}"
 
 
-def make_console(n_trials: int, streams: tuple[str, ...], mode: str, blind: bool,
-                 status_file: Path | None) -> ExperimenterConsole | None:
+def make_console(
+    n_trials: int, streams: tuple[str, ...], mode: str, blind: bool, status_file: Path | None
+) -> ExperimenterConsole | None:
     """The console ``--console auto|on|off`` and ``--status FILE`` ask for (None: neither)."""
     show = mode == "on" or (mode == "auto" and sys.stderr.isatty())
     if not show and status_file is None:
         return None
-    return ExperimenterConsole(n_trials, streams=streams, blind=blind, status_file=status_file,
-                               out=sys.stderr if show else None)
+    return ExperimenterConsole(
+        n_trials,
+        streams=streams,
+        blind=blind,
+        status_file=status_file,
+        out=sys.stderr if show else None,
+    )
 
 
 __all__ = ["ExperimenterConsole", "make_console"]

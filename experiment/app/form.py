@@ -40,8 +40,14 @@ def interactive() -> bool:
     return sys.stdin.isatty() and sys.stdout.isatty()
 
 
-def ask_identity(participant: str | None, session: int | None, given: dict[str, str],
-                 fields: tuple[InfoField, ...], *, tty: bool | None = None) -> Identity:
+def ask_identity(
+    participant: str | None,
+    session: int | None,
+    given: dict[str, str],
+    fields: tuple[InfoField, ...],
+    *,
+    tty: bool | None = None,
+) -> Identity:
     """The participant's identity and form values (see the module's docstring)."""
     tty = interactive() if tty is None else tty
     values = check_given(fields, given)
@@ -79,8 +85,9 @@ def _prompt(f: InfoField) -> str:
     return f"{f.shown}{hint}{' (required)' if f.required else ''}: "
 
 
-def _dialog(session: int | None, fields: list[InfoField]
-            ) -> tuple[str | None, int | None, dict[str, Any]]:
+def _dialog(
+    session: int | None, fields: list[InfoField]
+) -> tuple[str | None, int | None, dict[str, Any]]:
     try:
         from psychopy import gui
     except Exception as exc:  # noqa: BLE001 - no GUI toolkit: ask on the command line instead

@@ -29,8 +29,9 @@ def participant_id(participant: str) -> str:
     return participant if participant.startswith("sub-") else f"sub-{participant}"
 
 
-def record_participant(root: Path, participant: str, values: Mapping[str, Any],
-                       fields: Sequence[Any]) -> Path:
+def record_participant(
+    root: Path, participant: str, values: Mapping[str, Any], fields: Sequence[Any]
+) -> Path:
     """Add or update ``participant``'s row of ``root/participants.tsv``; returns its path.
 
     ``fields`` are the protocol's ``InfoField`` objects (they describe the
@@ -87,8 +88,7 @@ def _update_sidecar(path: Path, fields: Sequence[Any]) -> None:
             data = {}
     data.setdefault(ID_COLUMN, {"Description": "participant ID (sub-<ID>), as given to padlab"})
     for f in fields:
-        entry: dict[str, Any] = {"Description": f.description or f.label or f.id,
-                                 "Type": f.type}
+        entry: dict[str, Any] = {"Description": f.description or f.label or f.id, "Type": f.type}
         if f.choices:
             entry["Levels"] = {c: c for c in f.choices}
         if f.min is not None or f.max is not None:

@@ -26,7 +26,8 @@ from experiment.devices.scripted import Trajectory
 
 #: Logical ranges of the nominal device (usage -> (min, max)).
 RANGES: Mapping[str, tuple[int, int]] = MappingProxyType(
-    {"x": (0, 1023), "y": (0, 1023), "rz": (0, 255)})
+    {"x": (0, 1023), "y": (0, 1023), "rz": (0, 255)}
+)
 REST_S = 1.0
 MOVE_S = 1.0  # seconds the simulated stick spends on each moving step
 JITTER = 0.004  # the simulated stick's rest noise (fraction of the half-range)
@@ -37,8 +38,13 @@ Movement = Callable[[float], tuple[float, float, float]]
 class RawStick:
     """A source of raw values for :func:`experiment.cli.calibrate.calibrate`."""
 
-    def __init__(self, kind: str, name: str, movement: Movement,
-                 clock: Callable[[], float] = time.perf_counter):
+    def __init__(
+        self,
+        kind: str,
+        name: str,
+        movement: Movement,
+        clock: Callable[[], float] = time.perf_counter,
+    ):
         self.kind = kind
         self.name = name
         self.movement = movement
@@ -64,8 +70,7 @@ class RawStick:
 
     def latest_raw(self) -> dict[str, int | None]:
         x, y, z = self.movement(self.clock() - self._t0)
-        return {"x": _raw(x, RANGES["x"]), "y": _raw(-y, RANGES["y"]),
-                "rz": _raw(z, RANGES["rz"])}
+        return {"x": _raw(x, RANGES["x"]), "y": _raw(-y, RANGES["y"]), "rz": _raw(z, RANGES["rz"])}
 
 
 def _raw(value: float, span: tuple[int, int]) -> int:
@@ -117,8 +122,13 @@ class AutoSteps:
     the first and last ``rest_s`` seconds, the movement in between).
     """
 
-    def __init__(self, stick: RawStick, duration: float | None = None,
-                 say: Callable[[str], Any] = print, rest_s: float = REST_S):
+    def __init__(
+        self,
+        stick: RawStick,
+        duration: float | None = None,
+        say: Callable[[str], Any] = print,
+        rest_s: float = REST_S,
+    ):
         self.stick = stick
         self.duration = duration  # scripted: the trajectory's length
         self.say = say

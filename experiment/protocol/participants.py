@@ -20,8 +20,16 @@ from experiment.files.errors import UsageError, suggest
 from experiment.protocol.fields import Section, string_list
 
 INFO_TYPES: tuple[str, ...] = ("text", "integer", "number", "choice")
-INFO_KEYS: tuple[str, ...] = ("id", "type", "label", "choices", "required", "min", "max",
-                              "description")
+INFO_KEYS: tuple[str, ...] = (
+    "id",
+    "type",
+    "label",
+    "choices",
+    "required",
+    "min",
+    "max",
+    "description",
+)
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
 #: participants.tsv columns a field cannot take.
 RESERVED_INFO = frozenset({"participant_id", "participant", "session"})
@@ -52,8 +60,7 @@ def read_info_fields(ck: Checker, value: Any) -> tuple[InfoField, ...]:
         return ()
     out: list[InfoField] = []
     for i, item in enumerate(ck.sequence(value, ("participant_info",)) or []):
-        s = Section.of(ck, item, ("participant_info", i), required=("id",),
-                       optional=INFO_KEYS[1:])
+        s = Section.of(ck, item, ("participant_info", i), required=("id",), optional=INFO_KEYS[1:])
         if not s.data:
             continue
         f = _read_field(s)
@@ -69,9 +76,12 @@ def read_info_fields(ck: Checker, value: Any) -> tuple[InfoField, ...]:
 def _read_field(s: Section) -> InfoField | None:
     fid = s.string("id", "")
     if not _ID.match(fid) or fid in RESERVED_INFO:
-        s.error("id", "expected a lower-case name of letters, digits and '_' (a participants"
-                      f".tsv column, not {', '.join(sorted(RESERVED_INFO))}), found "
-                      f"{describe(fid)}")
+        s.error(
+            "id",
+            "expected a lower-case name of letters, digits and '_' (a participants"
+            f".tsv column, not {', '.join(sorted(RESERVED_INFO))}), found "
+            f"{describe(fid)}",
+        )
         return None
     kind = s.choice("type", "text", INFO_TYPES)
     choices: tuple[str, ...] = ()
@@ -95,8 +105,16 @@ def _read_field(s: Section) -> InfoField | None:
     high = s.number("max", None) if numeric else None
     if low is not None and high is not None and low > high:
         s.error("max", f"expected at least min ({low:g}), found {high:g}")
-    return InfoField(fid, kind, s.string("label", ""), choices, s.boolean("required", False),
-                     low, high, s.string("description", ""))
+    return InfoField(
+        fid,
+        kind,
+        s.string("label", ""),
+        choices,
+        s.boolean("required", False),
+        low,
+        high,
+        s.string("description", ""),
+    )
 
 
 def parse_value(field: InfoField, text: str) -> str | int | float | None:
@@ -108,14 +126,18 @@ def parse_value(field: InfoField, text: str) -> str | int | float | None:
         return None
     if field.type == "choice":
         if text not in field.choices:
-            raise UsageError(f"participant_info '{field.id}': expected one of "
-                             f"{', '.join(field.choices)}, found {text!r}"
-                             f"{suggest(text, field.choices)}")
+            raise UsageError(
+                f"participant_info '{field.id}': expected one of "
+                f"{', '.join(field.choices)}, found {text!r}"
+                f"{suggest(text, field.choices)}"
+            )
         return text
     if field.type == "text":
         if "\t" in text or "\n" in text:
-            raise UsageError(f"participant_info '{field.id}': tabs and line breaks cannot be "
-                             "stored in participants.tsv")
+            raise UsageError(
+                f"participant_info '{field.id}': tabs and line breaks cannot be "
+                "stored in participants.tsv"
+            )
         return text
     return _number(field, text)
 
@@ -125,14 +147,17 @@ def _number(field: InfoField, text: str) -> int | float:
         value: int | float = int(text) if field.type == "integer" else float(text)
     except ValueError:
         want = "a whole number" if field.type == "integer" else "a number"
-        raise UsageError(f"participant_info '{field.id}': expected {want}, found {text!r}"
-                         ) from None
+        raise UsageError(
+            f"participant_info '{field.id}': expected {want}, found {text!r}"
+        ) from None
     if field.min is not None and value < field.min:
-        raise UsageError(f"participant_info '{field.id}': expected at least {field.min:g}, "
-                         f"found {text}")
+        raise UsageError(
+            f"participant_info '{field.id}': expected at least {field.min:g}, found {text}"
+        )
     if field.max is not None and value > field.max:
-        raise UsageError(f"participant_info '{field.id}': expected at most {field.max:g}, "
-                         f"found {text}")
+        raise UsageError(
+            f"participant_info '{field.id}': expected at most {field.max:g}, found {text}"
+        )
     return value
 
 
@@ -143,9 +168,13 @@ def check_given(fields: tuple[InfoField, ...], given: dict[str, str]) -> dict[st
     for key, text in given.items():
         f = known.get(key)
         if f is None:
-            hint = f"; the protocol's fields: {', '.join(known)}" if known else \
-                "; the protocol has no participant_info section"
-            raise UsageError(f"--info {key}: no participant_info field '{key}'"
-                             f"{suggest(key, list(known))}{hint}")
+            hint = (
+                f"; the protocol's fields: {', '.join(known)}"
+                if known
+                else "; the protocol has no participant_info section"
+            )
+            raise UsageError(
+                f"--info {key}: no participant_info field '{key}'{suggest(key, list(known))}{hint}"
+            )
         out[key] = parse_value(f, text)
     return out

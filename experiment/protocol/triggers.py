@@ -22,11 +22,22 @@ from experiment.protocol.fields import Section
 
 BACKENDS: tuple[str, ...] = ("parallel", "serial", "lsl", "fake")
 #: Event kinds a code can be given for, with the default table.
-DEFAULT_CODES: Mapping[str, int] = MappingProxyType({
-    "session_start": 1, "session_end": 2, "trial_start": 10, "exploration_end": 11,
-    "trial_end": 12, "question_onset": 20, "answer": 21, "pause": 30, "resume_pause": 31,
-    "device_lost": 40, "device_found": 41, "abort": 50,
-})
+DEFAULT_CODES: Mapping[str, int] = MappingProxyType(
+    {
+        "session_start": 1,
+        "session_end": 2,
+        "trial_start": 10,
+        "exploration_end": 11,
+        "trial_end": 12,
+        "question_onset": 20,
+        "answer": 21,
+        "pause": 30,
+        "resume_pause": 31,
+        "device_lost": 40,
+        "device_found": 41,
+        "abort": 50,
+    }
+)
 TRIGGER_KEYS: tuple[str, ...] = ("backend", "address", "port", "baudrate", "pulse_ms", "codes")
 
 
@@ -71,8 +82,11 @@ def _codes(s: Section) -> Mapping[str, int]:
     for kind in table.data:
         if kind not in DEFAULT_CODES:
             hint = suggest(str(kind), DEFAULT_CODES)
-            table.error(kind, f"no event '{kind}' sends a trigger{hint}; events: "
-                              f"{', '.join(DEFAULT_CODES)}", key_pos=True)
+            table.error(
+                kind,
+                f"no event '{kind}' sends a trigger{hint}; events: {', '.join(DEFAULT_CODES)}",
+                key_pos=True,
+            )
             continue
         value = table.data[kind]
         if value is None:
@@ -81,8 +95,10 @@ def _codes(s: Section) -> Mapping[str, int]:
         if code is not None:
             out[str(kind)] = int(code)
     if not out:
-        s.error("codes", f"expected at least one event with a code 1-255, found "
-                         f"{describe(dict(table.data))}")
+        s.error(
+            "codes",
+            f"expected at least one event with a code 1-255, found {describe(dict(table.data))}",
+        )
     return MappingProxyType(out)
 
 
@@ -90,5 +106,11 @@ def triggers_to_yaml(t: TriggerSettings | None) -> dict[str, Any] | None:
     """The resolved ``triggers`` section (None: no triggers)."""
     if t is None:
         return None
-    return {"backend": t.backend, "address": t.address, "port": t.port, "baudrate": t.baudrate,
-            "pulse_ms": t.pulse_ms, "codes": dict(t.codes)}
+    return {
+        "backend": t.backend,
+        "address": t.address,
+        "port": t.port,
+        "baudrate": t.baudrate,
+        "pulse_ms": t.pulse_ms,
+        "codes": dict(t.codes),
+    }

@@ -9,11 +9,19 @@ DRAFT = "http://json-schema.org/draft-07/schema#"
 BASE_ID = "https://padlab.invalid/schemas/"
 
 
-def obj(props: Mapping[str, Any], required: Iterable[str] = (), *,
-        extra: bool = False, description: str = "") -> dict[str, Any]:
+def obj(
+    props: Mapping[str, Any],
+    required: Iterable[str] = (),
+    *,
+    extra: bool = False,
+    description: str = "",
+) -> dict[str, Any]:
     """An object with exactly these keys (``extra`` allows others)."""
-    out: dict[str, Any] = {"type": "object", "properties": dict(props),
-                           "additionalProperties": extra}
+    out: dict[str, Any] = {
+        "type": "object",
+        "properties": dict(props),
+        "additionalProperties": extra,
+    }
     req = list(required)
     if req:
         out["required"] = req
@@ -22,8 +30,14 @@ def obj(props: Mapping[str, Any], required: Iterable[str] = (), *,
     return out
 
 
-def number(low: float | None = None, high: float | None = None, *, low_open: bool = False,
-           integer: bool = False, description: str = "") -> dict[str, Any]:
+def number(
+    low: float | None = None,
+    high: float | None = None,
+    *,
+    low_open: bool = False,
+    integer: bool = False,
+    description: str = "",
+) -> dict[str, Any]:
     out: dict[str, Any] = {"type": "integer" if integer else "number"}
     if low is not None:
         out["exclusiveMinimum" if low_open else "minimum"] = low

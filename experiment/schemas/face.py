@@ -24,8 +24,6 @@ def _section(cls: type, ranges: dict[str, tuple[float, float]]) -> dict[str, Any
 
 def face_schema() -> dict[str, Any]:
     """The schema of a face parameter file (see docs/face.md)."""
-    sections = {name: _section(cls, params._RANGES[name])
-                for name, cls in params._SECTIONS.items()}
-    face = obj({"name": text(), "description": {"type": "string"}, **sections},
-               required=("name",))
+    sections = {name: _section(cls, params._RANGES[name]) for name, cls in params._SECTIONS.items()}
+    face = obj({"name": text(), "description": {"type": "string"}, **sections}, required=("name",))
     return top("face", "PADlab face parameters", obj({"face": face}, required=("face",)))

@@ -44,8 +44,9 @@ class PlannedAnswer:
     rt: float
 
 
-def load_answers(path: str | Path, protocol: Any,
-                 plan: Any) -> dict[tuple[int, str], PlannedAnswer]:
+def load_answers(
+    path: str | Path, protocol: Any, plan: Any
+) -> dict[tuple[int, str], PlannedAnswer]:
     """(trial, question id) -> answer for every planned trial; InputError (FILE:LINE:COL)."""
     path = Path(path)
     try:
@@ -56,17 +57,31 @@ def load_answers(path: str | Path, protocol: Any,
     header = [h.strip() for h in rows[0]] if rows else []
     missing = [c for c in COLUMNS if c not in header]
     if missing:
-        raise InputError([Problem(str(path), 1, 1, "expected the columns trial,question,value"
-                                                   f"[,rt]; missing {', '.join(missing)}")])
+        raise InputError(
+            [
+                Problem(
+                    str(path),
+                    1,
+                    1,
+                    f"expected the columns trial,question,value[,rt]; missing {', '.join(missing)}",
+                )
+            ]
+        )
     given, problems = _read_rows(path, rows, header, protocol, len(plan.trials))
     out: dict[tuple[int, str], PlannedAnswer] = {}
     for t in plan.trials:
         for q in protocol.questions:
             answer = given.get((t.index, q.id)) or given.get((0, q.id))
             if answer is None:
-                problems.append(Problem(str(path), len(rows) + 1, 1,
-                                        f"no answer for question '{q.id}' of trial {t.index}; "
-                                        f"add a row '{t.index},{q.id},...' (or '*,{q.id},...')"))
+                problems.append(
+                    Problem(
+                        str(path),
+                        len(rows) + 1,
+                        1,
+                        f"no answer for question '{q.id}' of trial {t.index}; "
+                        f"add a row '{t.index},{q.id},...' (or '*,{q.id},...')",
+                    )
+                )
             else:
                 out[(t.index, q.id)] = answer
     if problems:
@@ -74,8 +89,9 @@ def load_answers(path: str | Path, protocol: Any,
     return out
 
 
-def _read_rows(path: Path, rows: list[list[str]], header: list[str], protocol: Any,
-               n_trials: int) -> tuple[dict[tuple[int, str], PlannedAnswer], list[Problem]]:
+def _read_rows(
+    path: Path, rows: list[list[str]], header: list[str], protocol: Any, n_trials: int
+) -> tuple[dict[tuple[int, str], PlannedAnswer], list[Problem]]:
     col = {name: header.index(name) for name in (*COLUMNS, "rt") if name in header}
     questions = {q.id: q for q in protocol.questions}
     given: dict[tuple[int, str], PlannedAnswer] = {}
@@ -86,18 +102,23 @@ def _read_rows(path: Path, rows: list[list[str]], header: list[str], protocol: A
         cells = {name: (row[i] if i < len(row) else "") for name, i in col.items()}
 
         def bad(name: str, message: str, line: int = line, row: list[str] = row) -> None:
-            at = 1 + sum(len(c) + 1 for c in row[:col[name]])
+            at = 1 + sum(len(c) + 1 for c in row[: col[name]])
             problems.append(Problem(str(path), line, at, f"{name}: {message}"))
 
         trial = _trial(cells["trial"].strip(), n_trials)
         if trial is None:
-            bad("trial", f"expected a trial number from 1 to {n_trials} or *, "
-                         f"found {cells['trial']!r}")
+            bad(
+                "trial",
+                f"expected a trial number from 1 to {n_trials} or *, found {cells['trial']!r}",
+            )
             continue
         q = questions.get(cells["question"].strip())
         if q is None:
-            bad("question", f"expected a question id ({', '.join(questions) or 'none'}), "
-                            f"found {cells['question']!r}")
+            bad(
+                "question",
+                f"expected a question id ({', '.join(questions) or 'none'}), "
+                f"found {cells['question']!r}",
+            )
             continue
         try:
             planned = kind_of(q).scripted(q, cells["value"])

@@ -15,5 +15,12 @@ from experiment.triggers.backends import (
 )
 from experiment.triggers.observer import TriggerObserver
 
-__all__ = ["FakeOutput", "LslMarkers", "ParallelOutput", "SerialOutput", "TriggerObserver",
-           "TriggerOutput", "open_output"]
+__all__ = [
+    "FakeOutput",
+    "LslMarkers",
+    "ParallelOutput",
+    "SerialOutput",
+    "TriggerObserver",
+    "TriggerOutput",
+    "open_output",
+]

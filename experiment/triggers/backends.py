@@ -50,8 +50,9 @@ class ParallelOutput:
 
                 port = parallel.ParallelPort(address=address)
             except Exception as exc:  # noqa: BLE001 - no port, no driver, no permission
-                raise UsageError(f"triggers: cannot open the parallel port at "
-                                 f"0x{address:04X}: {exc}") from None
+                raise UsageError(
+                    f"triggers: cannot open the parallel port at 0x{address:04X}: {exc}"
+                ) from None
         self.port = port
         self.pulse_s = pulse_ms / 1000
         self._timer: threading.Timer | None = None
@@ -102,8 +103,14 @@ class LslMarkers:
             try:
                 import pylsl
 
-                info = pylsl.StreamInfo("PADlab-triggers", "Markers", 1, pylsl.IRREGULAR_RATE,
-                                        "int32", "padlab-triggers")
+                info = pylsl.StreamInfo(
+                    "PADlab-triggers",
+                    "Markers",
+                    1,
+                    pylsl.IRREGULAR_RATE,
+                    "int32",
+                    "padlab-triggers",
+                )
                 outlet = pylsl.StreamOutlet(info)
             except Exception as exc:  # noqa: BLE001 - liblsl missing
                 raise UsageError(f"triggers: cannot open an LSL outlet: {exc}") from None

@@ -25,9 +25,14 @@ Log = Callable[[float, int, str, str], None]
 class TriggerObserver(SessionObserver):
     """Sends ``codes[kind]`` through ``output`` on the next flip (see the module)."""
 
-    def __init__(self, output: TriggerOutput, codes: Mapping[str, int],
-                 schedule: Callable[[Callable[[], None]], None], clock: Callable[[], float],
-                 log: Log | None = None):
+    def __init__(
+        self,
+        output: TriggerOutput,
+        codes: Mapping[str, int],
+        schedule: Callable[[Callable[[], None]], None],
+        clock: Callable[[], float],
+        log: Log | None = None,
+    ):
         self.output = output
         self.codes = codes
         self.schedule = schedule

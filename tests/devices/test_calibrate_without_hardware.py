@@ -37,23 +37,29 @@ def test_a_scripted_trajectory_gives_its_range_and_centre(tmp_path, capsys):
     # raw = round((v + 1) / 2 * (max - min)) on the nominal 10-bit x/y and 8-bit rz ranges
     # (y inverted: pushed forward = smaller raw); 0 -> 511.5 rounds to 512 (x, y), 127.5 -> 128
     got = [(a.usage, a.centre, a.minimum, a.maximum, a.dead_zone) for a in cal.axes()]
-    assert got == [("x", 512.0, 102.0, 921.0, 0.05), ("y", 512.0, 205.0, 818.0, 0.05),
-                   ("rz", 128.0, 0.0, 255.0, 0.05)]
+    assert got == [
+        ("x", 512.0, 102.0, 921.0, 0.05),
+        ("y", 512.0, 205.0, 818.0, 0.05),
+        ("rz", 128.0, 0.0, 255.0, 0.05),
+    ]
     assert "[scripted]" in capsys.readouterr().out
 
 
 def test_a_trajectory_too_short_for_the_steps_is_refused(tmp_path, capsys):
     traj = tmp_path / "cal.csv"
     traj.write_text("time,x,y,z\n0,0,0,0\n1,1,1,1\n")
-    assert main(["calibrate", "--input", f"scripted:{traj}", "--out",
-                 str(tmp_path / "s.yaml")]) == 2
+    assert (
+        main(["calibrate", "--input", f"scripted:{traj}", "--out", str(tmp_path / "s.yaml")]) == 2
+    )
     assert "needs at least 2.5 s (rest, movement, rest); it lasts 1 s" in capsys.readouterr().err
 
 
 def test_an_unknown_input_is_a_usage_error(tmp_path, capsys):
     assert main(["calibrate", "--input", "mouse", "--out", str(tmp_path / "s.yaml")]) == 2
-    assert "--input: expected hid, simulated or scripted:FILE.csv, found 'mouse'" in \
-        capsys.readouterr().err
+    assert (
+        "--input: expected hid, simulated or scripted:FILE.csv, found 'mouse'"
+        in capsys.readouterr().err
+    )
 
 
 def test_run_has_the_calibration_option_calibrate_advertises(capsys):

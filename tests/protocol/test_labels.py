@@ -30,10 +30,26 @@ def test_labels_are_read_in_order_of_first_appearance(write):
 
 def test_trial_columns_put_face_and_labels_right_after_agent():
     cols = trial_columns(["q"], ("condition", "gender"))
-    assert cols[:8] == ("trial", "block", "practice", "profile", "agent", "face", "condition",
-                        "gender")
-    assert cols[8:] == ("start_time", "end_time", "duration", "n_frames", "dropped_frames",
-                        "end_reason", "q", "q_rt")
+    assert cols[:8] == (
+        "trial",
+        "block",
+        "practice",
+        "profile",
+        "agent",
+        "face",
+        "condition",
+        "gender",
+    )
+    assert cols[8:] == (
+        "start_time",
+        "end_time",
+        "duration",
+        "n_frames",
+        "dropped_frames",
+        "end_reason",
+        "q",
+        "q_rt",
+    )
 
 
 def test_labels_survive_the_resolved_protocol(write, tmp_path):
@@ -44,24 +60,32 @@ def test_labels_survive_the_resolved_protocol(write, tmp_path):
 
 
 def test_a_missing_label_is_reported_with_the_agent_that_has_it(write):
-    text = FACTORIAL.replace("labels: {condition: incongruent, gender: male}",
-                             "labels: {condition: incongruent, gendre: male}")
+    text = FACTORIAL.replace(
+        "labels: {condition: incongruent, gender: male}",
+        "labels: {condition: incongruent, gendre: male}",
+    )
     with pytest.raises(InputError) as err:
         load_protocol(write(text))
     messages = [p.message for p in err.value.problems]
-    assert "agents.B.labels: agent 'B' has no label 'gender' (agent 'A' has it) (did you mean " \
-           "'gendre'?); give every agent the same labels" in messages
+    assert (
+        "agents.B.labels: agent 'B' has no label 'gender' (agent 'A' has it) (did you mean "
+        "'gendre'?); give every agent the same labels" in messages
+    )
 
 
-@pytest.mark.parametrize(("name", "why"), [
-    ("profile", "'profile' is already a trials.csv column"),
-    ("face", "'face' is already a trials.csv column"),
-    ("q_rt", "'q_rt' is already a trials.csv column"),
-    ("2x", "expected a label name of letters, digits and '_'"),
-    ("q", "label 'q' has the name of a question"),
-])
+@pytest.mark.parametrize(
+    ("name", "why"),
+    [
+        ("profile", "'profile' is already a trials.csv column"),
+        ("face", "'face' is already a trials.csv column"),
+        ("q_rt", "'q_rt' is already a trials.csv column"),
+        ("2x", "expected a label name of letters, digits and '_'"),
+        ("q", "label 'q' has the name of a question"),
+    ],
+)
 def test_label_names_that_would_clash_in_trials_csv_are_refused(write, name, why):
     text = FACTORIAL.replace("condition: congruent", f"{name}: congruent").replace(
-        "condition: incongruent", f"{name}: incongruent")
+        "condition: incongruent", f"{name}: incongruent"
+    )
     with pytest.raises(InputError, match=why):
         load_protocol(write(text))

@@ -19,11 +19,16 @@ participant_info:
 
 
 def test_fields_are_read_with_their_types(write):
-    p = load_protocol(write(BASE + """\
+    p = load_protocol(
+        write(
+            BASE
+            + """\
   - {id: age, type: integer, label: Âge, required: true, min: 18, max: 99}
   - {id: sex, type: choice, choices: [f, m, autre]}
   - {id: notes}
-"""))
+"""
+        )
+    )
     assert p.participant_info == (
         InfoField("age", "integer", "Âge", (), True, 18.0, 99.0),
         InfoField("sex", "choice", "", ("f", "m", "autre")),
@@ -33,15 +38,21 @@ def test_fields_are_read_with_their_types(write):
     assert again.participant_info == p.participant_info
 
 
-@pytest.mark.parametrize(("field", "message"), [
-    ("{id: Age}", "participant_info[0].id: expected a lower-case name"),
-    ("{id: participant_id}", "participant_info[0].id: expected a lower-case name"),
-    ("{id: sex, type: choice}", "participant_info[0]: a choice field needs choices"),
-    ("{id: sex, type: choice, choices: [f]}", "participant_info[0].choices: expected at least"),
-    ("{id: age, type: text, min: 3}", "participant_info[0].min: only integer and number"),
-    ("{id: age, type: integer, min: 30, max: 20}", "participant_info[0].max: expected at least"),
-    ("{id: age, type: date}", "participant_info[0].type: "),
-])
+@pytest.mark.parametrize(
+    ("field", "message"),
+    [
+        ("{id: Age}", "participant_info[0].id: expected a lower-case name"),
+        ("{id: participant_id}", "participant_info[0].id: expected a lower-case name"),
+        ("{id: sex, type: choice}", "participant_info[0]: a choice field needs choices"),
+        ("{id: sex, type: choice, choices: [f]}", "participant_info[0].choices: expected at least"),
+        ("{id: age, type: text, min: 3}", "participant_info[0].min: only integer and number"),
+        (
+            "{id: age, type: integer, min: 30, max: 20}",
+            "participant_info[0].max: expected at least",
+        ),
+        ("{id: age, type: date}", "participant_info[0].type: "),
+    ],
+)
 def test_bad_fields_are_reported_at_their_key(write, field, message):
     with pytest.raises(InputError, match=re.escape(message)):
         load_protocol(write(BASE + f"  - {field}\n"))

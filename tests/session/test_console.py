@@ -21,8 +21,9 @@ TINY = Path(__file__).parent / "data" / "tiny.yaml"
 
 def run_with_console(tmp_path, **kw):
     out = io.StringIO()
-    console = ExperimenterConsole(3, streams=("osc",), status_file=tmp_path / "status.json",
-                                  out=out, interval=0.005, **kw)
+    console = ExperimenterConsole(
+        3, streams=("osc",), status_file=tmp_path / "status.json", out=out, interval=0.005, **kw
+    )
     spec, io_, paths, log = headless_session(tmp_path / "s", extra_observers=(console,))
     assert run_session(spec, io_) == "complete"
     log.close()
@@ -33,10 +34,17 @@ def run_with_console(tmp_path, **kw):
 def test_the_status_file_and_line_follow_the_session(tmp_path):
     status, text, spec = run_with_console(tmp_path)
     last = spec.plan.trials[-1]
-    assert (status["state"], status["trial"], status["n_trials"], status["trials_done"]) == \
-        ("complete", 3, 3, 3)
-    assert (status["agent"], status["profile"], status["block"]) == (last.agent, last.profile,
-                                                                     "main")
+    assert (status["state"], status["trial"], status["n_trials"], status["trials_done"]) == (
+        "complete",
+        3,
+        3,
+        3,
+    )
+    assert (status["agent"], status["profile"], status["block"]) == (
+        last.agent,
+        last.profile,
+        "main",
+    )
     assert status["last_answer"]["question"] == "expressivity"
     assert status["remaining_s"] == 0.0 and status["stick"] == "connected"
     assert status["streams"] == ["osc"] and status["dropped_frames"] == 0
@@ -61,9 +69,31 @@ def test_the_frame_hook_costs_well_under_a_microsecond_or_two():
 
 def test_padlab_run_writes_the_status_file(virtual_display, tmp_path):
     data, status = tmp_path / "data", tmp_path / "live.json"
-    assert main(["run", str(TINY), "--participant", "9", "--renderer", "none",
-                 "--fast-forward", "--data", str(data), "--console", "off",
-                 "--status", str(status), "--blind"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(TINY),
+                "--participant",
+                "9",
+                "--renderer",
+                "none",
+                "--fast-forward",
+                "--data",
+                str(data),
+                "--console",
+                "off",
+                "--status",
+                str(status),
+                "--blind",
+            ]
+        )
+        == 0
+    )
     got = json.loads(status.read_text())
-    assert (got["state"], got["trials_done"], got["n_trials"], got["agent"]) == \
-        ("complete", 4, 4, "(hidden)")
+    assert (got["state"], got["trials_done"], got["n_trials"], got["agent"]) == (
+        "complete",
+        4,
+        4,
+        "(hidden)",
+    )

@@ -13,15 +13,19 @@ from experiment.datalog.csvfiles import read_rows
 from experiment.record import trial_columns
 from experiment.session.runner import run_session
 
-LABELS = {"low_expressivity": {"condition": "low", "gender": "f"},
-          "high_expressivity": {"condition": "high", "gender": "m"},
-          "slow": {"condition": "low", "gender": "m"}}
+LABELS = {
+    "low_expressivity": {"condition": "low", "gender": "f"},
+    "high_expressivity": {"condition": "high", "gender": "m"},
+    "slow": {"condition": "low", "gender": "m"},
+}
 
 
 def labelled_protocol():
     p = tiny_protocol()
-    agents = {k: replace(a, face=f"face_{k[:4]}", labels=MappingProxyType(LABELS[k]))
-              for k, a in p.agents.items()}
+    agents = {
+        k: replace(a, face=f"face_{k[:4]}", labels=MappingProxyType(LABELS[k]))
+        for k, a in p.agents.items()
+    }
     return replace(p, agents=MappingProxyType(agents))
 
 
@@ -30,16 +34,23 @@ def test_trials_csv_has_the_face_and_every_label_of_the_agent(tmp_path):
     assert run_session(spec, io) == "complete"
     log.close()
     header, rows = read_rows(paths.trials_csv)
-    assert header == list(trial_columns(["profile_choice", "expressivity"],
-                                        ("condition", "gender")))
+    assert header == list(
+        trial_columns(["profile_choice", "expressivity"], ("condition", "gender"))
+    )
     for row, planned in zip(rows, spec.plan.trials, strict=True):
         assert row["face"] == f"face_{planned.agent[:4]}"
-        assert (row["condition"], row["gender"]) == (LABELS[planned.agent]["condition"],
-                                                     LABELS[planned.agent]["gender"])
-    starts = [json.loads(e["detail"]) for e in read_rows(paths.events_csv)[1]
-              if e["kind"] == "trial_start"]
-    assert [s["condition"] for s in starts] == [LABELS[t.agent]["condition"]
-                                                for t in spec.plan.trials]
+        assert (row["condition"], row["gender"]) == (
+            LABELS[planned.agent]["condition"],
+            LABELS[planned.agent]["gender"],
+        )
+    starts = [
+        json.loads(e["detail"])
+        for e in read_rows(paths.events_csv)[1]
+        if e["kind"] == "trial_start"
+    ]
+    assert [s["condition"] for s in starts] == [
+        LABELS[t.agent]["condition"] for t in spec.plan.trials
+    ]
 
 
 def test_a_resume_before_any_finished_trial_is_logged_as_resume(tmp_path):

@@ -29,13 +29,16 @@ def test_values_given_on_the_command_line_are_checked_and_typed():
     assert who.info == {"age": 27, "handedness": "left", "notes": None}
 
 
-@pytest.mark.parametrize(("given", "message"), [
-    ({}, "participant_info 'age' is required"),
-    ({"age": "12"}, "participant_info 'age': expected at least 18, found 12"),
-    ({"age": "x"}, "participant_info 'age': expected a whole number, found 'x'"),
-    ({"age": "30", "handedness": "rigth"}, "did you mean 'right'"),
-    ({"age": "30", "agge": "1"}, "--info agge: no participant_info field 'agge'"),
-])
+@pytest.mark.parametrize(
+    ("given", "message"),
+    [
+        ({}, "participant_info 'age' is required"),
+        ({"age": "12"}, "participant_info 'age': expected at least 18, found 12"),
+        ({"age": "x"}, "participant_info 'age': expected a whole number, found 'x'"),
+        ({"age": "30", "handedness": "rigth"}, "did you mean 'right'"),
+        ({"age": "30", "agge": "1"}, "--info agge: no participant_info field 'agge'"),
+    ],
+)
 def test_a_missing_or_wrong_value_is_a_usage_error(given, message):
     with pytest.raises(UsageError, match=message):
         ask_identity("1", 1, given, FIELDS, tty=False)
@@ -49,10 +52,17 @@ def test_the_terminal_asks_again_after_a_wrong_value(capsys):
         prompts.append(prompt)
         return next(answers)
 
-    assert ask_on_terminal(list(FIELDS), read) == {"age": 40, "handedness": None,
-                                                    "notes": "wrote slowly"}
-    assert prompts == ["Age (required): ", "Age (required): ",
-                       "Handedness [left/right/ambidextrous]: ", "notes: "]
+    assert ask_on_terminal(list(FIELDS), read) == {
+        "age": 40,
+        "handedness": None,
+        "notes": "wrote slowly",
+    }
+    assert prompts == [
+        "Age (required): ",
+        "Age (required): ",
+        "Handedness [left/right/ambidextrous]: ",
+        "notes: ",
+    ]
     assert "expected a whole number" in capsys.readouterr().err
 
 
@@ -72,8 +82,11 @@ def test_participants_tsv_keeps_every_row_and_updates_one(tmp_path):
         {"participant_id": "sub-02", "age": "35", "handedness": "n/a", "notes": "n/a"},
     ]
     sidecar = json.loads((tmp_path / "participants.json").read_text())
-    assert sidecar["handedness"]["Levels"] == {"left": "left", "right": "right",
-                                               "ambidextrous": "ambidextrous"}
+    assert sidecar["handedness"]["Levels"] == {
+        "left": "left",
+        "right": "right",
+        "ambidextrous": "ambidextrous",
+    }
     assert sidecar["age"] == {"Description": "Age", "Type": "integer", "Range": [18, 99]}
 
 
@@ -86,9 +99,12 @@ def test_a_column_of_an_earlier_protocol_version_is_kept(tmp_path):
 
 
 def test_sessions_starting_at_once_lose_no_row(tmp_path):
-    threads = [threading.Thread(target=record_participant,
-                                args=(tmp_path, f"{i:02d}", {"age": 20 + i}, FIELDS))
-               for i in range(16)]
+    threads = [
+        threading.Thread(
+            target=record_participant, args=(tmp_path, f"{i:02d}", {"age": 20 + i}, FIELDS)
+        )
+        for i in range(16)
+    ]
     for t in threads:
         t.start()
     for t in threads:
@@ -98,18 +114,37 @@ def test_sessions_starting_at_once_lose_no_row(tmp_path):
 
 
 def test_a_run_writes_the_form_to_session_json_and_participants_tsv(virtual_display, tmp_path):
-    text = TINY.read_text() + ("participant_info:\n"
-                               "  - {id: age, type: integer, required: true}\n"
-                               "  - {id: language, type: choice, choices: [fr, en]}\n")
+    text = TINY.read_text() + (
+        "participant_info:\n"
+        "  - {id: age, type: integer, required: true}\n"
+        "  - {id: language, type: choice, choices: [fr, en]}\n"
+    )
     protocol = tmp_path / "tiny.yaml"
     protocol.write_text(text)
     (tmp_path / "testface.yaml").write_text((TINY.parent / "testface.yaml").read_text())
     data = tmp_path / "data"
-    assert main(["run", str(protocol), "--participant", "sub-3", "--renderer", "none",
-                 "--fast-forward", "--data", str(data), "--info", "age=30",
-                 "--info", "language=fr"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(protocol),
+                "--participant",
+                "sub-3",
+                "--renderer",
+                "none",
+                "--fast-forward",
+                "--data",
+                str(data),
+                "--info",
+                "age=30",
+                "--info",
+                "language=fr",
+            ]
+        )
+        == 0
+    )
     info = json.loads((data / "tiny" / "sub-3" / "ses-1" / "session.json").read_text())
-    assert (info["participant"], info["participant_info"]) == ("3", {"age": 30,
-                                                                    "language": "fr"})
-    assert (data / "tiny" / "participants.tsv").read_text() == \
-        "participant_id\tage\tlanguage\nsub-3\t30\tfr\n"
+    assert (info["participant"], info["participant_info"]) == ("3", {"age": 30, "language": "fr"})
+    assert (
+        data / "tiny" / "participants.tsv"
+    ).read_text() == "participant_id\tage\tlanguage\nsub-3\t30\tfr\n"

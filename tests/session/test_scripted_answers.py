@@ -22,9 +22,16 @@ TINY = Path(__file__).parent / "data" / "tiny.yaml"
 def every_kind():
     """tiny_protocol's choice and slider, plus a mouse Likert and a text question."""
     p = tiny_protocol()
-    extra = (Question("liking", "likert", "Liking", response="mouse",
-                      scale=Scale(1.0, 5.0, (1.0, 2.0, 3.0, 4.0, 5.0), (), None, 1.0)),
-             Question("comment", "text", "Comment", response="keyboard", max_length=40))
+    extra = (
+        Question(
+            "liking",
+            "likert",
+            "Liking",
+            response="mouse",
+            scale=Scale(1.0, 5.0, (1.0, 2.0, 3.0, 4.0, 5.0), (), None, 1.0),
+        ),
+        Question("comment", "text", "Comment", response="keyboard", max_length=40),
+    )
     return replace(p, questions=p.questions + extra)
 
 
@@ -56,22 +63,28 @@ def test_an_answers_file_answers_every_kind_and_never_waits(tmp_path):
     assert float(rows[0]["expressivity_rt"]) == pytest.approx(1.5, abs=2 / 60)
 
 
-@pytest.mark.parametrize(("line", "message"), [
-    ("1,profile_choice,quick,", "3:18: value: expected an option id of 'profile_choice'"),
-    ("9,profile_choice,slow,", "3:1: trial: expected a trial number from 1 to 3 or *"),
-    ("1,expressivity,2,", "3:16: value: expected a number in [0, 1] for 'expressivity'"),
-    ("1,mood,2,", "3:3: question: expected a question id (profile_choice, expressivity)"),
-    ("1,expressivity,0.5,-1", "3:20: rt: expected seconds > 0"),
-])
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("1,profile_choice,quick,", "3:18: value: expected an option id of 'profile_choice'"),
+        ("9,profile_choice,slow,", "3:1: trial: expected a trial number from 1 to 3 or *"),
+        ("1,expressivity,2,", "3:16: value: expected a number in [0, 1] for 'expressivity'"),
+        ("1,mood,2,", "3:3: question: expected a question id (profile_choice, expressivity)"),
+        ("1,expressivity,0.5,-1", "3:20: rt: expected seconds > 0"),
+    ],
+)
 def test_a_bad_row_is_reported_at_its_cell(tmp_path, line, message):
     protocol = tiny_protocol()
     path = tmp_path / "a.csv"
-    path.write_text(f"trial,question,value,rt\n*,profile_choice,slow,\n{line}\n"
-                    "*,expressivity,0.5,\n")
+    path.write_text(
+        f"trial,question,value,rt\n*,profile_choice,slow,\n{line}\n*,expressivity,0.5,\n"
+    )
     with pytest.raises(InputError) as err:
         load_answers(path, protocol, make_plan(protocol, "1", 1))
-    assert any(str(p) == f"{path}:{message}" or str(p).startswith(f"{path}:{message}")
-               for p in err.value.problems), [str(p) for p in err.value.problems]
+    assert any(
+        str(p) == f"{path}:{message}" or str(p).startswith(f"{path}:{message}")
+        for p in err.value.problems
+    ), [str(p) for p in err.value.problems]
 
 
 def test_an_unanswered_question_is_named_with_its_trial(tmp_path):
@@ -84,7 +97,9 @@ def test_an_unanswered_question_is_named_with_its_trial(tmp_path):
 
 def test_a_trajectory_with_a_trial_column_is_timed_from_each_trial_start(tmp_path):
     path = tmp_path / "traj.csv"
-    path.write_text("trial,time,x,y,z\n1,0,0.5,0,0\n1,2,0.5,0,0\n3,0,-0.25,0.1,0\n3,2,-0.25,0.1,0\n")
+    path.write_text(
+        "trial,time,x,y,z\n1,0,0.5,0,0\n1,2,0.5,0,0\n3,0,-0.25,0.1,0\n3,2,-0.25,0.1,0\n"
+    )
     spec, io, paths, log = headless_session(tmp_path / "s")
     source = ScriptedSource(load_trajectory(path), clock=io.clock)
     source.start()
@@ -109,9 +124,26 @@ def test_run_with_a_scripted_stick_and_simulated_answers(virtual_display, tmp_pa
     traj = tmp_path / "traj.csv"
     traj.write_text("trial,time,x,y,z\n2,0,0,0.8,0\n2,1,0.4,0.8,0\n")
     data = tmp_path / "data"
-    assert main(["run", str(TINY), "--participant", "5", "--renderer", "none",
-                 "--fast-forward", "--data", str(data), "--input", f"scripted:{traj}",
-                 "--answers", "simulated"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(TINY),
+                "--participant",
+                "5",
+                "--renderer",
+                "none",
+                "--fast-forward",
+                "--data",
+                str(data),
+                "--input",
+                f"scripted:{traj}",
+                "--answers",
+                "simulated",
+            ]
+        )
+        == 0
+    )
     root = data / "tiny" / "sub-5" / "ses-1"
     rows = read_rows(root / "trials.csv")[1]
     assert len(rows) == 4 and all(r["agent_choice"] in ("A", "B", "C") for r in rows)

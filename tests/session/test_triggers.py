@@ -48,10 +48,14 @@ def test_codes_go_out_on_the_flip_that_shows_the_event(tmp_path):
     assert trigger.close() == "triggers: 23 code(s) sent (fake)"  # counted below
     log.close()
     events = read_rows(paths.events_csv)[1]
-    sent = [(float(e["time"]), int(e["trial"]), e["detail"]) for e in events
-            if e["kind"] == "trigger"]
-    first_frames = {int(r["trial"]): float(r["time"]) for r in read_rows(paths.frames_csv)[1]
-                    if r["frame"] == "0"}
+    sent = [
+        (float(e["time"]), int(e["trial"]), e["detail"]) for e in events if e["kind"] == "trigger"
+    ]
+    first_frames = {
+        int(r["trial"]): float(r["time"])
+        for r in read_rows(paths.frames_csv)[1]
+        if r["frame"] == "0"
+    }
     starts = [(t, trial) for t, trial, d in sent if d == "10 trial_start"]
     # the trial_start code goes out on the flip of the trial's first exploration frame
     assert [(t, trial) for t, trial in starts] == [(first_frames[k], k) for k in (1, 2, 3)]
@@ -65,8 +69,7 @@ def test_codes_go_out_on_the_flip_that_shows_the_event(tmp_path):
 
 def test_events_without_a_code_send_nothing_and_session_end_goes_at_once():
     output, queued = FakeOutput(), []
-    obs = TriggerObserver(output, {"trial_start": 7, "session_end": 9}, queued.append,
-                          lambda: 1.5)
+    obs = TriggerObserver(output, {"trial_start": 7, "session_end": 9}, queued.append, lambda: 1.5)
     obs.event(1.0, 1, "key", "space")
     obs.event(1.0, 1, "trial_start", "{}")
     assert output.sent == [] and len(queued) == 1
@@ -110,28 +113,37 @@ def test_a_serial_code_is_one_byte():
     assert Link.written == b"\x0a\xff"
 
 
-@pytest.mark.parametrize(("section", "message"), [
-    ("{backend: serial}", "triggers: a serial backend needs port"),
-    ("{backend: fake, codes: {trial_strat: 3}}", "no event 'trial_strat' sends a trigger "
-                                                 "(did you mean 'trial_start'?)"),
-    ("{backend: fake, codes: {trial_start: 300}}", "triggers.codes.trial_start: expected"),
-    ("{backend: usb}", "triggers.backend: expected one of parallel, serial, lsl, fake"),
-])
+@pytest.mark.parametrize(
+    ("section", "message"),
+    [
+        ("{backend: serial}", "triggers: a serial backend needs port"),
+        (
+            "{backend: fake, codes: {trial_strat: 3}}",
+            "no event 'trial_strat' sends a trigger (did you mean 'trial_start'?)",
+        ),
+        ("{backend: fake, codes: {trial_start: 300}}", "triggers.codes.trial_start: expected"),
+        ("{backend: usb}", "triggers.backend: expected one of parallel, serial, lsl, fake"),
+    ],
+)
 def test_bad_trigger_sections_are_reported(tmp_path, capsys, section, message):
     path = tmp_path / "p.yaml"
-    path.write_text(f"name: p\nblocks:\n  - {{name: main, profiles: [fast]}}\n"
-                    f"triggers: {section}\n")
+    path.write_text(
+        f"name: p\nblocks:\n  - {{name: main, profiles: [fast]}}\ntriggers: {section}\n"
+    )
     assert main(["validate", str(path)]) == 2
     assert message in capsys.readouterr().err
 
 
 def test_padlab_triggers_test_sends_the_table(tmp_path, capsys):
     path = tmp_path / "p.yaml"
-    path.write_text("name: p\nblocks:\n  - {name: main, profiles: [fast]}\n"
-                    "triggers: {backend: parallel, codes: {trial_start: 10, answer: 21}}\n")
+    path.write_text(
+        "name: p\nblocks:\n  - {name: main, profiles: [fast]}\n"
+        "triggers: {backend: parallel, codes: {trial_start: 10, answer: 21}}\n"
+    )
     assert main(["triggers", "test", str(path), "--backend", "fake", "--gap", "0"]) == 0
-    assert capsys.readouterr().out == ("triggers: 2 code(s) through fake\n"
-                                       "  sent  10  trial_start\n  sent  21  answer\n")
+    assert capsys.readouterr().out == (
+        "triggers: 2 code(s) through fake\n  sent  10  trial_start\n  sent  21  answer\n"
+    )
     bare = tmp_path / "q.yaml"
     bare.write_text("name: q\nblocks:\n  - {name: main, profiles: [fast]}\n")
     assert main(["triggers", "test", str(bare)]) == 2
@@ -143,8 +155,22 @@ def test_padlab_run_logs_the_triggers_with_their_flip_times(virtual_display, tmp
     protocol.write_text(TINY.read_text() + "triggers: {backend: fake}\n")
     (tmp_path / "testface.yaml").write_text((TINY.parent / "testface.yaml").read_text())
     data = tmp_path / "data"
-    assert main(["run", str(protocol), "--participant", "2", "--renderer", "none",
-                 "--fast-forward", "--data", str(data)]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(protocol),
+                "--participant",
+                "2",
+                "--renderer",
+                "none",
+                "--fast-forward",
+                "--data",
+                str(data),
+            ]
+        )
+        == 0
+    )
     root = data / "tiny" / "sub-2" / "ses-1"
     events = read_rows(root / "events.csv")[1]
     starts = [float(e["time"]) for e in events if e["detail"] == "10 trial_start"]
