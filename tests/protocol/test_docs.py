@@ -22,7 +22,12 @@ def test_the_complete_example_loads(write):
                                            "comment"]
     assert p.question("comment").response == "keyboard"
     assert p.strings.confirm == "Valider"
+    assert (p.strings.escape_yes, p.strings.escape_no) == ("o", "n")
     assert p.instructions.break_every == 6
+    assert p.label_names == ("condition",)
+    assert [f.id for f in p.participant_info] == ["age", "handedness", "notes"]
+    assert p.triggers is not None and p.triggers.codes["trial_start"] == 10
+    assert p.question("expressivity").measures == "expressivity"
 
 
 def test_the_complete_example_can_be_planned(write):
