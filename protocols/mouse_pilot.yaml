@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/protocol.schema.json
 # Piloting without a joystick: the mouse drives pleasure (x) and arousal (y);
 # dominance comes from the input device's third axis (the mouse wheel, where the
 # device supports it). Windowed, shorter explorations that the pilot participant
@@ -38,6 +39,7 @@ questions:
     response: mouse
   - id: expressivity
     type: slider
+    measures: expressivity  # what the simulated participant rates, in any prompt language
     prompt: How expressive was the face?
     labels: [not expressive, very expressive]
     response: mouse

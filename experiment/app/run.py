@@ -16,7 +16,7 @@ import warnings
 from types import FrameType
 
 from experiment.app import wiring
-from experiment.app.options import Built, RunOptions
+from experiment.app.options import Built, Prepared, RunOptions
 from experiment.app.prepare import prepare
 from experiment.files.errors import UsageError
 from experiment.session.context import SessionWarning
@@ -29,10 +29,20 @@ def run_command(opts: RunOptions) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         built = wiring.build(opts, prep)
+    if not opts.resume:
+        _record_participant(opts, prep)
     for w in caught:
         if issubclass(w.category, SessionWarning):
             print(f"padlab: warning: {w.message}", file=sys.stderr)
     return _run_built(built)
+
+
+def _record_participant(opts: RunOptions, prep: Prepared) -> None:
+    """The participant's row of participants.tsv at the protocol's data root."""
+    from experiment.datalog.participants import record_participant
+
+    record_participant(prep.root.parent.parent, prep.plan.participant, prep.participant_info,
+                       prep.protocol.participant_info)
 
 
 def _need_display() -> None:
@@ -50,9 +60,10 @@ def _run_built(b: Built) -> int:
     status = "crashed"
     try:
         status = run_session(b.spec, b.io)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         status = "aborted"
-        print("padlab: interrupted; the session was saved as aborted", file=sys.stderr)
+        print(f"padlab: {exc or 'interrupted (Ctrl-C)'}; the session was saved as aborted",
+              file=sys.stderr)
     except Exception:  # noqa: BLE001 - saved by the runner; now show the error
         traceback.print_exc()
         print(f"padlab: the session crashed; everything recorded is saved in {b.root} "
@@ -68,7 +79,8 @@ def _run_built(b: Built) -> int:
 
 
 def _announce(b: Built) -> None:
-    plan, keys = b.spec.plan, b.spec.control_keys
+    plan, strings = b.spec.plan, b.spec.protocol.strings
+    keys = b.spec.control_keys.answering(strings.escape_yes, strings.escape_no)
     left = len(plan.trials) - b.spec.first_trial
     print(f"padlab run: {plan.protocol}, participant {plan.participant}, session "
           f"{plan.session}: {left} trial(s) -> {b.root}\n"

@@ -10,17 +10,19 @@ from __future__ import annotations
 
 import os
 import platform
+import warnings
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from experiment.app.options import Built, Prepared, RunOptions
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
+from experiment.fonts import font_note
 from experiment.protocol.plan import Plan
 from experiment.protocol.schema import Protocol
 from experiment.record import SessionObserver
-from experiment.session.context import SessionIO, SessionSpec
+from experiment.session.context import SessionIO, SessionSpec, SessionWarning
 from experiment.session.interfaces import Clock, Display, StickSource
 from experiment.session.participant import Participant
 
@@ -30,6 +32,7 @@ if TYPE_CHECKING:
     from experiment.datalog.logger import DataLog
     from experiment.datalog.resume import ResumePoint
     from experiment.model.step import ExpressiveModel
+    from experiment.triggers import TriggerObserver
 
 FAST_FORWARD_PERIOD = 1 / 60
 
@@ -48,13 +51,15 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
     zero_utc = iso_at(utc_now(), -start)  # the UTC time of session-clock zero
     win = open_window(WindowOptions.from_protocol(prep.protocol.display, opts.windowed,
                                                   opts.size), wait_blanking=not opts.fast_forward)
-    source = None
+    source = trigger = None
     try:
         display = _display(opts, win, clock)
         spec_text = opts.input or prep.protocol.input.source
-        participant, source, sim = _input(spec_text, prep.protocol, prep.plan, clock, win, opts)
-        observers = ([sim] if sim is not None else [])
-        observers += _streams(prep.protocol, opts) + list(opts.extra_observers)
+        participant, source, observers = _input(spec_text, prep.protocol, prep.plan, clock,
+                                                win, opts)
+        streams = _streams(prep.protocol, opts)
+        observers += streams + _console(prep.plan, streams, opts) + list(opts.extra_observers)
+        trigger = _triggers(prep.protocol, win, clock, opts.fast_forward)
         if opts.screenshot:
             from experiment.session.screenshot import Screenshot
 
@@ -65,10 +70,16 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc
         io = _io(win, display, source, clock, prep.protocol, opts)
-        observers.insert(0, _datalog(_folder(prep, resume), prep.protocol))  # the last step
+        datalog = _datalog(_folder(prep, resume), prep.protocol)  # the last step
+        observers.insert(0, datalog)
+        if trigger is not None:
+            trigger.log = datalog.event  # trigger rows go to events.csv only
+            observers.append(trigger)
     except BaseException:
         if source is not None:
             source.stop()
+        if trigger is not None:
+            trigger.output.close()
         win.close()
         raise
     spec = _spec(prep, participant, observers, info, resume)
@@ -93,6 +104,9 @@ def _io(win: Any, display: Display, source: StickSource, clock: Clock, protocol:
     from experiment.session.inputs import PsychoPyPointer
     from experiment.session.keys import PsychoPyKeys
 
+    note = font_note()
+    if note:
+        warnings.warn(note, SessionWarning, stacklevel=2)
     return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
                      renderers=_renderers(win, protocol, opts), source=source,
                      keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
@@ -105,7 +119,8 @@ def _spec(prep: Prepared, participant: Participant, observers: list[SessionObser
     return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
                        models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
                        observers=tuple(observers), info=info,
-                       first_trial=resume.first_trial if resume else 0)
+                       first_trial=resume.first_trial if resume else 0,
+                       resumed=resume is not None)
 
 
 class ModelCache:
@@ -145,32 +160,62 @@ def _resume_point(opts: RunOptions, prep: Prepared) -> ResumePoint | None:
 
 
 def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
-           opts: RunOptions) -> tuple[Participant, StickSource, SessionObserver | None]:
-    """(participant driver, AxisSource, simulated participant or None)."""
-    from experiment.session.layout import Layout
-    from experiment.session.participant import HumanParticipant
+           opts: RunOptions) -> tuple[Participant, StickSource, list[SessionObserver]]:
+    """(participant driver, AxisSource, the observers among them).
 
-    if spec == "simulated":
-        from experiment.simulate import SimulatedParticipant, SimulatedStick
+    ``--answers simulated`` lets the simulated participant answer whatever moves
+    the stick; ``--answers FILE`` plays a scripted answers file. A scripted
+    source with a ``trial`` column listens to the session (per-trial timing).
+    """
+    sim = None
+    if spec == "simulated" or opts.answers == "simulated":
+        from experiment.simulate import SimulatedParticipant
 
         sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
                                    noise=opts.noise)
+    participant = _answerer(protocol, plan, win, opts, sim)  # a bad answers file: no source
+    source = _source(spec, protocol, plan, clock, win, opts, sim)
+    observers: list[SessionObserver] = [o for o in (sim, source)
+                                        if isinstance(o, SessionObserver)]
+    return participant, source, observers
+
+
+def _source(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opts: RunOptions,
+            sim: Any) -> StickSource:
+    if spec == "simulated":
+        from experiment.simulate import SimulatedStick
+
         stick = SimulatedStick(sim, clock)
         stick.start()
-        return sim, stick, sim
+        return stick
     from experiment.devices.factory import open_source
 
     calibration = None
-    if protocol.input.calibration is not None:
+    path = opts.calibration or protocol.input.calibration
+    if path is not None:
         from experiment.devices.calibration import load_calibration
 
-        calibration = load_calibration(protocol.input.calibration)
+        calibration = load_calibration(path)
     source = open_source(spec, clock=clock, window=win, calibration=calibration, seed=plan.seed)
     source.start()
+    return source
+
+
+def _answerer(protocol: Protocol, plan: Plan, win: Any, opts: RunOptions,
+              sim: Any) -> Participant:
+    from experiment.session.layout import Layout
+    from experiment.session.participant import HumanParticipant
+
+    if opts.answers not in (None, "simulated"):
+        from experiment.simulate.answers import ScriptedParticipant, load_answers
+
+        answers = load_answers(opts.answers, protocol, plan)
+        return ScriptedParticipant(answers, protocol.trial.min_duration)
+    if sim is not None:
+        return cast(Participant, sim)
     w, h = win.size
-    human = HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
-                             Layout(w / h))
-    return human, source, None
+    return HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
+                            Layout(w / h))
 
 
 def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
@@ -198,13 +243,13 @@ def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:
     files = {a.profile: a.profile_path for a in protocol.agents.values()
              if a.profile_path is not None and a.profile in protocol.profiles_used}
     return create_session_folder(prep.root, protocol_to_yaml(protocol), files,
-                                 [q.id for q in protocol.questions])
+                                 [q.id for q in protocol.questions], protocol.label_names)
 
 
 def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
     from experiment.datalog.logger import DataLog
 
-    return DataLog(paths, [q.id for q in protocol.questions])
+    return DataLog(paths, [q.id for q in protocol.questions], protocol.label_names)
 
 
 def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
@@ -215,6 +260,32 @@ def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     from experiment.streams import make_observers
 
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
+
+
+def _triggers(protocol: Protocol, win: Any, clock: Clock,
+              fast_forward: bool) -> TriggerObserver | None:
+    """The protocol's trigger output, sending on the window's flips (None: no triggers).
+
+    In fast-forward the display advances its clock by one period after the
+    window's flip, so the flip the callbacks run on is logged at that time.
+    """
+    if protocol.triggers is None:
+        return None
+    from experiment.triggers import TriggerObserver, open_output
+
+    flip_time = (lambda: clock() + FAST_FORWARD_PERIOD) if fast_forward else clock
+    output = open_output(protocol.triggers)
+    return TriggerObserver(output, protocol.triggers.codes, win.callOnFlip, flip_time)
+
+
+def _console(plan: Plan, streams: list[SessionObserver],
+             opts: RunOptions) -> list[SessionObserver]:
+    from experiment.app.console import make_console
+
+    names = tuple(type(s).__name__.removesuffix("Stream").removesuffix("Streams").lower()
+                  for s in streams)
+    console = make_console(len(plan.trials), names, opts.console, opts.blind, opts.status)
+    return [console] if console is not None else []
 
 
 def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, spec: str,
@@ -233,6 +304,7 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
                      "sha256": protocol.sha256, "file": str(protocol.source_path or "")},
         "seed": plan.seed,
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
+        "participant_info": dict(prep.participant_info),
         "start": None, "end": None,
         "versions": versions(), "os": platform.platform(),
         "screen": [int(v) for v in win.size], "fullscreen": bool(win.fullscr),
@@ -243,7 +315,9 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
         "clock": "fast-forward" if opts.fast_forward else "real-time",
         "dropped_frames": 0, "n_trials": len(plan.trials), "trials_completed": 0,
         "input": {"device": spec, "description": described,
-                  "calibration": str(protocol.input.calibration or "") or None,
+                  "calibration": str(opts.calibration or protocol.input.calibration or "")
+                  or None,
+                  "answers": opts.answers,
                   "axis_map": _axis_names(protocol.input.axis_map)},
         "host": os.uname().nodename if hasattr(os, "uname") else None,
     }

@@ -70,13 +70,18 @@ def check_label(value: str, what: str) -> str:
 
 def session_dir(data_root: Path, protocol: str, participant: str, session: int) -> Path:
     """Where a session's data go."""
+    label = check_label(participant, "participant")
+    label = label[4:] if label.startswith("sub-") else label  # never sub-sub-07
     return (Path(data_root) / check_label(protocol, "protocol name")
-            / f"sub-{check_label(participant, 'participant')}" / f"ses-{int(session)}")
+            / f"sub-{check_label(label, 'participant')}" / f"ses-{int(session)}")
 
 
 def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[str, Path],
-                          question_ids: list[str]) -> SessionPaths:
+                          question_ids: list[str],
+                          labels: tuple[str, ...] = ()) -> SessionPaths:
     """Create the folder with protocol.yaml, profiles/ and the CSV headers.
+
+    ``labels`` are the agents' label names (trials.csv columns after ``face``).
 
     Raises UsageError (nothing touched) when the folder already exists.
     """
@@ -92,6 +97,6 @@ def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[st
     paths.profiles.mkdir()
     for name, src in sorted(profile_files.items()):
         shutil.copyfile(src, paths.profiles / f"{name}.yaml")
-    create_csv(paths.trials_csv, trial_columns(question_ids))
+    create_csv(paths.trials_csv, trial_columns(question_ids, labels))
     create_csv(paths.frames_csv, FRAME_COLUMNS)
     return paths

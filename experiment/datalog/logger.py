@@ -33,9 +33,10 @@ UNFINISHED = ("aborted", "crashed")
 class DataLog(SessionObserver):
     """Writes ``paths`` (an existing session folder made by ``create_session_folder``)."""
 
-    def __init__(self, paths: SessionPaths, question_ids: list[str]):
+    def __init__(self, paths: SessionPaths, question_ids: list[str],
+                 labels: tuple[str, ...] = ()):
         self.paths = paths
-        self.columns = trial_columns(question_ids)
+        self.columns = trial_columns(question_ids, labels)
         # one writer per folder, held until close(); UsageError names the holder
         self.lock = SessionLock.acquire(paths.root, "running this session")
         try:

@@ -15,8 +15,10 @@ import yaml
 
 from experiment.files.paths import profiles_dir
 from experiment.protocol.kinds import kind_of
+from experiment.protocol.participants import InfoField
 from experiment.protocol.references import faces_dir
 from experiment.protocol.schema import Agent, Block, Protocol, Question, TrialSettings
+from experiment.protocol.triggers import triggers_to_yaml
 
 
 def protocol_to_yaml(p: Protocol) -> str:
@@ -67,6 +69,8 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
         "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
                     "lsl": p.streams.lsl, "external_face": p.streams.external_face,
                     "include_participant": p.streams.include_participant},
+        "participant_info": [_info_field(f) for f in p.participant_info],
+        "triggers": triggers_to_yaml(p.triggers),
     }
 
 
@@ -84,9 +88,12 @@ def _reference(name: str, path: Path | None, folder: Path) -> str:
     return str(path)
 
 
-def _agent(a: Agent) -> dict[str, str]:
-    return {"profile": _reference(a.profile, a.profile_path, profiles_dir()),
-            "face": _reference(a.face, a.face_path, faces_dir())}
+def _agent(a: Agent) -> dict[str, Any]:
+    out: dict[str, Any] = {"profile": _reference(a.profile, a.profile_path, profiles_dir()),
+                           "face": _reference(a.face, a.face_path, faces_dir())}
+    if a.labels:
+        out["labels"] = dict(a.labels)
+    return out
 
 
 def _block(b: Block) -> dict[str, Any]:
@@ -101,6 +108,19 @@ def _trial(t: TrialSettings) -> dict[str, Any]:
         out["duration"] = t.duration
     out.update(min_duration=t.min_duration, centre_gate=asdict(t.centre_gate),
                countdown=t.countdown)
+    return out
+
+
+def _info_field(f: InfoField) -> dict[str, Any]:
+    out: dict[str, Any] = {"id": f.id, "type": f.type, "required": f.required}
+    for key in ("label", "description"):
+        if getattr(f, key):
+            out[key] = getattr(f, key)
+    if f.choices:
+        out["choices"] = list(f.choices)
+    for key in ("min", "max"):
+        if getattr(f, key) is not None:
+            out[key] = getattr(f, key)
     return out
 
 

@@ -19,6 +19,7 @@ from experiment.files.errors import suggest
 from experiment.files.yamlio import decode_utf8, parse_located, read_bytes
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
+from experiment.protocol.participants import read_info_fields
 from experiment.protocol.questions import read_questions
 from experiment.protocol.schema import Block, Instructions, Protocol
 from experiment.protocol.settings import (
@@ -29,15 +30,19 @@ from experiment.protocol.settings import (
     read_trial,
 )
 from experiment.protocol.strings import Strings
+from experiment.protocol.triggers import read_triggers
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
-            "trial", "questions", "instructions", "strings", "streams")
+            "trial", "questions", "instructions", "strings", "streams", "participant_info",
+            "triggers")
+INSTRUCTION_KEYS = ("start", "blocks", "break", "end")
+BREAK_KEYS = ("every", "text")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
 #: Keys only a protocol has: a file with one of them (but no ``blocks``) is a broken protocol.
 PROTOCOL_ONLY = ("blocks", "agents", "trial", "questions", "instructions", "display", "input",
-                 "streams", "strings")
+                 "streams", "strings", "participant_info", "triggers")
 
 
 def looks_like(path: Path, data: Any) -> bool:
@@ -82,6 +87,8 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     main = [b for b in blocks if not b.practice] or blocks
     used = [agents[label] for b in main for label in b.agents]
     strings = read_strings(ck, top.data.get("strings"))
+    questions = tuple(read_questions(ck, top.data.get("questions"), used))
+    _check_label_columns(ck, agents, questions)
     return Protocol(
         name=_name(top), version=_version(top), seed=top.integer("seed", 0, low=0),
         description=top.text("description", "") or "",
@@ -89,11 +96,24 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         display=read_display(ck, top.data.get("display")),
         input=read_input(ck, top.data.get("input"), base),
         trial=read_trial(ck, top.data.get("trial")),
-        questions=tuple(read_questions(ck, top.data.get("questions"), used)),
+        questions=questions,
         instructions=read_instructions(ck, top.data.get("instructions"), blocks, strings),
         strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
+        participant_info=read_info_fields(ck, top.data.get("participant_info")),
+        triggers=read_triggers(ck, top.data.get("triggers")),
     )
+
+
+def _check_label_columns(ck: Checker, agents: dict, questions: tuple) -> None:
+    """An agent label and a question cannot share a trials.csv column."""
+    ids = {q.id for q in questions}
+    for a in agents.values():
+        for name in a.labels:
+            if name in ids:
+                ck.error(("agents", a.label, "labels", name),
+                         f"label '{name}' has the name of a question (both would be the "
+                         "trials.csv column); rename one of them", key=True)
 
 
 def _name(top: Section) -> str:
@@ -116,7 +136,7 @@ def read_instructions(
     ck: Checker, value: Any, blocks: list[Block], strings: Strings
 ) -> Instructions:
     """The instruction texts; those not given come from ``strings``."""
-    s = Section.of(ck, value, ("instructions",), optional=("start", "blocks", "break", "end"))
+    s = Section.of(ck, value, ("instructions",), optional=INSTRUCTION_KEYS)
     names = [b.name for b in blocks]
     intro = s.sub("blocks", optional=None)
     texts = {}
@@ -128,7 +148,7 @@ def read_instructions(
             texts[name] = intro.string(name, "")
     every, break_text = 0, strings.break_text
     if s.data.get("break") is not None:
-        b = s.sub("break", required=("every",), optional=("text",))
+        b = s.sub("break", required=("every",), optional=("text",))  # BREAK_KEYS
         every = b.integer("every", 0, low=0, high=10_000)
         break_text = b.string("text", strings.break_text)
     return Instructions(

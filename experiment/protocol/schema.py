@@ -13,7 +13,9 @@ from pathlib import Path
 from types import MappingProxyType
 
 from experiment.devices.calibration import AxisMap  # the devices package owns it
+from experiment.protocol.participants import InfoField
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
+from experiment.protocol.triggers import TriggerSettings
 
 #: Allowed values, shared by the loader, the docs and the tests.
 ORDERS: tuple[str, ...] = ("fixed", "random", "latin_square", "balanced_latin_square")
@@ -61,13 +63,18 @@ class InputSettings:
 
 @dataclass(frozen=True)
 class Agent:
-    """What the participant sees: a label, the expressive profile and the face."""
+    """What the participant sees: a label, the expressive profile and the face.
+
+    ``labels`` are the protocol's own attributes of the agent (``condition``,
+    ``gender``, ...): each is a ``trials.csv`` column (see ``docs/data-format.md``).
+    """
 
     label: str
     profile: str  # profile name (file stem), as written in trials.csv
     face: str = "default"
     profile_path: Path | None = None
     face_path: Path | None = None
+    labels: Mapping[str, str] = field(default_factory=_frozen_map)
 
 
 @dataclass(frozen=True)
@@ -154,6 +161,8 @@ class Question:
     options_from: str | None = None  # "profiles" or "agents" when given as the shorthand
     scale: Scale | None = None  # slider and likert only
     max_length: int = 200  # text only
+    show_value: bool = False  # slider and likert: show the marker's value, rounded to the step
+    measures: str | None = None  # slider and likert: what the scale rates (see MEASURES)
 
 
 @dataclass(frozen=True)
@@ -200,6 +209,8 @@ class Protocol:
     instructions: Instructions = field(default_factory=Instructions)
     strings: Strings = field(default_factory=Strings)
     streams: StreamSettings = field(default_factory=StreamSettings)
+    participant_info: tuple[InfoField, ...] = ()
+    triggers: TriggerSettings | None = None
     source_path: Path | None = None
     sha256: str = ""
 
@@ -229,3 +240,12 @@ class Protocol:
     @property
     def n_trials(self) -> int:
         return sum(b.n_trials for b in self.blocks)
+
+    @property
+    def label_names(self) -> tuple[str, ...]:
+        """The agents' ``labels:`` names, in order of first appearance (trials.csv columns)."""
+        seen: dict[str, None] = {}
+        for a in self.agents.values():
+            for name in a.labels:
+                seen.setdefault(name, None)
+        return tuple(seen)

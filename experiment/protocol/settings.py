@@ -25,9 +25,16 @@ from experiment.protocol.schema import (
     StreamSettings,
     TrialSettings,
 )
-from experiment.protocol.strings import PLACEHOLDERS, Strings, placeholders_in, string_keys
+from experiment.protocol.strings import (
+    KEY_STRINGS,
+    PLACEHOLDERS,
+    Strings,
+    placeholders_in,
+    string_keys,
+)
 
 _HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+_KEY_NAME = re.compile(r"^(?!escape$)[a-z0-9_]+$")  # Escape always means "go on"
 _SIMPLE_SOURCES = ("hid", "joystick", "mouse", "simulated")
 #: Upper bounds so that what validates also runs (a window PsychoPy can open, a trial that
 #: ends the same day, a button a HID report can carry).
@@ -37,20 +44,29 @@ MAX_CM = 10_000.0
 MAX_TRIAL_S = 3600.0  # trial duration and min_duration, seconds
 MAX_WAIT_S = 60.0  # countdown and centre-gate hold, seconds
 MAX_BUTTON = 63
+
+#: The keys of each section (the loader's and the JSON Schema's, experiment/schemas/).
+DISPLAY_KEYS = ("fullscreen", "size", "screen", "background", "units", "monitor")
+MONITOR_KEYS = ("width_cm", "distance_cm")
+INPUT_KEYS = ("source", "axis_map", "calibration", "end_button", "confirm_button")
+AXIS_MAP_KEYS = ("pleasure", "arousal", "dominance")
+TRIAL_KEYS = ("duration", "min_duration", "end", "centre_gate", "countdown")
+GATE_KEYS = ("enabled", "radius", "hold")
+STREAM_KEYS = ("osc", "lsl", "external_face", "include_participant")
+OSC_KEYS = ("host", "port")
 SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
                 "simulated")
 
 
 def read_display(ck: Checker, value: Any) -> DisplaySettings:
-    s = Section.of(ck, value, ("display",),
-                   optional=("fullscreen", "size", "screen", "background", "units", "monitor"))
+    s = Section.of(ck, value, ("display",), optional=DISPLAY_KEYS)
     d = DisplaySettings()
     size = d.size
     if s.has("size"):
         got = number_list(ck, s.data["size"], s.at("size"), length=2, low=16, high=MAX_WINDOW,
                           integer=True)
         size = (int(got[0]), int(got[1])) if got else size
-    mon = s.sub("monitor", optional=("width_cm", "distance_cm"))
+    mon = s.sub("monitor", optional=MONITOR_KEYS)
     return DisplaySettings(
         fullscreen=s.boolean("fullscreen", d.fullscreen),
         size=size,
@@ -82,8 +98,7 @@ def _colour(ck: Checker, s: Section, default: tuple[float, float, float]):
 
 
 def read_input(ck: Checker, value: Any, base: Path) -> InputSettings:
-    s = Section.of(ck, value, ("input",),
-                   optional=("source", "axis_map", "calibration", "end_button", "confirm_button"))
+    s = Section.of(ck, value, ("input",), optional=INPUT_KEYS)
     d = InputSettings()
     calibration = None
     if s.text("calibration", None) is not None:
@@ -124,7 +139,7 @@ def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
 
 
 def _axis_map(ck: Checker, s: Section) -> AxisMap:
-    m = s.sub("axis_map", optional=("pleasure", "arousal", "dominance"))
+    m = s.sub("axis_map", optional=AXIS_MAP_KEYS)
     d = AxisMap()
     out = {axis: m.choice(axis, getattr(d, axis), AXIS_NAMES) for axis in d.to_dict()}
     used: dict[str, str] = {}
@@ -139,8 +154,7 @@ def _axis_map(ck: Checker, s: Section) -> AxisMap:
 
 
 def read_trial(ck: Checker, value: Any) -> TrialSettings:
-    s = Section.of(ck, value, ("trial",),
-                   optional=("duration", "min_duration", "end", "centre_gate", "countdown"))
+    s = Section.of(ck, value, ("trial",), optional=TRIAL_KEYS)
     d = TrialSettings()
     end = s.choice("end", d.end, TRIAL_ENDS)
     duration: float | None = d.duration
@@ -170,7 +184,7 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
     value = s.data.get("centre_gate")
     if isinstance(value, bool):
         return CentreGate(enabled=value)
-    g = s.sub("centre_gate", optional=("enabled", "radius", "hold"))
+    g = s.sub("centre_gate", optional=GATE_KEYS)
     return CentreGate(
         enabled=g.boolean("enabled", d.enabled),
         radius=g.number("radius", d.radius, low=0, high=1, low_open=True),
@@ -179,11 +193,10 @@ def _centre_gate(ck: Checker, s: Section) -> CentreGate:
 
 
 def read_streams(ck: Checker, value: Any) -> StreamSettings:
-    s = Section.of(ck, value, ("streams",),
-                   optional=("osc", "lsl", "external_face", "include_participant"))
+    s = Section.of(ck, value, ("streams",), optional=STREAM_KEYS)
     osc = None
     if s.data.get("osc") not in (None, False):
-        o = s.sub("osc", optional=("host", "port"))
+        o = s.sub("osc", optional=OSC_KEYS)
         d = OscSettings()
         osc = OscSettings(host=o.string("host", d.host),
                           port=o.integer("port", d.port, low=1, high=65535))
@@ -201,7 +214,15 @@ def read_strings(ck: Checker, value: Any) -> Strings:
     for key in keys:
         if key in s.data:
             out[key] = check_placeholders(ck, s.data[key], s.at(key), PLACEHOLDERS.get(key))
-    return Strings(**{k: v for k, v in out.items() if v is not None})
+    for key in KEY_STRINGS:
+        if out.get(key) is not None and not _KEY_NAME.match(str(out[key])):
+            s.error(key, f"expected a key name like y, o or return (lower case), found "
+                         f"{describe(out[key])}")
+            out[key] = None
+    strings = Strings(**{k: v for k, v in out.items() if v is not None})
+    if strings.escape_yes == strings.escape_no:
+        s.error("escape_no", f"expected another key than escape_yes ('{strings.escape_yes}')")
+    return strings
 
 
 def check_placeholders(ck: Checker, value: Any, path: Key, allowed: frozenset | None) -> str | None:

@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from experiment.protocol.plan import Plan
@@ -42,6 +42,10 @@ class ControlKeys:
     yes: tuple[str, ...] = ("y",)
     no: tuple[str, ...] = ("n", "escape")
 
+    def answering(self, yes: str, no: str) -> ControlKeys:
+        """These keys with the protocol's confirm/deny keys (``strings.escape_yes/no``)."""
+        return replace(self, yes=(yes,), no=(no, "escape"))
+
 
 @dataclass(frozen=True)
 class SessionIO:
@@ -71,7 +75,9 @@ class SessionSpec:
     ``models(profile_name)`` returns an ``ExpressiveModel``-like object
     (``reset()``, ``step_into(m, dt, out)``); ``axis_map(sample)`` the PAD point;
     ``info`` is session.json's content at start; ``first_trial`` the position
-    in ``plan.trials`` to start at (``--resume``).
+    in ``plan.trials`` to start at and ``resumed`` whether this continues an
+    earlier attempt (``--resume``; logged as ``resume``, not ``session_start``,
+    even when no trial had finished).
     """
 
     protocol: Protocol
@@ -82,4 +88,5 @@ class SessionSpec:
     observers: tuple[SessionObserver, ...] = ()
     info: dict[str, Any] = field(default_factory=dict)
     first_trial: int = 0
+    resumed: bool = False
     control_keys: ControlKeys = field(default_factory=ControlKeys)

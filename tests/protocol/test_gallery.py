@@ -22,7 +22,7 @@ EXPECTED: dict[str, list[str]] = {
     "agent_specs": [
         '3:6: agents.A: expected a profile name or a mapping with profile (and face), '
         'found number 3',
-        "4:22: agents.B.colour: unknown key 'colour'; allowed keys: profile, face",
+        "4:22: agents.B.colour: unknown key 'colour'; allowed keys: profile, face, labels",
     ],
     "axis_used_twice": [
         '3:36: input.axis_map.arousal: stick axis x already drives pleasure; each of x, '
@@ -85,7 +85,7 @@ EXPECTED: dict[str, list[str]] = {
     "key_for_other_type": [
         "5:43: questions[0].points: 'points' is not a key of a slider question (it is "
         'for likert); a slider question takes: min, max, ticks, labels, start, '
-        'granularity',
+        'granularity, show_value, measures',
     ],
     "latin_with_duplicates": [
         '4:13: blocks[0].trials: a latin_square needs each agent once (use repetitions '
@@ -135,7 +135,7 @@ EXPECTED: dict[str, list[str]] = {
     ],
     "question_ids": [
         "5:10: questions[0].id: 'duration' is a trials.csv column already; reserved: "
-        'trial, block, practice, profile, agent, start_time, end_time, duration, '
+        'trial, block, practice, profile, agent, face, start_time, end_time, duration, '
         'n_frames, dropped_frames, end_reason',
         '6:10: questions[1].id: expected a name of letters, digits and _ (it becomes a '
         "trials.csv column), found string 'my answer'",
@@ -201,7 +201,7 @@ EXPECTED: dict[str, list[str]] = {
         "1:1: (top level): missing required key 'blocks'",
         "2:1: blokcs: unknown key 'blokcs' (did you mean 'blocks'?); allowed keys: name, "
         'blocks, version, seed, description, display, input, agents, trial, questions, '
-        'instructions, strings, streams',
+        'instructions, strings, streams, participant_info, triggers',
     ],
     "yaml_booleans": [
         "9:14: questions[0].labels[0]: expected a string, found boolean False; YAML reads "
