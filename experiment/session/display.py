@@ -2,7 +2,9 @@
 
 A display's ``flip()`` shows the frame and returns the flip time on the
 session clock; ``wait_for_frame()`` is called by the exploration loop before
-it reads the input (a no-op except with software pacing). Three kinds:
+it reads the input: a real-time window waits there until the adaptive lead
+before the predicted flip (:mod:`experiment.session.lead`), so the input a
+frame shows is as fresh as the frame's cost allows. Three kinds:
 
 - :class:`WindowDisplay` - a PsychoPy window synchronised to the screen's
   refresh; when the refresh could not be measured or is implausible (a virtual
@@ -18,12 +20,21 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 from experiment.protocol.schema import DisplaySettings
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionWarning
 from experiment.session.interfaces import PacedClock
+from experiment.session.lead import AdaptiveLead
+
+
+class Lead(Protocol):
+    """How long before the predicted flip a frame starts; learns from each frame's cost."""
+
+    def lead(self) -> float: ...
+
+    def add(self, cost: float) -> None: ...
 
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
@@ -112,39 +123,70 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     return Refresh(float(rate), 1.0 / rate, False)
 
 
-#: With software pacing, the frame loop waits until this long before the next frame is
-#: due before it reads the input, so the sample is as fresh as the drawing allows.
-PACED_LEAD = 0.004
+class FixedLead:
+    """A lead that does not adapt: ``seconds`` before the predicted flip (baselines, tests).
+
+    ``FixedLead(period)`` samples straight after the previous flip.
+    """
+
+    def __init__(self, seconds: float):
+        self.seconds = seconds
+
+    def lead(self) -> float:
+        return self.seconds
+
+    def add(self, cost: float) -> None:
+        pass
 
 
 class WindowDisplay:
     """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip.
 
-    With software pacing, flips start on a fixed grid of ``period`` like a
-    vsync would (a frame that misses its slot waits for the next one).
+    Each frame starts (``wait_for_frame``) as late as the lead allows before the
+    predicted flip: the last flip plus the refresh period under vsync, the next
+    slot of a fixed grid of ``period`` with software pacing (a frame that misses
+    its slot waits for the next one, as under vsync). The lead is an
+    :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
+    recent 95th percentile of a frame's cost (read, step, draw and flip, waits
+    for the flip slot excluded) plus a millisecond.
     """
 
-    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh):
+    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh,
+                 lead: Lead | None = None):
         self.win = win
         self.clock = clock
         self.refresh = refresh
         self.period = refresh.period
-        self._due = clock() + self.period
+        self.lead = lead if lead is not None else AdaptiveLead(refresh.period)
+        self._due = clock() + self.period  # paced: the next slot of the grid
+        self._next: float | None = None  # the predicted time of the next flip
+        self._started: float | None = None  # when the current frame started
 
     def wait_for_frame(self) -> None:
-        """Paced mode: wait until shortly before the next frame is due (vsync: no wait)."""
-        if self.refresh.paced:
-            self.clock.sleep_until(self._due - PACED_LEAD)
+        """Wait until the lead before the predicted flip (no wait before the first flip)."""
+        if self._next is not None:  # (the first frame has no prediction, hence no cost)
+            self.clock.sleep_until(self._next - self.lead.lead())
+            self._started = self.clock()
 
     def flip(self) -> float:
+        called = self.clock()
         if self.refresh.paced:
             self.clock.sleep_until(self._due)
+            slot_wait = self.clock() - called
+        else:  # vsync: from the call to the predicted refresh, the flip only waits
+            slot_wait = max(0.0, self._next - called) if self._next is not None else 0.0
         self.win.flip()
         now = self.clock()
+        if self._started is not None:
+            self.lead.add(max(0.0, now - self._started - slot_wait))
+            self._started = None
         if self.refresh.paced:
             self._due += self.period
             if self._due <= now:  # missed one or more slots: the next free one
                 self._due += self.period * (1 + int((now - self._due) / self.period))
+            self._next = self._due
+        else:
+            self._next = now + self.period
         return now
 
     def close(self) -> None:

@@ -47,7 +47,8 @@ class Display(Protocol):
         ...
 
     def wait_for_frame(self) -> None:
-        """Called before the input is read for a frame (software pacing waits here)."""
+        """Called before the input is read for a frame (a real-time window waits here
+        until the lead before its predicted flip)."""
 
     def flip(self) -> float: ...
 

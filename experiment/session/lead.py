@@ -1,0 +1,70 @@
+"""How late a frame may start: an adaptive lead before the predicted flip.
+
+A frame reads the input, steps the model and draws; the later it starts, the
+fresher the input it shows. :class:`AdaptiveLead` keeps the last ``window``
+costs of a frame (from the moment it started to the moment its flip was
+done, minus any wait for the flip slot itself) and answers with the lead a
+frame needs: the ``quantile`` of those costs plus a ``margin``, never less
+than ``floor`` and never more than one frame period less ``floor``.
+
+Before ``warmup`` costs are known the lead is ``start`` (a fraction of the
+period), so the first frames of a session are sampled early rather than late.
+A frame whose cost was more than the lead it had (it ran late, and under
+vsync or pacing it missed its slot) raises the lead at once to its cost plus
+the margin, and that lead is held until the late frame has left the window.
+"""
+
+from __future__ import annotations
+
+#: Margin added to the recent cost quantile: covers the sleep's wake-up jitter.
+MARGIN = 0.001
+#: Lowest lead: a frame always has at least this long.
+FLOOR = 0.0005
+
+
+class AdaptiveLead:
+    """``lead()`` seconds before the predicted flip at which a frame should start."""
+
+    def __init__(self, period: float, *, window: int = 120, quantile: float = 0.95,
+                 margin: float = MARGIN, warmup: int = 10, start: float = 0.5):
+        if period <= 0:
+            raise ValueError(f"period must be positive, found {period!r}")
+        if not 0.0 < quantile <= 1.0:
+            raise ValueError(f"quantile must be in (0, 1], found {quantile!r}")
+        self.period = period
+        self.margin = margin
+        self.quantile = quantile
+        self.warmup = warmup
+        self._costs = [0.0] * window
+        self._n = 0  # costs seen (the ring holds the last len(self._costs) of them)
+        self._lead = min(max(start * period, FLOOR), period - FLOOR)
+        self._every = max(1, window // 30)  # recompute the quantile this often (frames)
+        self._held = 0.0  # the lead a frame that ran late asked for ...
+        self._held_until = 0  # ... kept until that frame has left the window
+
+    def lead(self) -> float:
+        """The current lead (s)."""
+        return self._lead
+
+    def add(self, cost: float) -> None:
+        """One frame's cost (s): start of the frame to the end of its flip, waits excluded."""
+        ring = self._costs
+        ring[self._n % len(ring)] = cost
+        self._n += 1
+        if cost > self._lead:  # this frame ran late: grow now, hold it for a window
+            self._held = min(cost + self.margin, self.period - FLOOR)
+            self._held_until = self._n + len(ring)
+            self._lead = max(self._lead, self._held)
+        elif self._n >= self.warmup and self._n % self._every == 0:
+            self._lead = self._recompute()
+
+    def _recompute(self) -> float:
+        n = min(self._n, len(self._costs))
+        recent = sorted(self._costs[:n])
+        q = recent[min(n - 1, int(self.quantile * n))]
+        lead = min(max(q + self.margin, FLOOR), self.period - FLOOR)
+        return max(lead, self._held) if self._n < self._held_until else lead
+
+    @property
+    def n(self) -> int:
+        return self._n

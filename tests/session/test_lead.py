@@ -1,0 +1,111 @@
+"""The adaptive lead and late sampling of WindowDisplay, on a fake clock and a fake window."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from experiment.session.clock import FakeClock
+from experiment.session.display import FixedLead, Refresh, WindowDisplay
+from experiment.session.lead import MARGIN, AdaptiveLead
+
+PERIOD = 1 / 60
+
+
+def test_lead_is_the_recent_p95_plus_the_margin():
+    lead = AdaptiveLead(PERIOD, window=100, start=0.9)
+    costs = [0.001 * (1 + k % 10) for k in range(100)]  # 1..10 ms, ten of each
+    for cost in costs:  # none over the starting lead (15 ms): nothing held
+        lead.add(cost)
+    # sorted, index int(0.95 * 100) = 95 is a 10 ms cost
+    assert lead.lead() == pytest.approx(0.010 + MARGIN, abs=1e-12)
+    for _ in range(100):  # the spread-out costs leave the window
+        lead.add(0.003)
+    assert lead.lead() == pytest.approx(0.003 + MARGIN, abs=1e-12)
+
+
+def test_lead_grows_at_once_after_a_slow_frame_and_stays_below_the_period():
+    lead = AdaptiveLead(PERIOD)
+    for _ in range(50):
+        lead.add(0.002)
+    assert lead.lead() == pytest.approx(0.002 + MARGIN, abs=1e-12)
+    lead.add(0.006)  # ran late: the lead covers it at once ...
+    assert lead.lead() == pytest.approx(0.006 + MARGIN, abs=1e-12)
+    for _ in range(119):  # ... while it is in the window of 120
+        lead.add(0.002)
+    assert lead.lead() == pytest.approx(0.006 + MARGIN, abs=1e-12)
+    for _ in range(8):
+        lead.add(0.002)
+    assert lead.lead() == pytest.approx(0.002 + MARGIN, abs=1e-12)
+    lead.add(0.030)  # longer than a period: capped at the period less the floor
+    assert lead.lead() == pytest.approx(PERIOD - 0.0005, abs=1e-12)
+
+
+def test_lead_rejects_a_bad_period():
+    with pytest.raises(ValueError, match="period must be positive"):
+        AdaptiveLead(0.0)
+
+
+class VsyncWindow:
+    """Flip blocks until the next refresh (a multiple of the period) after ``swap`` s."""
+
+    def __init__(self, clock: FakeClock, swap: float = 0.0002):
+        self.clock, self.swap = clock, swap
+
+    def flip(self) -> None:
+        t = self.clock() + self.swap
+        self.clock.now = math.ceil(t / PERIOD - 1e-9) * PERIOD
+
+    def close(self) -> None:
+        pass
+
+
+class PacedWindow:
+    """Flip costs ``swap`` s and waits for nothing (a virtual display)."""
+
+    def __init__(self, clock: FakeClock, swap: float = 0.0005):
+        self.clock, self.swap = clock, swap
+
+    def flip(self) -> None:
+        self.clock.advance(self.swap)
+
+    def close(self) -> None:
+        pass
+
+
+def run_frames(display: WindowDisplay, clock: FakeClock, draw: float,
+               n: int = 200) -> tuple[list[float], list[float]]:
+    """(input-to-flip latencies, flip times) of ``n`` frames that each cost ``draw`` s."""
+    latencies, flips = [], []
+    for _ in range(n):
+        display.wait_for_frame()
+        sampled = clock()
+        clock.advance(draw)
+        t = display.flip()
+        latencies.append(t - sampled)
+        flips.append(t)
+    return latencies[20:], flips[20:]
+
+
+@pytest.mark.parametrize("paced", [False, True])
+def test_adaptive_lead_samples_late_without_missing_a_refresh(paced):
+    clock = FakeClock()
+    win = PacedWindow(clock) if paced else VsyncWindow(clock)
+    display = WindowDisplay(win, clock, Refresh(60.0, PERIOD, paced))
+    latencies, flips = run_frames(display, clock, draw=0.004)
+    # a frame costs 4 ms of drawing plus the swap: the lead settles at that plus the
+    # margin, so input -> flip is at most that (paced: the slot is the flip's call, and
+    # the swap comes after the margin's idle)
+    assert max(latencies) <= 0.004 + win.swap + MARGIN + 1e-9
+    assert min(latencies) >= 0.004 + win.swap - 1e-9
+    gaps = [b - a for a, b in zip(flips, flips[1:], strict=False)]
+    assert max(gaps) == pytest.approx(PERIOD, abs=1e-9)  # no slot missed
+
+
+def test_sampling_straight_after_the_flip_shows_a_refresh_old_input():
+    clock = FakeClock()
+    display = WindowDisplay(VsyncWindow(clock), clock, Refresh(60.0, PERIOD, False),
+                            lead=FixedLead(PERIOD))
+    latencies, _ = run_frames(display, clock, draw=0.004)
+    assert min(latencies) == pytest.approx(PERIOD, abs=1e-9)
