@@ -147,8 +147,9 @@ class WindowDisplay:
     slot of a fixed grid of ``period`` with software pacing (a frame that misses
     its slot waits for the next one, as under vsync). The lead is an
     :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
-    recent 95th percentile of a frame's cost (read, step, draw and flip, waits
-    for the flip slot excluded) plus a millisecond.
+    recent 95th percentile of a frame's cost plus a millisecond; the cost is
+    read, step and draw up to the flip's call when paced (the slot is that
+    call), and up to the flip's return less the wait for the refresh under vsync.
     """
 
     def __init__(self, win: Any, clock: PacedClock, refresh: Refresh,
@@ -170,15 +171,12 @@ class WindowDisplay:
 
     def flip(self) -> float:
         called = self.clock()
-        if self.refresh.paced:
+        if self.refresh.paced:  # the slot is the call of the window's flip
             self.clock.sleep_until(self._due)
-            slot_wait = self.clock() - called
-        else:  # vsync: from the call to the predicted refresh, the flip only waits
-            slot_wait = max(0.0, self._next - called) if self._next is not None else 0.0
         self.win.flip()
         now = self.clock()
         if self._started is not None:
-            self.lead.add(max(0.0, now - self._started - slot_wait))
+            self.lead.add(self._cost(called, now))
             self._started = None
         if self.refresh.paced:
             self._due += self.period
@@ -188,6 +186,15 @@ class WindowDisplay:
         else:
             self._next = now + self.period
         return now
+
+    def _cost(self, called: float, now: float) -> float:
+        """This frame's cost: up to the flip's call when paced; under vsync up to the
+        flip's return, less the part of the flip spent before the predicted refresh."""
+        assert self._started is not None
+        if self.refresh.paced:
+            return max(0.0, called - self._started)
+        waited = max(0.0, self._next - called) if self._next is not None else 0.0
+        return max(0.0, now - self._started - waited)
 
     def close(self) -> None:
         self.win.close()
