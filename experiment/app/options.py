@@ -31,6 +31,7 @@ class RunOptions:
     lsl: bool = False
     screenshot: Path | None = None  # save one exploration frame here (docs, demo)
     extra_observers: tuple[Any, ...] = field(default=())
+    virtual_display: bool = False  # a virtual display (Xvfb) was started for this run
 
 
 @dataclass

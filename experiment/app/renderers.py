@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from experiment.app.facedraw import FaceDrawing
+
 #: One colour per emotion (PsychoPy rgb, EMOTIONS order) for the stand-in disc.
 EMOTION_COLOURS = np.array([
     (0.2, -0.2, 0.9),   # fear: violet-blue
@@ -62,16 +64,27 @@ FACE_SIZE, FACE_POS = 0.86, (0.0, 0.05)
 
 
 class FaceStimRenderer:
-    """The face model drawn by ``FaceStim`` (which restores PsychoPy's GL state)."""
+    """The face model drawn by ``FaceStim`` (direct) or ``ScaledFaceStim`` (reduced).
 
-    def __init__(self, win: Any, face_name: str):
+    Both restore PsychoPy's GL state after each draw. ``drawing`` says which,
+    and with which mesh (:mod:`experiment.app.facedraw`); None: full resolution.
+    """
+
+    def __init__(self, win: Any, face_name: str, drawing: FaceDrawing | None = None):
         from experiment.face import load_face
+        from experiment.face.offscreen import ScaledFaceStim
         from experiment.face.psychopy_stim import FaceStim
 
-        if getattr(win, "units", None) == "height":
-            self._stim = FaceStim(win, load_face(face_name), size=FACE_SIZE, pos=FACE_POS)
+        drawing = drawing or FaceDrawing(None, None, "full resolution")
+        face = load_face(face_name, resolution_mm=drawing.mesh_mm)
+        height = getattr(win, "units", None) == "height"
+        size, pos = (FACE_SIZE, FACE_POS) if height else (None, None)
+        self._stim: Any
+        if drawing.render_px is not None:
+            self._stim = ScaledFaceStim(win, face, drawing.render_px, size=size, pos=pos)
         else:
-            self._stim = FaceStim(win, load_face(face_name))
+            self._stim = FaceStim(win, face, size=size, pos=pos)
+        self.square_px = int(self._stim.rect[2])
 
     def draw(self, c: np.ndarray) -> None:
         self._stim.draw(c)
@@ -80,16 +93,17 @@ class FaceStimRenderer:
 class RendererCache:
     """One renderer per face name, made on first use (``kind``: face, shape or none)."""
 
-    def __init__(self, win: Any, kind: str):
+    def __init__(self, win: Any, kind: str, drawing: FaceDrawing | None = None):
         self.win = win
         self.kind = kind
+        self.drawing = drawing
         self._made: dict[str, Any] = {}
 
     def __call__(self, face: str) -> Any:
         r = self._made.get(face)
         if r is None:
             if self.kind == "face":
-                r = FaceStimRenderer(self.win, face)
+                r = FaceStimRenderer(self.win, face, self.drawing)
             elif self.kind == "shape":
                 r = ShapeRenderer(self.win)
             else:

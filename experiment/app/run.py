@@ -8,38 +8,39 @@ one); every failure after it is saved by the data log.
 
 from __future__ import annotations
 
-import os
 import signal
 import sys
 import traceback
 import warnings
+from dataclasses import replace
 from types import FrameType
 
 from experiment.app import wiring
 from experiment.app.options import Built, RunOptions
 from experiment.app.prepare import prepare
-from experiment.files.errors import UsageError
+from experiment.app.virtual import virtual_display
 from experiment.session.context import SessionWarning
 
 
 def run_command(opts: RunOptions) -> int:
     """``padlab run``: exit 0 when complete, 1 when aborted or crashed."""
     prep = prepare(opts)
-    _need_display()
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        built = wiring.build(opts, prep)
-    for w in caught:
-        if issubclass(w.category, SessionWarning):
-            print(f"padlab: warning: {w.message}", file=sys.stderr)
-    return _run_built(built)
+    with virtual_display(opts.size or prep.protocol.display.size, VIRTUAL_NOTE) as vd:
+        if vd.started:
+            opts = replace(opts, virtual_display=True)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            built = wiring.build(opts, prep)
+        for w in caught:
+            if issubclass(w.category, SessionWarning):
+                print(f"padlab: warning: {w.message}", file=sys.stderr)
+        return _run_built(built)
 
 
-def _need_display() -> None:
-    if sys.platform.startswith("linux") and not os.environ.get("DISPLAY") \
-            and not os.environ.get("WAYLAND_DISPLAY"):
-        raise UsageError("no display (DISPLAY is not set): run on a machine with a screen, "
-                         "or try 'padlab demo', which starts a virtual one")
+#: Printed when ``padlab run`` starts a virtual display.
+VIRTUAL_NOTE = ("padlab: no display (DISPLAY is not set): running in a virtual display "
+                "(Xvfb), OpenGL in software, frames paced without vsync; recorded in "
+                "session.json as virtual_display")
 
 
 def _run_built(b: Built) -> int:

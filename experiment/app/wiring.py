@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from experiment.app.options import Built, Prepared, RunOptions
+from experiment.app.sessioninfo import frame_loop_info
 from experiment.datalog.rebuild import iso_at
 from experiment.datalog.sessionfile import seconds_between, utc_now
 from experiment.protocol.plan import Plan
@@ -25,6 +26,7 @@ from experiment.session.interfaces import Clock, Display, StickSource
 from experiment.session.participant import Participant
 
 if TYPE_CHECKING:
+    from experiment.app.facedraw import FaceDrawing
     from experiment.app.renderers import RendererCache
     from experiment.datalog.folder import SessionPaths
     from experiment.datalog.logger import DataLog
@@ -50,6 +52,7 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
                                                   opts.size), wait_blanking=not opts.fast_forward)
     source = None
     try:
+        drawing = _face_drawing(win, prep.protocol)
         display = _display(opts, win, clock)
         spec_text = opts.input or prep.protocol.input.source
         participant, source, sim = _input(spec_text, prep.protocol, prep.plan, clock, win, opts)
@@ -64,7 +67,10 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
             observers.append(shot)
         info = _info(opts, prep, display, source, spec_text, win, resume)
         info["start"] = info.get("start") or zero_utc
-        io = _io(win, display, source, clock, prep.protocol, opts)
+        renderers = _renderers(win, prep.protocol, opts, drawing)
+        if not resume:
+            info.update(frame_loop_info(opts, display, renderers, drawing, win))
+        io = _io(win, display, source, clock, renderers, prep.protocol, opts)
         observers.insert(0, _datalog(_folder(prep, resume), prep.protocol))  # the last step
     except BaseException:
         if source is not None:
@@ -86,15 +92,15 @@ def _display(opts: RunOptions, win: Any, clock: Any) -> Display:
     return WindowDisplay(win, clock, measure_refresh(win))
 
 
-def _io(win: Any, display: Display, source: StickSource, clock: Clock, protocol: Protocol,
-        opts: RunOptions) -> SessionIO:
+def _io(win: Any, display: Display, source: StickSource, clock: Clock,
+        renderers: RendererCache, protocol: Protocol, opts: RunOptions) -> SessionIO:
     from experiment.session.context import SessionIO
     from experiment.session.drawing import PsychoPyScreen
     from experiment.session.inputs import PsychoPyPointer
     from experiment.session.keys import PsychoPyKeys
 
     return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
-                     renderers=_renderers(win, protocol, opts), source=source,
+                     renderers=renderers, source=source,
                      keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
 
 
@@ -177,7 +183,8 @@ def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
     return protocol.input.axis_map.apply
 
 
-def _renderers(win: Any, protocol: Protocol, opts: RunOptions) -> RendererCache:
+def _renderers(win: Any, protocol: Protocol, opts: RunOptions,
+               drawing: FaceDrawing) -> RendererCache:
     from experiment.app.renderers import RendererCache
 
     kind = opts.renderer
@@ -185,7 +192,14 @@ def _renderers(win: Any, protocol: Protocol, opts: RunOptions) -> RendererCache:
         kind = "none"
     elif kind == "auto":
         kind = "face"
-    return RendererCache(win, kind)
+    return RendererCache(win, kind, drawing)
+
+
+def _face_drawing(win: Any, protocol: Protocol) -> FaceDrawing:
+    from experiment.app.facedraw import choose
+    from experiment.session.display import gl_renderer
+
+    return choose(gl_renderer(), protocol.display)
 
 
 def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:

@@ -8,11 +8,8 @@ prints the recognition table of the session it just recorded.
 from __future__ import annotations
 
 import argparse
-import os
-import sys
 import time
 from pathlib import Path
-from typing import Any
 
 PARTICIPANT = "demo"
 VIRTUAL_SIZE = (640, 480)
@@ -52,6 +49,7 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 def run(args: argparse.Namespace) -> int:
     from experiment.app.options import RunOptions
     from experiment.app.run import run_command
+    from experiment.app.virtual import virtual_display
     from experiment.cli.run import _size
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
@@ -67,7 +65,8 @@ def run(args: argparse.Namespace) -> int:
         opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
                           input="simulated", data=args.data, windowed=True, size=size,
                           fast_forward=args.fast_forward, noise=args.noise,
-                          renderer=args.renderer, screenshot=args.screenshot)
+                          renderer=args.renderer, screenshot=args.screenshot,
+                          virtual_display=vd.started)
         code = run_command(opts)
     folder = Path(args.data) / protocol.name / f"sub-{PARTICIPANT}" / f"ses-{session}"
     print(f"ran in {time.perf_counter() - t0:.0f} s")
@@ -97,32 +96,6 @@ def frame_rate_line(folder: Path) -> str:
         line += (" (the face draws slowly in software OpenGL; try --renderer shape "
                  "or a smaller --size)")
     return line
-
-
-class virtual_display:
-    """A context that starts Xvfb (pyvirtualdisplay) when there is no display."""
-
-    def __init__(self, size: tuple[int, int]):
-        self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
-        self._display: Any = None  # a pyvirtualdisplay Display once started
-
-    @property
-    def started(self) -> bool:
-        return self._display is not None
-
-    def __enter__(self) -> virtual_display:
-        if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
-            from pyvirtualdisplay import Display
-
-            self._display = Display(visible=False, size=self.size, color_depth=24)
-            self._display.start()
-            print("(no display: running in a virtual one)", flush=True)
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        if self._display is not None:
-            self._display.stop()
-            os.environ.pop("DISPLAY", None)
 
 
 def recognition_table(folder: Path) -> str:

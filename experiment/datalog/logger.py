@@ -12,14 +12,17 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from experiment.datalog.csvfiles import EventWriter, append_frames, append_row
 from experiment.datalog.folder import SessionPaths
 from experiment.datalog.journal import FrameJournal
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
-from experiment.record import FrameRecord, SessionObserver, trial_columns
+from experiment.record import FRAME_COLUMNS, FrameRecord, SessionObserver, trial_columns
 
 #: end_reason values of a trial that did not finish.
 UNFINISHED = ("aborted", "crashed")
+_TIME = FRAME_COLUMNS.index("time")
 
 
 class DataLog(SessionObserver):
@@ -33,6 +36,7 @@ class DataLog(SessionObserver):
         self.info: dict[str, Any] = {}
         self._offset = self.journal.offset
         self._trials_written = 0
+        self._rates: list[float] = []  # each trial's median frame rate (frames/s)
 
     def session_started(self, info: dict[str, Any]) -> None:
         self.info = dict(info)
@@ -62,7 +66,15 @@ class DataLog(SessionObserver):
             self.info["trials_completed"] = self.info.get("trials_completed", 0) + 1
         self.info["dropped_frames"] = self.info.get("dropped_frames", 0) + int(
             row.get("dropped_frames") or 0)
+        self._measured_rate(records)
         self._save()
+
+    def _measured_rate(self, records: np.ndarray) -> None:
+        """session.json's ``measured_rate``: the median over trials of each one's median."""
+        gaps = np.diff(records[:, _TIME]) if len(records) > 1 else np.empty(0)
+        if gaps.size and float(np.median(gaps)) > 0:
+            self._rates.append(1.0 / float(np.median(gaps)))
+            self.info["measured_rate"] = round(float(np.median(self._rates)), 3)
 
     def session_ended(self, status: str) -> None:
         self.info["status"] = status

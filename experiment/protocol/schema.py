@@ -46,6 +46,11 @@ class DisplaySettings:
     background: tuple[float, float, float] = (-0.2, -0.2, -0.2)
     units: str = "height"
     monitor: Monitor = field(default_factory=Monitor)
+    #: side of the square the face is drawn at before scaling into the window (pixels),
+    #: "full" (the window's own pixels) or "auto" (reduced on a software renderer)
+    face_resolution: str | int = "auto"
+    #: the face mesh's spacing in mm, "full" (the face's own) or "auto" (coarser in software)
+    face_mesh: str | float = "auto"
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,8 @@ SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, sc
 
 def read_display(ck: Checker, value: Any) -> DisplaySettings:
     s = Section.of(ck, value, ("display",),
-                   optional=("fullscreen", "size", "screen", "background", "units", "monitor"))
+                   optional=("fullscreen", "size", "screen", "background", "units", "monitor",
+                             "face_resolution", "face_mesh"))
     d = DisplaySettings()
     size = d.size
     if s.has("size"):
@@ -52,7 +53,35 @@ def read_display(ck: Checker, value: Any) -> DisplaySettings:
             width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True),
             distance_cm=mon.number("distance_cm", d.monitor.distance_cm, low=0, low_open=True),
         ),
+        face_resolution=_auto_or_number(s, "face_resolution", FACE_RESOLUTION_RANGE, True),
+        face_mesh=_auto_or_number(s, "face_mesh", FACE_MESH_RANGE, False),
     )
+
+
+#: Accepted numbers of ``display.face_resolution`` (pixels) and ``display.face_mesh`` (mm).
+FACE_RESOLUTION_RANGE = (16, 4096)
+FACE_MESH_RANGE = (0.8, 6.0)
+_AUTO_WORDS = ("auto", "full")
+
+
+def _auto_or_number(s: Section, key: str, bounds: tuple[float, float],
+                    integer: bool) -> Any:
+    """``'auto'``, ``'full'`` or a number in ``bounds`` (an integer when ``integer``)."""
+    if not s.has(key):
+        return "auto"
+    value = s.data[key]
+    low, high = bounds
+    kind = f"an integer in [{low}, {high}]" if integer else f"a number in [{low}, {high}]"
+    if isinstance(value, str):
+        if value in _AUTO_WORDS:
+            return value
+        s.error(key, f"expected 'auto', 'full' or {kind}, found {describe(value)}"
+                f"{suggest(value, _AUTO_WORDS)}")
+        return "auto"
+    got = s.ck.number(value, s.at(key), integer=integer, low=low, high=high)
+    if got is None:
+        return "auto"
+    return int(got) if integer else float(got)
 
 
 def _colour(ck: Checker, s: Section, default: tuple[float, float, float]):

@@ -40,14 +40,6 @@ def test_resume_needs_an_existing_folder(tmp_path, capsys):
     assert code == 2 and "--resume: no session folder" in err
 
 
-def test_no_display_is_a_clear_error(tmp_path, capsys, monkeypatch):
-    monkeypatch.delenv("DISPLAY", raising=False)
-    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    code, err = run_cli(capsys, "run", TINY, "--participant", "1", "--data", str(tmp_path))
-    assert code == 2 and "no display (DISPLAY is not set)" in err
-    assert list(tmp_path.iterdir()) == []
-
-
 @pytest.mark.parametrize("size, message", [
     ("10x10", "window size too small"), ("big", "expected WIDTHxHEIGHT like 800x600"),
 ])

@@ -1,0 +1,119 @@
+"""The face at a reduced internal resolution: drawn small offscreen, shown scaled up.
+
+On a software OpenGL renderer (Mesa llvmpipe) a frame's cost is mostly the
+face's fragments, in proportion to its area in pixels. :class:`ScaledFaceStim`
+draws the face with the ordinary :class:`~experiment.face.renderer.FaceRenderer`
+into a framebuffer of ``render_px`` x ``render_px`` pixels on the window's own
+GL context, then copies it into the face's square of the window with a linear
+filter (``glBlitFramebuffer``): one small draw plus one scaled copy instead of
+a draw over the whole square. The framebuffer is cleared to the window's
+background colour, so the square's corners match the window around it.
+
+The OpenGL state PsychoPy relies on is saved before and restored after every
+draw (:class:`~experiment.face.psychopy_stim.GLState`, which binds the window's
+vertex array, program and framebuffers again: a PsychoPy window binds vertex
+array 0).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from experiment.face.model import FaceModel, check_c
+from experiment.face.psychopy_stim import FaceStim, GLState, window_rect
+
+#: Sides of the offscreen square accepted (pixels).
+RENDER_PX_RANGE = (16, 4096)
+
+
+def background_rgb(win: Any) -> tuple[float, float, float]:
+    """The window's background colour in [0, 1] (PsychoPy ``rgb`` is [-1, 1])."""
+    rgb = getattr(win, "color", None)
+    space = getattr(win, "colorSpace", "rgb")
+    if rgb is None or space not in ("rgb", "rgb1", "rgb255"):
+        return (0.5, 0.5, 0.5)
+    v = [float(x) for x in np.asarray(rgb, dtype=float).ravel()[:3]]
+    if space == "rgb":
+        v = [(x + 1.0) / 2.0 for x in v]
+    elif space == "rgb255":
+        v = [x / 255.0 for x in v]
+    r, g, b = (min(max(x, 0.0), 1.0) for x in v)
+    return (r, g, b)
+
+
+class ScaledFaceStim:
+    """Draws ``face`` into a ``render_px`` square offscreen, then scaled into its window square.
+
+    ``size`` and ``pos`` as for :class:`FaceStim` (window units); ``fade`` the
+    fraction of the square over which the neck fades into the background.
+    """
+
+    mode = "scaled"
+
+    def __init__(self, win: Any, face: FaceModel, render_px: int, *,
+                 size: float | None = None, pos: tuple[float, float] | None = None,
+                 fade: float = 0.15):
+        import moderngl
+
+        from experiment.face.renderer import FaceRenderer
+
+        low, high = RENDER_PX_RANGE
+        if not low <= int(render_px) <= high:
+            raise ValueError(f"render_px must be in [{low}, {high}], found {render_px!r}")
+        self.win = win
+        self.face = face
+        self.rect = window_rect(win, size, pos)
+        side = int(render_px)
+        self.render_size = (side, side)
+        handle = getattr(win, "winHandle", None)
+        if handle is not None and hasattr(handle, "switch_to"):
+            handle.switch_to()
+        self.ctx = moderngl.create_context(require=330)
+        self._state = GLState()
+        saved = self._state.save()
+        try:
+            self._colour = self.ctx.renderbuffer(self.render_size, 4)
+            self._depth = self.ctx.depth_renderbuffer(self.render_size)
+            self.fbo = self.ctx.framebuffer([self._colour], self._depth)
+            self.renderer = FaceRenderer(self.ctx, face)
+        finally:
+            self._state.restore(saved)
+        self._clear = background_rgb(win)
+        self._fade = FaceStim._make_fade(self, fade) if fade > 0 else None  # type: ignore[arg-type]
+
+    def draw(self, c: np.ndarray, pose: tuple[float, float, float] | None = None,
+             view: str = "front") -> None:
+        """Draw the face now, in the window's current frame."""
+        c = check_c(c)
+        gl = self._state.gl
+        saved = self._state.save()
+        try:
+            w, h = self.render_size
+            self.fbo.use()
+            self.ctx.viewport = (0, 0, w, h)
+            gl.glDisable(gl.GL_SCISSOR_TEST)
+            gl.glDisable(gl.GL_BLEND)
+            gl.glDepthMask(gl.GL_TRUE)
+            gl.glDepthFunc(gl.GL_LESS)
+            self.ctx.clear(*self._clear, 1.0, depth=1.0)
+            self.renderer.draw(c, pose=pose, view=view)
+            x, y, sw, sh = self.rect
+            gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo.glo)
+            gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved["draw_fbo"])
+            gl.glBlitFramebuffer(0, 0, w, h, x, y, x + sw, y + sh, gl.GL_COLOR_BUFFER_BIT,
+                                 gl.GL_LINEAR)
+        finally:
+            self._state.restore(saved)
+        if self._fade is not None:
+            self._fade.draw()
+
+    def release(self) -> None:
+        saved = self._state.save()
+        try:
+            self.renderer.release()
+            for obj in (self.fbo, self._colour, self._depth):
+                obj.release()
+        finally:
+            self._state.restore(saved)

@@ -1,0 +1,63 @@
+"""ScaledFaceStim: the face drawn small offscreen and scaled into a real PsychoPy window."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from face_helpers import c_of
+from test_psychopy import _frame, _gl_int, window  # noqa: F401 - the module's window fixture
+
+
+def _draw(window, stim, c):  # noqa: F811 - window is the fixture
+    from psychopy import visual
+
+    texts = [
+        visual.TextStim(window, text="TOP", pos=(0, 62), height=22, color=(1, 1, 1)),
+        visual.TextStim(window, text="END", pos=(0, -62), height=22, color=(1, 1, 1)),
+    ]
+    return _frame(window, stim, c, texts)
+
+
+def test_at_the_square_s_own_size_it_matches_the_direct_draw(window, coarse_face):  # noqa: F811
+    from experiment.face.offscreen import ScaledFaceStim
+    from experiment.face.psychopy_stim import FaceStim
+
+    images = []
+    for make in (lambda: FaceStim(window, coarse_face, size=90, pos=(0, 0), mode="direct"),
+                 lambda: ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0))):
+        stim = make()
+        try:
+            images.append(_draw(window, stim, c_of(joy=0.6)))
+        finally:
+            stim.release()
+    # the same renderer into the same square: equal but for a few pixels at depth edges
+    # (eyelids, lips: the two depth buffers differ; measured 36 of the 8100 in the square)
+    d = np.abs(images[0] - images[1]).max(axis=2)
+    assert (d > 2).sum() <= 0.02 * 90 * 90
+
+
+def test_reduced_it_fills_the_square_and_restores_the_window_state(window, coarse_face):  # noqa: F811
+    from pyglet import gl
+
+    from experiment.face.offscreen import ScaledFaceStim
+
+    stim = ScaledFaceStim(window, coarse_face, 32, size=90, pos=(0, 0))
+    assert stim.render_size == (32, 32) and stim.rect[2:] == (90, 90)
+    try:
+        for frame in range(3):
+            img = _draw(window, stim, c_of(joy=0.5 * frame))
+            top, bottom, middle = img[:30], img[-30:], img[40:120, 40:120]
+            assert (top.min(axis=2) > 200).sum() > 20, f"text before the face ({frame})"
+            assert (bottom.min(axis=2) > 200).sum() > 20, f"text after the face ({frame})"
+            skin = (middle[..., 0] > middle[..., 2] + 20) & (middle[..., 0] > 90)
+            assert skin.sum() > 1000, f"the face is drawn ({frame})"
+            assert img[80, 5].max() == 0 and img[80, -5].max() == 0  # outside: untouched
+            assert img[37, 37].max() <= 3  # the square's corner: the window's background
+        assert _gl_int("GL_CURRENT_PROGRAM") == 0
+        assert _gl_int("GL_VERTEX_ARRAY_BINDING") == 0
+        assert _gl_int("GL_DRAW_FRAMEBUFFER_BINDING") == 0
+        assert not gl.glIsEnabled(gl.GL_DEPTH_TEST)
+    finally:
+        stim.release()
+    with pytest.raises(ValueError, match=r"render_px must be in \[16, 4096\], found 8"):
+        ScaledFaceStim(window, coarse_face, 8, size=90)

@@ -1,0 +1,40 @@
+"""The face's drawing chosen from the GL renderer string and the protocol's display keys."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from experiment.app.facedraw import SOFTWARE_MESH_MM, SOFTWARE_RENDER_PX, choose, is_software
+from experiment.protocol.schema import DisplaySettings
+
+LLVMPIPE = "llvmpipe (LLVM 15.0.6, 256 bits)"
+GPU = "NVIDIA H100 80GB HBM3/PCIe/SSE2"
+
+
+@pytest.mark.parametrize(("renderer", "soft"), [
+    (LLVMPIPE, True), ("softpipe", True), ("Software Rasterizer", True),
+    ("Mesa swrast", True), (GPU, False), ("AMD Radeon RX 6600 (radeonsi)", False), ("", False),
+])
+def test_software_renderers_are_recognised(renderer, soft):
+    assert is_software(renderer) is soft
+
+
+def test_auto_is_reduced_on_software_and_full_on_a_gpu():
+    soft = choose(LLVMPIPE, DisplaySettings())
+    assert (soft.render_px, soft.mesh_mm) == (SOFTWARE_RENDER_PX, SOFTWARE_MESH_MM)
+    assert soft.reason == "software OpenGL (llvmpipe): reduced"
+    gpu = choose(GPU, DisplaySettings())
+    assert (gpu.render_px, gpu.mesh_mm) == (None, None)
+    assert gpu.describe(800) == {"render_px": 800, "square_px": 800, "scaled": False,
+                                 "mesh_mm": None, "reason": "hardware OpenGL: full resolution"}
+
+
+def test_the_protocol_overrides_the_choice():
+    full = choose(LLVMPIPE, replace(DisplaySettings(), face_resolution="full"))
+    assert (full.render_px, full.mesh_mm) == (None, SOFTWARE_MESH_MM)
+    assert full.reason.endswith("; the rest reduced for software OpenGL")
+    set_px = choose(GPU, replace(DisplaySettings(), face_resolution=300, face_mesh=3.0))
+    assert (set_px.render_px, set_px.mesh_mm) == (300, 3.0)
+    assert set_px.describe(600)["scaled"] is True
