@@ -63,17 +63,18 @@ def _positive(value: Any) -> float | None:
 
 
 def display_rate(info: Mapping[str, Any]) -> float:
-    """The display rate (Hz): session.json's ``refresh_rate``, else ``1 / frame_interval``, else 60.
+    """The frame rate used (Hz): ``1 / frame_interval``, else ``refresh_rate``, else 60.
 
-    The measured rate is absent (null) when it could not be measured; the frame
-    interval is then the software pacing the session ran at.
+    ``frame_interval`` is the period frames are actually shown at: the measured
+    refresh under vsync, the software pacing otherwise (a virtual display may
+    measure hundreds of Hz while frames are paced at 60).
     """
-    rate = _positive(info.get("refresh_rate"))
-    if rate is not None and 1 < rate < 1000:
-        return rate
     interval = _positive(info.get("frame_interval"))
     if interval is not None and 1e-3 < interval < 1:
         return 1.0 / interval
+    rate = _positive(info.get("refresh_rate"))
+    if rate is not None and 1 < rate < 1000:
+        return rate
     return FALLBACK_RATE
 
 
@@ -153,6 +154,45 @@ class ClockMap:
         return t + self.offset if math.isfinite(self.offset) else self.observe(t)
 
 
+#: While markers are held, the frame hook checks for a consumer this often (frames).
+HOLD_CHECK_FRAMES = 30
+#: At most this many markers are held for the first inlet (the oldest are kept).
+HOLD_LIMIT = 10000
+
+
+class MarkerHold:
+    """Markers kept until the marker outlet has its first consumer, then pushed in order.
+
+    LSL delivers to an inlet only what is pushed after it connected, so a
+    ``session_start`` pushed as the outlet opens would reach no recorder.
+    Held markers keep their own time stamps; once a consumer has connected,
+    nothing is held any more (a recorder that connects later gets only what
+    comes after it, as LSL does).
+    """
+
+    def __init__(self, limit: int = HOLD_LIMIT):
+        self.limit = limit
+        self.pending: list[tuple[str, float]] = []
+        self.open = False  # a consumer has connected
+
+    def push(self, outlet: pylsl.StreamOutlet, text: str, stamp: float) -> None:
+        if not self.open:
+            self.release(outlet)
+        if self.open:
+            outlet.push_sample([text], stamp)
+        elif len(self.pending) < self.limit:
+            self.pending.append((text, stamp))
+
+    def release(self, outlet: pylsl.StreamOutlet) -> None:
+        """Push what is held if a consumer has connected."""
+        if self.open or not outlet.have_consumers():
+            return
+        self.open = True
+        for text, stamp in self.pending:
+            outlet.push_sample([text], stamp)
+        self.pending.clear()
+
+
 class LslStreams(SessionObserver):
     """Session observer that publishes the marker and frame outlets."""
 
@@ -161,6 +201,7 @@ class LslStreams(SessionObserver):
         self._frames: pylsl.StreamOutlet | None = None
         self._clock = ClockMap()
         self._stamps: dict[str, float] = {}  # kind -> LSL time of its event, for the hook
+        self._held = MarkerHold()
         self.n_markers = 0
         self.n_frames = 0
 
@@ -168,15 +209,19 @@ class LslStreams(SessionObserver):
         identity = session_identity(info)
         self._markers = pylsl.StreamOutlet(marker_info(identity))
         self._frames = pylsl.StreamOutlet(frame_info(identity, display_rate(info)))
-        self._mark({"kind": "session_start", **identity})
+        self._mark({"kind": "session_start", **identity}, pylsl.local_clock())
 
     def _mark(self, marker: dict[str, Any], timestamp: float | None = None) -> None:
-        """Push one marker, stamped ``timestamp``, else its event's time, else now."""
+        """Push one marker, stamped ``timestamp``, else its event's time, else now.
+
+        Until the first inlet connects, markers are held (with their stamps) and
+        pushed, in order, as soon as one has: see :class:`MarkerHold`.
+        """
         if self._markers is None:
             return
         if timestamp is None:
-            timestamp = self._stamps.pop(marker["kind"], 0.0)
-        self._markers.push_sample([marker_text(marker)], timestamp)
+            timestamp = self._stamps.pop(marker["kind"], 0.0) or pylsl.local_clock()
+        self._held.push(self._markers, marker_text(marker), timestamp)
         self.n_markers += 1
 
     def trial_started(self, trial: Any, profile_name: str) -> None:
@@ -194,6 +239,8 @@ class LslStreams(SessionObserver):
                   *record.n.tolist(), *record.c.tolist()]
         self._frames.push_sample(sample, self._clock.observe(record.time))
         self.n_frames += 1
+        if self._markers is not None and self.n_frames % HOLD_CHECK_FRAMES == 0:
+            self._held.release(self._markers)
 
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
         stamp = self._clock.map(time) if math.isfinite(time) else 0.0

@@ -38,6 +38,9 @@ def test_identity_and_rate_from_session_json():
     }
     assert display_rate(info) == 120.0
     assert display_rate({**info, "refresh_rate": None, "frame_interval": 0.01}) == 100.0
+    # a virtual display measured at 428 Hz, frames paced at 60: the rate used is 60
+    assert display_rate({**info, "refresh_rate": 428.0, "frame_interval": 1 / 60}) == 60.0
+    assert display_rate({"refresh_rate": 75.0}) == 75.0
     assert display_rate({"participant": "p01"}) == 60.0
     assert display_rate({"refresh_rate": True}) == 60.0
 
@@ -114,17 +117,21 @@ def test_streams_resolve_and_read(make_record):
     # Timestamps are the session times moved onto the LSL clock (offset ~ t0).
     np.testing.assert_allclose(np.array(stamps) - [r.time for r in records], t0, atol=2e-3)
 
-    markers, marker_stamps = _pull(marker_in, 6)
+    markers, marker_stamps = _pull(marker_in, 7)
     parsed = [json.loads(m[0]) for m in markers]
+    # session_start was held until the inlet connected, then sent first
     assert [m["kind"] for m in parsed] == [
-        "trial_start", "pause", "question_onset", "answer", "trial_end", "session_end"]
-    assert parsed[0] == {"kind": "trial_start", "trial": 1, "profile": "slow", "agent": "A",
+        "session_start", "trial_start", "pause", "question_onset", "answer", "trial_end",
+        "session_end"]
+    assert parsed[0]["participant"] == participant
+    assert marker_stamps[0] < t0  # stamped when the session started, not when it was sent
+    assert parsed[1] == {"kind": "trial_start", "trial": 1, "profile": "slow", "agent": "A",
                          "face": "default", "block": "main", "practice": False}
-    assert parsed[3] == {"kind": "answer", "trial": 1, "question": "emotion", "value": "joy",
+    assert parsed[4] == {"kind": "answer", "trial": 1, "question": "emotion", "value": "joy",
                          "rt": 1.25}
     # The answer marker carries its event's time; the pause marker too.
-    assert abs(marker_stamps[3] - (answer_time + t0)) < 2e-3
-    assert abs(marker_stamps[1] - (records[-1].time + t0)) < 2e-3
+    assert abs(marker_stamps[4] - (answer_time + t0)) < 2e-3
+    assert abs(marker_stamps[2] - (records[-1].time + t0)) < 2e-3
     assert streams.close() == "LSL: 20 frames on PADlab-frames, 7 markers on PADlab-markers"
 
 
@@ -136,3 +143,30 @@ def test_frames_before_session_start_are_ignored(make_record):
     streams = LslStreams()
     streams.frame(make_record(1, 0, 0.0))
     assert streams.n_frames == 0
+
+
+class FakeOutlet:
+    def __init__(self):
+        self.consumers, self.pushed = False, []
+
+    def have_consumers(self):
+        return self.consumers
+
+    def push_sample(self, sample, stamp):
+        self.pushed.append((sample[0], stamp))
+
+
+def test_markers_are_held_until_the_first_consumer_then_sent_in_order():
+    from experiment.streams.lsl import MarkerHold
+
+    outlet, hold = FakeOutlet(), MarkerHold(limit=3)
+    for k in range(5):  # no consumer yet: held, the first three kept
+        hold.push(outlet, f"m{k}", 10.0 + k)
+    hold.release(outlet)
+    assert outlet.pushed == [] and len(hold.pending) == 3
+    outlet.consumers = True
+    hold.push(outlet, "m5", 15.0)
+    assert outlet.pushed == [("m0", 10.0), ("m1", 11.0), ("m2", 12.0), ("m5", 15.0)]
+    outlet.consumers = False  # once one has connected, nothing is held any more
+    hold.push(outlet, "m6", 16.0)
+    assert outlet.pushed[-1] == ("m6", 16.0)
