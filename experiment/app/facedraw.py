@@ -18,9 +18,9 @@ from typing import Any
 from experiment.protocol.schema import DisplaySettings
 from experiment.session.display import SOFTWARE_GL
 
-#: Side of the offscreen square on a software renderer (pixels): about 14 ms a frame
+#: Side of the offscreen square on a software renderer (pixels): 11-20 ms a frame
 #: with the coarse mesh on the 2-core benchmark machine (benchmarks/RESULTS.md, Session).
-SOFTWARE_RENDER_PX = 160
+SOFTWARE_RENDER_PX = 128
 #: Mesh spacing on a software renderer (mm): 11.6k vertices instead of 32.7k.
 SOFTWARE_MESH_MM = 6.0
 

@@ -28,6 +28,7 @@ COMMANDS: tuple[str, ...] = (
     "plan",
     "run",
     "demo",
+    "timing",
     "recover",
     "replay",
     "render",

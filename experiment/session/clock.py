@@ -21,17 +21,26 @@ class SessionClock:
 
     def __init__(self, start: float = 0.0):
         self._origin = time.perf_counter() - start
+        self.wait_cpu = 0.0  # main-thread CPU seconds spent waiting (the spin), in total
 
     def __call__(self) -> float:
         return time.perf_counter() - self._origin
 
     def sleep_until(self, t: float) -> None:
-        """Wait until ``clock() >= t``: sleep, then spin the last :data:`SPIN` seconds."""
+        """Wait until ``clock() >= t``: sleep, then spin the last :data:`SPIN` seconds.
+
+        The CPU the spin costs is added to :attr:`wait_cpu`, so frame CPU can be
+        counted outside the waits.
+        """
         remaining = t - self()
+        if remaining <= 0:
+            return
+        cpu = time.thread_time()
         if remaining > SPIN:
             time.sleep(remaining - SPIN)
         while self() < t:
             pass
+        self.wait_cpu += time.thread_time() - cpu
 
 
 class FakeClock:

@@ -148,8 +148,9 @@ class WindowDisplay:
     its slot waits for the next one, as under vsync). The lead is an
     :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
     recent 95th percentile of a frame's cost plus a millisecond; the cost is
-    read, step and draw up to the flip's call when paced (the slot is that
-    call), and up to the flip's return less the wait for the refresh under vsync.
+    read, step and draw up to the flip's call (under vsync, a frame that missed
+    its refresh counts up to the flip's return). Under vsync the predicted flips
+    are a grid of the measured period, anchored on the earliest flip returns.
     """
 
     def __init__(self, win: Any, clock: PacedClock, refresh: Refresh,
@@ -166,8 +167,11 @@ class WindowDisplay:
     def wait_for_frame(self) -> None:
         """Wait until the lead before the predicted flip (no wait before the first flip)."""
         if self._next is not None:  # (the first frame has no prediction, hence no cost)
-            self.clock.sleep_until(self._next - self.lead.lead())
-            self._started = self.clock()
+            wake, now = self._next - self.lead.lead(), self.clock()
+            self.clock.sleep_until(wake)
+            # a late wake-up counts in the frame's cost; a frame that starts late because
+            # the one before ran over starts now
+            self._started = max(now, min(wake, self.clock()))
 
     def flip(self) -> float:
         called = self.clock()
@@ -184,17 +188,31 @@ class WindowDisplay:
                 self._due += self.period * (1 + int((now - self._due) / self.period))
             self._next = self._due
         else:
-            self._next = now + self.period
+            self._next = self._refresh_after(now) + self.period
         return now
 
+    def _refresh_after(self, now: float) -> float:
+        """Vsync: the refresh a flip that returned at ``now`` was shown at.
+
+        The grid point of the predicted refreshes nearest ``now`` (a flip returns a
+        little after its refresh, later when the thread is woken late); a flip that
+        returns before the grid point moves the grid there, so the grid follows the
+        earliest returns, the closest to the refresh itself.
+        """
+        if self._next is None:
+            return now
+        k = round((now - self._next) / self.period)
+        return min(now, self._next + k * self.period)
+
     def _cost(self, called: float, now: float) -> float:
-        """This frame's cost: up to the flip's call when paced; under vsync up to the
-        flip's return, less the part of the flip spent before the predicted refresh."""
+        """This frame's cost: up to the flip's call; under vsync, when the flip missed
+        the predicted refresh, up to its return less the wait for that refresh."""
         assert self._started is not None
-        if self.refresh.paced:
+        if self.refresh.paced or self._next is None:
             return max(0.0, called - self._started)
-        waited = max(0.0, self._next - called) if self._next is not None else 0.0
-        return max(0.0, now - self._started - waited)
+        if now < self._next + self.period / 2:  # shown at the predicted refresh
+            return max(0.0, called - self._started)
+        return max(0.0, now - self._started - max(0.0, self._next - called))  # missed it
 
     def close(self) -> None:
         self.win.close()

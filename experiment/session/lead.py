@@ -8,10 +8,12 @@ frame needs: the ``quantile`` of those costs plus a ``margin``, never less
 than ``floor`` and never more than one frame period less ``floor``.
 
 Before ``warmup`` costs are known the lead is ``start`` (a fraction of the
-period), so the first frames of a session are sampled early rather than late.
-A frame whose cost was more than the lead it had (it ran late, and under
-vsync or pacing it missed its slot) raises the lead at once to its cost plus
-the margin, and that lead is held until the late frame has left the window.
+period) or the largest cost seen plus the margin, so the first frames of a
+session are sampled early rather than late. A frame whose cost was more than
+the lead it had (it ran late, and under vsync or pacing missed its slot)
+makes the quantile be computed again at once; otherwise it is computed every
+``window // 30`` frames. The quantile lets the slowest 5 % of frames run late:
+on a busy machine a lead that covered every spike would sample early always.
 """
 
 from __future__ import annotations
@@ -39,8 +41,6 @@ class AdaptiveLead:
         self._n = 0  # costs seen (the ring holds the last len(self._costs) of them)
         self._lead = min(max(start * period, FLOOR), period - FLOOR)
         self._every = max(1, window // 30)  # recompute the quantile this often (frames)
-        self._held = 0.0  # the lead a frame that ran late asked for ...
-        self._held_until = 0  # ... kept until that frame has left the window
 
     def lead(self) -> float:
         """The current lead (s)."""
@@ -51,19 +51,16 @@ class AdaptiveLead:
         ring = self._costs
         ring[self._n % len(ring)] = cost
         self._n += 1
-        if cost > self._lead:  # this frame ran late: grow now, hold it for a window
-            self._held = min(cost + self.margin, self.period - FLOOR)
-            self._held_until = self._n + len(ring)
-            self._lead = max(self._lead, self._held)
-        elif self._n >= self.warmup and self._n % self._every == 0:
+        if self._n < self.warmup:  # too few to rank: cover the worst seen
+            self._lead = max(self._lead, min(cost + self.margin, self.period - FLOOR))
+        elif cost > self._lead or self._n % self._every == 0:
             self._lead = self._recompute()
 
     def _recompute(self) -> float:
         n = min(self._n, len(self._costs))
         recent = sorted(self._costs[:n])
         q = recent[min(n - 1, int(self.quantile * n))]
-        lead = min(max(q + self.margin, FLOOR), self.period - FLOOR)
-        return max(lead, self._held) if self._n < self._held_until else lead
+        return min(max(q + self.margin, FLOOR), self.period - FLOOR)
 
     @property
     def n(self) -> int:

@@ -25,20 +25,21 @@ def test_lead_is_the_recent_p95_plus_the_margin():
     assert lead.lead() == pytest.approx(0.003 + MARGIN, abs=1e-12)
 
 
-def test_lead_grows_at_once_after_a_slow_frame_and_stays_below_the_period():
-    lead = AdaptiveLead(PERIOD)
-    for _ in range(50):
+def test_warm_up_covers_the_worst_cost_then_the_slowest_5_percent_may_run_late():
+    lead = AdaptiveLead(PERIOD, start=0.1)  # starts at 1.67 ms
+    lead.add(0.006)  # a warm-up frame (of 10) that needed more: covered at once
+    assert lead.lead() == pytest.approx(0.006 + MARGIN, abs=1e-12)
+    for _ in range(120):
         lead.add(0.002)
     assert lead.lead() == pytest.approx(0.002 + MARGIN, abs=1e-12)
-    lead.add(0.006)  # ran late: the lead covers it at once ...
-    assert lead.lead() == pytest.approx(0.006 + MARGIN, abs=1e-12)
-    for _ in range(119):  # ... while it is in the window of 120
-        lead.add(0.002)
-    assert lead.lead() == pytest.approx(0.006 + MARGIN, abs=1e-12)
-    for _ in range(8):
-        lead.add(0.002)
+    for _ in range(5):  # 5 late frames in 120: below the p95 (index 114 of 120)
+        lead.add(0.009)
     assert lead.lead() == pytest.approx(0.002 + MARGIN, abs=1e-12)
-    lead.add(0.030)  # longer than a period: capped at the period less the floor
+    for _ in range(10):  # 15 in 120: the p95 is one of them, recomputed at once
+        lead.add(0.009)
+    assert lead.lead() == pytest.approx(0.009 + MARGIN, abs=1e-12)
+    for _ in range(120):  # longer than a period: capped at the period less the floor
+        lead.add(0.030)
     assert lead.lead() == pytest.approx(PERIOD - 0.0005, abs=1e-12)
 
 
@@ -109,3 +110,30 @@ def test_sampling_straight_after_the_flip_shows_a_refresh_old_input():
                             lead=FixedLead(PERIOD))
     latencies, _ = run_frames(display, clock, draw=0.004)
     assert min(latencies) == pytest.approx(PERIOD, abs=1e-9)
+
+
+class LateVsyncWindow(VsyncWindow):
+    """As VsyncWindow, but every 5th flip returns 4 ms after its refresh (a late wake-up)."""
+
+    def __init__(self, clock: FakeClock):
+        super().__init__(clock)
+        self.n = 0
+
+    def flip(self) -> None:
+        super().flip()
+        self.n += 1
+        if self.n % 5 == 0:
+            self.clock.advance(0.004)
+
+
+def test_a_late_flip_return_does_not_move_the_predicted_refresh():
+    clock = FakeClock()
+    win = LateVsyncWindow(clock)
+    display = WindowDisplay(win, clock, Refresh(60.0, PERIOD, False))
+    latencies, flips = run_frames(display, clock, draw=0.003)
+    on_grid = [t for t in flips if abs(t / PERIOD - round(t / PERIOD)) < 1e-6]
+    late = [t for t in flips if t not in on_grid]
+    assert len(late) == len(flips) // 5  # only the late returns are off the grid ...
+    gaps = [round((b - a) / PERIOD) for a, b in zip(on_grid, on_grid[1:], strict=False)]
+    assert set(gaps) <= {1, 2}  # ... and no refresh was missed (2: a late one in between)
+    assert sorted(latencies)[len(latencies) // 2] <= 0.003 + win.swap + MARGIN + 1e-9

@@ -1,0 +1,137 @@
+"""Benchmark: input -> flip latency of the frame loop's sampling designs, side by side.
+
+A simulated window whose ``flip()`` blocks until the next refresh of a 60 Hz
+grid (blocking vsync) or returns at once (a virtual display, paced in
+software), and a simulated frame whose read + step + draw costs DRAW ms of
+CPU (spun, with +-JITTER ms of seeded uniform noise). The session's own
+``WindowDisplay`` runs the loop on the real clock with three leads:
+
+- sample after flip: ``FixedLead(period)`` (the loop's design under vsync
+  before the adaptive lead);
+- fixed lead: ``FixedLead(0.004)`` (the old ``PACED_LEAD`` under software pacing);
+- adaptive p95: ``AdaptiveLead`` (recent p95 of the frame's cost + 1 ms, the
+  session's default); adaptive p75: the same with the 75th percentile.
+
+Reported per design and mode: input -> flip median and p95 (ms), refreshes
+missed, the frame's measured wall cost (read -> flip call: the simulated
+cost plus whatever preemption added), and whether the median is within the
+draw cost + 1 ms (issue #11).
+
+Usage: .venv/bin/python benchmarks/bench_latency.py [--frames N] [--draw MS] [--jitter MS]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import random
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from experiment.session.clock import SessionClock  # noqa: E402
+from experiment.session.display import FixedLead, Refresh, WindowDisplay  # noqa: E402
+from experiment.session.lead import AdaptiveLead  # noqa: E402
+
+PERIOD = 1 / 60
+
+
+def spin(seconds: float) -> None:
+    end = time.perf_counter() + seconds
+    while time.perf_counter() < end:
+        pass
+
+
+class VsyncWindow:
+    """``flip()`` blocks until the next multiple of the period on the session clock."""
+
+    def __init__(self, clock: SessionClock):
+        self.clock = clock
+
+    def flip(self) -> None:
+        now = self.clock()
+        self.clock.sleep_until(math.ceil(now / PERIOD) * PERIOD)
+
+    def close(self) -> None:
+        pass
+
+
+class PacedWindow:
+    """``flip()`` costs 0.1 ms and waits for nothing (a virtual display)."""
+
+    def flip(self) -> None:
+        spin(0.0001)
+
+    def close(self) -> None:
+        pass
+
+
+DESIGNS = ("sample after flip", "fixed lead 4 ms", "adaptive p95", "adaptive p75")
+
+
+def make_lead(design: str) -> FixedLead | AdaptiveLead:
+    if design.startswith("adaptive"):
+        return AdaptiveLead(PERIOD, quantile=int(design[-2:]) / 100)
+    return FixedLead(PERIOD if design == "sample after flip" else 0.004)
+
+
+def run(design: str, paced: bool, frames: int, draw: float, jitter: float) -> dict:
+    clock = SessionClock()
+    lead = make_lead(design)
+    win = PacedWindow() if paced else VsyncWindow(clock)
+    display = WindowDisplay(win, clock, Refresh(60.0, PERIOD, paced), lead=lead)
+    rng = random.Random(1)
+    latency, flips, busy = [], [], []
+    for _ in range(frames):
+        display.wait_for_frame()
+        sampled = clock()
+        spin(draw + rng.uniform(-jitter, jitter))
+        busy.append(clock() - sampled)
+        t = display.flip()
+        latency.append(t - sampled)
+        flips.append(t)
+    lat = np.array(latency[30:])  # after the lead's warm-up
+    gaps = np.diff(flips[30:])
+    missed = int(np.maximum(np.rint(gaps / PERIOD) - 1, 0).sum())
+    cost = np.array(busy[30:])
+    return {"median": float(np.median(lat)), "p95": float(np.percentile(lat, 95)),
+            "missed": missed, "n": len(lat), "cost": float(np.median(cost)),
+            "cost95": float(np.percentile(cost, 95))}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=330)
+    ap.add_argument("--draw", type=float, default=3.0, help="simulated frame cost (ms)")
+    ap.add_argument("--jitter", type=float, default=0.5, help="+- uniform noise (ms)")
+    args = ap.parse_args()
+    draw, jitter = args.draw / 1000, args.jitter / 1000
+    load = os.getloadavg()
+    print(f"bench_latency: {platform.node()}, {os.cpu_count()} CPUs, load "
+          f"{load[0]:.1f} {load[1]:.1f} {load[2]:.1f}; simulated frame cost {args.draw:g} "
+          f"+- {args.jitter:g} ms, 60 Hz, {args.frames} frames per design")
+    print(f"  {'mode':<8}{'design':<20}{'median':>9}{'p95':>9}{'missed':>8}"
+          f"{'cost':>9}{'cost95':>9}   median <= draw + 1 ms")
+    for paced in (False, True):
+        mode = "paced" if paced else "vsync"
+        for design in DESIGNS:
+            r = run(design, paced, args.frames, draw, jitter)
+            ok = r["median"] <= draw + 0.001
+            print(f"  {mode:<8}{design:<20}{r['median'] * 1000:>7.2f}ms{r['p95'] * 1000:>7.2f}ms"
+                  f"{r['missed']:>8}{r['cost'] * 1000:>7.2f}ms{r['cost95'] * 1000:>7.2f}ms   "
+                  f"{'yes' if ok else 'no'}")
+    print("  (input -> flip: from the read to the flip's return; cost: the frame's wall time "
+          "from the read to the flip's call, median and p95 - on a busy machine it is the "
+          "simulated CPU cost plus preemption)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
