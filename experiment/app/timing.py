@@ -23,13 +23,16 @@ from __future__ import annotations
 
 import math
 import platform
+import sys
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from experiment.app.timingreport import TimingRun, report, write
 from experiment.protocol.schema import Protocol
+from experiment.session.context import SessionWarning
 
 
 @dataclass(frozen=True)
@@ -51,7 +54,12 @@ def timing_command(opts: TimingOptions) -> int:
     protocol = load_protocol(opts.protocol)
     with virtual_display(opts.size or protocol.display.size,
                          "padlab timing: no display: measuring in a virtual display (Xvfb)") as vd:
-        rep, run = measure(protocol, opts, vd.started)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            rep, run = measure(protocol, opts, vd.started)
+    for w in caught:
+        if issubclass(w.category, SessionWarning):
+            print(f"padlab: warning: {w.message}", file=sys.stderr)
     json_path, png = write(rep, run, opts.out)
     for line in rep["verdict"]["lines"]:
         print(f"  {line}")
@@ -100,7 +108,8 @@ def _face(win: Any, protocol: Protocol, drawing: Any) -> Any:
     from experiment.app.renderers import FaceStimRenderer
 
     agent = next(iter(protocol.agents.values()), None)
-    return FaceStimRenderer(win, agent.face if agent else "default", drawing)
+    face = str(agent.face_path or agent.face) if agent else "default"
+    return FaceStimRenderer(win, face, drawing)
 
 
 def bare_flips(win: Any, seconds: float, run: TimingRun) -> None:

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-#: A setup passes when at most this fraction of the loop's frames missed a refresh ...
+#: A setup passes when at most this fraction of the loop's frames came late ...
 MAX_DROPPED = 0.01
 #: ... and input -> flip is at most this many frame periods at the median.
 MAX_LATENCY_PERIODS = 1.0
@@ -38,6 +38,12 @@ def dropped(intervals: Any, period: float) -> int:
     return int(np.maximum(np.rint(v / period) - 1, 0).sum()) if v.size else 0
 
 
+def late_frames(intervals: Any, period: float) -> int:
+    """Frames shown one refresh or more after their slot (interval of 1.5 periods or more)."""
+    v = np.asarray(intervals, dtype=float)
+    return int((np.rint(v / period) >= 2).sum()) if v.size else 0
+
+
 @dataclass
 class TimingRun:
     """The raw measurements of one self-test (seconds)."""
@@ -57,13 +63,14 @@ def report(run: TimingRun, setup: dict[str, Any]) -> dict[str, Any]:
     """The timing.json content: the setup, each measure's summary and the verdict."""
     n_loop = len(run.loop_intervals)
     lost = dropped(run.loop_intervals, run.period)
+    late = late_frames(run.loop_intervals, run.period)
     out: dict[str, Any] = {
         **setup,
         "frame_period_ms": round(run.period * 1000.0, 4),
         "flip_intervals_bare": summary(run.bare_intervals),
         "flip_intervals_loop": summary(run.loop_intervals),
-        "dropped_frames": {"refreshes_missed": lost, "frames": n_loop,
-                           "fraction": round(lost / n_loop, 5) if n_loop else None},
+        "dropped_frames": {"refreshes_missed": lost, "frames": n_loop, "frames_late": late,
+                           "fraction": round(late / n_loop, 5) if n_loop else None},
         "face_draw_cost": summary(run.draw),
         "input_to_flip": summary(run.latency),
         "lead": summary(run.leads),
@@ -82,9 +89,10 @@ def verdict(rep: dict[str, Any], period: float) -> dict[str, Any]:
     frac = rep["dropped_frames"]["fraction"] or 0.0
     good = frac <= MAX_DROPPED
     ok &= good
-    lines.append(f"{'ok' if good else 'FAIL'}: {rep['dropped_frames']['refreshes_missed']} "
-                 f"refreshes missed in {rep['dropped_frames']['frames']} frames "
-                 f"({frac:.1%}; at most {MAX_DROPPED:.0%})")
+    d = rep["dropped_frames"]
+    lines.append(f"{'ok' if good else 'FAIL'}: {d['frames_late']} of {d['frames']} frames "
+                 f"late ({frac:.1%}; at most {MAX_DROPPED:.0%}), {d['refreshes_missed']} "
+                 f"refreshes missed")
     loop = rep["flip_intervals_loop"]
     if loop["median_ms"] is not None:
         good = abs(loop["median_ms"] - period * 1000) <= 0.1 * period * 1000
@@ -116,29 +124,31 @@ def write(rep: dict[str, Any], run: TimingRun, out: Path) -> tuple[Path, Path]:
 
 
 def figure(run: TimingRun, path: Path) -> Path:
-    """Histogram of flip intervals (bare flips and the frame loop), the period marked."""
+    """Histograms of flip intervals: bare flips above, the frame loop below, the period marked."""
     import matplotlib
 
     matplotlib.use("Agg")
     from matplotlib import pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4), dpi=100)
-    data = [np.asarray(v) * 1000 for v in (run.bare_intervals, run.loop_intervals) if v]
-    hi = max(float(np.percentile(np.concatenate(data), 99.5)), run.period * 2000) if data \
-        else run.period * 3000
-    bins = [float(b) for b in np.linspace(0, hi, 80)]
-    if run.bare_intervals:
-        ax.hist(np.asarray(run.bare_intervals) * 1000, bins=bins, alpha=0.6,
-                label="bare flips")
-    if run.loop_intervals:
-        ax.hist(np.asarray(run.loop_intervals) * 1000, bins=bins, alpha=0.6,
-                label="frame loop (face drawn)")
-    ax.axvline(run.period * 1000, color="k", linestyle="--",
-               label=f"frame period {run.period * 1000:.2f} ms")
-    ax.set_xlabel("flip interval (ms)")
-    ax.set_ylabel("frames")
-    ax.set_title("padlab timing: flip intervals")
-    ax.legend()
+    fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), dpi=100, sharex=True)
+    data = [np.asarray(v) * 1000 for v in (run.bare_intervals, run.loop_intervals)]
+    both = np.concatenate(data)
+    hi = max(float(np.percentile(both, 99.5)) if both.size else 0.0, run.period * 2500)
+    bins = [float(b) for b in np.linspace(0, hi, 100)]
+    titles = ("bare flips (win.flip() back to back)", "frame loop (face drawn, adaptive lead)")
+    for ax, values, title, colour in zip(axes, data, titles, ("tab:blue", "tab:orange"),
+                                         strict=True):
+        if values.size:
+            ax.hist(np.clip(values, 0, hi), bins=bins, color=colour)
+        ax.axvline(run.period * 1000, color="k", linestyle="--",
+                   label=f"frame period {run.period * 1000:.2f} ms")
+        ax.set_title(f"{title}: {values.size} intervals, median "
+                     f"{float(np.median(values)) if values.size else float('nan'):.2f} ms",
+                     fontsize=10)
+        ax.set_ylabel("flips")
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("flip interval (ms; the last bin holds everything longer)")
+    fig.suptitle("padlab timing: flip intervals")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

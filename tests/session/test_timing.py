@@ -1,0 +1,70 @@
+"""padlab timing: the report's arithmetic and verdict, and one short run in a window."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from experiment.app.timingreport import TimingRun, dropped, report, summary
+from experiment.cli import main
+
+TINY = Path(__file__).parent / "data" / "tiny.yaml"
+P = 1 / 60
+
+
+def test_summary_in_milliseconds():
+    s = summary([0.001, 0.002, 0.003])
+    assert (s["n"], s["median_ms"], s["min_ms"], s["max_ms"]) == (3, 2.0, 1.0, 3.0)
+    assert summary([]) == {"n": 0, "median_ms": None}
+
+
+def test_dropped_counts_the_refreshes_between_flips():
+    # on time, one missed (2 periods), two missed (3 periods), 1.4 periods rounds to on time
+    assert dropped([P, 2 * P, 3 * P, 1.4 * P], P) == 3
+
+
+def _run(loop: list[float], latency: float) -> TimingRun:
+    n = len(loop) + 1
+    return TimingRun(P, bare_intervals=[P] * 10, loop_intervals=loop, draw=[0.002] * n,
+                     latency=[latency] * n, cpu=[0.0005] * n, leads=[0.003] * n,
+                     hid_note="no stick")
+
+
+def test_verdict_passes_a_steady_loop_and_fails_a_dropping_one():
+    good = report(_run([P] * 200, 0.004), {"machine": "m"})
+    assert good["verdict"]["pass"] is True
+    assert good["dropped_frames"] == {"refreshes_missed": 0, "frames": 200, "frames_late": 0,
+                                      "fraction": 0.0}
+    assert good["verdict"]["lines"][-1] == "info: no stick"
+    bad = report(_run([P] * 190 + [2 * P] * 5 + [3 * P] * 5, 0.004), {})
+    assert bad["verdict"]["pass"] is False  # 10 of 200 frames late: 5 % > 1 %
+    assert bad["verdict"]["lines"][0] == ("FAIL: 10 of 200 frames late (5.0%; at most 1%), "
+                                          "15 refreshes missed")
+    slow = report(_run([P] * 200, 0.020), {})  # input -> flip over a frame period
+    assert slow["verdict"]["pass"] is False
+
+
+def test_timing_command_writes_json_and_figure(virtual_display, tmp_path, capsys):
+    code = main(["timing", "--protocol", str(TINY), "--seconds", "1.5", "--out",
+                 str(tmp_path), "--windowed", "--size", "160x120"])
+    out = capsys.readouterr().out
+    assert code in (0, 1)  # the verdict depends on the machine; the files do not
+    assert "padlab timing: PASS" in out or "padlab timing: FAIL" in out
+    rep = json.loads((tmp_path / "timing.json").read_text())
+    assert rep["window"] == [160, 120] and rep["protocol"] == "tiny"
+    assert rep["flip_intervals_loop"]["n"] > 5 and rep["face_draw_cost"]["n"] > 5
+    assert rep["hid_note"] == "the protocol's input is 'simulated': no HID polling measured"
+    assert (tmp_path / "flip_intervals.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_timing_seconds_are_checked(capsys):
+    assert main(["timing", "--seconds", "0", "--out", "x"]) == 2
+    assert "--seconds must be in [1, 3600], found 0" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("size", ["10x10", "big"])
+def test_timing_size_is_checked(capsys, size):
+    assert main(["timing", "--size", size, "--out", "x"]) == 2
+    assert "--size:" in capsys.readouterr().err
