@@ -1,4 +1,4 @@
-"""Cost of one replay video frame at 360 px: face render (with and without MSAA), panel, writers.
+"""Cost of one replay video frame at 360 px: face render (full, no MSAA, reduced), panel, writers.
 
 Baseline: the face render with 4x multisampling (what ``padlab replay`` does by
 default), measured in the same run; every other figure is a ratio to it. On a
@@ -18,7 +18,12 @@ from pathlib import Path
 import numpy as np
 
 from experiment.replay.panel import Panel
-from experiment.replay.render import FaceImageRenderer
+from experiment.replay.render import (
+    SOFTWARE_MESH_MM,
+    SOFTWARE_SCALE,
+    FaceImageRenderer,
+    ScaledImageRenderer,
+)
 from experiment.replay.writers import open_writer
 
 SIZE = 360
@@ -53,6 +58,14 @@ def main() -> None:
         results[name] = per_frame_ms(r.render, cs)
         image = r.render(cs[0])
         r.close()
+    coarse = load_face("default", resolution_mm=SOFTWARE_MESH_MM)
+    px = int(SIZE * SOFTWARE_SCALE)
+    reduced = ScaledImageRenderer(FaceImageRenderer(coarse, px, samples=0), SIZE)
+    reduced.render(np.zeros(8))
+    name = (f"face render, reduced ({px} px, no MSAA, {SOFTWARE_MESH_MM:g} mm mesh, "
+            f"resized to {SIZE})")
+    results[name] = per_frame_ms(reduced.render, cs)
+    reduced.close()
     panel = Panel(SIZE, "trial 1 · fast", "bench", 10.0)
     results["side panel"] = per_frame_ms(lambda c: panel.draw(c[:3], c, c, 1.0), cs)
     frame = np.concatenate([image, panel.draw(cs[0][:3], cs[0], cs[0], 1.0)], axis=1)
@@ -72,6 +85,12 @@ def main() -> None:
     for name, ms in results.items():
         med = float(np.median(ms))
         print(f"| {name} | {med:.1f} | {np.percentile(ms, 99):.1f} | {med / base:.3f} |")
+    writer = float(np.median(results["MP4 append (H.264)"]))
+    print()
+    for name in results:
+        if name.startswith("face render"):
+            total = float(np.median(results[name])) + writer
+            print(f"- {name} + MP4 append: {1000 / total:.1f} video frames/s")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,9 @@ the frame loop is timed with perf_counter around the collaborator call:
 - CPU per frame: from the return of one flip to the call of the next (all of
   the above plus the hint text and the loop itself; the GPU/vsync wait and the
   software pacing sleep are inside flip and excluded)
+- thread CPU per frame: the main thread's ``time.thread_time`` over a whole
+  frame, ``win.flip`` included, the clock's spinning waits excluded (the
+  figure the goal of issue #11 is about)
 
 and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
@@ -56,17 +59,35 @@ class Clocked:
 
 
 class FrameTimer:
-    """Wraps the display: CPU time per frame outside the waits.
+    """Wraps the display: CPU time per frame outside the waits, two ways.
 
-    From one flip's return to the next flip's call, minus the time spent in
-    ``wait_for_frame`` (software pacing) - the vsync/GPU wait is inside flip.
+    - ``CPU per frame`` (the figure of earlier runs): perf_counter from one
+      flip's return to the next flip's call, minus the time spent in
+      ``wait_for_frame``; ``win.flip`` itself is left out.
+    - ``thread CPU per frame`` (honest): the main thread's ``time.thread_time``
+      from one flip's return to the next one's return, flip included, minus the
+      CPU the clock spun while waiting (the clock's ``sleep_until`` is wrapped
+      and its thread time summed: the pacing and lead waits). Sleeping, vsync
+      and GPU waits cost no thread time.
     """
 
-    def __init__(self, display, sink: list):
-        self._display, self._sink, self._last = display, sink, None
+    def __init__(self, display, sink: list, thread_sink: list):
+        self._display, self._sink, self._thread_sink = display, sink, thread_sink
+        self._last = self._last_cpu = None
         self.period, self.refresh, self.win = display.period, display.refresh, display.win
+        self.clock = display.clock
         self.active = False
         self._waited = 0.0
+        self._spun = 0.0
+        self.spun_total = 0.0
+        sleep_until = self.clock.sleep_until
+
+        def timed_sleep(t):
+            c0 = time.thread_time()
+            sleep_until(t)
+            self.spun_total += time.thread_time() - c0
+
+        self.clock.sleep_until = timed_sleep
 
     def wait_for_frame(self):
         t0 = time.perf_counter()
@@ -78,7 +99,11 @@ class FrameTimer:
         if self.active and self._last is not None:
             self._sink.append(t0 - self._last - self._waited)
         out = self._display.flip()
+        cpu, spun = time.thread_time(), self.spun_total
+        if self.active and self._last_cpu is not None:
+            self._thread_sink.append(cpu - self._last_cpu - (spun - self._spun))
         self._last, self._waited = time.perf_counter(), 0.0
+        self._last_cpu, self._spun = cpu, spun
         return out
 
     def close(self):
@@ -177,12 +202,12 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
     sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "keys poll",
-                             "hint text", "CPU per frame")}
+                             "hint text", "CPU per frame", "thread CPU per frame")}
     with tempfile.TemporaryDirectory() as tmp:
         built, _ = build(seconds, size, Path(tmp), renderer)
         spec, io = built.spec, built.io
         log = spec.observers[0]
-        timer = FrameTimer(io.display, sinks["CPU per frame"])
+        timer = FrameTimer(io.display, sinks["CPU per frame"], sinks["thread CPU per frame"])
         models_made, base_models, base_renderers = {}, spec.models, io.renderers
 
         def models(name):
@@ -223,7 +248,9 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     out = {k: np.array(v) for k, v in sinks.items()}
     out["input-to-flip latency"] = latency
     out.update(hot)
-    out["_meta"] = (kind, n_frames, span, built.io.display.refresh)
+    gaps = np.diff(frames["time"].to_numpy())
+    out["_meta"] = (kind, n_frames, span, built.io.display.refresh,
+                    float(1 / np.median(gaps)) if len(gaps) else float("nan"))
     return out
 
 
@@ -240,26 +267,33 @@ def main() -> int:
                     "software OpenGL costs far more than a frame)")
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
-    from experiment.cli.demo import virtual_display
+    try:
+        from experiment.app.virtual import virtual_display
+    except ImportError:  # a tree from before experiment/app/virtual.py (baselines)
+        from experiment.cli.demo import virtual_display
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
         results = run(args.seconds, size, args.renderer)
     base = baselines()
-    kind, n_frames, span, refresh = results.pop("_meta")
+    kind, n_frames, span, refresh, rate = results.pop("_meta")
+    load = os.getloadavg()
     print(f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
+          f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
           f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}")
-    print(f"  {n_frames} frames in {span:.1f} s ({refresh.note or 'vsync'})")
+    print(f"  {n_frames} frames in {span:.1f} s, median {rate:.1f} frames/s "
+          f"({refresh.note or 'vsync'})")
     print(f"  {'part':<24}{'median':>10}{'p99':>10}   (microseconds)")
     for name, v in {**results, **base}.items():
         print(f"  {name:<24}{np.median(v) * 1e6:>10.1f}{np.percentile(v, 99) * 1e6:>10.1f}")
-    cpu = results["CPU per frame"]
+    cpu = results["thread CPU per frame"]
     log = results["log write"]
     print(f"  log write / bare os.write (medians): "
           f"{np.median(log) / np.median(base['os.write(288 B)']):.2f}x")
-    print(f"  CPU per frame / frame period (median): {np.median(cpu) / refresh.period:.3f}")
+    print(f"  thread CPU per frame / frame period (median): "
+          f"{np.median(cpu) / refresh.period:.3f}")
     ok = np.median(cpu) <= 0.5e-3 and np.percentile(cpu, 99) <= 1.5e-3 and np.median(log) <= 20e-6
-    print(f"  targets (CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
+    print(f"  targets (thread CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
           f"{'met' if ok else 'NOT met'}")
     return 0
 

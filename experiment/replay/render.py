@@ -63,19 +63,67 @@ class FaceImageRenderer:
         self._inner.release()
 
 
+class ScaledImageRenderer:
+    """Renders with ``inner`` at its own (smaller) size, then resizes to ``size`` (bilinear).
+
+    The replay's reduced internal resolution on a software renderer: the face's
+    fragments cost in proportion to its area, and a bilinear resize of the
+    image costs about a millisecond.
+    """
+
+    def __init__(self, inner: FrameRenderer, size: int):
+        self.inner = inner
+        self.size = size
+
+    def render(self, c: np.ndarray) -> np.ndarray:
+        from PIL import Image
+
+        image = Image.fromarray(self.inner.render(c))
+        return np.asarray(image.resize((self.size, self.size), Image.Resampling.BILINEAR))
+
+    def close(self) -> None:
+        self.inner.close()
+
+
+#: Replay on a software renderer (``auto``): the face at this fraction of the video's
+#: size, without multisampling, with this mesh spacing (mm) - see docs/replay.md.
+SOFTWARE_SCALE = 0.5
+SOFTWARE_MESH_MM = 6.0
+
+
+def software_gl(ctx: Any = None) -> bool:
+    """Whether the headless context (a new one when None) renders in software."""
+    from experiment.face.headless import standalone_context
+
+    own = ctx is None
+    ctx = ctx if ctx is not None else standalone_context()
+    try:
+        name = str(ctx.info.get("GL_RENDERER", "")).lower()
+    finally:
+        if own:
+            ctx.release()
+    return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software rasterizer"))
+
+
 def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None,
-                          ctx: Any = None) -> Callable[[str, int], FaceImageRenderer]:
+                          ctx: Any = None, render_px: int | None = None
+                          ) -> Callable[[str, int], FrameRenderer]:
     """A ``(face name, size) -> renderer`` factory for replay.
 
     ``samples`` is the multisampling (4 = smooth edges, 0 = off and about twice as fast
     on a software renderer); ``resolution_mm`` the face mesh spacing (None = the
-    face's own); ``ctx`` a moderngl context to draw in (None = a new headless one).
+    face's own); ``ctx`` a moderngl context to draw in (None = a new headless one);
+    ``render_px`` the side the face is rendered at before it is resized to the
+    video's size (None = the video's size).
     """
 
-    def make(face_name: str, size: int) -> FaceImageRenderer:
+    def make(face_name: str, size: int) -> FrameRenderer:
         from experiment.face import load_face
 
-        return FaceImageRenderer(load_face(face_name, resolution_mm=resolution_mm), size,
-                                 samples=samples, ctx=ctx)
+        face = load_face(face_name, resolution_mm=resolution_mm)
+        if render_px is None or render_px == size:
+            return FaceImageRenderer(face, size, samples=samples, ctx=ctx)
+        return ScaledImageRenderer(FaceImageRenderer(face, render_px, samples=samples,
+                                                     ctx=ctx), size)
 
     return make
