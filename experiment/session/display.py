@@ -123,6 +123,10 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     return Refresh(float(rate), 1.0 / rate, False)
 
 
+#: Under vsync, how far a flip returning after the predicted refresh moves the grid.
+GRID_TRACKING = 0.05
+
+
 class FixedLead:
     """A lead that does not adapt: ``seconds`` before the predicted flip (baselines, tests).
 
@@ -197,12 +201,15 @@ class WindowDisplay:
         The grid point of the predicted refreshes nearest ``now`` (a flip returns a
         little after its refresh, later when the thread is woken late); a flip that
         returns before the grid point moves the grid there, so the grid follows the
-        earliest returns, the closest to the refresh itself.
+        earliest returns, the closest to the refresh itself. A later return moves
+        it by :data:`GRID_TRACKING` of the difference, so a display whose refresh
+        is a little slower than measured is followed too.
         """
         if self._next is None:
             return now
         k = round((now - self._next) / self.period)
-        return min(now, self._next + k * self.period)
+        grid = self._next + k * self.period
+        return now if now < grid else grid + GRID_TRACKING * (now - grid)
 
     def _cost(self, called: float, now: float) -> float:
         """This frame's cost: up to the flip's call; under vsync, when the flip missed

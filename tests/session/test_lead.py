@@ -137,3 +137,24 @@ def test_a_late_flip_return_does_not_move_the_predicted_refresh():
     gaps = [round((b - a) / PERIOD) for a, b in zip(on_grid, on_grid[1:], strict=False)]
     assert set(gaps) <= {1, 2}  # ... and no refresh was missed (2: a late one in between)
     assert sorted(latencies)[len(latencies) // 2] <= 0.003 + win.swap + MARGIN + 1e-9
+
+
+class SlowVsyncWindow(VsyncWindow):
+    """Refreshes every 1/59.94 s while the display was measured at 60 Hz."""
+
+    REAL = 1 / 59.94
+
+    def flip(self) -> None:
+        t = self.clock() + self.swap
+        self.clock.now = math.ceil(t / self.REAL - 1e-9) * self.REAL
+
+
+def test_the_predicted_refresh_follows_a_display_slower_than_measured():
+    clock = FakeClock()
+    win = SlowVsyncWindow(clock)
+    display = WindowDisplay(win, clock, Refresh(60.0, PERIOD, False))
+    latencies, flips = run_frames(display, clock, draw=0.003, n=1200)  # 20 s: 1 refresh drift
+    gaps = [round((b - a) / win.REAL) for a, b in zip(flips, flips[1:], strict=False)]
+    assert set(gaps) == {1}  # no refresh missed
+    # the grid lags the slower refresh by at most its drift per frame / tracking (~0.3 ms)
+    assert max(latencies[-200:]) <= 0.003 + win.swap + MARGIN + 0.0005
