@@ -37,8 +37,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from experiment.session.clock import SessionClock  # noqa: E402
-from experiment.session.display import FixedLead, Refresh, WindowDisplay  # noqa: E402
-from experiment.session.lead import AdaptiveLead  # noqa: E402
+from experiment.session.display import Refresh, WindowDisplay  # noqa: E402
+from experiment.session.lead import AdaptiveLead, FixedLead  # noqa: E402
 
 PERIOD = 1 / 60
 

@@ -20,21 +20,13 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 from experiment.protocol.schema import DisplaySettings
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionWarning
 from experiment.session.interfaces import PacedClock
-from experiment.session.lead import AdaptiveLead
-
-
-class Lead(Protocol):
-    """How long before the predicted flip a frame starts; learns from each frame's cost."""
-
-    def lead(self) -> float: ...
-
-    def add(self, cost: float) -> None: ...
+from experiment.session.lead import AdaptiveLead, Lead
 
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
@@ -127,29 +119,13 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
 GRID_TRACKING = 0.05
 
 
-class FixedLead:
-    """A lead that does not adapt: ``seconds`` before the predicted flip (baselines, tests).
-
-    ``FixedLead(period)`` samples straight after the previous flip.
-    """
-
-    def __init__(self, seconds: float):
-        self.seconds = seconds
-
-    def lead(self) -> float:
-        return self.seconds
-
-    def add(self, cost: float) -> None:
-        pass
-
-
 class WindowDisplay:
     """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip.
 
     Each frame starts (``wait_for_frame``) as late as the lead allows before the
-    predicted flip: the last flip plus the refresh period under vsync, the next
-    slot of a fixed grid of ``period`` with software pacing (a frame that misses
-    its slot waits for the next one, as under vsync). The lead is an
+    predicted flip: the next refresh under vsync, the next slot of a fixed grid
+    of ``period`` with software pacing (a frame that misses its slot waits for
+    the next one, as under vsync). The lead is an
     :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
     recent 95th percentile of a frame's cost plus a millisecond; the cost is
     read, step and draw up to the flip's call (under vsync, a frame that missed

@@ -18,10 +18,36 @@ on a busy machine a lead that covered every spike would sample early always.
 
 from __future__ import annotations
 
+from typing import Protocol
+
 #: Margin added to the recent cost quantile: covers the sleep's wake-up jitter.
 MARGIN = 0.001
 #: Lowest lead: a frame always has at least this long.
 FLOOR = 0.0005
+
+
+class Lead(Protocol):
+    """How long before the predicted flip a frame starts; learns from each frame's cost."""
+
+    def lead(self) -> float: ...
+
+    def add(self, cost: float) -> None: ...
+
+
+class FixedLead:
+    """A lead that does not adapt: ``seconds`` before the predicted flip (baselines, tests).
+
+    ``FixedLead(period)`` samples straight after the previous flip.
+    """
+
+    def __init__(self, seconds: float):
+        self.seconds = seconds
+
+    def lead(self) -> float:
+        return self.seconds
+
+    def add(self, cost: float) -> None:
+        pass
 
 
 class AdaptiveLead:

@@ -7,8 +7,8 @@ import math
 import pytest
 
 from experiment.session.clock import FakeClock
-from experiment.session.display import FixedLead, Refresh, WindowDisplay
-from experiment.session.lead import MARGIN, AdaptiveLead
+from experiment.session.display import Refresh, WindowDisplay
+from experiment.session.lead import MARGIN, AdaptiveLead, FixedLead
 
 PERIOD = 1 / 60
 
