@@ -169,14 +169,21 @@ def _hid(protocol: Protocol, clock: Any, win: Any, run: TimingRun) -> None:
     source.start()
     try:
         times: list[float] = []
-        end = clock() + 1.0
-        while clock() < end:
+        start, first = clock(), getattr(source, "reports", None)
+        while clock() < start + 1.0:
             t = source.latest().time
             if not times or t != times[-1]:
                 times.append(t)
             time.sleep(0.0002)
+        last = getattr(source, "reports", None)
+        elapsed = clock() - start
     finally:
         source.stop()
     run.hid_intervals = [b - a for a, b in zip(times[1:], times[2:], strict=False)]
+    if first is not None and last is not None and last > first:
+        run.hid_note = (f"{last - first} reports in {elapsed:.2f} s: one every "
+                        f"{elapsed / (last - first) * 1000:.2f} ms on average (the reader "
+                        f"thread's count); hid_polling is the interval between new samples "
+                        f"as the frame loop's reads see them")
     if not run.hid_intervals:
         run.hid_note = "the stick sent no reports in one second (is it moving?)"

@@ -68,3 +68,42 @@ def test_timing_seconds_are_checked(capsys):
 def test_timing_size_is_checked(capsys, size):
     assert main(["timing", "--size", size, "--out", "x"]) == 2
     assert "--size:" in capsys.readouterr().err
+
+
+class FakeStick:
+    """Reports a new sample every 4 ms of the clock it is given."""
+
+    def __init__(self, clock):
+        self.clock = clock
+
+    def start(self):
+        pass
+
+    def stop(self):
+        pass
+
+    def latest(self):
+        from types import SimpleNamespace
+
+        return SimpleNamespace(time=int(self.clock() / 0.004) * 0.004)
+
+
+def test_hid_polling_interval_from_the_stick_s_reports(monkeypatch):
+    from dataclasses import replace
+
+    from experiment.app import timing
+    from experiment.devices import factory
+    from experiment.protocol import load_protocol
+    from experiment.session.clock import SessionClock
+
+    protocol = load_protocol(TINY)
+    protocol = replace(protocol, input=replace(protocol.input, source="hid"))
+    monkeypatch.setattr(factory, "open_source", lambda spec, clock, window: FakeStick(clock))
+    run = TimingRun(P)
+    timing._hid(protocol, SessionClock(), None, run)
+    assert run.hid_intervals and len(run.hid_intervals) > 50  # ~250 reports in 1 s
+    # the intervals are whole multiples of the 4 ms the fake stick reports at (a busy
+    # machine's polling loop may miss some), most of them one
+    steps = [v / 0.004 for v in run.hid_intervals]
+    assert max(abs(s - round(s)) for s in steps) < 1e-6
+    assert sorted(steps)[len(steps) // 2] == pytest.approx(1.0, abs=1e-6)
