@@ -101,9 +101,14 @@ def run(design: str, paced: bool, frames: int, draw: float, jitter: float) -> di
     gaps = np.diff(flips[30:])
     missed = int(np.maximum(np.rint(gaps / PERIOD) - 1, 0).sum())
     cost = np.array(busy[30:])
-    return {"median": float(np.median(lat)), "p95": float(np.percentile(lat, 95)),
-            "missed": missed, "n": len(lat), "cost": float(np.median(cost)),
-            "cost95": float(np.percentile(cost, 95))}
+    return {
+        "median": float(np.median(lat)),
+        "p95": float(np.percentile(lat, 95)),
+        "missed": missed,
+        "n": len(lat),
+        "cost": float(np.median(cost)),
+        "cost95": float(np.percentile(cost, 95)),
+    }
 
 
 def main() -> int:
@@ -114,22 +119,30 @@ def main() -> int:
     args = ap.parse_args()
     draw, jitter = args.draw / 1000, args.jitter / 1000
     load = os.getloadavg()
-    print(f"bench_latency: {platform.node()}, {os.cpu_count()} CPUs, load "
-          f"{load[0]:.1f} {load[1]:.1f} {load[2]:.1f}; simulated frame cost {args.draw:g} "
-          f"+- {args.jitter:g} ms, 60 Hz, {args.frames} frames per design")
-    print(f"  {'mode':<8}{'design':<20}{'median':>9}{'p95':>9}{'missed':>8}"
-          f"{'cost':>9}{'cost95':>9}   median <= draw + 1 ms")
+    print(
+        f"bench_latency: {platform.node()}, {os.cpu_count()} CPUs, load "
+        f"{load[0]:.1f} {load[1]:.1f} {load[2]:.1f}; simulated frame cost {args.draw:g} "
+        f"+- {args.jitter:g} ms, 60 Hz, {args.frames} frames per design"
+    )
+    print(
+        f"  {'mode':<8}{'design':<20}{'median':>9}{'p95':>9}{'missed':>8}"
+        f"{'cost':>9}{'cost95':>9}   median <= draw + 1 ms"
+    )
     for paced in (False, True):
         mode = "paced" if paced else "vsync"
         for design in DESIGNS:
             r = run(design, paced, args.frames, draw, jitter)
             ok = r["median"] <= draw + 0.001
-            print(f"  {mode:<8}{design:<20}{r['median'] * 1000:>7.2f}ms{r['p95'] * 1000:>7.2f}ms"
-                  f"{r['missed']:>8}{r['cost'] * 1000:>7.2f}ms{r['cost95'] * 1000:>7.2f}ms   "
-                  f"{'yes' if ok else 'no'}")
-    print("  (input -> flip: from the read to the flip's return; cost: the frame's wall time "
-          "from the read to the flip's call, median and p95 - on a busy machine it is the "
-          "simulated CPU cost plus preemption)")
+            print(
+                f"  {mode:<8}{design:<20}{r['median'] * 1000:>7.2f}ms{r['p95'] * 1000:>7.2f}ms"
+                f"{r['missed']:>8}{r['cost'] * 1000:>7.2f}ms{r['cost95'] * 1000:>7.2f}ms   "
+                f"{'yes' if ok else 'no'}"
+            )
+    print(
+        "  (input -> flip: from the read to the flip's return; cost: the frame's wall time "
+        "from the read to the flip's call, median and p95 - on a busy machine it is the "
+        "simulated CPU cost plus preemption)"
+    )
     return 0
 
 

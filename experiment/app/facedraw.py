@@ -41,19 +41,29 @@ class FaceDrawing:
 
     def describe(self, square_px: int | None = None) -> dict[str, Any]:
         """The session.json entry."""
-        return {"render_px": self.render_px or square_px, "square_px": square_px,
-                "scaled": self.render_px is not None,
-                "mesh_mm": self.mesh_mm, "reason": self.reason}
+        return {
+            "render_px": self.render_px or square_px,
+            "square_px": square_px,
+            "scaled": self.render_px is not None,
+            "mesh_mm": self.mesh_mm,
+            "reason": self.reason,
+        }
 
 
 def choose(renderer: str, display: DisplaySettings) -> FaceDrawing:
     """The drawing for a window whose GL renderer is ``renderer``, as the protocol asks."""
     soft = is_software(renderer)
     res, mesh = display.face_resolution, display.face_mesh
-    render_px = int(res) if not isinstance(res, str) else (
-        SOFTWARE_RENDER_PX if soft and res == "auto" else None)
-    mesh_mm = float(mesh) if not isinstance(mesh, str) else (
-        SOFTWARE_MESH_MM if soft and mesh == "auto" else None)
+    render_px = (
+        int(res)
+        if not isinstance(res, str)
+        else (SOFTWARE_RENDER_PX if soft and res == "auto" else None)
+    )
+    mesh_mm = (
+        float(mesh)
+        if not isinstance(mesh, str)
+        else (SOFTWARE_MESH_MM if soft and mesh == "auto" else None)
+    )
     if not isinstance(res, str) or not isinstance(mesh, str) or "full" in (res, mesh):
         reason = "set in the protocol (display.face_resolution, display.face_mesh)"
         if soft and "auto" in (res, mesh):

@@ -15,8 +15,9 @@ from experiment.session.display import gl_renderer
 from experiment.session.lead import MARGIN
 
 
-def frame_loop_info(opts: RunOptions, display: Any, renderers: RendererCache,
-                    drawing: FaceDrawing, win: Any) -> dict[str, Any]:
+def frame_loop_info(
+    opts: RunOptions, display: Any, renderers: RendererCache, drawing: FaceDrawing, win: Any
+) -> dict[str, Any]:
     """``gl_renderer``, ``renderer``, ``face_drawing``, ``nominal_rate``, ``sampling``,
     ``virtual_display``."""
     refresh = display.refresh
@@ -24,11 +25,13 @@ def frame_loop_info(opts: RunOptions, display: Any, renderers: RendererCache,
     return {
         "gl_renderer": gl_renderer() or None,
         "renderer": renderers.kind,
-        "face_drawing": (drawing.describe(_square_px(win)) if renderers.kind == "face"
-                         else None),
+        "face_drawing": (drawing.describe(_square_px(win)) if renderers.kind == "face" else None),
         "nominal_rate": round(1.0 / refresh.period, 6),
-        "sampling": ({"lead": "adaptive", "quantile": 0.95, "margin": MARGIN}
-                     if real_time else {"lead": "none (fast-forward)"}),
+        "sampling": (
+            {"lead": "adaptive", "quantile": 0.95, "margin": MARGIN}
+            if real_time
+            else {"lead": "none (fast-forward)"}
+        ),
         "virtual_display": bool(opts.virtual_display),
     }
 

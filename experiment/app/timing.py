@@ -52,8 +52,10 @@ def timing_command(opts: TimingOptions) -> int:
     from experiment.protocol import load_protocol
 
     protocol = load_protocol(opts.protocol)
-    with virtual_display(opts.size or protocol.display.size,
-                         "padlab timing: no display: measuring in a virtual display (Xvfb)") as vd:
+    with virtual_display(
+        opts.size or protocol.display.size,
+        "padlab timing: no display: measuring in a virtual display (Xvfb)",
+    ) as vd:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             rep, run = measure(protocol, opts, vd.started)
@@ -67,8 +69,9 @@ def timing_command(opts: TimingOptions) -> int:
     return 0 if rep["verdict"]["pass"] else 1
 
 
-def measure(protocol: Protocol, opts: TimingOptions,
-            virtual: bool) -> tuple[dict[str, Any], TimingRun]:
+def measure(
+    protocol: Protocol, opts: TimingOptions, virtual: bool
+) -> tuple[dict[str, Any], TimingRun]:
     from experiment.app.facedraw import choose
     from experiment.session.clock import SessionClock
     from experiment.session.display import (
@@ -91,14 +94,20 @@ def measure(protocol: Protocol, opts: TimingOptions,
         face = _face(win, protocol, drawing)
         frame_loop(display, clock, face, opts.seconds * 3 / 4, run)
         _hid(protocol, clock, win, run)
-        setup = {"machine": platform.node(), "os": platform.platform(),
-                 "gl_renderer": renderer_string, "window": [int(v) for v in win.size],
-                 "fullscreen": bool(win.fullscr), "virtual_display": virtual,
-                 "measured_refresh_hz": refresh.measured_hz,
-                 "frame_pacing": "software" if refresh.paced else "vsync",
-                 "refresh_note": refresh.note or None, "protocol": protocol.name,
-                 "face_drawing": drawing.describe(getattr(face, "square_px", None)),
-                 "seconds": opts.seconds}
+        setup = {
+            "machine": platform.node(),
+            "os": platform.platform(),
+            "gl_renderer": renderer_string,
+            "window": [int(v) for v in win.size],
+            "fullscreen": bool(win.fullscr),
+            "virtual_display": virtual,
+            "measured_refresh_hz": refresh.measured_hz,
+            "frame_pacing": "software" if refresh.paced else "vsync",
+            "refresh_note": refresh.note or None,
+            "protocol": protocol.name,
+            "face_drawing": drawing.describe(getattr(face, "square_px", None)),
+            "seconds": opts.seconds,
+        }
     finally:
         win.close()
     return report(run, setup), run
@@ -181,9 +190,11 @@ def _hid(protocol: Protocol, clock: Any, win: Any, run: TimingRun) -> None:
         source.stop()
     run.hid_intervals = [b - a for a, b in zip(times[1:], times[2:], strict=False)]
     if first is not None and last is not None and last > first:
-        run.hid_note = (f"{last - first} reports in {elapsed:.2f} s: one every "
-                        f"{elapsed / (last - first) * 1000:.2f} ms on average (the reader "
-                        f"thread's count); hid_polling is the interval between new samples "
-                        f"as the frame loop's reads see them")
+        run.hid_note = (
+            f"{last - first} reports in {elapsed:.2f} s: one every "
+            f"{elapsed / (last - first) * 1000:.2f} ms on average (the reader "
+            f"thread's count); hid_polling is the interval between new samples "
+            f"as the frame loop's reads see them"
+        )
     if not run.hid_intervals:
         run.hid_note = "the stick sent no reports in one second (is it moving?)"

@@ -25,11 +25,17 @@ def summary(seconds: Any) -> dict[str, float | int | None]:
     if v.size == 0:
         return {"n": 0, "median_ms": None}
     q = np.percentile(v, [1, 5, 50, 95, 99])
-    return {"n": int(v.size), "median_ms": round(float(q[2]), 4),
-            "sd_ms": round(float(v.std()), 4), "p1_ms": round(float(q[0]), 4),
-            "p5_ms": round(float(q[1]), 4), "p95_ms": round(float(q[3]), 4),
-            "p99_ms": round(float(q[4]), 4), "min_ms": round(float(v.min()), 4),
-            "max_ms": round(float(v.max()), 4)}
+    return {
+        "n": int(v.size),
+        "median_ms": round(float(q[2]), 4),
+        "sd_ms": round(float(v.std()), 4),
+        "p1_ms": round(float(q[0]), 4),
+        "p5_ms": round(float(q[1]), 4),
+        "p95_ms": round(float(q[3]), 4),
+        "p99_ms": round(float(q[4]), 4),
+        "min_ms": round(float(v.min()), 4),
+        "max_ms": round(float(v.max()), 4),
+    }
 
 
 def dropped(intervals: Any, period: float) -> int:
@@ -69,14 +75,17 @@ def report(run: TimingRun, setup: dict[str, Any]) -> dict[str, Any]:
         "frame_period_ms": round(run.period * 1000.0, 4),
         "flip_intervals_bare": summary(run.bare_intervals),
         "flip_intervals_loop": summary(run.loop_intervals),
-        "dropped_frames": {"refreshes_missed": lost, "frames": n_loop, "frames_late": late,
-                           "fraction": round(late / n_loop, 5) if n_loop else None},
+        "dropped_frames": {
+            "refreshes_missed": lost,
+            "frames": n_loop,
+            "frames_late": late,
+            "fraction": round(late / n_loop, 5) if n_loop else None,
+        },
         "face_draw_cost": summary(run.draw),
         "input_to_flip": summary(run.latency),
         "lead": summary(run.leads),
         "cpu_per_frame": summary(run.cpu),
-        "hid_polling": (summary(run.hid_intervals) if run.hid_intervals is not None
-                        else None),
+        "hid_polling": (summary(run.hid_intervals) if run.hid_intervals is not None else None),
         "hid_note": run.hid_note or None,
     }
     out["verdict"] = verdict(out, run.period)
@@ -90,26 +99,33 @@ def verdict(rep: dict[str, Any], period: float) -> dict[str, Any]:
     good = frac <= MAX_DROPPED
     ok &= good
     d = rep["dropped_frames"]
-    lines.append(f"{'ok' if good else 'FAIL'}: {d['frames_late']} of {d['frames']} frames "
-                 f"late ({frac:.1%}; at most {MAX_DROPPED:.0%}), {d['refreshes_missed']} "
-                 f"refreshes missed")
+    lines.append(
+        f"{'ok' if good else 'FAIL'}: {d['frames_late']} of {d['frames']} frames "
+        f"late ({frac:.1%}; at most {MAX_DROPPED:.0%}), {d['refreshes_missed']} "
+        f"refreshes missed"
+    )
     loop = rep["flip_intervals_loop"]
     if loop["median_ms"] is not None:
         good = abs(loop["median_ms"] - period * 1000) <= 0.1 * period * 1000
         ok &= good
-        lines.append(f"{'ok' if good else 'FAIL'}: median flip interval {loop['median_ms']:.2f} "
-                     f"ms for a frame period of {period * 1000:.2f} ms (sd "
-                     f"{loop['sd_ms']:.2f} ms)")
+        lines.append(
+            f"{'ok' if good else 'FAIL'}: median flip interval {loop['median_ms']:.2f} "
+            f"ms for a frame period of {period * 1000:.2f} ms (sd "
+            f"{loop['sd_ms']:.2f} ms)"
+        )
     lat = rep["input_to_flip"]
     if lat["median_ms"] is not None:
         good = lat["median_ms"] <= MAX_LATENCY_PERIODS * period * 1000
         ok &= good
-        lines.append(f"{'ok' if good else 'FAIL'}: input -> flip {lat['median_ms']:.2f} ms "
-                     f"median, {lat['p99_ms']:.2f} ms p99 (face drawing "
-                     f"{rep['face_draw_cost']['median_ms']:.2f} ms median)")
+        lines.append(
+            f"{'ok' if good else 'FAIL'}: input -> flip {lat['median_ms']:.2f} ms "
+            f"median, {lat['p99_ms']:.2f} ms p99 (face drawing "
+            f"{rep['face_draw_cost']['median_ms']:.2f} ms median)"
+        )
     if rep["hid_polling"] is not None and rep["hid_polling"]["median_ms"] is not None:
-        lines.append(f"info: the stick reports every {rep['hid_polling']['median_ms']:.2f} ms "
-                     f"(median)")
+        lines.append(
+            f"info: the stick reports every {rep['hid_polling']['median_ms']:.2f} ms (median)"
+        )
     elif rep["hid_note"]:
         lines.append(f"info: {rep['hid_note']}")
     return {"pass": bool(ok), "lines": lines}
@@ -136,15 +152,22 @@ def figure(run: TimingRun, path: Path) -> Path:
     hi = max(float(np.percentile(both, 99.5)) if both.size else 0.0, run.period * 2500)
     bins = [float(b) for b in np.linspace(0, hi, 100)]
     titles = ("bare flips (win.flip() back to back)", "frame loop (face drawn, adaptive lead)")
-    for ax, values, title, colour in zip(axes, data, titles, ("tab:blue", "tab:orange"),
-                                         strict=True):
+    for ax, values, title, colour in zip(
+        axes, data, titles, ("tab:blue", "tab:orange"), strict=True
+    ):
         if values.size:
             ax.hist(np.clip(values, 0, hi), bins=bins, color=colour)
-        ax.axvline(run.period * 1000, color="k", linestyle="--",
-                   label=f"frame period {run.period * 1000:.2f} ms")
-        ax.set_title(f"{title}: {values.size} intervals, median "
-                     f"{float(np.median(values)) if values.size else float('nan'):.2f} ms",
-                     fontsize=10)
+        ax.axvline(
+            run.period * 1000,
+            color="k",
+            linestyle="--",
+            label=f"frame period {run.period * 1000:.2f} ms",
+        )
+        ax.set_title(
+            f"{title}: {values.size} intervals, median "
+            f"{float(np.median(values)) if values.size else float('nan'):.2f} ms",
+            fontsize=10,
+        )
         ax.set_ylabel("flips")
         ax.legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("flip interval (ms; the last bin holds everything longer)")

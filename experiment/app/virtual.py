@@ -23,8 +23,9 @@ def has_display() -> bool:
 class virtual_display:  # noqa: N801 - used as a context, like open()
     """A context that starts Xvfb (pyvirtualdisplay) when there is no display."""
 
-    def __init__(self, size: tuple[int, int], announce: str = "(no display: running in a "
-                 "virtual one)"):
+    def __init__(
+        self, size: tuple[int, int], announce: str = "(no display: running in a virtual one)"
+    ):
         self.size = (max(int(size[0]), 640), max(int(size[1]), 480))
         self.announce = announce
         self._display: Any = None  # a pyvirtualdisplay Display once started

@@ -52,9 +52,16 @@ class ScaledFaceStim:
 
     mode = "scaled"
 
-    def __init__(self, win: Any, face: FaceModel, render_px: int, *,
-                 size: float | None = None, pos: tuple[float, float] | None = None,
-                 fade: float = 0.15):
+    def __init__(
+        self,
+        win: Any,
+        face: FaceModel,
+        render_px: int,
+        *,
+        size: float | None = None,
+        pos: tuple[float, float] | None = None,
+        fade: float = 0.15,
+    ):
         import moderngl
 
         from experiment.face.renderer import FaceRenderer
@@ -83,8 +90,9 @@ class ScaledFaceStim:
         self._clear = background_rgb(win)
         self._fade = FaceStim._make_fade(self, fade) if fade > 0 else None  # type: ignore[arg-type]
 
-    def draw(self, c: np.ndarray, pose: tuple[float, float, float] | None = None,
-             view: str = "front") -> None:
+    def draw(
+        self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
+    ) -> None:
         """Draw the face now, in the window's current frame."""
         c = check_c(c)
         gl = self._state.gl
@@ -102,8 +110,9 @@ class ScaledFaceStim:
             x, y, sw, sh = self.rect
             gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo.glo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved["draw_fbo"])
-            gl.glBlitFramebuffer(0, 0, w, h, x, y, x + sw, y + sh, gl.GL_COLOR_BUFFER_BIT,
-                                 gl.GL_LINEAR)
+            gl.glBlitFramebuffer(
+                0, 0, w, h, x, y, x + sw, y + sh, gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR
+            )
         finally:
             self._state.restore(saved)
         if self._fade is not None:

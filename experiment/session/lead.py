@@ -53,8 +53,16 @@ class FixedLead:
 class AdaptiveLead:
     """``lead()`` seconds before the predicted flip at which a frame should start."""
 
-    def __init__(self, period: float, *, window: int = 120, quantile: float = 0.95,
-                 margin: float = MARGIN, warmup: int = 10, start: float = 0.5):
+    def __init__(
+        self,
+        period: float,
+        *,
+        window: int = 120,
+        quantile: float = 0.95,
+        margin: float = MARGIN,
+        warmup: int = 10,
+        start: float = 0.5,
+    ):
         if period <= 0:
             raise ValueError(f"period must be positive, found {period!r}")
         if not 0.0 < quantile <= 1.0:

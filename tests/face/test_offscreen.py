@@ -23,8 +23,10 @@ def test_at_the_square_s_own_size_it_matches_the_direct_draw(window, coarse_face
     from experiment.face.psychopy_stim import FaceStim
 
     images = []
-    for make in (lambda: FaceStim(window, coarse_face, size=90, pos=(0, 0), mode="direct"),
-                 lambda: ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0))):
+    for make in (
+        lambda: FaceStim(window, coarse_face, size=90, pos=(0, 0), mode="direct"),
+        lambda: ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0)),
+    ):
         stim = make()
         try:
             images.append(_draw(window, stim, c_of(joy=0.6)))

@@ -23,14 +23,23 @@ def test_numbers_and_words_are_kept_and_written_back(write):
     assert (p.display.face_resolution, p.display.face_mesh) == ("full", "full")
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ("face_resolution: 8", r"p\.yaml:4:\d+: display\.face_resolution: "
-                           r"expected an integer in \[16, 4096\], found 8"),
-    ("face_resolution: 150.5", r"display\.face_resolution: expected an integer, found"),
-    ("face_resolution: ful", r"expected 'auto', 'full' or an integer in \[16, 4096\], "
-                             r"found string 'ful' \(did you mean 'full'\?\)"),
-    ("face_mesh: 9", r"display\.face_mesh: expected a number in \[0\.8, 6(\.0)?\], found 9"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "face_resolution: 8",
+            r"p\.yaml:4:\d+: display\.face_resolution: "
+            r"expected an integer in \[16, 4096\], found 8",
+        ),
+        ("face_resolution: 150.5", r"display\.face_resolution: expected an integer, found"),
+        (
+            "face_resolution: ful",
+            r"expected 'auto', 'full' or an integer in \[16, 4096\], "
+            r"found string 'ful' \(did you mean 'full'\?\)",
+        ),
+        ("face_mesh: 9", r"display\.face_mesh: expected a number in \[0\.8, 6(\.0)?\], found 9"),
+    ],
+)
 def test_bad_values_are_reported_with_where_and_what(write, text, message):
     path = write(MINIMAL + "display: {" + text + "}\n")
     with pytest.raises(InputError, match=message):

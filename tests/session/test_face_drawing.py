@@ -13,10 +13,18 @@ LLVMPIPE = "llvmpipe (LLVM 15.0.6, 256 bits)"
 GPU = "NVIDIA H100 80GB HBM3/PCIe/SSE2"
 
 
-@pytest.mark.parametrize(("renderer", "soft"), [
-    (LLVMPIPE, True), ("softpipe", True), ("Software Rasterizer", True),
-    ("Mesa swrast", True), (GPU, False), ("AMD Radeon RX 6600 (radeonsi)", False), ("", False),
-])
+@pytest.mark.parametrize(
+    ("renderer", "soft"),
+    [
+        (LLVMPIPE, True),
+        ("softpipe", True),
+        ("Software Rasterizer", True),
+        ("Mesa swrast", True),
+        (GPU, False),
+        ("AMD Radeon RX 6600 (radeonsi)", False),
+        ("", False),
+    ],
+)
 def test_software_renderers_are_recognised(renderer, soft):
     assert is_software(renderer) is soft
 
@@ -27,8 +35,13 @@ def test_auto_is_reduced_on_software_and_full_on_a_gpu():
     assert soft.reason == "software OpenGL (llvmpipe): reduced"
     gpu = choose(GPU, DisplaySettings())
     assert (gpu.render_px, gpu.mesh_mm) == (None, None)
-    assert gpu.describe(800) == {"render_px": 800, "square_px": 800, "scaled": False,
-                                 "mesh_mm": None, "reason": "hardware OpenGL: full resolution"}
+    assert gpu.describe(800) == {
+        "render_px": 800,
+        "square_px": 800,
+        "scaled": False,
+        "mesh_mm": None,
+        "reason": "hardware OpenGL: full resolution",
+    }
 
 
 def test_the_protocol_overrides_the_choice():

@@ -20,9 +20,26 @@ def test_run_without_a_display_starts_a_virtual_one(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     env["PYTHONPATH"] = str(ROOT)
     done = subprocess.run(
-        [sys.executable, "-m", "experiment", "run", str(TINY), "--participant", "1",
-         "--data", str(tmp_path), "--fast-forward", "--renderer", "shape"],
-        env=env, capture_output=True, text=True, timeout=300, check=False)
+        [
+            sys.executable,
+            "-m",
+            "experiment",
+            "run",
+            str(TINY),
+            "--participant",
+            "1",
+            "--data",
+            str(tmp_path),
+            "--fast-forward",
+            "--renderer",
+            "shape",
+        ],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert done.returncode == 0, done.stderr
     assert "no display (DISPLAY is not set): running in a virtual display (Xvfb)" in done.stdout
     info = json.loads((tmp_path / "tiny" / "sub-1" / "ses-1" / "session.json").read_text())

@@ -75,8 +75,9 @@ class PacedWindow:
         pass
 
 
-def run_frames(display: WindowDisplay, clock: FakeClock, draw: float,
-               n: int = 200) -> tuple[list[float], list[float]]:
+def run_frames(
+    display: WindowDisplay, clock: FakeClock, draw: float, n: int = 200
+) -> tuple[list[float], list[float]]:
     """(input-to-flip latencies, flip times) of ``n`` frames that each cost ``draw`` s."""
     latencies, flips = [], []
     for _ in range(n):
@@ -106,8 +107,9 @@ def test_adaptive_lead_samples_late_without_missing_a_refresh(paced):
 
 def test_sampling_straight_after_the_flip_shows_a_refresh_old_input():
     clock = FakeClock()
-    display = WindowDisplay(VsyncWindow(clock), clock, Refresh(60.0, PERIOD, False),
-                            lead=FixedLead(PERIOD))
+    display = WindowDisplay(
+        VsyncWindow(clock), clock, Refresh(60.0, PERIOD, False), lead=FixedLead(PERIOD)
+    )
     latencies, _ = run_frames(display, clock, draw=0.004)
     assert min(latencies) == pytest.approx(PERIOD, abs=1e-9)
 

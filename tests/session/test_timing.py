@@ -27,28 +27,52 @@ def test_dropped_counts_the_refreshes_between_flips():
 
 def _run(loop: list[float], latency: float) -> TimingRun:
     n = len(loop) + 1
-    return TimingRun(P, bare_intervals=[P] * 10, loop_intervals=loop, draw=[0.002] * n,
-                     latency=[latency] * n, cpu=[0.0005] * n, leads=[0.003] * n,
-                     hid_note="no stick")
+    return TimingRun(
+        P,
+        bare_intervals=[P] * 10,
+        loop_intervals=loop,
+        draw=[0.002] * n,
+        latency=[latency] * n,
+        cpu=[0.0005] * n,
+        leads=[0.003] * n,
+        hid_note="no stick",
+    )
 
 
 def test_verdict_passes_a_steady_loop_and_fails_a_dropping_one():
     good = report(_run([P] * 200, 0.004), {"machine": "m"})
     assert good["verdict"]["pass"] is True
-    assert good["dropped_frames"] == {"refreshes_missed": 0, "frames": 200, "frames_late": 0,
-                                      "fraction": 0.0}
+    assert good["dropped_frames"] == {
+        "refreshes_missed": 0,
+        "frames": 200,
+        "frames_late": 0,
+        "fraction": 0.0,
+    }
     assert good["verdict"]["lines"][-1] == "info: no stick"
     bad = report(_run([P] * 190 + [2 * P] * 5 + [3 * P] * 5, 0.004), {})
     assert bad["verdict"]["pass"] is False  # 10 of 200 frames late: 5 % > 1 %
-    assert bad["verdict"]["lines"][0] == ("FAIL: 10 of 200 frames late (5.0%; at most 1%), "
-                                          "15 refreshes missed")
+    assert bad["verdict"]["lines"][0] == (
+        "FAIL: 10 of 200 frames late (5.0%; at most 1%), 15 refreshes missed"
+    )
     slow = report(_run([P] * 200, 0.020), {})  # input -> flip over a frame period
     assert slow["verdict"]["pass"] is False
 
 
 def test_timing_command_writes_json_and_figure(virtual_display, tmp_path, capsys):
-    code = main(["timing", "--protocol", str(TINY), "--seconds", "1.5", "--out",
-                 str(tmp_path), "--windowed", "--size", "160x120"])
+    code = main(
+        [
+            "timing",
+            "--protocol",
+            str(TINY),
+            "--seconds",
+            "1.5",
+            "--out",
+            str(tmp_path),
+            "--windowed",
+            "--size",
+            "160x120",
+        ]
+    )
     out = capsys.readouterr().out
     assert code in (0, 1)  # the verdict depends on the machine; the files do not
     assert "padlab timing: PASS" in out or "padlab timing: FAIL" in out
