@@ -37,6 +37,7 @@ class RunOptions:
     status: Path | None = None  # --status FILE: the same status as JSON, for a second screen
     blind: bool = False  # hide agent and profile from the console
     extra_observers: tuple[Any, ...] = field(default=())
+    virtual_display: bool = False  # a virtual display (Xvfb) was started for this run
 
 
 @dataclass

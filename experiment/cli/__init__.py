@@ -30,6 +30,7 @@ COMMANDS: tuple[str, ...] = (
     "run",
     "triggers",
     "demo",
+    "timing",
     "recover",
     "replay",
     "render",

@@ -83,7 +83,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from experiment.cli.demo import virtual_display
+    from experiment.app.virtual import virtual_display
     from experiment.designer.app import AppOptions, run_app
     from experiment.files.errors import UsageError
 

@@ -2,7 +2,9 @@
 
 A display's ``flip()`` shows the frame and returns the flip time on the
 session clock; ``wait_for_frame()`` is called by the exploration loop before
-it reads the input (a no-op except with software pacing). Three kinds:
+it reads the input: a real-time window waits there until the adaptive lead
+before the predicted flip (:mod:`experiment.session.lead`), so the input a
+frame shows is as fresh as the frame's cost allows. Three kinds:
 
 - :class:`WindowDisplay` - a PsychoPy window synchronised to the screen's
   refresh; when the refresh could not be measured or is implausible (a virtual
@@ -24,6 +26,7 @@ from experiment.protocol.schema import DisplaySettings
 from experiment.session.clock import FakeClock
 from experiment.session.context import SessionWarning
 from experiment.session.interfaces import PacedClock
+from experiment.session.lead import AdaptiveLead, Lead
 
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
@@ -112,40 +115,87 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     return Refresh(float(rate), 1.0 / rate, False)
 
 
-#: With software pacing, the frame loop waits until this long before the next frame is
-#: due before it reads the input, so the sample is as fresh as the drawing allows.
-PACED_LEAD = 0.004
+#: Under vsync, how far a flip returning after the predicted refresh moves the grid.
+GRID_TRACKING = 0.05
 
 
 class WindowDisplay:
     """A real-time PsychoPy window; ``flip()`` returns the session-clock time after the flip.
 
-    With software pacing, flips start on a fixed grid of ``period`` like a
-    vsync would (a frame that misses its slot waits for the next one).
+    Each frame starts (``wait_for_frame``) as late as the lead allows before the
+    predicted flip: the next refresh under vsync, the next slot of a fixed grid
+    of ``period`` with software pacing (a frame that misses its slot waits for
+    the next one, as under vsync). The lead is an
+    :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
+    recent 95th percentile of a frame's cost plus a millisecond; the cost is
+    read, step and draw up to the flip's call (under vsync, a frame that missed
+    its refresh counts up to the flip's return). Under vsync the predicted flips
+    are a grid of the measured period, anchored on the earliest flip returns.
     """
 
-    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh):
+    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh,
+                 lead: Lead | None = None):
         self.win = win
         self.clock = clock
         self.refresh = refresh
         self.period = refresh.period
-        self._due = clock() + self.period
+        self.lead = lead if lead is not None else AdaptiveLead(refresh.period)
+        self._due = clock() + self.period  # paced: the next slot of the grid
+        self._next: float | None = None  # the predicted time of the next flip
+        self._started: float | None = None  # when the current frame started
 
     def wait_for_frame(self) -> None:
-        """Paced mode: wait until shortly before the next frame is due (vsync: no wait)."""
-        if self.refresh.paced:
-            self.clock.sleep_until(self._due - PACED_LEAD)
+        """Wait until the lead before the predicted flip (no wait before the first flip)."""
+        if self._next is not None:  # (the first frame has no prediction, hence no cost)
+            wake, now = self._next - self.lead.lead(), self.clock()
+            self.clock.sleep_until(wake)
+            # a late wake-up counts in the frame's cost; a frame that starts late because
+            # the one before ran over starts now
+            self._started = max(now, min(wake, self.clock()))
 
     def flip(self) -> float:
-        if self.refresh.paced:
+        called = self.clock()
+        if self.refresh.paced:  # the slot is the call of the window's flip
             self.clock.sleep_until(self._due)
         self.win.flip()
         now = self.clock()
+        if self._started is not None:
+            self.lead.add(self._cost(called, now))
+            self._started = None
         if self.refresh.paced:
             self._due += self.period
             if self._due <= now:  # missed one or more slots: the next free one
                 self._due += self.period * (1 + int((now - self._due) / self.period))
+            self._next = self._due
+        else:
+            self._next = self._refresh_after(now) + self.period
         return now
+
+    def _refresh_after(self, now: float) -> float:
+        """Vsync: the refresh a flip that returned at ``now`` was shown at.
+
+        The grid point of the predicted refreshes nearest ``now`` (a flip returns a
+        little after its refresh, later when the thread is woken late); a flip that
+        returns before the grid point moves the grid there, so the grid follows the
+        earliest returns, the closest to the refresh itself. A later return moves
+        it by :data:`GRID_TRACKING` of the difference, so a display whose refresh
+        is a little slower than measured is followed too.
+        """
+        if self._next is None:
+            return now
+        k = round((now - self._next) / self.period)
+        grid = self._next + k * self.period
+        return now if now < grid else grid + GRID_TRACKING * (now - grid)
+
+    def _cost(self, called: float, now: float) -> float:
+        """This frame's cost: up to the flip's call; under vsync, when the flip missed
+        the predicted refresh, up to its return less the wait for that refresh."""
+        assert self._started is not None
+        if self.refresh.paced or self._next is None:
+            return max(0.0, called - self._started)
+        if now < self._next + self.period / 2:  # shown at the predicted refresh
+            return max(0.0, called - self._started)
+        return max(0.0, now - self._started - max(0.0, self._next - called))  # missed it
 
     def close(self) -> None:
         self.win.close()
