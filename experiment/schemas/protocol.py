@@ -20,6 +20,8 @@ from experiment.protocol.schema import (
 from experiment.protocol.settings import (
     AXIS_MAP_KEYS,
     DISPLAY_KEYS,
+    FACE_MESH_RANGE,
+    FACE_RESOLUTION_RANGE,
     GATE_KEYS,
     INPUT_KEYS,
     MAX_BUTTON,
@@ -71,6 +73,9 @@ def _display() -> dict[str, Any]:
                 "background": colour,
                 "units": enum(UNITS),
                 "monitor": monitor,
+                "face_resolution": {"anyOf": [enum(("auto", "full")),
+                                              number(*FACE_RESOLUTION_RANGE, integer=True)]},
+                "face_mesh": {"anyOf": [enum(("auto", "full")), number(*FACE_MESH_RANGE)]},
             },
         )
     )
