@@ -31,6 +31,9 @@ FRAME_COLUMNS: tuple[str, ...] = (
     + tuple(f"target_{e}" for e in EMOTIONS)
     + tuple(f"c_{e}" for e in EMOTIONS)
 )
+#: Agent-life columns (issue #10) that a session writes after FRAME_COLUMNS (older
+#: sessions have none); the analysis reads neither but accepts both headers.
+LIFE_COLUMNS: tuple[str, ...] = ("blink", "gaze_yaw", "gaze_pitch", "head_pitch")
 EVENT_COLUMNS: tuple[str, ...] = ("time", "trial", "kind", "detail")
 STATUSES: tuple[str, ...] = ("running", "complete", "aborted", "crashed")
 QUESTION_TYPES: tuple[str, ...] = ("choice", "slider", "likert", "text")

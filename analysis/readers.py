@@ -22,7 +22,13 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 import yaml
 
-from analysis.contract import FRAME_COLUMNS, QUESTION_TYPES, STATUSES, TRIAL_COLUMNS
+from analysis.contract import (
+    FRAME_COLUMNS,
+    LIFE_COLUMNS,
+    QUESTION_TYPES,
+    STATUSES,
+    TRIAL_COLUMNS,
+)
 from analysis.errors import DataError
 
 _INT_COLUMNS = ("trial", "n_frames", "dropped_frames")
@@ -153,9 +159,9 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
     with open(path, "rb") as fh:
         first = fh.readline().decode("utf-8", "replace").strip()
     header = tuple(h.strip().strip('"') for h in first.split(","))
-    if header != FRAME_COLUMNS:
+    if header not in (FRAME_COLUMNS, FRAME_COLUMNS + LIFE_COLUMNS):  # life columns: optional
         missing = [c for c in FRAME_COLUMNS if c not in header]
-        extra = [c for c in header if c not in FRAME_COLUMNS]
+        extra = [c for c in header if c not in FRAME_COLUMNS + LIFE_COLUMNS]
         what = (f"missing: {', '.join(missing)}" if missing else
                 f"unexpected: {', '.join(extra)}" if extra else "the columns are out of order")
         raise DataError(str(path), f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
@@ -164,7 +170,7 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
     tail = _tail(path)
     if tail and not tail.endswith(b"\n"):
         last = tail.rsplit(b"\n", 1)[-1]
-        if last.count(b",") + 1 < len(FRAME_COLUMNS):
+        if last.count(b",") + 1 < len(header):
             data = path.read_bytes()
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")

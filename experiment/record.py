@@ -26,7 +26,7 @@ Rules for observers:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 import numpy as np
@@ -37,6 +37,7 @@ __all__ = [
     "EVENT_COLUMNS",
     "EVENT_KINDS",
     "FRAME_COLUMNS",
+    "LIFE_COLUMNS",
     "TRIAL_COLUMNS",
     "FrameRecord",
     "SessionObserver",
@@ -51,7 +52,17 @@ FRAME_COLUMNS: tuple[str, ...] = (
     + tuple(f"n_{e}" for e in EMOTIONS)
     + tuple(f"target_{e}" for e in EMOTIONS)
     + tuple(f"c_{e}" for e in EMOTIONS)
+    + ("blink", "gaze_yaw", "gaze_pitch", "head_pitch")  # -- agent life (issue #10) --
 )
+
+#: The agent-life columns, the last four of :data:`FRAME_COLUMNS` (all 0 with
+#: ``life: off``): blink amount in [0, 1], gaze yaw and pitch in degrees (+ = the
+#: face's left, + = down), breathing head pitch in degrees (+ = down).
+LIFE_COLUMNS: tuple[str, ...] = FRAME_COLUMNS[-4:]
+#: Where each group of :data:`FRAME_COLUMNS` starts in a packed record.
+_N, _T, _C, _LIFE = 12, 20, 28, 36
+_NO_LIFE = np.zeros(4)
+_NO_LIFE.setflags(write=False)
 
 #: ``trials.csv`` columns before the per-question ``<q>, <q>_rt`` pairs.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -125,11 +136,12 @@ def pack_frame(
     sample: StickReading,
     m: np.ndarray,
     ntc: np.ndarray,
+    life: np.ndarray = _NO_LIFE,
 ) -> FrameRecord:
     """A :class:`FrameRecord` built on one packed array (the frame loop's fast path).
 
-    ``sample`` has ``x, y, z, buttons``; ``m`` is the PAD point (3,) and ``ntc``
-    the (3, 8) rows N, T, C.
+    ``sample`` has ``x, y, z, buttons``; ``m`` is the PAD point (3,), ``ntc``
+    the (3, 8) rows N, T, C and ``life`` the (4,) :data:`LIFE_COLUMNS` values shown.
     """
     packed = np.empty(len(FRAME_COLUMNS))
     packed[:12] = (
@@ -146,7 +158,8 @@ def pack_frame(
         m[1],
         m[2],
     )
-    packed[12:] = ntc.reshape(24)
+    packed[_N:_LIFE] = ntc.reshape(24)
+    packed[_LIFE:] = life
     return FrameRecord(
         trial,
         frame,
@@ -160,10 +173,11 @@ def pack_frame(
         float(m[0]),
         float(m[1]),
         float(m[2]),
-        packed[12:20],
-        packed[20:28],
-        packed[28:36],
+        packed[_N:_T],
+        packed[_T:_C],
+        packed[_C:_LIFE],
         packed,
+        packed[_LIFE:],
     )
 
 
@@ -181,9 +195,11 @@ class FrameRecord:
     order. The arrays belong to the record: observers may keep them (and must
     not change them).
 
-    ``packed``, when given, is the whole record as one (36,) float64 array in
-    :data:`FRAME_COLUMNS` order (``n``, ``target`` and ``c`` are then views
-    into it): the frame journal writes it as it is, without copying.
+    ``packed``, when given, is the whole record as one (40,) float64 array in
+    :data:`FRAME_COLUMNS` order (``n``, ``target``, ``c`` and ``life`` are then
+    views into it): the frame journal writes it as it is, without copying.
+    ``life`` is the (4,) agent-life values shown (:data:`LIFE_COLUMNS`; zeros
+    with ``life: off``).
     """
 
     trial: int
@@ -202,6 +218,7 @@ class FrameRecord:
     target: np.ndarray
     c: np.ndarray
     packed: np.ndarray | None = None
+    life: np.ndarray = field(default_factory=lambda: _NO_LIFE)
 
     def as_row(self) -> tuple:
         """The values in :data:`FRAME_COLUMNS` order."""
@@ -221,6 +238,7 @@ class FrameRecord:
             *self.n.tolist(),
             *self.target.tolist(),
             *self.c.tolist(),
+            *self.life.tolist(),
         )
 
 

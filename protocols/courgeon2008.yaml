@@ -49,6 +49,11 @@ trial:
   centre_gate: {enabled: true, radius: 0.1, hold: 0.5}
   countdown: 3
 
+# The paper's face was static between expressions: a replication keeps it so
+# (no blinks, gaze shifts or breathing; byte-identical frames to a protocol
+# without this key). Set `life: on` for a living face (docs/face.md, "Life").
+life: off
+
 questions:
   - id: profile_choice
     type: choice

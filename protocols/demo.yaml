@@ -25,6 +25,17 @@ trial:
   end: time
   centre_gate: {enabled: true, radius: 0.15, hold: 0.3}
 
+# A living face: a seeded blink every 2-6 s, small gaze shifts, slow breathing
+# (docs/face.md, "Life"); every blink and gaze value is logged in frames.csv.
+life:
+  enabled: true
+  blink_interval: [2, 6]
+  blink_duration: 0.15
+  gaze: true
+  gaze_amplitude: 3
+  fixation: [0.5, 3]
+  breathing: true
+
 questions:
   - id: profile_choice
     type: choice

@@ -18,7 +18,8 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("experiment.vocabulary", ("experiment",)),
     (
         "experiment.devices",
-        ("experiment.session", "experiment.face", "experiment.model", "experiment.app"),
+        ("experiment.session", "experiment.face", "experiment.model", "experiment.app",
+         "experiment.life"),
     ),
     (
         "experiment.model",
@@ -38,6 +39,7 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
             "experiment.session",
             "experiment.protocol",
             "experiment.app",
+            "experiment.life",  # the app passes the life state in as numbers
         ),
     ),
     ("experiment.datalog", ("experiment.session", "experiment.app")),
@@ -62,6 +64,7 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
             "experiment.cli",
             "experiment.offline",
             "experiment.replay",
+            "experiment.life",  # the app wires each trial's life in (SessionSpec.life)
         ),
     ),
     (
@@ -81,6 +84,9 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
 
 #: The record module may import only these (it sits below every room that uses it).
 RECORD_MAY_IMPORT = ("experiment.vocabulary",)
+
+#: The agent's life (issue #10) is a pure room: numpy and the vocabulary only.
+LIFE_MAY_IMPORT = ("experiment.vocabulary", "experiment.life")
 
 #: Only the command line starts the application.
 APP_USERS = ("experiment.cli", "experiment.app")
@@ -202,6 +208,19 @@ def test_the_record_module_imports_only_the_vocabulary(graph):
         if within(t, "experiment") and not any(within(t, allowed) for allowed in RECORD_MAY_IMPORT)
     )
     assert own == []
+
+
+def test_life_imports_only_numpy_and_the_vocabulary(graph):
+    life = [m for m in graph if within(m, "experiment.life")]
+    assert life  # the room exists
+    outside = sorted(
+        f"{m} -> {t}"
+        for m in life
+        for t in graph[m]
+        if not any(within(t, ok) for ok in (*LIFE_MAY_IMPORT, "numpy", "__future__",
+                                              "dataclasses", "hashlib", "math"))
+    )
+    assert outside == []
 
 
 def test_only_the_command_line_starts_the_application(graph):

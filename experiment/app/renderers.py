@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -30,7 +31,7 @@ NEUTRAL_COLOUR.setflags(write=False)
 
 
 class NullRenderer:
-    def draw(self, c: np.ndarray) -> None:
+    def draw(self, c: np.ndarray, life: np.ndarray | None = None) -> None:
         pass
 
 
@@ -47,7 +48,7 @@ class ShapeRenderer:
         self._disc = visual.GratingStim(win, tex=None, mask="circle", size=0.2, units="height",
                                         color=NEUTRAL_COLOUR, pos=(0, 0.05))
 
-    def draw(self, c: np.ndarray) -> None:
+    def draw(self, c: np.ndarray, life: np.ndarray | None = None) -> None:
         total = float(c.sum())
         weight = min(total, 1.0)
         mix = (c @ EMOTION_COLOURS) / total if total > 1e-9 else NEUTRAL_COLOUR
@@ -73,8 +74,18 @@ class FaceStimRenderer:
         else:
             self._stim = FaceStim(win, load_face(face_name))
 
-    def draw(self, c: np.ndarray) -> None:
-        self._stim.draw(c)
+    def draw(self, c: np.ndarray, life: np.ndarray | None = None) -> None:
+        """The face for C; with ``life`` (blink, gaze yaw, pitch, head pitch) a living one."""
+        if life is None:
+            self._stim.draw(c)
+        else:
+            self._stim.draw(c, **life_arguments(life))
+
+
+def life_arguments(life: np.ndarray) -> dict[str, Any]:
+    """The face renderer's ``blink``, ``gaze`` and ``pose`` for one life state."""
+    return {"blink": float(life[0]), "gaze": (float(life[1]), float(life[2])),
+            "pose": (math.radians(float(life[3])), 0.0, 0.0)}
 
 
 class RendererCache:

@@ -29,6 +29,7 @@ if TYPE_CHECKING:
     from experiment.datalog.folder import SessionPaths
     from experiment.datalog.logger import DataLog
     from experiment.datalog.resume import ResumePoint
+    from experiment.life import AgentLife
     from experiment.model.step import ExpressiveModel
 
 FAST_FORWARD_PERIOD = 1 / 60
@@ -105,7 +106,18 @@ def _spec(prep: Prepared, participant: Participant, observers: list[SessionObser
     return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
                        models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
                        observers=tuple(observers), info=info,
-                       first_trial=resume.first_trial if resume else 0)
+                       first_trial=resume.first_trial if resume else 0,
+                       life=trial_life(prep.protocol, prep.plan))
+
+
+def trial_life(protocol: Protocol, plan: Plan) -> Callable[[int], AgentLife] | None:
+    """Each trial's agent life (seeded by the plan's seed and the trial), None when off."""
+    from experiment.life import AgentLife
+
+    settings = protocol.life
+    if not settings.enabled:
+        return None
+    return lambda trial: AgentLife(settings, plan.seed, trial)
 
 
 class ModelCache:
@@ -246,6 +258,7 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
                   "calibration": str(protocol.input.calibration or "") or None,
                   "axis_map": _axis_names(protocol.input.axis_map)},
         "host": os.uname().nodename if hasattr(os, "uname") else None,
+        "life": protocol.life.to_dict(),  # agent life (issue #10); seeds: docs/face.md
     }
 
 

@@ -42,7 +42,7 @@ MAX_DELAY = 0.1
 FLUSH_AGE = 0.05
 #: ... looking this often, so a record is written at most FLUSH_AGE + FLUSH_PERIOD after it came.
 FLUSH_PERIOD = 0.025
-_N, _T, _C = 12, 20, 28
+_N, _T, _C, _LIFE = 12, 20, 28, 36
 
 
 class JournalError(Exception):
@@ -86,7 +86,8 @@ class FrameJournal:
                               r.buttons, r.pleasure, r.arousal, r.dominance)
             row[_N:_T] = r.n
             row[_T:_C] = r.target
-            row[_C:] = r.c
+            row[_C:_LIFE] = r.c
+            row[_LIFE:] = r.life
         if self._n == 0:
             self._first = r.time
             self._first_wall = time.monotonic()

@@ -33,6 +33,7 @@ from experiment.datalog.rebuild import (
 )
 from experiment.datalog.sessionfile import utc_now, write_json_atomic
 from experiment.files.errors import UsageError
+from experiment.record import FRAME_COLUMNS
 
 
 @dataclass(frozen=True)
@@ -130,7 +131,7 @@ def _status_after(f: Folder, before: str, rows: list[dict], partial: list) -> st
 
 def _partial_row(f: Folder, trial: int) -> tuple[dict[str, Any], PartialTrial]:
     meta = trial_meta(f, trial)
-    frames = f.attempts.get(trial, np.zeros((0, 36)))
+    frames = f.attempts.get(trial, np.zeros((0, len(FRAME_COLUMNS))))
     period = number(f.info.get("frame_interval")) or (
         number(np.median(frames[:, 3])) if len(frames) else 0.0) or 1 / 60
     times = frames[:, 2]

@@ -67,6 +67,7 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
         "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
                     "lsl": p.streams.lsl, "external_face": p.streams.external_face,
                     "include_participant": p.streams.include_participant},
+        "life": p.life.to_dict(),  # agent life (issue #10)
     }
 
 

@@ -19,6 +19,7 @@ from experiment.files.errors import suggest
 from experiment.files.yamlio import decode_utf8, parse_located, read_bytes
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
+from experiment.protocol.life import read_life
 from experiment.protocol.questions import read_questions
 from experiment.protocol.schema import Block, Instructions, Protocol
 from experiment.protocol.settings import (
@@ -31,7 +32,8 @@ from experiment.protocol.settings import (
 from experiment.protocol.strings import Strings
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
-            "trial", "questions", "instructions", "strings", "streams")
+            "trial", "questions", "instructions", "strings", "streams",
+            "life")  # agent life (issue #10)
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
@@ -93,6 +95,7 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         instructions=read_instructions(ck, top.data.get("instructions"), blocks, strings),
         strings=strings,
         streams=read_streams(ck, top.data.get("streams")),
+        life=read_life(ck, top.data.get("life")),  # agent life (issue #10)
     )
 
 

@@ -13,6 +13,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from experiment.devices.calibration import AxisMap  # the devices package owns it
+from experiment.life import LIFE_OFF, LifeSettings  # agent life (issue #10)
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
 
 #: Allowed values, shared by the loader, the docs and the tests.
@@ -200,6 +201,7 @@ class Protocol:
     instructions: Instructions = field(default_factory=Instructions)
     strings: Strings = field(default_factory=Strings)
     streams: StreamSettings = field(default_factory=StreamSettings)
+    life: LifeSettings = LIFE_OFF  # agent life (issue #10): blinks, gaze, breathing
     source_path: Path | None = None
     sha256: str = ""
 

@@ -84,7 +84,7 @@ def replay_trial(session_dir: str | Path, trial: int, out: str, make_renderer: R
     writer = open_writer(out, fps, options.overwrite)
     try:
         for i in _progress(indices, options.progress, f"trial {trial}"):
-            image = compose(renderer.render(frames.c[i]), panel, frames, int(i))
+            image = compose(renderer.render(frames.c[i], frames.life[i]), panel, frames, int(i))
             writer.append(image, float(frames.time[i]), int(frames.frame[i]))
     except BaseException:
         writer.abort()

@@ -6,6 +6,7 @@ before (an agent at rest, a held frame), which is most frames of many trials.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any, Protocol
 
@@ -13,10 +14,10 @@ import numpy as np
 
 
 class FrameRenderer(Protocol):
-    """Draws the face for one vector of eight displayed values C."""
+    """Draws the face for one vector of eight displayed values C (and the logged life)."""
 
-    def render(self, c: np.ndarray) -> np.ndarray:
-        """An (h, w, 3) uint8 image."""
+    def render(self, c: np.ndarray, life: np.ndarray | None = None) -> np.ndarray:
+        """An (h, w, 3) uint8 image; ``life`` = (blink, gaze yaw, gaze pitch, head pitch)."""
         ...
 
     def close(self) -> None:
@@ -24,25 +25,34 @@ class FrameRenderer(Protocol):
 
 
 class CachedRenderer:
-    """Wraps a renderer; returns the previous image when C is unchanged."""
+    """Wraps a renderer; returns the previous image when C and the life are unchanged."""
 
     def __init__(self, inner: FrameRenderer):
         self.inner = inner
         self._last_c: np.ndarray | None = None
+        self._last_life: np.ndarray | None = None
         self._last_image: np.ndarray | None = None
         self.draws = 0
 
-    def render(self, c: np.ndarray) -> np.ndarray:
+    def render(self, c: np.ndarray, life: np.ndarray | None = None) -> np.ndarray:
         c = np.asarray(c, dtype=np.float64)
-        if self._last_c is None or not np.array_equal(c, self._last_c):
-            self._last_image = self.inner.render(c)
+        lv = None if life is None or not np.any(life) else np.asarray(life, dtype=np.float64)
+        if (self._last_c is None or not np.array_equal(c, self._last_c)
+                or not _same(lv, self._last_life)):
+            self._last_image = self.inner.render(c) if lv is None else self.inner.render(c, lv)
             self._last_c = c.copy()
+            self._last_life = None if lv is None else lv.copy()
             self.draws += 1
         assert self._last_image is not None  # set on the first call
         return self._last_image
 
     def close(self) -> None:
         self.inner.close()
+
+
+def _same(a: np.ndarray | None, b: np.ndarray | None) -> bool:
+    return (a is None and b is None) or (a is not None and b is not None
+                                         and np.array_equal(a, b))
 
 
 class FaceImageRenderer:
@@ -53,8 +63,13 @@ class FaceImageRenderer:
 
         self._inner = HeadlessRenderer(face, size, ctx=ctx, samples=samples)
 
-    def render(self, c: np.ndarray) -> np.ndarray:
-        return self._inner.render(c)
+    def render(self, c: np.ndarray, life: np.ndarray | None = None) -> np.ndarray:
+        """The face for C; ``life`` as logged (blink, gaze yaw, pitch, head pitch in deg)."""
+        if life is None:
+            return self._inner.render(c)
+        return self._inner.render(c, blink=float(life[0]),
+                                  gaze=(float(life[1]), float(life[2])),
+                                  pose=(math.radians(float(life[3])), 0.0, 0.0))
 
     def close(self) -> None:
         # Bind the default framebuffer first: moderngl would otherwise re-bind the

@@ -19,6 +19,7 @@ import yaml
 
 from experiment.files.errors import UsageError
 from experiment.model.pad import AXES, EMOTIONS
+from experiment.record import LIFE_COLUMNS
 
 C_COLUMNS = tuple(f"c_{e}" for e in EMOTIONS)
 N_COLUMNS = tuple(f"n_{e}" for e in EMOTIONS)
@@ -37,6 +38,7 @@ class TrialFrames:
     pad: np.ndarray  # (n, 3) pleasure, arousal, dominance
     n: np.ndarray  # (n, 8)
     c: np.ndarray  # (n, 8)
+    life: np.ndarray  # (n, 4) blink, gaze yaw, gaze pitch, head pitch (0 before life existed)
     profile: str
     agent: str
     face: str
@@ -70,14 +72,20 @@ def read_frames(folder: Path) -> pd.DataFrame:
     missing = [c for c in NEEDED if c not in table.columns]
     if missing:
         raise UsageError(f"{path}: missing column(s) {', '.join(missing)}")
-    return clean_frames(table.loc[:, list(NEEDED)])
+    return clean_frames(table.loc[:, _columns(table)])
+
+
+def _columns(table: pd.DataFrame) -> list[str]:
+    """NEEDED, and the agent-life columns when the session has them (older ones do not)."""
+    life = list(LIFE_COLUMNS) if all(c in table.columns for c in LIFE_COLUMNS) else []
+    return list(NEEDED) + life
 
 
 def clean_frames(table: pd.DataFrame) -> pd.DataFrame:
     """Only sound rows: numbers everywhere (dt may be empty), finite, whole trial and frame
     numbers, no exact duplicates. A torn line parses with NaN in its last columns."""
     table = table.apply(pd.to_numeric, errors="coerce").replace([np.inf, -np.inf], np.nan)
-    table = table.dropna(subset=[c for c in NEEDED if c != "dt"])
+    table = table.dropna(subset=[c for c in table.columns if c != "dt"])
     for col in ("trial", "frame"):
         v = table[col]
         table = table[(v == np.round(v)) & (v.abs() < 2**31)]
@@ -94,7 +102,8 @@ def read_journal_frames(folder: Path) -> pd.DataFrame:
         records = read_journal(path)
     except (OSError, JournalError):
         return pd.DataFrame(columns=list(NEEDED))
-    return clean_frames(pd.DataFrame(records, columns=list(FRAME_COLUMNS)).loc[:, list(NEEDED)])
+    table = pd.DataFrame(records, columns=list(FRAME_COLUMNS))
+    return clean_frames(table.loc[:, _columns(table)])
 
 
 def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
@@ -201,8 +210,16 @@ def load_trial(folder: str | Path, trial: int) -> TrialFrames:
         pad=rows[list(AXES)].to_numpy(dtype=np.float64),
         n=rows[list(N_COLUMNS)].to_numpy(dtype=np.float64),
         c=rows[list(C_COLUMNS)].to_numpy(dtype=np.float64),
+        life=_life(rows),
         profile=str(row.get("profile", "")), agent=agent, face=face, note=note,
     )
+
+
+def _life(rows: pd.DataFrame) -> np.ndarray:
+    """The (n, 4) agent-life values of the rows (zeros for a session without them)."""
+    if all(c in rows.columns for c in LIFE_COLUMNS):
+        return rows[list(LIFE_COLUMNS)].to_numpy(dtype=np.float64)
+    return np.zeros((len(rows), len(LIFE_COLUMNS)))
 
 
 def session_label(folder: Path) -> str:

@@ -15,6 +15,7 @@ from experiment.session.interfaces import (
     Clock,
     Display,
     KeySource,
+    Life,
     Model,
     Pointer,
     Renderer,
@@ -71,7 +72,8 @@ class SessionSpec:
     ``models(profile_name)`` returns an ``ExpressiveModel``-like object
     (``reset()``, ``step_into(m, dt, out)``); ``axis_map(sample)`` the PAD point;
     ``info`` is session.json's content at start; ``first_trial`` the position
-    in ``plan.trials`` to start at (``--resume``).
+    in ``plan.trials`` to start at (``--resume``); ``life(trial_index)``, when
+    given, is that trial's agent life (blinks, gaze, breathing; None = the static face).
     """
 
     protocol: Protocol
@@ -83,3 +85,4 @@ class SessionSpec:
     info: dict[str, Any] = field(default_factory=dict)
     first_trial: int = 0
     control_keys: ControlKeys = field(default_factory=ControlKeys)
+    life: Callable[[int], Life] | None = None  # agent life (issue #10); None = life: off

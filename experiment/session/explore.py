@@ -21,7 +21,7 @@ from experiment.protocol.plan import PlannedTrial
 from experiment.protocol.schema import TrialSettings
 from experiment.record import pack_frame
 from experiment.session.inputs import Inputs
-from experiment.session.interfaces import Model, Renderer, StickSample
+from experiment.session.interfaces import Life, Model, Renderer, StickSample
 from experiment.session.loop import ScreenLoop
 from experiment.session.participant import Participant
 
@@ -47,12 +47,18 @@ def missed_refreshes(interval: float, period: float) -> int:
 
 def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
             axis_map: Callable[[StickSample], Any], progress: TrialProgress, model: Model,
-            renderer: Renderer) -> None:
-    """Run the exploration of ``progress.trial`` until its end condition; fills ``progress``."""
+            renderer: Renderer, life: Life | None = None) -> None:
+    """Run the exploration of ``progress.trial`` until its end condition; fills ``progress``.
+
+    With a ``life``, each frame's life state is taken at the coming flip (0 for the
+    first frame, then the last flip + one period, on the trial's own time), drawn
+    and logged with the frame.
+    """
     period = loop.display.period
     trial_no = progress.trial.index
     m = np.zeros(3)
     ntc = np.zeros((3, 8))
+    lv = np.zeros(4)
     step_dt, prev_flip, excluded, frame = period, None, 0.0, 0
     loop.reader.hold_buttons()
     while True:
@@ -64,10 +70,14 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
         sample = step.inputs.sample
         m[:] = axis_map(sample)
         model.step_into(m, step_dt, ntc)
-        renderer.draw(ntc[2])
+        if life is None:
+            renderer.draw(ntc[2])
+        else:
+            life.at_into(_life_time(progress, period), lv)
+            renderer.draw(ntc[2], lv)
         loop.screen.exploration(hint)
         t = loop.flip()
-        record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc)
+        record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc, lv)
         if prev_flip is not None:
             step_dt = t - prev_flip
             progress.dropped += missed_refreshes(step_dt, period)
@@ -85,6 +95,13 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
             progress.end_reason = reason
             loop.events.emit("exploration_end", reason, time=t)
             return
+
+
+def _life_time(progress: TrialProgress, period: float) -> float:
+    """The coming flip's time since the trial's first frame (predicted one period on)."""
+    if progress.start_time is None or progress.end_time is None:
+        return 0.0
+    return progress.end_time + period - progress.start_time
 
 
 def _end_reason(participant: Participant, settings: TrialSettings, explored: float,

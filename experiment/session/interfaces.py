@@ -90,9 +90,21 @@ class Pointer(Protocol):
 
 
 class Renderer(Protocol):
-    """Draws the agent from its eight displayed values C."""
+    """Draws the agent from its eight displayed values C.
 
-    def draw(self, c: np.ndarray) -> None: ...
+    ``life`` (only passed when the protocol's life is on) is the (4,) agent-life
+    state: blink, gaze yaw, gaze pitch, breathing head pitch (``record.LIFE_COLUMNS``).
+    """
+
+    def draw(self, c: np.ndarray, life: np.ndarray | None = None) -> None: ...
+
+
+class Life(Protocol):
+    """One trial's agent life (``experiment.life.AgentLife``, wired by the app)."""
+
+    def at_into(self, t: float, out: np.ndarray) -> None:
+        """Fill ``out`` (4,) with the life state ``t`` seconds after the trial's first frame."""
+        ...
 
 
 class StickSample(Protocol):

@@ -121,7 +121,8 @@ class Session:
             "profile": trial.profile, "face": trial.face}))
         self._notify("trial_started", trial, trial.profile)
         hint = strings.end_trial_hint if settings.end != "time" else strings.explore_hint
-        explore(self.loop, settings, hint, self.spec.axis_map, progress, model, renderer)
+        life = self.spec.life(trial.index) if self.spec.life is not None else None
+        explore(self.loop, settings, hint, self.spec.axis_map, progress, model, renderer, life)
         for q in self.spec.protocol.questions:
             progress.answers[q.id] = ask(self.loop, q, hint_for(q, strings), progress)
         self._send_row(progress, progress.end_reason)

@@ -23,7 +23,7 @@ def test_contract_constants_agree_with_the_runtime():
     from experiment.model.pad import EMOTIONS, load_corners
     from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
 
-    assert contract.FRAME_COLUMNS == FRAME_COLUMNS
+    assert contract.FRAME_COLUMNS + contract.LIFE_COLUMNS == FRAME_COLUMNS
     assert contract.TRIAL_COLUMNS == TRIAL_COLUMNS
     assert contract.EVENT_COLUMNS == EVENT_COLUMNS
     assert contract.EMOTIONS == EMOTIONS

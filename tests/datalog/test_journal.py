@@ -31,7 +31,7 @@ def test_records_round_trip_exactly(tmp_path):
     j.close()
     out = read_journal(tmp_path / "j")
     assert out.shape == (5, N_FIELDS)
-    assert N_FIELDS == len(FRAME_COLUMNS) == 36
+    assert N_FIELDS == len(FRAME_COLUMNS) == 40  # 36 + the 4 agent-life columns
     for row, r in zip(out, recs, strict=True):
         assert tuple(row.tolist()) == tuple(float(v) for v in r.as_row())
 

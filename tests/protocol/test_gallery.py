@@ -201,7 +201,7 @@ EXPECTED: dict[str, list[str]] = {
         "1:1: (top level): missing required key 'blocks'",
         "2:1: blokcs: unknown key 'blokcs' (did you mean 'blocks'?); allowed keys: name, "
         'blocks, version, seed, description, display, input, agents, trial, questions, '
-        'instructions, strings, streams',
+        'instructions, strings, streams, life',
     ],
     "yaml_booleans": [
         "9:14: questions[0].labels[0]: expected a string, found boolean False; YAML reads "

@@ -32,7 +32,8 @@ def trial_frames(trial: int, count: int, t0: float, step: float = 1 / 60) -> lis
             c[k % 8] = min(1.0, 0.05 * k)
         n = c.copy()
         rows.append([trial, k, t0 + k * step, step, t0 + k * step - 0.004,
-                     0.1, 0.2, 0.3, 0, 0.1 * (k % 10), -0.2, 0.3, *n, *n, *c])
+                     0.1, 0.2, 0.3, 0, 0.1 * (k % 10), -0.2, 0.3, *n, *n, *c,
+                     0.0, 0.0, 0.0, 0.0])  # the agent-life columns: life off
     return rows
 
 

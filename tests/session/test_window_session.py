@@ -19,7 +19,13 @@ import pytest
 from experiment.cli import main
 from experiment.files.paths import profiles_dir
 from experiment.protocol import load_protocol, make_plan, protocol_to_yaml
-from experiment.record import EVENT_COLUMNS, EVENT_KINDS, FRAME_COLUMNS, trial_columns
+from experiment.record import (
+    EVENT_COLUMNS,
+    EVENT_KINDS,
+    FRAME_COLUMNS,
+    LIFE_COLUMNS,
+    trial_columns,
+)
 
 TINY = Path(__file__).parent / "data" / "tiny.yaml"
 ISO = r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z"
@@ -102,7 +108,8 @@ def test_frames_csv_columns_rows_and_types(finished):
     for col in ("trial", "frame", "buttons"):
         assert df[col].dtype == np.int64, col
     assert all(df[c].dtype == np.float64 for c in FRAME_COLUMNS if c not in
-               ("trial", "frame", "buttons"))
+               ("trial", "frame", "buttons", *LIFE_COLUMNS))
+    assert (df[list(LIFE_COLUMNS)] == 0).all().all()  # no life: key, so the static face
     assert df[["x", "y", "z"]].abs().max().max() <= 1.0
     groups = [c for c in FRAME_COLUMNS if c[:2] in ("n_", "ta", "c_")]
     assert df[groups].min().min() >= 0.0 and df[groups].max().max() <= 1.0
