@@ -17,7 +17,8 @@ def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,
     """Frames at ``t = k / rate`` for ``0 <= t < duration``: an (n, len(FRAME_COLUMNS)) array.
 
     The stick axes map identically to P, A, D; every frame uses ``dt = 1 / rate``
-    (the first frame too, as if the previous frame had been shown).
+    (the first frame too, as if the previous frame had been shown); the agent-life
+    columns are 0 (no face is shown).
     """
     n_frames = max(1, int(round(duration * rate)))
     dt = 1.0 / rate
@@ -29,7 +30,7 @@ def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,
         xyz = np.clip(gesture(t), -1.0, 1.0)
         model.step_into(xyz, dt, state)
         out[k, :12] = (1, k, t, dt, t, *xyz, 0, *xyz)
-        out[k, 12:] = state.ravel()
+        out[k, 12:36] = state.ravel()
     return out
 
 
