@@ -28,9 +28,16 @@ def main() -> None:
     c, state, tiles = np.zeros(8), np.zeros(4), []
     for t in times:
         life.at_into(t, state)
-        tiles.append(render_image(face, c, size=SIZE, blink=float(state[0]),
-                                  gaze=(float(state[1]), float(state[2])),
-                                  pose=(math.radians(float(state[3])), 0.0, 0.0)))
+        tiles.append(
+            render_image(
+                face,
+                c,
+                size=SIZE,
+                blink=float(state[0]),
+                gaze=(float(state[1]), float(state[2])),
+                pose=(math.radians(float(state[3])), 0.0, 0.0),
+            )
+        )
     tiles.append(render_image(face, c, size=SIZE, gaze=(3.0, 1.8)))  # a 3 deg gaze shift
     crops = [Image.fromarray(t[..., :3]).crop(CROP) for t in tiles]
     w, h = crops[0].size

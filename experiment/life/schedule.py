@@ -94,16 +94,18 @@ class AgentLife:
             radius = s.gaze_amplitude * np.sqrt(self._gaze_rng.uniform(0.0, 1.0, CHUNK))
             radius = np.where(back, 0.25 * radius, radius)
             angle = self._gaze_rng.uniform(0.0, 2.0 * math.pi, CHUNK)
-            targets = np.stack([radius * np.cos(angle),
-                                VERTICAL_SCALE * radius * np.sin(angle)], -1)
+            targets = np.stack(
+                [radius * np.cos(angle), VERTICAL_SCALE * radius * np.sin(angle)], -1
+            )
             previous = np.concatenate([self._targets[-1:], targets[:-1]])
             amplitude = np.linalg.norm(targets - previous, axis=1)
             starts = (self._starts[-1] + self._saccades[-1]) + np.cumsum(holds)
             starts[1:] += np.cumsum(SACCADE_BASE + SACCADE_SLOPE * amplitude)[:-1]
             self._starts = np.concatenate([self._starts, starts])
             self._targets = np.concatenate([self._targets, targets])
-            self._saccades = np.concatenate([self._saccades,
-                                             SACCADE_BASE + SACCADE_SLOPE * amplitude])
+            self._saccades = np.concatenate(
+                [self._saccades, SACCADE_BASE + SACCADE_SLOPE * amplitude]
+            )
 
     # -- the values at t --------------------------------------------------------------
     def blink_at(self, t: float) -> float:
@@ -140,8 +142,7 @@ class AgentLife:
         s = self.settings
         if not s.breathing:
             return 0.0
-        return s.breathing_amplitude * math.sin(2.0 * math.pi * s.breathing_rate * t
-                                                + self._phase)
+        return s.breathing_amplitude * math.sin(2.0 * math.pi * s.breathing_rate * t + self._phase)
 
     def at_into(self, t: float, out: np.ndarray) -> None:
         """Fill ``out`` (4,) with blink, gaze yaw, gaze pitch and head pitch at ``t``."""

@@ -15,8 +15,18 @@ from experiment.files.checks import Checker, describe
 from experiment.life import RANGES, LifeSettings
 from experiment.protocol.fields import Section, number_list
 
-KEYS = ("enabled", "blink", "blink_interval", "blink_duration", "gaze", "gaze_amplitude",
-        "fixation", "breathing", "breathing_rate", "breathing_amplitude")
+KEYS = (
+    "enabled",
+    "blink",
+    "blink_interval",
+    "blink_duration",
+    "gaze",
+    "gaze_amplitude",
+    "fixation",
+    "breathing",
+    "breathing_rate",
+    "breathing_amplitude",
+)
 _BOUNDS = MappingProxyType({name: (low, high) for name, low, high in RANGES})
 
 
@@ -28,15 +38,20 @@ def read_life(ck: Checker, value: Any) -> LifeSettings:
     if isinstance(value, str) and value in ("on", "off"):
         return LifeSettings(enabled=value == "on")
     if not isinstance(value, dict):
-        ck.error(("life",), f"expected on, off or a mapping of {', '.join(KEYS)}; "
-                            f"found {describe(value)}")
+        ck.error(
+            ("life",),
+            f"expected on, off or a mapping of {', '.join(KEYS)}; found {describe(value)}",
+        )
         return d
     s = Section.of(ck, value, ("life",), optional=KEYS)
     interval = _range(ck, s, "blink_interval", d.blink_interval)
     duration = _number(s, "blink_duration", d.blink_duration)
     if duration > interval[0] / 2:
-        s.error("blink_duration", f"expected at most half the shortest blink interval "
-                                  f"({interval[0] / 2:g} s), found {duration:g}")
+        s.error(
+            "blink_duration",
+            f"expected at most half the shortest blink interval "
+            f"({interval[0] / 2:g} s), found {duration:g}",
+        )
     return LifeSettings(
         enabled=s.boolean("enabled", True),
         blink=s.boolean("blink", d.blink),
@@ -56,8 +71,7 @@ def _number(s: Section, key: str, default: float) -> float:
     return s.number(key, default, low=low, high=high)
 
 
-def _range(ck: Checker, s: Section, key: str, default: tuple[float, float]
-           ) -> tuple[float, float]:
+def _range(ck: Checker, s: Section, key: str, default: tuple[float, float]) -> tuple[float, float]:
     """``[low, high]`` seconds within the key's bounds, low <= high."""
     if not s.has(key):
         return default
@@ -66,7 +80,10 @@ def _range(ck: Checker, s: Section, key: str, default: tuple[float, float]
     if got is None:
         return default
     if got[0] > got[1]:
-        s.error(key, f"expected [shortest, longest] with shortest <= longest, "
-                     f"found [{got[0]:g}, {got[1]:g}]")
+        s.error(
+            key,
+            f"expected [shortest, longest] with shortest <= longest, "
+            f"found [{got[0]:g}, {got[1]:g}]",
+        )
         return default
     return (got[0], got[1])

@@ -91,8 +91,7 @@ def test_the_gaze_holds_during_a_fixation_and_moves_during_a_saccade():
 
 
 def test_breathing_is_a_slow_small_sine():
-    life = AgentLife(LifeSettings(enabled=True, breathing_rate=0.25, breathing_amplitude=0.3),
-                     3, 1)
+    life = AgentLife(LifeSettings(enabled=True, breathing_rate=0.25, breathing_amplitude=0.3), 3, 1)
     t = np.linspace(0.0, 8.0, 801)
     pitch = np.array([life.head_pitch_at(float(x)) for x in t])
     assert np.abs(pitch).max() <= 0.3 and np.abs(pitch).max() >= 0.299  # 8 s = 2 breaths
@@ -103,6 +102,5 @@ def test_each_part_can_be_switched_off():
     t = np.arange(0.0, 30.0, 1 / 60)
     off = LifeSettings(enabled=True, blink=False, gaze=False, breathing=False)
     assert not states(AgentLife(off, 1, 1), t).any()
-    only_blink = states(AgentLife(LifeSettings(enabled=True, gaze=False, breathing=False),
-                                  1, 1), t)
+    only_blink = states(AgentLife(LifeSettings(enabled=True, gaze=False, breathing=False), 1, 1), t)
     assert only_blink[:, 0].max() > 0.9 and not only_blink[:, 1:].any()

@@ -21,8 +21,9 @@ from experiment.session.runner import run_session
 
 PERIOD = 1 / 60  # the headless display's refresh
 #: Short blink intervals and fixations so that a 2 s trial has blinks and saccades.
-BUSY = LifeSettings(enabled=True, blink_interval=(0.6, 1.0), fixation=(0.2, 0.5),
-                    gaze_amplitude=6.0)
+BUSY = LifeSettings(
+    enabled=True, blink_interval=(0.6, 1.0), fixation=(0.2, 0.5), gaze_amplitude=6.0
+)
 
 
 class Drawn:
@@ -55,8 +56,9 @@ def test_the_logged_life_is_what_was_drawn_and_the_seeded_schedule(tmp_path):
     spec, _, drawn, table = run(tmp_path, BUSY)
     life = table[:, -4:]
     assert len(drawn.calls) == len(table)
-    np.testing.assert_allclose(np.array([d[1] for d in drawn.calls]), life, rtol=1e-9,
-                               atol=1e-12)  # frames.csv keeps 10 significant digits
+    np.testing.assert_allclose(
+        np.array([d[1] for d in drawn.calls]), life, rtol=1e-9, atol=1e-12
+    )  # frames.csv keeps 10 significant digits
     # Frame k's state is the schedule at the coming flip: 0, then last flip + one period.
     time = table[:, FRAME_COLUMNS.index("time")]
     t_life = np.r_[0.0, time[:-1] + PERIOD - time[0]]
@@ -141,4 +143,7 @@ def test_the_session_renderer_turns_a_life_state_into_the_face_arguments():
     assert r._stim.calls[0] == {}  # life off: today's call, draw(c)
     assert r._stim.calls[1] == life_arguments(np.array([0.5, 2.0, -1.0, 0.3]))
     assert life_arguments(np.array([0.5, 2.0, -1.0, 0.3])) == {
-        "blink": 0.5, "gaze": (2.0, -1.0), "pose": (pytest.approx(0.3 * np.pi / 180), 0.0, 0.0)}
+        "blink": 0.5,
+        "gaze": (2.0, -1.0),
+        "pose": (pytest.approx(0.3 * np.pi / 180), 0.0, 0.0),
+    }
