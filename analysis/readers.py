@@ -23,7 +23,13 @@ import pyarrow.csv as pacsv
 import yaml
 
 from analysis.cache import read_cached, write_cached
-from analysis.contract import FRAME_COLUMNS, QUESTION_TYPES, STATUSES, TRIAL_COLUMNS
+from analysis.contract import (
+    FRAME_COLUMNS,
+    LIFE_COLUMNS,
+    QUESTION_TYPES,
+    STATUSES,
+    TRIAL_COLUMNS,
+)
 from analysis.errors import DataError
 
 _INT_COLUMNS = ("trial", "n_frames", "dropped_frames")
@@ -187,9 +193,9 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
     with open(path, "rb") as fh:
         first = fh.readline().decode("utf-8", "replace").strip()
     header = tuple(h.strip().strip('"') for h in first.split(","))
-    if header != FRAME_COLUMNS:
+    if header not in (FRAME_COLUMNS, FRAME_COLUMNS + LIFE_COLUMNS):  # life columns: optional
         missing = [c for c in FRAME_COLUMNS if c not in header]
-        extra = [c for c in header if c not in FRAME_COLUMNS]
+        extra = [c for c in header if c not in FRAME_COLUMNS + LIFE_COLUMNS]
         what = (f"missing: {', '.join(missing)}" if missing else
                 f"unexpected: {', '.join(extra)}" if extra else "the columns are out of order")
         raise DataError(str(path), f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
@@ -199,20 +205,20 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
         if cached[1]:
             notes.append(f"{path}: dropped a truncated last line")
         return cached[0]
-    table, truncated = _parse_frames(path, notes, columns)
+    table, truncated = _parse_frames(path, notes, columns, len(header))
     if cache:
         write_cached(path, table, truncated)
     return table
 
 
-def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...]
+def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...], n_header: int
                   ) -> tuple[pa.Table, bool]:
     source: str | pa.Buffer = str(path)
     truncated = False
     tail = _tail(path)
     if tail and not tail.endswith(b"\n"):
         last = tail.rsplit(b"\n", 1)[-1]
-        if last.count(b",") + 1 < len(FRAME_COLUMNS):
+        if last.count(b",") + 1 < n_header:
             data = path.read_bytes()
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")

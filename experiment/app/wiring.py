@@ -33,6 +33,7 @@ if TYPE_CHECKING:
     from experiment.datalog.folder import SessionPaths
     from experiment.datalog.logger import DataLog
     from experiment.datalog.resume import ResumePoint
+    from experiment.life import AgentLife
     from experiment.model.step import ExpressiveModel
     from experiment.triggers import TriggerObserver
 
@@ -126,7 +127,18 @@ def _spec(prep: Prepared, participant: Participant, observers: list[SessionObser
                        models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
                        observers=tuple(observers), info=info,
                        first_trial=resume.first_trial if resume else 0,
-                       resumed=resume is not None)
+                       resumed=resume is not None,
+                       life=trial_life(prep.protocol, prep.plan))
+
+
+def trial_life(protocol: Protocol, plan: Plan) -> Callable[[int], AgentLife] | None:
+    """Each trial's agent life (seeded by the plan's seed and the trial), None when off."""
+    from experiment.life import AgentLife
+
+    settings = protocol.life
+    if not settings.enabled:
+        return None
+    return lambda trial: AgentLife(settings, plan.seed, trial)
 
 
 class ModelCache:
@@ -334,6 +346,7 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
                   "answers": opts.answers,
                   "axis_map": _axis_names(protocol.input.axis_map)},
         "host": os.uname().nodename if hasattr(os, "uname") else None,
+        "life": protocol.life.to_dict(),  # agent life (issue #10); seeds: docs/face.md
     }
 
 

@@ -42,7 +42,7 @@ MAX_DELAY = 0.1
 FLUSH_AGE = 0.05
 #: ... looking this often, so a record is written at most FLUSH_AGE + FLUSH_PERIOD after it came.
 FLUSH_PERIOD = 0.025
-_N, _T, _C = 12, 20, 28
+_N, _T, _C, _LIFE = 12, 20, 28, 36
 
 
 class JournalError(Exception):
@@ -86,7 +86,8 @@ class FrameJournal:
                               r.buttons, r.pleasure, r.arousal, r.dominance)
             row[_N:_T] = r.n
             row[_T:_C] = r.target
-            row[_C:] = r.c
+            row[_C:_LIFE] = r.c
+            row[_LIFE:] = r.life
         if self._n == 0:
             self._first = r.time
             self._first_wall = time.monotonic()
@@ -141,29 +142,48 @@ class FrameJournal:
                 self._fd = -1
 
 
-def _check_header(path: Path) -> None:
+#: Records of journals written before the agent-life columns (PADlab 0.1): the same
+#: fields without the last four. They are read (life = 0, the static face they showed)
+#: but not appended to.
+LEGACY_FIELDS = N_FIELDS - 4
+
+
+def _check_header(path: Path, legacy: bool = False) -> int:
+    """The journal's fields per record (``legacy`` accepts :data:`LEGACY_FIELDS` too)."""
     with open(path, "rb") as fh:
         head = fh.read(len(HEADER))
     if head[:8] != MAGIC:
         raise JournalError(f"{path}: not a PADlab frame journal (bad magic)")
     (n_fields,) = struct.unpack("<I", head[8:12])
-    if n_fields != N_FIELDS:
-        raise JournalError(f"{path}: journal has {n_fields} fields per record, expected {N_FIELDS}")
+    if n_fields == N_FIELDS or (legacy and n_fields == LEGACY_FIELDS):
+        return n_fields
+    raise JournalError(f"{path}: journal has {n_fields} fields per record, expected {N_FIELDS}"
+                       + (" (a journal of PADlab 0.1 can be recovered, not resumed)"
+                          if n_fields == LEGACY_FIELDS else ""))
 
 
-def _records(path: Path, offset: int) -> np.ndarray:
+def _records(path: Path, offset: int, n_fields: int = N_FIELDS) -> np.ndarray:
     offset = max(offset, len(HEADER))
     with open(path, "rb") as fh:
         fh.seek(offset)
         data = fh.read()
-    whole = len(data) - len(data) % RECORD_BYTES
-    return np.frombuffer(data[:whole], dtype="<f8").reshape(-1, N_FIELDS).copy()
+    size = 8 * n_fields
+    whole = len(data) - len(data) % size
+    records = np.frombuffer(data[:whole], dtype="<f8").reshape(-1, n_fields)
+    if n_fields == N_FIELDS:
+        return records.copy()
+    out = np.zeros((len(records), N_FIELDS))
+    out[:, :n_fields] = records
+    return out
 
 
 def read_journal(path: Path) -> np.ndarray:
-    """Every whole record of a journal file as an (n, N_FIELDS) float64 array."""
-    _check_header(Path(path))
-    return _records(Path(path), len(HEADER))
+    """Every whole record of a journal file as an (n, N_FIELDS) float64 array.
+
+    A journal of PADlab 0.1 (no agent-life fields) reads with those fields at 0.
+    """
+    n_fields = _check_header(Path(path), legacy=True)
+    return _records(Path(path), len(HEADER), n_fields)
 
 
 def last_attempts(records: np.ndarray) -> dict[int, np.ndarray]:

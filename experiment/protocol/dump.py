@@ -71,6 +71,7 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
                     "include_participant": p.streams.include_participant},
         "participant_info": [_info_field(f) for f in p.participant_info],
         "triggers": triggers_to_yaml(p.triggers),
+        "life": p.life.to_dict(),  # agent life (issue #10)
     }
 
 

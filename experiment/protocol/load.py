@@ -19,6 +19,7 @@ from experiment.files.errors import suggest
 from experiment.files.yamlio import decode_utf8, parse_located, read_bytes
 from experiment.protocol.blocks import implicit_agents, read_agents, read_blocks
 from experiment.protocol.fields import Section
+from experiment.protocol.life import read_life
 from experiment.protocol.participants import read_info_fields
 from experiment.protocol.questions import read_questions
 from experiment.protocol.schema import Block, Instructions, Protocol
@@ -34,7 +35,7 @@ from experiment.protocol.triggers import read_triggers
 
 TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
             "trial", "questions", "instructions", "strings", "streams", "participant_info",
-            "triggers")
+            "triggers", "life")  # life: agent life (issue #10)
 INSTRUCTION_KEYS = ("start", "blocks", "break", "end")
 BREAK_KEYS = ("every", "text")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
@@ -102,6 +103,7 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
         streams=read_streams(ck, top.data.get("streams")),
         participant_info=read_info_fields(ck, top.data.get("participant_info")),
         triggers=read_triggers(ck, top.data.get("triggers")),
+        life=read_life(ck, top.data.get("life")),  # agent life (issue #10)
     )
 
 

@@ -13,6 +13,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from experiment.devices.calibration import AxisMap  # the devices package owns it
+from experiment.life import LIFE_OFF, LifeSettings  # agent life (issue #10)
 from experiment.protocol.participants import InfoField
 from experiment.protocol.strings import DEFAULT_BREAK, DEFAULT_END, DEFAULT_START, Strings
 from experiment.protocol.triggers import TriggerSettings
@@ -216,6 +217,7 @@ class Protocol:
     streams: StreamSettings = field(default_factory=StreamSettings)
     participant_info: tuple[InfoField, ...] = ()
     triggers: TriggerSettings | None = None
+    life: LifeSettings = LIFE_OFF  # agent life (issue #10): blinks, gaze, breathing
     source_path: Path | None = None
     sha256: str = ""
 

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from experiment.life import RANGES as LIFE_RANGES
 from experiment.protocol.blocks import AGENT_KEYS, BLOCK_KEYS, CONSTRAINT_KEYS
 from experiment.protocol.kinds import KINDS, QUESTION_TYPES
 from experiment.protocol.kinds.scale import MEASURES
+from experiment.protocol.life import KEYS as LIFE_KEYS
 from experiment.protocol.load import BREAK_KEYS, INSTRUCTION_KEYS, TOP_KEYS
 from experiment.protocol.participants import INFO_KEYS, INFO_TYPES, RESERVED_INFO
 from experiment.protocol.questions import COMMON_KEYS, RESERVED_IDS, TYPE_KEYS
@@ -289,6 +291,24 @@ def _streams() -> dict[str, Any]:
     )
 
 
+def _life() -> dict[str, Any]:
+    bounds = {name: (low, high) for name, low, high in LIFE_RANGES}
+
+    def pair(name: str) -> dict[str, Any]:
+        return numbers(2, *bounds[name])
+
+    settings = {
+        "enabled": _bool(), "blink": _bool(), "gaze": _bool(), "breathing": _bool(),
+        "blink_interval": pair("blink_interval"), "fixation": pair("fixation"),
+        "blink_duration": number(*bounds["blink_duration"]),
+        "gaze_amplitude": number(*bounds["gaze_amplitude"]),
+        "breathing_rate": number(*bounds["breathing_rate"]),
+        "breathing_amplitude": number(*bounds["breathing_amplitude"]),
+    }
+    return {"anyOf": [_bool(), enum(("on", "off")), obj(_keys(LIFE_KEYS, settings))],
+            "description": "the agent's blinks, gaze shifts and breathing (docs/protocols.md)"}
+
+
 def _participant_info() -> dict[str, Any]:
     field = obj(
         _keys(
@@ -349,6 +369,7 @@ def protocol_schema() -> dict[str, Any]:
         "streams": _streams(),
         "participant_info": _participant_info(),
         "triggers": _triggers(),
+        "life": _life(),
     }
     return top(
         "protocol", "PADlab protocol", obj(_keys(TOP_KEYS, sections), required=("name", "blocks"))

@@ -15,6 +15,7 @@ from experiment.session.interfaces import (
     Clock,
     Display,
     KeySource,
+    Life,
     Model,
     Pointer,
     Renderer,
@@ -78,6 +79,8 @@ class SessionSpec:
     in ``plan.trials`` to start at and ``resumed`` whether this continues an
     earlier attempt (``--resume``; logged as ``resume``, not ``session_start``,
     even when no trial had finished).
+    ``life(trial_index)``, when given, is that trial's agent life (blinks, gaze,
+    breathing; None = the static face).
     """
 
     protocol: Protocol
@@ -90,3 +93,4 @@ class SessionSpec:
     first_trial: int = 0
     resumed: bool = False
     control_keys: ControlKeys = field(default_factory=ControlKeys)
+    life: Callable[[int], Life] | None = None  # agent life (issue #10); None = life: off

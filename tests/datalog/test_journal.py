@@ -31,7 +31,7 @@ def test_records_round_trip_exactly(tmp_path):
     j.close()
     out = read_journal(tmp_path / "j")
     assert out.shape == (5, N_FIELDS)
-    assert N_FIELDS == len(FRAME_COLUMNS) == 36
+    assert N_FIELDS == len(FRAME_COLUMNS) == 40  # 36 + the 4 agent-life columns
     for row, r in zip(out, recs, strict=True):
         assert tuple(row.tolist()) == tuple(float(v) for v in r.as_row())
 
@@ -121,3 +121,17 @@ def test_records_wait_at_most_a_batch_or_max_delay(tmp_path):
     j.append(record(1, BATCH + 1, 1.0 + MAX_DELAY))  # slow frames: written by age
     assert len(read_journal(path)) == BATCH + 2
     j.close()
+
+
+def test_a_journal_without_the_life_fields_is_read_with_life_zero(tmp_path):
+    """PADlab 0.1 journals had 36 fields: recover/replay read them (a static face)."""
+    import struct
+
+    from experiment.datalog.journal import LEGACY_FIELDS, MAGIC, N_FIELDS, read_journal
+
+    rows = np.arange(2 * LEGACY_FIELDS, dtype="<f8").reshape(2, LEGACY_FIELDS)
+    path = tmp_path / "frames.journal"
+    path.write_bytes(MAGIC + struct.pack("<II", LEGACY_FIELDS, 0) + rows.tobytes() + b"\0" * 5)
+    got = read_journal(path)
+    assert got.shape == (2, N_FIELDS)
+    assert np.array_equal(got[:, :LEGACY_FIELDS], rows) and not got[:, LEGACY_FIELDS:].any()
