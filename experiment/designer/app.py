@@ -6,9 +6,16 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from experiment.designer.pointer import PointerSource
 from experiment.designer.session import Designer
+from experiment.devices.sample import AxisSource, Clock
+
+if TYPE_CHECKING:  # Qt is imported when the window is built
+    from PyQt6.QtWidgets import QApplication
+
+    from experiment.designer.qt.window import DesignerWindow
 
 
 @dataclass(frozen=True)
@@ -28,21 +35,25 @@ class AppOptions:
     calibration: Path | None = None
 
 
-def qt_application():
+def qt_application() -> QApplication:
     """The running QApplication, or a new one (OpenGL 3.3 core as the default format)."""
     from PyQt6.QtGui import QSurfaceFormat
     from PyQt6.QtWidgets import QApplication
 
     from experiment.designer.qt.faceview import default_format
 
-    app = QApplication.instance()
-    if app is None:
+    running = QApplication.instance()
+    if running is None:
         QSurfaceFormat.setDefaultFormat(default_format())
-        app = QApplication(sys.argv[:1])
-    return app
+        return QApplication(sys.argv[:1])
+    if not isinstance(running, QApplication):
+        raise RuntimeError("a QCoreApplication is running; the designer needs a QApplication")
+    return running
 
 
-def open_input(spec: str, clock, calibration: Path | None = None):
+def open_input(
+    spec: str, clock: Clock, calibration: Path | None = None
+) -> tuple[AxisSource, PointerSource | None]:
     """(source, pointer): the designer's pointer for ``mouse``, else the device factory's."""
     if spec == "mouse":
         pointer = PointerSource(clock)
@@ -54,7 +65,7 @@ def open_input(spec: str, clock, calibration: Path | None = None):
     return open_source(spec, clock=clock, calibration=cal), None
 
 
-def build_window(opts: AppOptions):
+def build_window(opts: AppOptions) -> DesignerWindow:
     """The designer, its window and the started source, ready to show."""
     from experiment.designer.qt.window import DesignerWindow
     from experiment.face import load_face
@@ -72,7 +83,6 @@ def build_window(opts: AppOptions):
     window = DesignerWindow(
         designer, face, source, face_size=opts.size, pointer=pointer, surface=opts.surface
     )
-    window.app = app  # the QApplication lives as long as its window
     if opts.compare:
         window.compare_box.setCurrentText(opts.compare)
         window._changed("compare")
@@ -93,10 +103,21 @@ def run_app(opts: AppOptions) -> int:
     return 0
 
 
-def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
+@dataclass
+class _Measured:
+    """Where the measured frames began: frame count, wall clock and CPU time."""
+
+    frames: int | None = None
+    t: float = 0.0
+    cpu: float = 0.0
+
+
+def _quit_after(
+    app: QApplication, window: DesignerWindow, frames: int, screenshot: Path | None
+) -> None:
     from PyQt6.QtCore import QTimer
 
-    start = {"frames": None, "t": 0.0, "cpu": 0.0}
+    start = _Measured()
 
     def finish() -> None:
         if screenshot is not None:
@@ -106,13 +127,13 @@ def _quit_after(app, window, frames: int, screenshot: Path | None) -> None:
         app.quit()
 
     def check() -> None:
-        if start["frames"] is None and window.frames >= 10:  # let the first frames settle
-            start["frames"], start["t"] = window.frames, time.perf_counter()
-            start["cpu"] = time.process_time()
-        if start["frames"] is not None and window.frames - start["frames"] >= frames:
-            n = window.frames - start["frames"]
-            rate = n / (time.perf_counter() - start["t"])
-            cpu = (time.process_time() - start["cpu"]) / n * 1000
+        if start.frames is None and window.frames >= 10:  # let the first frames settle
+            start.frames, start.t = window.frames, time.perf_counter()
+            start.cpu = time.process_time()
+        if start.frames is not None and window.frames - start.frames >= frames:
+            n = window.frames - start.frames
+            rate = n / (time.perf_counter() - start.t)
+            cpu = (time.process_time() - start.cpu) / n * 1000
             # CPU time (all threads, software OpenGL's included) is what a busy machine
             # cannot hide: on an idle one the frame rate is about cores / CPU per frame
             print(

@@ -16,27 +16,31 @@ import os
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
+from experiment.face import faps
 from experiment.face.bake import Baked, bake
 from experiment.face.expressions import ExpressionTable, write_table
-from experiment.face.faps import BY_ID, BY_NAME
 from experiment.face.model import FaceModel
 from experiment.files.errors import InputError, Problem
 from experiment.files.validate import validate_path
 from experiment.model.pad import EMOTIONS
 
-_SIDE = {"l": "r", "r": "l", "lm": "rm", "rm": "lm"}
+#: The FAP definitions by id and by name (read-only views of the face package's tables).
+FAPS_BY_ID: Mapping[int, faps.FapDef] = MappingProxyType(faps.BY_ID)
+FAPS_BY_NAME: Mapping[str, faps.FapDef] = MappingProxyType(faps.BY_NAME)
+_SIDE: Mapping[str, str] = MappingProxyType({"l": "r", "r": "l", "lm": "rm", "rm": "lm"})
 
 
 def mirror_of(fap_id: int) -> int | None:
     """The FAP on the other side of the face (``raise_l_cornerlip`` <-> ``raise_r_...``)."""
-    tokens = BY_ID[fap_id].name.split("_")
+    tokens = FAPS_BY_ID[fap_id].name.split("_")
     swapped = [_SIDE.get(t, t) for t in tokens]
     if swapped == tokens:
         return None
-    other = BY_NAME.get("_".join(swapped))
+    other = FAPS_BY_NAME.get("_".join(swapped))
     return other.id if other is not None else None
 
 
@@ -56,7 +60,7 @@ class ExpressionEditor:
         self, emotion: str, fap_id: int, value: float, *, mirrored: bool = True
     ) -> dict[int, float]:
         """Set one FAP (clamped into its range) and its mirror; returns what was set."""
-        fdef = BY_ID[fap_id]
+        fdef = FAPS_BY_ID[fap_id]
         v = round(min(max(float(value), fdef.low), fdef.high), 1)
         changed = {fap_id: v}
         other = mirror_of(fap_id) if mirrored else None

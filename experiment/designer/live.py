@@ -38,7 +38,9 @@ class LiveRig:
 
     def set_profile(self, slot: int, profile: Profile | None) -> None:
         """Replace profile ``slot`` (0 = A, 1 = B; None removes B), keeping C."""
-        if slot == 1 and profile is None:
+        if profile is None:
+            if slot != 1:
+                raise ValueError(f"only profile B (slot 1) can be removed, not slot {slot}")
             del self.models[1:]
             del self.last[1:]
             return
@@ -49,7 +51,7 @@ class LiveRig:
         else:
             raise IndexError(f"no profile slot {slot}")
 
-    def step(self, m: Sequence[float], dt: float) -> list[StepResult]:
+    def step(self, m: Sequence[float] | np.ndarray, dt: float) -> list[StepResult]:
         """Advance every model by ``dt`` seconds at PAD point ``m``."""
         self.last = [model.step(m, dt) for model in self.models]
         return self.last

@@ -10,15 +10,26 @@ from __future__ import annotations
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from experiment.designer.app import AppOptions, build_window, qt_application
+
+if TYPE_CHECKING:
+    from PyQt6.QtWidgets import QApplication
+
+    from experiment.designer.qt.window import DesignerWindow
 
 SIZE = (1240, 700)
 
 
-def _settle(window, app, m, frames: int = 60) -> None:
-    window.source.move(m[0], m[1])
-    window.source.set_z(m[2])
+def _settle(
+    window: DesignerWindow, app: QApplication, m: tuple[float, float, float], frames: int = 60
+) -> None:
+    pointer = window.pad.pointer
+    if pointer is None:
+        raise RuntimeError("the screenshots move the designer's own pointer (input 'mouse')")
+    pointer.move(m[0], m[1])
+    pointer.set_z(m[2])
     for _ in range(frames):
         window.tick(1 / 60)
     window._views_at = 0.0
@@ -31,7 +42,7 @@ def _settle(window, app, m, frames: int = 60) -> None:
         time.sleep(0.05)
 
 
-def _save(window, out: Path) -> Path:
+def _save(window: DesignerWindow, out: Path) -> Path:
     window.status.setText("scripted: python -m experiment.designer.screenshots")
     window.screenshot().save(str(out))
     print(f"wrote {out}")

@@ -44,8 +44,13 @@ def test_save_keeps_the_header_comment_and_validates(editor, tmp_path):
     editor.set_fap("joy", 59, 300)
     out = editor.save("joy", tmp_path / "joy.xml")
     text = out.read_text()
-    assert text.startswith('<?xml version="1.0" encoding="UTF-8"?>\n<!-- Joy: a Duchenne smile')
-    assert '<fap id="59" name="raise_l_cornerlip_o" value="300"/>' in text
+    # the shipped file's declaration and the comments before <expression>, as written there
+    head = (expressions_dir() / "joy.xml").read_text().split("<expression", 1)[0]
+    assert head.startswith('<?xml version="1.0" encoding="UTF-8"?>\n<!-- Joy: ')
+    assert text.startswith(head)
+    # joy.xml is composed of action units: its <fap> elements are adjustments on top of their
+    # sum (write_table), so the edit is checked by reading the file back
+    assert load_table(out).values[59] == 300.0
     assert main(["validate", str(out)]) == 0
     assert load_table(out).values == editor.values("joy")
 

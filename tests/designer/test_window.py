@@ -87,9 +87,9 @@ def test_dragging_the_end_point_changes_curve_yaml_and_live_c(window, tmp_path):
     for _ in range(60):
         window.tick(1 / 60)
     assert window.bars.c[JOY] == pytest.approx(0.25, abs=1e-12)
-    assert window.faces[0].c[JOY] == pytest.approx(0.25, abs=1e-12)
+    assert window.faces[0].drawing.c[JOY] == pytest.approx(0.25, abs=1e-12)
     d.document.path = tmp_path / "felt.yaml"  # not over the shipped neutral.yaml
-    window.actions["Save"].trigger()
+    window.toolbar_actions["Save"].trigger()
     saved = tmp_path / "felt.yaml"
     assert window.status.text() == f"saved {saved}"
     assert "curve: [[0, 0], [1, 0.25]]" in saved.read_text()
@@ -131,7 +131,7 @@ def test_fap_slider_with_mirror_edits_both_sides(window):
     assert window.designer.expressions.value("joy", 13) == 321.0
     assert panel.rows[13].slider.value() == 321
     window.tick(1 / 60)
-    assert list(window.faces[0].c) == [0, 0, 0, 0, 1, 0, 0, 0]  # the table shown at full
+    assert list(window.faces[0].drawing.c) == [0, 0, 0, 0, 1, 0, 0, 0]  # the table shown at full
 
 
 def test_the_face_draws_and_the_window_grabs(window, app):
@@ -161,7 +161,7 @@ def test_compare_shows_the_second_face(window, app):
     window.source.set_z(1.0)
     for _ in range(10):
         window.tick(1 / 60)
-    a, b = window.faces[0].c[JOY], window.faces[1].c[JOY]
+    a, b = window.faces[0].drawing.c[JOY], window.faces[1].drawing.c[JOY]
     assert (a, b) == (pytest.approx(0.3), pytest.approx(0.03))
     assert np.isclose(window.bars.c_compare[JOY], 0.03)
 
@@ -193,17 +193,21 @@ def test_padlab_design_runs_frames_and_writes_a_screenshot(app, tmp_path, capsys
 
 
 def test_an_edited_table_reaches_the_drawn_face(window, app):
+    from experiment.face.expressions import load_tables
+
+    shipped = load_tables()["joy"].values[59]  # stimuli/expressions/joy.xml, read on its own
+    assert shipped != 333.0
     window.tabs.setCurrentWidget(window.expression_panel)
     window.expression_panel.rows[59].slider.setValue(333)
     window._apply_tables()  # what the 120 ms timer calls after the last move
     for _ in range(3):
         window.faces[0].update()
         app.processEvents()
-    drawn = window.faces[0].face
+    drawn = window.faces[0].drawing.face
     assert (drawn.tables["joy"].values[59], drawn.tables["joy"].values[60]) == (333.0, 333.0)
     window.designer.undo()
     window._apply_tables()
     window.faces[0].update()
     app.processEvents()
-    assert window.faces[0].face.tables["joy"].values[59] == 250.0  # stimuli/expressions/joy.xml
-    assert window.expression_panel.rows[59].slider.value() == 250
+    assert window.faces[0].drawing.face.tables["joy"].values[59] == shipped
+    assert window.expression_panel.rows[59].slider.value() == round(shipped)

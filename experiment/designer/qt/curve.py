@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 from PyQt6.QtCore import QPointF, QSize, Qt
-from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPen
+from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen
 from PyQt6.QtWidgets import QWidget
 
 from experiment.designer.curve_edit import nearest_point
@@ -24,16 +24,23 @@ from experiment.designer.qt.painting import (
     polyline,
 )
 from experiment.designer.session import Designer
+from experiment.model.curves import BezierCurve
 from experiment.model.pad import EMOTIONS
 
 GRAB_PX = 12.0
 SAMPLES = np.linspace(0.0, 1.0, 121)
+SAMPLES.setflags(write=False)
+
+
+def sampled(curve: BezierCurve) -> np.ndarray:
+    """``curve`` at :data:`SAMPLES`, as drawn."""
+    return np.asarray(curve(SAMPLES), dtype=np.float64)
 
 
 class CurveEditor(QWidget):
     """Draws and edits ``designer``'s curve for :attr:`emotion`."""
 
-    def __init__(self, designer: Designer, parent=None):
+    def __init__(self, designer: Designer, parent: QWidget | None = None):
         super().__init__(parent)
         self.designer = designer
         self.emotion = EMOTIONS[4]
@@ -58,7 +65,7 @@ class CurveEditor(QWidget):
         return self.box().to_px(x, y)
 
     # -- drawing -----------------------------------------------------------
-    def paintEvent(self, event) -> None:
+    def paintEvent(self, event: QPaintEvent | None) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         box = self.box()
@@ -68,7 +75,7 @@ class CurveEditor(QWidget):
         other = self.designer.compare_profile
         if other is not None:
             curve = other.emotions[self.emotion].curve
-            polyline(p, box, SAMPLES, curve(SAMPLES), QPen(COMPARE, 1.5, Qt.PenStyle.DashLine))
+            polyline(p, box, SAMPLES, sampled(curve), QPen(COMPARE, 1.5, Qt.PenStyle.DashLine))
         curve = self.designer.profile.emotions[self.emotion].curve
         pts = self.designer.points(self.emotion)
         polyline(
@@ -78,7 +85,7 @@ class CurveEditor(QWidget):
             [y for _, y in pts],
             QPen(QColor(255, 255, 255, 90), 1, Qt.PenStyle.DashLine),
         )
-        polyline(p, box, SAMPLES, curve(SAMPLES), QPen(colour(i), 2.5))
+        polyline(p, box, SAMPLES, sampled(curve), QPen(colour(i), 2.5))
         if self.live_n is not None:
             n = float(self.live_n)
             polyline(p, box, [n, n], [0, float(curve(n))], QPen(QColor("#ffffff"), 1))
@@ -95,7 +102,9 @@ class CurveEditor(QWidget):
         pts = [box.to_px(x, y) for x, y in self.designer.points(self.emotion)]
         return nearest_point([(q.x(), q.y()) for q in pts], pos.x(), pos.y(), GRAB_PX)
 
-    def mousePressEvent(self, event: QMouseEvent) -> None:
+    def mousePressEvent(self, event: QMouseEvent | None) -> None:
+        if event is None:
+            return
         index = self._near(event.position())
         if index is None:
             return
@@ -106,17 +115,19 @@ class CurveEditor(QWidget):
         self.designer.begin_drag(self.emotion, index)
         self._dragging = True
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:
-        if self._dragging:
+    def mouseMoveEvent(self, event: QMouseEvent | None) -> None:
+        if self._dragging and event is not None:
             pos = event.position()
             self.designer.drag_to(*self.box().from_px(pos.x(), pos.y()))
 
-    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
+    def mouseReleaseEvent(self, event: QMouseEvent | None) -> None:
         if self._dragging:
             self._dragging = False
             self.designer.end_drag()
 
-    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:
+    def mouseDoubleClickEvent(self, event: QMouseEvent | None) -> None:
+        if event is None:
+            return
         pos = event.position()
         if self._near(pos) is None:
             x, _ = self.box().from_px(pos.x(), pos.y())

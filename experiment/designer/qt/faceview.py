@@ -17,15 +17,21 @@ context.
 from __future__ import annotations
 
 import time
+from typing import TYPE_CHECKING, Literal, Protocol, TypeAlias
 
 import numpy as np
 from PyQt6.QtCore import pyqtSignal
-from PyQt6.QtGui import QSurfaceFormat
-from PyQt6.QtOpenGL import QOpenGLWindow
+from PyQt6.QtGui import QOpenGLContext, QSurfaceFormat
+from PyQt6.QtOpenGL import QOpenGLFunctions_4_1_Core, QOpenGLWindow
 from PyQt6.QtOpenGLWidgets import QOpenGLWidget
 from PyQt6.QtWidgets import QWidget
 
 from experiment.face.model import FaceModel
+
+if TYPE_CHECKING:
+    import moderngl
+
+    from experiment.face.renderer import FaceRenderer
 
 #: The face's background (sRGB 0-1), the session window's neutral grey.
 BACKGROUND = (0.46, 0.47, 0.49)
@@ -60,18 +66,37 @@ class FrameCounter:
         return (len(self._times) - 1) / span if span > 0 else 0.0
 
 
-class FaceDrawing:
-    """The drawing shared by both surfaces; the Qt class provides the GL context."""
+class GLSurface(Protocol):
+    """What :class:`FaceDrawing` needs of the Qt surface it draws into (a ``QOpenGLWidget``
+    or a ``QOpenGLWindow``)."""
 
-    def _init_face(self, face: FaceModel, title: str) -> None:
-        self.setFormat(default_format())
+    def context(self) -> QOpenGLContext | None: ...
+
+    def defaultFramebufferObject(self) -> int: ...
+
+    def devicePixelRatio(self) -> float: ...
+
+    def width(self) -> int: ...
+
+    def height(self) -> int: ...
+
+    def makeCurrent(self) -> None: ...
+
+    def doneCurrent(self) -> None: ...
+
+
+class FaceDrawing:
+    """The drawing shared by both surfaces; the Qt surface provides the GL context."""
+
+    def __init__(self, surface: GLSurface, face: FaceModel):
+        self._surface = surface
         self._face = face
         self._pending: FaceModel | None = None
-        self._renderer = None
-        self.ctx = None
-        self._gl = None
+        self._renderer: FaceRenderer | None = None
+        self.ctx: moderngl.Context | None = None
+        #: Qt's GL function table: None until looked up, False where the driver lacks it.
+        self._gl: QOpenGLFunctions_4_1_Core | Literal[False] | None = None
         self.c = np.zeros(8)
-        self.title = title
         self.counter = FrameCounter()
 
     @property
@@ -86,7 +111,8 @@ class FaceDrawing:
         """Show a changed face (an edited expression table) from the next frame."""
         self._pending = face
 
-    def initializeGL(self) -> None:
+    def initialize(self) -> None:
+        """Attach moderngl to the surface's current context (its ``initializeGL``)."""
         import moderngl
 
         from experiment.face.renderer import FaceRenderer
@@ -94,39 +120,43 @@ class FaceDrawing:
         self.ctx = moderngl.create_context()
         self._renderer = FaceRenderer(self.ctx, self._face)
 
-    def _swap_face(self) -> None:
+    def _swap_face(self, ctx: moderngl.Context, pending: FaceModel) -> FaceRenderer:
         from experiment.face.renderer import FaceRenderer
 
-        self._renderer.release()
-        self._face, self._pending = self._pending, None
-        self._renderer = FaceRenderer(self.ctx, self._face)
+        if self._renderer is not None:
+            self._renderer.release()
+        self._face, self._pending = pending, None
+        self._renderer = FaceRenderer(ctx, pending)
+        return self._renderer
 
-    def paintGL(self) -> None:
-        if self.ctx is None:
-            return
+    def paint(self) -> bool:
+        """Draw one frame (the surface's ``paintGL``); False before :meth:`initialize`."""
+        ctx, renderer = self.ctx, self._renderer
+        if ctx is None or renderer is None:
+            return False
         if self._pending is not None:
-            self._swap_face()
-        ctx = self.ctx
-        ctx.detect_framebuffer(self.defaultFramebufferObject()).use()
-        ratio = self.devicePixelRatio()
-        ctx.viewport = (0, 0, int(self.width() * ratio), int(self.height() * ratio))
+            renderer = self._swap_face(ctx, self._pending)
+        surface = self._surface
+        ctx.detect_framebuffer(surface.defaultFramebufferObject()).use()
+        ratio = surface.devicePixelRatio()
+        ctx.viewport = (0, 0, int(surface.width() * ratio), int(surface.height() * ratio))
         ctx.clear(*BACKGROUND, 1.0, depth=1.0)
-        self._renderer.draw(self.c)
-        self._restore_state()
+        renderer.draw(self.c)
+        self._restore_state(ctx)
         self.counter.tick()
-        self.painted.emit()
+        return True
 
-    def _restore_state(self) -> None:
+    def _restore_state(self, ctx: moderngl.Context) -> None:
         import moderngl
 
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         gl = self._functions()
         if gl is not None:
             gl.glUseProgram(0)
             gl.glBindVertexArray(0)
             gl.glBindBuffer(0x8892, 0)  # GL_ARRAY_BUFFER
 
-    def _functions(self):
+    def _functions(self) -> QOpenGLFunctions_4_1_Core | None:
         """Qt's GL function table for this context (None where the driver lacks 4.1 core)."""
         if self._gl is None:
             from PyQt6.QtOpenGL import QOpenGLVersionFunctionsFactory, QOpenGLVersionProfile
@@ -135,42 +165,73 @@ class FaceDrawing:
             profile.setVersion(4, 1)
             profile.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
             try:
-                self._gl = QOpenGLVersionFunctionsFactory.get(profile, self.context()) or False
+                found = QOpenGLVersionFunctionsFactory.get(profile, self._surface.context())
             except TypeError:
-                self._gl = False
+                found = None
+            self._gl = found if isinstance(found, QOpenGLFunctions_4_1_Core) else False
         return self._gl or None
 
     def release(self) -> None:
-        """Free the GPU objects (with the widget's context current)."""
+        """Free the GPU objects (with the surface's context current)."""
         if self._renderer is not None and self.ctx is not None:
-            self.makeCurrent()
+            self._surface.makeCurrent()
             self._renderer.release()
             self._renderer = None
-            self.doneCurrent()
+            self._surface.doneCurrent()
 
 
-class FaceView(FaceDrawing, QOpenGLWidget):
+class FaceView(QOpenGLWidget):
     """The face as a ``QOpenGLWidget``; ``painted`` fires after each frame."""
 
-    painted = pyqtSignal()
+    # arguments= names the signal's arguments (none); PyQt6's stubs require it
+    painted = pyqtSignal(arguments=())
 
-    def __init__(self, face: FaceModel, title: str = "", parent=None):
+    def __init__(self, face: FaceModel, parent: QWidget | None = None):
         super().__init__(parent)
-        self._init_face(face, title)
+        self.setFormat(default_format())
+        self.drawing = FaceDrawing(self, face)
+
+    def initializeGL(self) -> None:
+        self.drawing.initialize()
+
+    def paintGL(self) -> None:
+        if self.drawing.paint():
+            self.painted.emit()
 
     def widget(self) -> QWidget:
         return self
 
 
-class FaceWindow(FaceDrawing, QOpenGLWindow):
+class FaceWindow(QOpenGLWindow):
     """The face as a ``QOpenGLWindow``; :meth:`widget` is its container for layouts."""
 
-    painted = pyqtSignal()
+    painted = pyqtSignal(arguments=())
 
-    def __init__(self, face: FaceModel, title: str = ""):
+    def __init__(self, face: FaceModel):
         super().__init__()
-        self._init_face(face, title)
+        self.setFormat(default_format())
+        self.drawing = FaceDrawing(self, face)
         self._container = QWidget.createWindowContainer(self)
+
+    def initializeGL(self) -> None:
+        self.drawing.initialize()
+
+    def paintGL(self) -> None:
+        if self.drawing.paint():
+            self.painted.emit()
 
     def widget(self) -> QWidget:
         return self._container
+
+
+#: Either surface, as the design window holds them.
+FaceSurface: TypeAlias = FaceView | FaceWindow
+
+
+def make_surface(kind: str, face: FaceModel) -> FaceSurface:
+    """A face surface by ``--surface`` name: ``window`` (the default) or ``widget``."""
+    if kind == "window":
+        return FaceWindow(face)
+    if kind == "widget":
+        return FaceView(face)
+    raise ValueError(f"unknown face surface {kind!r}; expected window or widget")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 from PyQt6.QtCore import QPointF, QRectF, Qt
 from PyQt6.QtGui import QColor, QPainter, QPainterPath, QPen
@@ -24,7 +24,12 @@ def colour(index: int) -> QColor:
 class UnitBox:
     """Maps data coordinates ``[x0, x1] x [y0, y1]`` into a widget rectangle (y up)."""
 
-    def __init__(self, rect: QRectF, x_range=(0.0, 1.0), y_range=(0.0, 1.0)):
+    def __init__(
+        self,
+        rect: QRectF,
+        x_range: tuple[float, float] = (0.0, 1.0),
+        y_range: tuple[float, float] = (0.0, 1.0),
+    ):
         self.rect = rect
         self.x0, self.x1 = x_range
         self.y0, self.y1 = y_range
@@ -51,7 +56,7 @@ def frame(
     box: UnitBox,
     xlabel: str,
     ylabel: str,
-    ticks=(0.0, 0.5, 1.0),
+    ticks: Sequence[float] = (0.0, 0.5, 1.0),
     xticks: Sequence[float] | None = None,
 ) -> None:
     """Background, grid lines, tick labels and axis names."""
@@ -87,7 +92,9 @@ def frame(
     p.drawText(QRectF(r.left() + 4, r.top() + 2, 200, 14), Qt.AlignmentFlag.AlignLeft, ylabel)
 
 
-def polyline(p: QPainter, box: UnitBox, xs, ys, pen: QPen) -> None:
+def polyline(
+    p: QPainter, box: UnitBox, xs: Iterable[float], ys: Iterable[float], pen: QPen
+) -> None:
     path = QPainterPath()
     for k, (x, y) in enumerate(zip(xs, ys, strict=True)):
         pt = box.to_px(float(x), float(y))

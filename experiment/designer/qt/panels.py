@@ -19,11 +19,11 @@ from PyQt6.QtWidgets import (
 
 from experiment.designer.curve_edit import DECIMALS
 from experiment.designer.document import TARGETS
+from experiment.designer.expression_edit import FAPS_BY_ID
 from experiment.designer.qt.curve import CurveEditor
 from experiment.designer.qt.views import StepPlot
 from experiment.designer.rates import RATE_MAX, RATE_MIN
 from experiment.designer.session import Designer
-from experiment.face.faps import BY_ID
 from experiment.model.pad import EMOTIONS
 
 RATE_STEPS = 1000  # slider ticks per unit of rate
@@ -32,7 +32,7 @@ RATE_STEPS = 1000  # slider ticks per unit of rate
 class RateSlider(QWidget):
     """``inc`` or ``dec`` of the selected emotion, with its time to the apex."""
 
-    def __init__(self, designer: Designer, field: str, parent=None):
+    def __init__(self, designer: Designer, field: str, parent: QWidget | None = None):
         super().__init__(parent)
         self.designer, self.field, self.emotion = designer, field, EMOTIONS[4]
         self.slider = QSlider(Qt.Orientation.Horizontal)
@@ -62,9 +62,9 @@ class RateSlider(QWidget):
 class ProfilePanel(QWidget):
     """One emotion of the profile: curve, rates, step response, copy to a group."""
 
-    emotion_changed = pyqtSignal(str)
+    emotion_changed = pyqtSignal(str, arguments=("emotion",))  # PyQt6's stubs want arguments=
 
-    def __init__(self, designer: Designer, parent=None):
+    def __init__(self, designer: Designer, parent: QWidget | None = None):
         super().__init__(parent)
         self.designer = designer
         self.emotion_box = QComboBox()
@@ -128,7 +128,7 @@ class FapRow:
     """One FAP: name, slider over its range, value."""
 
     def __init__(self, fap_id: int):
-        fdef = BY_ID[fap_id]
+        fdef = FAPS_BY_ID[fap_id]
         self.fap_id = fap_id
         self.name = QLabel(f"{fap_id} {fdef.name}")
         self.slider = QSlider(Qt.Orientation.Horizontal)
@@ -146,9 +146,9 @@ class FapRow:
 class ExpressionPanel(QWidget):
     """Sliders for every FAP of one emotion's expression table."""
 
-    save_requested = pyqtSignal(str)
+    save_requested = pyqtSignal(str, arguments=("emotion",))  # PyQt6's stubs want arguments=
 
-    def __init__(self, designer: Designer, parent=None):
+    def __init__(self, designer: Designer, parent: QWidget | None = None):
         super().__init__(parent)
         self.designer = designer
         self.emotion_box = QComboBox()
@@ -161,7 +161,7 @@ class ExpressionPanel(QWidget):
         self.save_button.clicked.connect(lambda: self.save_requested.emit(self.emotion))
         grid_host = QWidget()
         grid = QGridLayout(grid_host)
-        self.rows = {i: FapRow(i) for i in BY_ID}
+        self.rows = {i: FapRow(i) for i in FAPS_BY_ID}
         for k, row in enumerate(self.rows.values()):
             grid.addWidget(row.name, k, 0)
             grid.addWidget(row.slider, k, 1)

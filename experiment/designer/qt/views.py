@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from PyQt6.QtCore import QPointF, QRectF, QSize, Qt
-from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPen, QWheelEvent
+from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen, QWheelEvent
 from PyQt6.QtWidgets import QWidget
 
 from experiment.designer.pointer import PointerSource
@@ -23,15 +25,18 @@ from experiment.designer.qt.painting import (
 from experiment.designer.session import Designer
 from experiment.model.pad import EMOTIONS
 
+#: (times, C, hold) of a step response, as :meth:`Designer.step_response` gives it.
+Response = tuple[np.ndarray, np.ndarray, float]
+
 
 class StepPlot(QWidget):
     """C(t) of one emotion: its corner pushed at t = 0, held, released (and profile B's)."""
 
-    def __init__(self, designer: Designer, parent=None):
+    def __init__(self, designer: Designer, parent: QWidget | None = None):
         super().__init__(parent)
         self.designer = designer
         self.emotion = EMOTIONS[4]
-        self._cache: tuple | None = None
+        self._cache: tuple[Response, Response | None] | None = None
         self.setMinimumSize(220, 130)
 
     def sizeHint(self) -> QSize:
@@ -41,18 +46,22 @@ class StepPlot(QWidget):
         self.emotion = emotion
         self.refresh()
 
-    def refresh(self) -> None:
-        """Recompute from the designer's current profile(s)."""
+    def _responses(self) -> tuple[Response, Response | None]:
+        """Profile A's step response and profile B's (None without a comparison)."""
         a = self.designer.step_response(self.emotion)
         b = None
         if self.designer.compare_profile is not None:
             b = self.designer.step_response(self.emotion, self.designer.compare_profile)
-        self._cache = (a, b)
+        return a, b
+
+    def refresh(self) -> None:
+        """Recompute from the designer's current profile(s)."""
+        self._cache = self._responses()
         self.update()
 
-    def paintEvent(self, event) -> None:
+    def paintEvent(self, event: QPaintEvent | None) -> None:
         if self._cache is None:
-            self.refresh()
+            self._cache = self._responses()
         (t, c, hold), b = self._cache
         span = 2 * hold if b is None else 2 * max(hold, b[2])
         p = QPainter(self)
@@ -76,7 +85,7 @@ class StepPlot(QWidget):
 class BarsView(QWidget):
     """Live N (outline), T (thin) and C (filled) for the eight emotions."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QWidget | None = None):
         super().__init__(parent)
         self.n = self.t = self.c = np.zeros(8)
         self.c_compare: np.ndarray | None = None
@@ -85,12 +94,18 @@ class BarsView(QWidget):
     def sizeHint(self) -> QSize:
         return QSize(320, 150)
 
-    def set_values(self, n, t, c, c_compare=None) -> None:
+    def set_values(
+        self,
+        n: np.ndarray,
+        t: np.ndarray,
+        c: np.ndarray,
+        c_compare: np.ndarray | None = None,
+    ) -> None:
         self.n, self.t, self.c = np.asarray(n), np.asarray(t), np.asarray(c)
         self.c_compare = None if c_compare is None else np.asarray(c_compare)
         self.update()
 
-    def paintEvent(self, event) -> None:
+    def paintEvent(self, event: QPaintEvent | None) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         r = QRectF(4, 4, self.width() - 8, self.height() - 24)
@@ -144,7 +159,12 @@ class PadView(QWidget):
 
     DEPTH = (0.32, 0.22)  # screen offset of +1 dominance, in half-cube units
 
-    def __init__(self, designer: Designer, pointer: PointerSource | None = None, parent=None):
+    def __init__(
+        self,
+        designer: Designer,
+        pointer: PointerSource | None = None,
+        parent: QWidget | None = None,
+    ):
         super().__init__(parent)
         self.designer = designer
         self.pointer = pointer
@@ -162,7 +182,7 @@ class PadView(QWidget):
         s = min(self.width(), h) / (2 * (1 + self.DEPTH[0]) + 0.6)
         return self.width() / 2, self.TOP + h / 2, s
 
-    def project(self, m) -> QPointF:
+    def project(self, m: Sequence[float] | np.ndarray) -> QPointF:
         cx, cy, s = self._scale()
         dx, dy = self.DEPTH
         return QPointF(cx + s * (m[0] + dx * m[2]), cy - s * (m[1] + dy * m[2]))
@@ -173,11 +193,11 @@ class PadView(QWidget):
         dx, dy = self.DEPTH
         return (px - cx) / s - dx * self.m[2], (cy - py) / s - dy * self.m[2]
 
-    def set_point(self, m) -> None:
+    def set_point(self, m: Sequence[float] | np.ndarray) -> None:
         self.m = np.asarray(m, dtype=np.float64)
         self.update()
 
-    def paintEvent(self, event) -> None:
+    def paintEvent(self, event: QPaintEvent | None) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         p.fillRect(self.rect(), PANEL)
@@ -217,11 +237,11 @@ class PadView(QWidget):
         )
         p.end()
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:
-        if self.pointer is not None:
+    def mouseMoveEvent(self, event: QMouseEvent | None) -> None:
+        if self.pointer is not None and event is not None:
             pos = event.position()
             self.pointer.move(*self.to_pad(pos.x(), pos.y()))
 
-    def wheelEvent(self, event: QWheelEvent) -> None:
-        if self.pointer is not None:
+    def wheelEvent(self, event: QWheelEvent | None) -> None:
+        if self.pointer is not None and event is not None:
             self.pointer.scroll(event.angleDelta().y() / 120.0)

@@ -10,12 +10,14 @@ real model with the measured frame interval and asks for the next frame.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-from PyQt6.QtCore import Qt, QTimer
-from PyQt6.QtGui import QAction, QKeySequence
+from PyQt6.QtCore import QCoreApplication, Qt, QTimer
+from PyQt6.QtGui import QAction, QCloseEvent, QImage, QKeySequence
 from PyQt6.QtWidgets import (
+    QApplication,
     QComboBox,
     QFileDialog,
     QHBoxLayout,
@@ -29,7 +31,8 @@ from PyQt6.QtWidgets import (
 )
 
 from experiment.designer.expression_edit import face_with_table
-from experiment.designer.qt.faceview import FaceView, FaceWindow
+from experiment.designer.pointer import PointerSource
+from experiment.designer.qt.faceview import FaceWindow, make_surface
 from experiment.designer.qt.panels import ExpressionPanel, ProfilePanel
 from experiment.designer.qt.views import BarsView, PadView
 from experiment.designer.session import Designer
@@ -39,6 +42,7 @@ from experiment.face.model import FaceModel
 from experiment.files.errors import InputError, UsageError
 from experiment.model.pad import EMOTIONS
 from experiment.model.profiles import available_profiles
+from experiment.model.step import StepResult
 
 NO_COMPARE = "(no comparison)"
 #: The painted views (bars, cube, curve) redraw at most 30 times a second; the face every frame.
@@ -65,17 +69,18 @@ class DesignerWindow(QMainWindow):
         source: AxisSource,
         *,
         face_size: int = 256,
-        pointer=None,
+        pointer: PointerSource | None = None,
         axis_map: AxisMap | None = None,
         surface: str = "window",
     ):
         super().__init__()
+        #: The QApplication lives as long as its window.
+        self.app: QCoreApplication | None = QApplication.instance()
         self.designer, self.source, self.face = designer, source, face
         self.axis_map = axis_map or AxisMap()
         self.setWindowTitle("padlab design")
         self.setStyleSheet(STYLE)
-        kind = {"window": FaceWindow, "widget": FaceView}[surface]
-        self.faces = [kind(face, "A"), kind(face, "B")]
+        self.faces = [make_surface(surface, face), make_surface(surface, face)]
         for view in self.faces:
             view.widget().setFixedSize(face_size, face_size)
         self.faces[1].widget().hide()
@@ -91,7 +96,9 @@ class DesignerWindow(QMainWindow):
         self._toolbar()
         self._last = self._views_at = time.perf_counter()
         self.frames = 0
-        self._rebake = QTimer(self, singleShot=True, interval=120)
+        self._rebake = QTimer(self)
+        self._rebake.setSingleShot(True)
+        self._rebake.setInterval(120)
         self._rebake.timeout.connect(self._apply_tables)
         designer.listeners.append(self._changed)
         self.expression_panel.save_requested.connect(self._save_table)
@@ -121,7 +128,7 @@ class DesignerWindow(QMainWindow):
         self.setCentralWidget(split)
 
     def _toolbar(self) -> None:
-        self.actions: dict[str, QAction] = {}
+        self.toolbar_actions: dict[str, QAction] = {}
         bar = QToolBar("design")
         bar.setMovable(False)
         self.addToolBar(bar)
@@ -148,7 +155,7 @@ class DesignerWindow(QMainWindow):
             action.setShortcut(keys)
             action.triggered.connect(slot)
             bar.addAction(action)
-            self.actions[text] = action
+            self.toolbar_actions[text] = action
 
     # -- the frame loop --------------------------------------------------------
     def _next_frame(self) -> None:
@@ -175,18 +182,18 @@ class DesignerWindow(QMainWindow):
             full[EMOTIONS.index(panel.emotion)] = 1.0
             shown = [full for _ in results]
         for view, c in zip(self.faces, shown, strict=False):
-            view.set_c(c)
+            view.drawing.set_c(c)
         self.frames += 1
         if dt_given or now - self._views_at >= VIEW_INTERVAL:
             self._views_at = now
             self._show(results[0], m, shown[1] if len(results) > 1 else None)
         if self.frames % 15 == 0:
             self.status.setText(
-                f"{self.faces[0].counter.fps:.0f} frames/s · input: "
+                f"{self.faces[0].drawing.counter.fps:.0f} frames/s · input: "
                 f"{self.source.describe().get('name', '?')}"
             )
 
-    def _show(self, a, m, c_compare) -> None:
+    def _show(self, a: StepResult, m: np.ndarray, c_compare: np.ndarray | None) -> None:
         """The painted views (bars, cube, curve's live N), at most every VIEW_INTERVAL."""
         self.bars.set_values(a.n, a.target, a.c, c_compare)
         self.pad.set_point(m)
@@ -216,7 +223,7 @@ class DesignerWindow(QMainWindow):
         if face is not self.face:
             self.face = face
             for view in self.faces:
-                view.set_face(face)
+                view.drawing.set_face(face)
 
     def _refresh_title(self) -> None:
         d = self.designer
@@ -255,7 +262,7 @@ class DesignerWindow(QMainWindow):
     def _say(self, text: str) -> None:
         self.status.setText(text)
 
-    def _guard(self, action) -> None:
+    def _guard(self, action: Callable[[], object]) -> None:
         try:
             action()
         except InputError as exc:
@@ -263,7 +270,7 @@ class DesignerWindow(QMainWindow):
         except UsageError as exc:
             self._say(str(exc))
 
-    def screenshot(self):
+    def screenshot(self) -> QImage:
         """The whole window as a QImage, the faces' frames painted in (a window container
         is a native window that ``grab()`` leaves blank)."""
         from PyQt6.QtCore import QPoint
@@ -278,7 +285,7 @@ class DesignerWindow(QMainWindow):
         p.end()
         return image
 
-    def closeEvent(self, event) -> None:
+    def closeEvent(self, event: QCloseEvent | None) -> None:
         for view in self.faces:
-            view.release()
+            view.drawing.release()
         super().closeEvent(event)
