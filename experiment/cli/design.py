@@ -84,7 +84,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from experiment.cli.demo import virtual_display
-    from experiment.designer.app import AppOptions, run_app
+    from experiment.designer.app import AppOptions, close_application, run_app
     from experiment.files.errors import UsageError
 
     if args.input.partition(":")[0] not in INPUTS:
@@ -107,5 +107,8 @@ def run(args: argparse.Namespace) -> int:
         surface=args.surface,
         calibration=args.calibration,
     )
-    with virtual_display((1400, 900)):
-        return run_app(opts)
+    with virtual_display((1400, 900)) as display:
+        code = run_app(opts)
+        if display.started:
+            close_application()
+    return code

@@ -51,6 +51,19 @@ def qt_application() -> QApplication:
     return running
 
 
+def close_application() -> None:
+    """Delete the QApplication, closing Qt's X connection (before a virtual display stops:
+    Qt exits with status 1 when its display goes away under it)."""
+    from PyQt6 import sip
+    from PyQt6.QtWidgets import QApplication
+
+    running = QApplication.instance()
+    if running is not None:
+        QApplication.closeAllWindows()
+        running.processEvents()
+        sip.delete(running)
+
+
 def open_input(
     spec: str, clock: Clock, calibration: Path | None = None
 ) -> tuple[AxisSource, PointerSource | None]:

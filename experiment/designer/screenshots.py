@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from experiment.designer.app import AppOptions, build_window, qt_application
+from experiment.designer.app import AppOptions, build_window, close_application, qt_application
 
 if TYPE_CHECKING:
     from PyQt6.QtWidgets import QApplication
@@ -90,8 +90,10 @@ def main(argv: list[str]) -> int:
 
     folder = Path(argv[0]) if argv else Path("docs/img")
     folder.mkdir(parents=True, exist_ok=True)
-    with virtual_display((1400, 900)):
+    with virtual_display((1400, 900)) as display:
         shoot(folder)
+        if display.started:
+            close_application()
     return 0
 
 
