@@ -113,6 +113,7 @@ def run_app(opts: AppOptions) -> int:
         app.exec()
     finally:
         window.source.stop()
+        window.discard()
     return 0
 
 

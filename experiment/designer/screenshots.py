@@ -62,7 +62,7 @@ def shoot(folder: Path) -> list[Path]:
     d.set_rate("joy", "dec", 0.12)
     _settle(window, app, (0.55, 0.45, 0.5))
     out.append(_save(window, folder / "designer-profile.png"))
-    window.close()
+    window.discard()
 
     window = build_window(AppOptions(profile="negative", compare="positive", size=256))
     window.resize(*SIZE)
@@ -70,7 +70,7 @@ def shoot(folder: Path) -> list[Path]:
     window.profile_panel.set_emotion("joy")
     _settle(window, app, (0.9, 0.8, 0.8), frames=40)
     out.append(_save(window, folder / "designer-compare.png"))
-    window.close()
+    window.discard()
 
     window = build_window(AppOptions(profile="neutral", size=256))
     window.resize(*SIZE)
@@ -81,7 +81,7 @@ def shoot(folder: Path) -> list[Path]:
     window.expression_panel.refresh()
     _settle(window, app, (-0.6, 0.3, 0.6), frames=5)
     out.append(_save(window, folder / "designer-expression.png"))
-    window.close()
+    window.discard()
     return out
 
 

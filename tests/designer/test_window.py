@@ -45,7 +45,7 @@ def window(app):
     win.show()
     app.processEvents()
     yield win
-    win.close()
+    win.discard()  # now, not when a garbage collection happens to run during the next test
     app.processEvents()
 
 

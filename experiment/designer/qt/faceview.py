@@ -86,10 +86,11 @@ class GLSurface(Protocol):
 
 
 class FaceDrawing:
-    """The drawing shared by both surfaces; the Qt surface provides the GL context."""
+    """The drawing shared by both surfaces; the Qt surface, passed to each call that needs
+    it (not kept, so the surface and its drawing hold no reference cycle), provides the GL
+    context."""
 
-    def __init__(self, surface: GLSurface, face: FaceModel):
-        self._surface = surface
+    def __init__(self, face: FaceModel):
         self._face = face
         self._pending: FaceModel | None = None
         self._renderer: FaceRenderer | None = None
@@ -129,34 +130,33 @@ class FaceDrawing:
         self._renderer = FaceRenderer(ctx, pending)
         return self._renderer
 
-    def paint(self) -> bool:
+    def paint(self, surface: GLSurface) -> bool:
         """Draw one frame (the surface's ``paintGL``); False before :meth:`initialize`."""
         ctx, renderer = self.ctx, self._renderer
         if ctx is None or renderer is None:
             return False
         if self._pending is not None:
             renderer = self._swap_face(ctx, self._pending)
-        surface = self._surface
         ctx.detect_framebuffer(surface.defaultFramebufferObject()).use()
         ratio = surface.devicePixelRatio()
         ctx.viewport = (0, 0, int(surface.width() * ratio), int(surface.height() * ratio))
         ctx.clear(*BACKGROUND, 1.0, depth=1.0)
         renderer.draw(self.c)
-        self._restore_state(ctx)
+        self._restore_state(ctx, surface)
         self.counter.tick()
         return True
 
-    def _restore_state(self, ctx: moderngl.Context) -> None:
+    def _restore_state(self, ctx: moderngl.Context, surface: GLSurface) -> None:
         import moderngl
 
         ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
-        gl = self._functions()
+        gl = self._functions(surface)
         if gl is not None:
             gl.glUseProgram(0)
             gl.glBindVertexArray(0)
             gl.glBindBuffer(0x8892, 0)  # GL_ARRAY_BUFFER
 
-    def _functions(self) -> QOpenGLFunctions_4_1_Core | None:
+    def _functions(self, surface: GLSurface) -> QOpenGLFunctions_4_1_Core | None:
         """Qt's GL function table for this context (None where the driver lacks 4.1 core)."""
         if self._gl is None:
             from PyQt6.QtOpenGL import QOpenGLVersionFunctionsFactory, QOpenGLVersionProfile
@@ -165,19 +165,19 @@ class FaceDrawing:
             profile.setVersion(4, 1)
             profile.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
             try:
-                found = QOpenGLVersionFunctionsFactory.get(profile, self._surface.context())
+                found = QOpenGLVersionFunctionsFactory.get(profile, surface.context())
             except TypeError:
                 found = None
             self._gl = found if isinstance(found, QOpenGLFunctions_4_1_Core) else False
         return self._gl or None
 
-    def release(self) -> None:
+    def release(self, surface: GLSurface) -> None:
         """Free the GPU objects (with the surface's context current)."""
         if self._renderer is not None and self.ctx is not None:
-            self._surface.makeCurrent()
+            surface.makeCurrent()
             self._renderer.release()
             self._renderer = None
-            self._surface.doneCurrent()
+            surface.doneCurrent()
 
 
 class FaceView(QOpenGLWidget):
@@ -189,14 +189,18 @@ class FaceView(QOpenGLWidget):
     def __init__(self, face: FaceModel, parent: QWidget | None = None):
         super().__init__(parent)
         self.setFormat(default_format())
-        self.drawing = FaceDrawing(self, face)
+        self.drawing = FaceDrawing(face)
 
     def initializeGL(self) -> None:
         self.drawing.initialize()
 
     def paintGL(self) -> None:
-        if self.drawing.paint():
+        if self.drawing.paint(self):
             self.painted.emit()
+
+    def release(self) -> None:
+        """Free the face's GPU objects."""
+        self.drawing.release(self)
 
     def widget(self) -> QWidget:
         return self
@@ -210,15 +214,19 @@ class FaceWindow(QOpenGLWindow):
     def __init__(self, face: FaceModel):
         super().__init__()
         self.setFormat(default_format())
-        self.drawing = FaceDrawing(self, face)
+        self.drawing = FaceDrawing(face)
         self._container = QWidget.createWindowContainer(self)
 
     def initializeGL(self) -> None:
         self.drawing.initialize()
 
     def paintGL(self) -> None:
-        if self.drawing.paint():
+        if self.drawing.paint(self):
             self.painted.emit()
+
+    def release(self) -> None:
+        """Free the face's GPU objects."""
+        self.drawing.release(self)
 
     def widget(self) -> QWidget:
         return self._container

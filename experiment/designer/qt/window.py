@@ -285,7 +285,19 @@ class DesignerWindow(QMainWindow):
         p.end()
         return image
 
+    def discard(self) -> None:
+        """Close the window and delete its Qt objects now, the face surfaces included.
+
+        Left to Python's garbage collector (the window's signal connections make reference
+        cycles), a closed window's OpenGL surfaces are destroyed whenever a collection runs,
+        possibly while another face sets up its GL objects, whose current context that
+        destruction replaces (``cannot create vertex array``)."""
+        from PyQt6 import sip
+
+        self.close()
+        sip.delete(self)
+
     def closeEvent(self, event: QCloseEvent | None) -> None:
         for view in self.faces:
-            view.drawing.release()
+            view.release()
         super().closeEvent(event)
