@@ -268,9 +268,9 @@ def main() -> int:
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     try:
-        from experiment.app.virtual import virtual_display
-    except ImportError:  # a tree from before experiment/app/virtual.py (baselines)
-        from experiment.cli.demo import virtual_display
+        from experiment.virtual_display import virtual_display
+    except ImportError:  # a tree from before experiment/virtual_display.py (baselines)
+        from experiment.virtual_display import virtual_display
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""

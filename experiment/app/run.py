@@ -18,8 +18,8 @@ from types import FrameType
 from experiment.app import wiring
 from experiment.app.options import Built, Prepared, RunOptions
 from experiment.app.prepare import prepare
-from experiment.app.virtual import virtual_display
 from experiment.session.context import SessionWarning
+from experiment.virtual_display import virtual_display
 
 
 def run_command(opts: RunOptions) -> int:

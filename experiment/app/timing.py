@@ -48,8 +48,8 @@ class TimingOptions:
 
 def timing_command(opts: TimingOptions) -> int:
     """Measure, write ``timing.json`` and the figure, print the verdict; 0 when it passes."""
-    from experiment.app.virtual import virtual_display
     from experiment.protocol import load_protocol
+    from experiment.virtual_display import virtual_display
 
     protocol = load_protocol(opts.protocol)
     with virtual_display(

@@ -52,9 +52,9 @@ def next_session(data: Path, protocol: str, participant: str) -> int:
 def run(args: argparse.Namespace) -> int:
     from experiment.app.options import RunOptions
     from experiment.app.run import run_command
-    from experiment.app.virtual import virtual_display
     from experiment.files.paths import protocols_dir
     from experiment.protocol import load_protocol
+    from experiment.virtual_display import virtual_display
 
     if args.screenshot is not None:
         check_output(args.screenshot, "--screenshot")

@@ -10,15 +10,26 @@ from __future__ import annotations
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from experiment.designer.app import AppOptions, build_window, qt_application
+from experiment.designer.app import AppOptions, build_window, close_application, qt_application
+
+if TYPE_CHECKING:
+    from PyQt6.QtWidgets import QApplication
+
+    from experiment.designer.qt.window import DesignerWindow
 
 SIZE = (1240, 700)
 
 
-def _settle(window, app, m, frames: int = 60) -> None:
-    window.source.move(m[0], m[1])
-    window.source.set_z(m[2])
+def _settle(
+    window: DesignerWindow, app: QApplication, m: tuple[float, float, float], frames: int = 60
+) -> None:
+    pointer = window.pad.pointer
+    if pointer is None:
+        raise RuntimeError("the screenshots move the designer's own pointer (input 'mouse')")
+    pointer.move(m[0], m[1])
+    pointer.set_z(m[2])
     for _ in range(frames):
         window.tick(1 / 60)
     window._views_at = 0.0
@@ -31,7 +42,7 @@ def _settle(window, app, m, frames: int = 60) -> None:
         time.sleep(0.05)
 
 
-def _save(window, out: Path) -> Path:
+def _save(window: DesignerWindow, out: Path) -> Path:
     window.status.setText("scripted: python -m experiment.designer.screenshots")
     window.screenshot().save(str(out))
     print(f"wrote {out}")
@@ -51,7 +62,7 @@ def shoot(folder: Path) -> list[Path]:
     d.set_rate("joy", "dec", 0.12)
     _settle(window, app, (0.55, 0.45, 0.5))
     out.append(_save(window, folder / "designer-profile.png"))
-    window.close()
+    window.discard()
 
     window = build_window(AppOptions(profile="negative", compare="positive", size=256))
     window.resize(*SIZE)
@@ -59,7 +70,7 @@ def shoot(folder: Path) -> list[Path]:
     window.profile_panel.set_emotion("joy")
     _settle(window, app, (0.9, 0.8, 0.8), frames=40)
     out.append(_save(window, folder / "designer-compare.png"))
-    window.close()
+    window.discard()
 
     window = build_window(AppOptions(profile="neutral", size=256))
     window.resize(*SIZE)
@@ -70,17 +81,19 @@ def shoot(folder: Path) -> list[Path]:
     window.expression_panel.refresh()
     _settle(window, app, (-0.6, 0.3, 0.6), frames=5)
     out.append(_save(window, folder / "designer-expression.png"))
-    window.close()
+    window.discard()
     return out
 
 
 def main(argv: list[str]) -> int:
-    from experiment.cli.demo import virtual_display
+    from experiment.virtual_display import virtual_display
 
     folder = Path(argv[0]) if argv else Path("docs/img")
     folder.mkdir(parents=True, exist_ok=True)
-    with virtual_display((1400, 900)):
+    with virtual_display((1400, 900)) as display:
         shoot(folder)
+        if display.started:
+            close_application()
     return 0
 
 
