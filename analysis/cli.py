@@ -16,14 +16,14 @@ def run(path: str, out: str, question: str | None = None, alternative: str = "tw
 
     Returns the exit code: 0 on success, 2 on unusable input (message on stderr).
     """
-    from analysis.load import ANALYSIS_COLUMNS, load
+    from analysis.load import load
     from analysis.outputs import recognition_text, write_outputs
     from analysis.pipeline import analyse
 
     stages = Stages(True)
     try:
         stages("loading")
-        study = load(path, practice=practice, frame_columns=ANALYSIS_COLUMNS,
+        study = load(path, practice=practice, frames="stream",
                      include_simulated=include_simulated)
         results = analyse(study, question=question, alternative=alternative, fit=fit, by=by,
                           progress=True)

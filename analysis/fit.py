@@ -307,6 +307,13 @@ def fit_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
         rows, sub = take_rows(seg, which)
         sim = simulate_c(fits, n[rows], dt[rows], c[rows], sub)
         logged = padded(c[rows], sub.starts, sub.lengths)
+    return fit_table(fits, sim, logged)
+
+
+def fit_table(fits: list[EmotionFit], sim: np.ndarray | None, logged: np.ndarray | None
+              ) -> pd.DataFrame:
+    """One row per emotion fit; ``rmse_c`` from C re-simulated (``sim``) against the logged C
+    (both padded (trials, frames, 8), NaN past a trial's end), NaN without them."""
     rows = []
     for i, f in enumerate(fits):
         rmse_c = (float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))

@@ -32,6 +32,15 @@ ANALYSIS_COLUMNS: tuple[str, ...] = (
 
 
 @dataclass(frozen=True)
+class FrameStream:
+    """How :func:`analysis.analyse` reads the frames of a study loaded with
+    ``frames="stream"``: one session at a time, from each session's ``path``."""
+
+    columns: tuple[str, ...] = ANALYSIS_COLUMNS
+    cache: bool = True
+
+
+@dataclass(frozen=True)
 class Study:
     """Everything loaded from a set of session folders.
 
@@ -55,6 +64,9 @@ class Study:
         Agent attributes in ``trials`` beside profile and agent: ``face`` and any label
         the protocol's agents carry (from trials.csv when it has them, else from each
         session's protocol.yaml).
+    stream : FrameStream or None
+        Set when loaded with ``frames="stream"`` (``frames`` is then None): the frames are
+        read one session at a time by :func:`analysis.analyse`.
     """
 
     sessions: pd.DataFrame
@@ -63,6 +75,7 @@ class Study:
     questions: tuple[Question, ...]
     notes: tuple[str, ...]
     attributes: tuple[str, ...] = ()
+    stream: FrameStream | None = None
 
     def question(self, qid: str) -> Question | None:
         """The question with id ``qid``, or None."""
@@ -143,20 +156,40 @@ def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, fr
     if not practice:
         trials = trials[~trials["practice"]].reset_index(drop=True)
     table = None
-    frames_path = folder / "frames.csv"
-    if frames and frames_path.exists():
-        table = _drop_missing(read_frames(frames_path, notes, columns, cache), frames_path,
-                              notes)
-        wanted = set(trials["trial"].tolist())
-        logged = set(pc.unique(table["trial"]).to_pylist())
-        if logged - finished:
-            notes.append(f"{frames_path}: frames of trial(s) "
-                         f"{', '.join(map(str, sorted(logged - finished)))} left out: not in "
-                         "trials.csv (unfinished)")
-        if not logged <= wanted:
-            keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
-            table = table.filter(keep)
+    if frames:
+        table = session_frames(folder, finished, set(trials["trial"].tolist()), notes, columns,
+                               cache)
     return trials, table, questions, proto_path.exists()
+
+
+def session_frames(folder: Path, finished: set[int], wanted: set[int], notes: list[str],
+                   columns: tuple[str, ...] = FRAME_COLUMNS, cache: bool = True
+                   ) -> pa.Table | None:
+    """The frames of one session's ``wanted`` trials (None without frames.csv).
+
+    Rows with missing values are left out, and frames of trials that are not
+    ``finished`` (not in trials.csv), with notes.
+    """
+    frames_path = folder / "frames.csv"
+    if not frames_path.exists():
+        return None
+    table = _drop_missing(read_frames(frames_path, notes, columns, cache), frames_path, notes)
+    logged = set(pc.unique(table["trial"]).to_pylist())
+    if logged - finished:
+        notes.append(f"{frames_path}: frames of trial(s) "
+                     f"{', '.join(map(str, sorted(logged - finished)))} left out: not in "
+                     "trials.csv (unfinished)")
+    if not logged <= wanted:
+        keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
+        table = table.filter(keep)
+    return table
+
+
+def finished_trials(folder: Path) -> set[int]:
+    """The trial numbers of a session's trials.csv (every row, practice included)."""
+    header, rows = read_trials_raw(folder / "trials.csv", [])
+    col = header.index("trial")
+    return {int(r[col]) for r in rows}
 
 
 def _drop_missing(table: pa.Table, path: Path, notes: list[str]) -> pa.Table:
@@ -211,7 +244,7 @@ def _merge_questions(found: list[tuple[Question, ...]], notes: list[str]) -> tup
     return tuple(merged.values())
 
 
-def _frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.DataFrame:
+def frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.DataFrame:
     lengths = np.array([t.num_rows for t in tables])
     frames = pa.concat_tables(tables).to_pandas(split_blocks=True, self_destruct=True)
     for i, name in enumerate(("participant", "session")):
@@ -231,7 +264,7 @@ def _frame_columns(wanted) -> tuple[str, ...]:
     return tuple(c for c in FRAME_COLUMNS if c in set(wanted) | {"trial", "frame"})
 
 
-def load(path: str | Path, *, practice: bool = False, frames: bool = True,
+def load(path: str | Path, *, practice: bool = False, frames: bool | str = True,
          frame_columns: tuple[str, ...] | None = None, progress: bool | None = None,
          include_simulated: bool = False, cache: bool = True) -> Study:
     """Load every session folder at or under ``path``.
@@ -242,8 +275,11 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
         A session folder, a folder of them (searched recursively), or a session.json.
     practice : bool, default False
         Keep practice trials (they are dropped by default).
-    frames : bool, default True
+    frames : bool or "stream", default True
         Read frames.csv where present (False: recognition and ratings only, faster).
+        ``"stream"``: do not hold the frames; :func:`analysis.analyse` reads them one
+        session at a time and keeps per-session aggregates (memory flat in the number of
+        sessions; what ``padlab analyse`` does).
     frame_columns : tuple of str, optional
         Keep only these frames.csv columns (``trial`` and ``frame`` always); every
         column is still checked. :data:`ANALYSIS_COLUMNS` is what :func:`analysis.analyse`
@@ -268,6 +304,8 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     DataError
         For a path without session folders, or a file that breaks the contract.
     """
+    if frames not in (True, False, "stream"):
+        raise ValueError(f"frames must be True, False or 'stream', found {frames!r}")
     folders = find_sessions(path)
     metas = [read_session_json(f / "session.json") for f in folders]
     keep, notes = choose(metas, include_simulated)
@@ -279,7 +317,8 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     bar = tqdm(list(zip(folders, metas, strict=True)), desc="loading sessions", unit="session",
                disable=not show)
     for folder, meta in bar:
-        tr, table, qs, has_protocol = _load_session(folder, meta, notes, practice, frames,
+        tr, table, qs, has_protocol = _load_session(folder, meta, notes, practice,
+                                                    frames is True,
                                                     _frame_columns(frame_columns), cache)
         key = (str(meta["participant"]), str(meta["session"]))
         if key in seen:
@@ -303,12 +342,14 @@ def load(path: str | Path, *, practice: bool = False, frames: bool = True,
     all_trials = pd.concat(trials, ignore_index=True)
     for col in ("participant", "session", "session_status"):
         all_trials[col] = all_trials[col].astype("str")
-    frames_df = _frames_frame(tables, keys) if tables else None
+    frames_df = frames_frame(tables, keys) if tables else None
     sessions = pd.DataFrame(rows)
     notes += protocol_notes(sessions)
     merged = _consistent_types(all_trials, _merge_questions(questions, notes), notes)
+    stream = (FrameStream(_frame_columns(frame_columns or ANALYSIS_COLUMNS), cache)
+              if frames == "stream" else None)
     return Study(sessions, all_trials, frames_df, merged, tuple(notes),
-                 _attributes(all_trials, merged))
+                 _attributes(all_trials, merged), stream)
 
 
 def _consistent_types(trials: pd.DataFrame, questions: tuple[Question, ...],

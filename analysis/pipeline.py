@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import warnings
+import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -10,19 +10,16 @@ import numpy as np
 import pandas as pd
 
 from analysis.bootstrap import cluster_intervals
-from analysis.contract import EMOTIONS
 from analysis.dimensions import dimension_table
-from analysis.dynamics import dynamics_from_arrays
 from analysis.errors import DataError
 from analysis.exploration import (
     amplitude_correlation,
     amplitude_vs_accuracy,
-    gesture_metrics,
     summary_by_profile,
 )
 from analysis.factorial import by_attribute, check_attributes
 from analysis.fit import fit_arrays
-from analysis.load import ANALYSIS_COLUMNS, Study, load
+from analysis.load import Study, load
 from analysis.mixed import mixed_model
 from analysis.progress import Stages
 from analysis.question import Choice, resolve_choice
@@ -37,6 +34,14 @@ from analysis.recognition import (
     row_percent,
 )
 from analysis.segments import Segments, segment, take, take_rows
+from analysis.stream import example_frames, fit_tables, merged
+from analysis.trialmetrics import (
+    example_title,
+    finish_metrics,
+    frame_arrays,
+    raw_metrics,
+    typical_trial,
+)
 
 ALTERNATIVES = ("two-sided", "greater")
 _PROVENANCE = ("participant", "session", "status", "simulated", "input_kind", "renderer", "clock",
@@ -152,51 +157,55 @@ def _with_participant_intervals(rec: pd.DataFrame, answers: pd.DataFrame, choice
     return rec[order], boot
 
 
-def _trial_profile(seg: Segments, trials: pd.DataFrame) -> np.ndarray:
-    keys = trials[["participant", "session", "trial", "profile"]]
-    return seg.keys.merge(keys, how="left", on=["participant", "session", "trial"])[
-        "profile"].to_numpy()
-
-
-def _per_emotion(metrics: pd.DataFrame, prefix: str) -> np.ndarray:
-    return metrics[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float64)
-
-
-def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
-                 stages: Stages | None = None
-                 ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
-    """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits."""
-    stages = stages or Stages(False)
-    stages("exploration and dynamics per trial")
-    frames, seg = segment(study.frames)
-    keys = ["participant", "session", "trial"]
-    n = frames[[f"n_{e}" for e in EMOTIONS]].to_numpy(np.float32)
-    c = frames[[f"c_{e}" for e in EMOTIONS]].to_numpy(np.float32)
-    dt = frames["dt"].to_numpy(np.float64)
-    metrics = gesture_metrics(frames, seg).merge(dynamics_from_arrays(n, c, dt, seg), on=keys)
-    profile = _trial_profile(seg, study.trials)
-    metrics.insert(3, "profile", profile)
-    metrics["peak_c_max"] = _per_emotion(metrics, "peak_c").max(axis=1)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows give NaN
-        metrics["lag_median"] = np.nanmedian(_per_emotion(metrics, "lag"), axis=1)
-    metrics["attack_max"] = _per_emotion(metrics, "attack").max(axis=1)
-    metrics["decay_max"] = _per_emotion(metrics, "decay").max(axis=1)
-    metrics = metrics.merge(answers[[*keys, "correct"]], how="left", on=keys)
+def _metric_tables(metrics: pd.DataFrame) -> tuple[dict[str, pd.DataFrame], dict]:
     tables = {
         "trial_metrics": metrics,
         "exploration_by_profile": summary_by_profile(metrics, _SUMMARY_METRICS),
         "amplitude_accuracy": amplitude_vs_accuracy(metrics),
     }
+    return tables, {"amplitude_correlation": amplitude_correlation(metrics)}
+
+
+def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
+                 stages: Stages | None = None
+                 ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
+    """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits
+    (from ``study.frames``, all in memory)."""
+    stages = stages or Stages(False)
+    stages("exploration and dynamics per trial")
+    frames, seg = segment(study.frames)
+    metrics = finish_metrics(raw_metrics(frames, seg), study.trials, answers)
+    tables, extra = _metric_tables(metrics)
     if fit:
         stages("profile fits")
-        tables["profile_fits"] = _fits(n, c, dt, seg, profile)
-    typical = int((metrics["path_length"] - metrics["path_length"].median()).abs().idxmin())
+        n, c, dt = frame_arrays(frames)
+        tables["profile_fits"] = _fits(n, c, dt, seg, metrics["profile"].to_numpy())
+    typical = typical_trial(metrics)
     ex = take(frames, seg, np.arange(len(seg.starts)) == typical)[0]
-    ex.attrs["title"] = (f"participant {metrics.at[typical, 'participant']}, trial "
-                         f"{metrics.at[typical, 'trial']} ({metrics.at[typical, 'profile']};"
-                         " the trial of median path length)")
-    return tables, {"amplitude_correlation": amplitude_correlation(metrics)}, ex
+    ex.attrs["title"] = example_title(metrics, typical)
+    return tables, extra, ex
+
+
+def streamed_frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
+                          stages: Stages | None = None
+                          ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame | None,
+                                     list[str]]:
+    """:func:`frame_tables` for a study loaded with ``frames="stream"``: one session's frames
+    at a time (:mod:`analysis.stream`); also returns the notes the frames gave."""
+    stages = stages or Stages(False)
+    stages("exploration, dynamics and fit aggregates, one session at a time")
+    raw, profiles, notes = merged(study, progress=stages.show and sys.stderr.isatty())
+    if raw.empty:
+        return {}, {}, None, notes
+    metrics = finish_metrics(raw, study.trials, answers)
+    tables, extra = _metric_tables(metrics)
+    if fit:
+        stages("profile fits")
+        tables["profile_fits"] = fit_tables(profiles)
+    typical = typical_trial(metrics)
+    ex = example_frames(study, *metrics.loc[typical, ["participant", "session", "trial"]])
+    ex.attrs["title"] = example_title(metrics, typical)
+    return tables, extra, ex, notes
 
 
 def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
@@ -218,7 +227,9 @@ def analyse(study: Study | str | Path, question: str | None = None,
     Parameters
     ----------
     study : Study, str or Path
-        A loaded study, or a path for :func:`analysis.load`.
+        A loaded study, or a path, loaded with ``analysis.load(path, frames="stream")``.
+        Frames are analysed from ``study.frames`` when it was loaded with them (all in
+        memory), one session at a time when it was loaded with ``frames="stream"``.
     question : str, optional
         The choice question to analyse (default: the one whose options are the profiles).
     alternative : {'two-sided', 'greater'}
@@ -240,7 +251,7 @@ def analyse(study: Study | str | Path, question: str | None = None,
     stages = Stages(progress)
     if not isinstance(study, Study):
         stages("loading")
-        study = load(study, frame_columns=ANALYSIS_COLUMNS)
+        study = load(study, frames="stream")
     stages("recognition, bootstrap and mixed model")
     choice = resolve_choice(study, question)
     check_attributes(study.trials, tuple(by), study.attributes)
@@ -256,9 +267,13 @@ def analyse(study: Study | str | Path, question: str | None = None,
         summary["scales"] = scales
         summary["prompts"] = {q: study.question(q).prompt for q in qids}
         summary["question_types"] = {q: study.question(q).type for q in qids}
-    example = None
-    if study.frames is not None and len(study.frames):
+    example, more = None, {}
+    if study.stream is not None:
+        more, extra, example, frame_notes = streamed_frame_tables(study, answers, fit, stages)
+        notes += frame_notes
+    elif study.frames is not None and len(study.frames):
         more, extra, example = frame_tables(study, answers, fit, stages)
+    if more:
         tables.update(more)
         summary.update(extra)
     else:

@@ -1,0 +1,165 @@
+"""What one session's frames contribute to the analysis, in a few hundred kilobytes.
+
+:func:`session_aggregate` reduces the frames of one session to
+
+* its per-trial metrics (:func:`analysis.trialmetrics.raw_metrics`), exactly;
+* per profile, what the profile fit needs (:class:`ProfilePart`): the number of usable
+  steps and the largest N per emotion (exact), an evenly spaced sample of at most
+  :data:`SAMPLE_ROWS` frames (N, C, the rate r = dC / (6 dt), the second difference of
+  C, dt), the :data:`TOP_ROWS` frames with the largest rise and with the largest fall
+  per emotion (with the floor above which they are complete), and one check trial;
+* the notes its frames gave (a truncated line, rows with missing values, ...).
+
+:func:`save` / :func:`load_aggregate` store it as one uncompressed ``.npz`` file.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from analysis.segments import Segments, take_rows
+from analysis.sketch import top_of
+
+SAMPLE_ROWS = 1024
+TOP_ROWS = 128
+VERSION = 1  # bump when what an aggregate holds changes: old cache files are then ignored
+
+
+@dataclass(frozen=True)
+class Extremes:
+    """Per emotion (columns), the frames with the largest ``value`` (rows); complete above
+    ``floor``."""
+
+    value: np.ndarray
+    n: np.ndarray
+    c: np.ndarray
+    floor: np.ndarray
+
+
+@dataclass(frozen=True)
+class ProfilePart:
+    """One session's contribution to one profile's fit (see the module docstring)."""
+
+    sample: dict[str, np.ndarray]
+    stride: int
+    count: int
+    n_max: np.ndarray
+    up: Extremes
+    down: Extremes
+    check: dict[str, np.ndarray]
+
+
+@dataclass(frozen=True)
+class SessionAggregate:
+    """Per-trial metrics, per-profile fit parts and notes of one session."""
+
+    metrics: pd.DataFrame
+    parts: dict[str, ProfilePart]
+    notes: tuple[str, ...]
+
+
+def step_arrays(c: np.ndarray, dt: np.ndarray, first: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Usable steps (not a trial's first frame, dt > 0), the rate per frame and emotion
+    (-inf where unusable) and |second difference of C| (NaN where it spans trials)."""
+    valid = ~first & (dt > 0)
+    c64 = c.astype(np.float64)
+    step = np.diff(c64, axis=0, prepend=0.0)
+    r = np.where(valid[:, None], step / np.where(dt > 0, 6.0 * dt, 1.0)[:, None], -np.inf)
+    d2 = np.full(c.shape, np.nan, dtype=np.float32)
+    inside = np.zeros(len(c), dtype=bool)
+    inside[2:] = ~first[1:-1] & ~first[2:]
+    d2[2:] = np.abs(c64[2:] - 2.0 * c64[1:-1] + c64[:-2])
+    d2[~inside] = np.nan
+    return valid, r, d2
+
+
+def _extremes(value: np.ndarray, n: np.ndarray, c: np.ndarray) -> Extremes:
+    cols = [top_of(value[:, i], {"n": n[:, i], "c": c[:, i]}, TOP_ROWS)
+            for i in range(value.shape[1])]
+    return Extremes(np.column_stack([v for v, _, _ in cols]),
+                    np.column_stack([r["n"] for _, r, _ in cols]),
+                    np.column_stack([r["c"] for _, r, _ in cols]),
+                    np.array([f for _, _, f in cols]))
+
+
+def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) -> ProfilePart:
+    """The fit part of the trials in ``seg`` (rows of one profile in one session)."""
+    valid, r, d2 = step_arrays(c, dt, seg.first)
+    idx = np.flatnonzero(valid)
+    stride = max(1, -(-len(idx) // SAMPLE_ROWS))
+    pick = idx[::stride]
+    sample = {"n": n[pick], "c": c[pick], "r": r[pick], "d2": d2[pick], "dt": dt[pick]}
+    n_max = n[valid].max(axis=0) if len(idx) else n.max(axis=0)
+    nv, cv, rv = n[valid], c[valid], r[valid]
+    first_trial = slice(int(seg.starts[0]), int(seg.starts[0] + seg.lengths[0]))
+    check = {"n": n[first_trial], "c": c[first_trial], "dt": dt[first_trial]}
+    return ProfilePart(sample, stride, len(idx), n_max.astype(np.float64),
+                       _extremes(rv, nv, cv), _extremes(-rv, nv, cv), check)
+
+
+def fit_parts(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
+              profile: np.ndarray) -> dict[str, ProfilePart]:
+    """One :class:`ProfilePart` per profile of the trials in ``seg``."""
+    parts = {}
+    for name in pd.unique(profile):
+        rows, sub = take_rows(seg, profile == name)
+        parts[str(name)] = profile_part(n[rows], c[rows], dt[rows], sub)
+    return parts
+
+
+def _flatten(agg: SessionAggregate) -> dict[str, np.ndarray]:
+    out: dict[str, np.ndarray] = {"notes": np.array(agg.notes, dtype=str),
+                                  "profiles": np.array(list(agg.parts), dtype=str),
+                                  "metric_columns": np.array(agg.metrics.columns, dtype=str)}
+    for col in agg.metrics.columns:
+        values = agg.metrics[col].to_numpy()
+        out[f"m.{col}"] = values.astype(str) if values.dtype == object else values
+    for i, part in enumerate(agg.parts.values()):
+        out.update({f"p{i}.s.{k}": v for k, v in part.sample.items()})
+        out.update({f"p{i}.k.{k}": v for k, v in part.check.items()})
+        out[f"p{i}.meta"] = np.array([part.stride, part.count])
+        out[f"p{i}.n_max"] = part.n_max
+        for side in ("up", "down"):
+            ext = getattr(part, side)
+            out.update({f"p{i}.{side}.{k}": getattr(ext, k) for k in ("value", "n", "c",
+                                                                         "floor")})
+    return out
+
+
+def save(agg: SessionAggregate, path: Path) -> None:
+    """Write ``agg`` to ``path`` (quietly nothing when the folder is read-only)."""
+    with contextlib.suppress(OSError):
+        path.parent.mkdir(exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **_flatten(agg))
+        os.replace(tmp, path)
+
+
+def _part(data, i: int) -> ProfilePart:
+    def group(prefix: str) -> dict[str, np.ndarray]:
+        return {k[len(prefix):]: data[k] for k in data.files if k.startswith(prefix)}
+
+    ext = {side: Extremes(*(data[f"p{i}.{side}.{k}"] for k in ("value", "n", "c", "floor")))
+           for side in ("up", "down")}
+    stride, count = (int(v) for v in data[f"p{i}.meta"])
+    return ProfilePart(group(f"p{i}.s."), stride, count, data[f"p{i}.n_max"], ext["up"],
+                       ext["down"], group(f"p{i}.k."))
+
+
+def load_aggregate(path: Path) -> SessionAggregate | None:
+    """The aggregate stored at ``path``, or None when it is missing or unreadable."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            metrics = pd.DataFrame({c: data[f"m.{c}"] for c in data["metric_columns"]})
+            parts = {str(p): _part(data, i) for i, p in enumerate(data["profiles"])}
+            return SessionAggregate(metrics, parts, tuple(str(n) for n in data["notes"]))
+    except (OSError, ValueError, KeyError):
+        return None

@@ -1,0 +1,96 @@
+"""Bounded, mergeable summaries of many frames: what streaming keeps instead of the frames.
+
+* :class:`RowSample` — an evenly spaced sample of rows, at most ``limit`` rows whatever
+  is merged into it: each part arrives already thinned (every ``stride``-th row), and
+  when the total passes ``limit`` every part keeps every other row. Each row carries its
+  weight (how many rows of the data it stands for).
+* :class:`TopSet` — the largest values of one column, with the rows they came from,
+  at most ``limit`` of them, and a ``floor``: every row of the data with a value above
+  ``floor`` is in the set (so a count or median above the floor is exact).
+
+Both keep the order in which parts were added, so a sample taken from sessions one at a
+time equals the sample taken from all sessions at once when nothing had to be thinned.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class RowSample:
+    """An evenly spaced sample of rows (a dict of equally long arrays), at most ``limit``."""
+
+    limit: int
+    parts: list[dict[str, np.ndarray]] = field(default_factory=list)
+    step: int = 1
+
+    def add(self, part: dict[str, np.ndarray], weight: float) -> None:
+        """Add rows that each stand for ``weight`` rows of the data."""
+        first = next(iter(part.values()), np.zeros(0))
+        if not len(first):
+            return
+        thinned = {k: v[:: self.step] for k, v in part.items()}
+        thinned["weight"] = np.full(len(thinned[next(iter(part))]), weight * self.step)
+        self.parts.append(thinned)
+        while self.size() > self.limit:
+            self.step *= 2
+            self.parts = [{k: (v[::2] * 2 if k == "weight" else v[::2]) for k, v in p.items()}
+                          for p in self.parts]
+
+    def size(self) -> int:
+        """How many rows are kept."""
+        return sum(len(p["weight"]) for p in self.parts)
+
+    def column(self, name: str) -> np.ndarray:
+        """One column over every part, in the order the parts were added."""
+        if not self.parts:
+            return np.zeros(0)
+        return np.concatenate([p[name] for p in self.parts])
+
+
+@dataclass
+class TopSet:
+    """The ``limit`` largest ``value`` s with their rows; complete above ``floor``."""
+
+    limit: int
+    value: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    rows: dict[str, np.ndarray] = field(default_factory=dict)
+    floor: float = -np.inf
+
+    def add(self, value: np.ndarray, rows: dict[str, np.ndarray], floor: float = -np.inf
+            ) -> None:
+        """Merge values (complete above ``floor``) and their rows."""
+        self.value = np.concatenate([self.value, value])
+        self.rows = {k: np.concatenate([self.rows[k], v]) if k in self.rows else v
+                     for k, v in rows.items()}
+        self.floor = max(self.floor, floor)
+        if len(self.value) > self.limit:
+            order = np.argsort(-self.value, kind="stable")
+            self.floor = max(self.floor, float(self.value[order[self.limit]]))
+            keep = np.sort(order[: self.limit])
+            self.value = self.value[keep]
+            self.rows = {k: v[keep] for k, v in self.rows.items()}
+
+    def complete_above(self, threshold: float) -> bool:
+        """Whether every row of the data with a value >= ``threshold`` is in the set."""
+        return threshold > self.floor
+
+    @property
+    def top(self) -> float:
+        """The largest value (-inf when empty)."""
+        return float(self.value.max()) if len(self.value) else -np.inf
+
+
+def top_of(value: np.ndarray, rows: dict[str, np.ndarray], limit: int
+           ) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
+    """The ``limit`` largest entries of ``value`` (in their original order), their rows,
+    and the floor above which the selection is complete."""
+    if len(value) <= limit:
+        return value, rows, -np.inf
+    order = np.argsort(-value, kind="stable")
+    floor = float(value[order[limit]])
+    keep = np.sort(order[:limit])
+    return value[keep], {k: v[keep] for k, v in rows.items()}, floor
