@@ -10,12 +10,14 @@
   per emotion (with the floor above which they are complete), and one check trial;
 * the notes its frames gave (a truncated line, rows with missing values, ...).
 
-:func:`save` / :func:`load_aggregate` store it as one uncompressed ``.npz`` file.
+:func:`save` / :func:`load_aggregate` store it as one small binary file (a JSON header,
+then the arrays' bytes).
 """
 
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,6 +30,7 @@ from analysis.sketch import top_of
 
 SAMPLE_ROWS = 1024
 TOP_ROWS = 128
+_MAGIC = b"PADLAB-AGG\n"
 VERSION = 1  # bump when what an aggregate holds changes: old cache files are then ignored
 
 
@@ -114,13 +117,8 @@ def fit_parts(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
     return parts
 
 
-def _flatten(agg: SessionAggregate) -> dict[str, np.ndarray]:
-    out: dict[str, np.ndarray] = {"notes": np.array(agg.notes, dtype=str),
-                                  "profiles": np.array(list(agg.parts), dtype=str),
-                                  "metric_columns": np.array(agg.metrics.columns, dtype=str)}
-    for col in agg.metrics.columns:
-        values = agg.metrics[col].to_numpy()
-        out[f"m.{col}"] = values.astype(str) if values.dtype == object else values
+def _arrays(agg: SessionAggregate) -> dict[str, np.ndarray]:
+    out: dict[str, np.ndarray] = {}
     for i, part in enumerate(agg.parts.values()):
         out.update({f"p{i}.s.{k}": v for k, v in part.sample.items()})
         out.update({f"p{i}.k.{k}": v for k, v in part.check.items()})
@@ -134,18 +132,39 @@ def _flatten(agg: SessionAggregate) -> dict[str, np.ndarray]:
 
 
 def save(agg: SessionAggregate, path: Path) -> None:
-    """Write ``agg`` to ``path`` (quietly nothing when the folder is read-only)."""
+    """Write ``agg`` to ``path`` (quietly nothing when the folder is read-only).
+
+    The file is a JSON header (names, dtypes, shapes and offsets; text columns and notes)
+    then the arrays' bytes, so that reading it is one read and no parsing of numbers.
+    """
+    arrays = _arrays(agg)
+    text = {c: agg.metrics[c].astype(str).tolist() for c in agg.metrics
+            if not pd.api.types.is_numeric_dtype(agg.metrics[c])}
+    arrays.update({f"m.{c}": agg.metrics[c].to_numpy() for c in agg.metrics if c not in text})
+    index, offset = [], 0
+    for name, value in arrays.items():
+        value = np.ascontiguousarray(value)
+        arrays[name] = value
+        index.append((name, value.dtype.str, value.shape, offset))
+        offset += -(-value.nbytes // 8) * 8
+    header = json.dumps({"version": VERSION, "arrays": index, "text": text,
+                         "columns": list(agg.metrics.columns), "notes": list(agg.notes),
+                         "profiles": list(agg.parts)}).encode()
     with contextlib.suppress(OSError):
         path.parent.mkdir(exist_ok=True)
         tmp = path.with_name(path.name + ".tmp")
         with open(tmp, "wb") as fh:
-            np.savez(fh, **_flatten(agg))
+            fh.write(_MAGIC + len(header).to_bytes(8, "little") + header)
+            fh.write(b"\0" * (-fh.tell() % 8))
+            for value in arrays.values():
+                fh.write(value.tobytes())
+                fh.write(b"\0" * (-value.nbytes % 8))
         os.replace(tmp, path)
 
 
-def _part(data, i: int) -> ProfilePart:
+def _part(data: dict[str, np.ndarray], i: int) -> ProfilePart:
     def group(prefix: str) -> dict[str, np.ndarray]:
-        return {k[len(prefix):]: data[k] for k in data.files if k.startswith(prefix)}
+        return {k[len(prefix):]: v for k, v in data.items() if k.startswith(prefix)}
 
     ext = {side: Extremes(*(data[f"p{i}.{side}.{k}"] for k in ("value", "n", "c", "floor")))
            for side in ("up", "down")}
@@ -154,12 +173,31 @@ def _part(data, i: int) -> ProfilePart:
                        ext["down"], group(f"p{i}.k."))
 
 
+def _read(path: Path) -> tuple[dict, dict[str, np.ndarray]]:
+    raw = path.read_bytes()
+    if raw[: len(_MAGIC)] != _MAGIC:
+        raise ValueError("not an aggregate file")
+    size = int.from_bytes(raw[len(_MAGIC): len(_MAGIC) + 8], "little")
+    start = len(_MAGIC) + 8
+    header = json.loads(raw[start: start + size])
+    base = start + size + (-(start + size) % 8)
+    data = {}
+    for name, dtype, shape, offset in header["arrays"]:
+        count = int(np.prod(shape)) if shape else 1
+        data[name] = np.frombuffer(raw, np.dtype(dtype), count, base + offset).reshape(shape)
+    return header, data
+
+
 def load_aggregate(path: Path) -> SessionAggregate | None:
-    """The aggregate stored at ``path``, or None when it is missing or unreadable."""
+    """The aggregate stored at ``path``, or None when it is missing, unreadable or of
+    another version."""
     try:
-        with np.load(path, allow_pickle=False) as data:
-            metrics = pd.DataFrame({c: data[f"m.{c}"] for c in data["metric_columns"]})
-            parts = {str(p): _part(data, i) for i, p in enumerate(data["profiles"])}
-            return SessionAggregate(metrics, parts, tuple(str(n) for n in data["notes"]))
-    except (OSError, ValueError, KeyError):
+        header, data = _read(path)
+        if header.get("version") != VERSION:
+            return None
+        columns = {c: header["text"][c] if c in header["text"] else data[f"m.{c}"]
+                   for c in header["columns"]}
+        parts = {str(p): _part(data, i) for i, p in enumerate(header["profiles"])}
+        return SessionAggregate(pd.DataFrame(columns), parts, tuple(header["notes"]))
+    except (OSError, ValueError, KeyError, TypeError, IndexError):
         return None

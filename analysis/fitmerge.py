@@ -122,17 +122,18 @@ class ProfileAccumulator:
 
     def fit(self, degree: int = 3) -> pd.DataFrame:
         """The profile's fit table (as :func:`analysis.fit.fit_arrays` writes it)."""
-        fits = [self._emotion(i, e, degree) for i, e in enumerate(EMOTIONS)]
+        cols = {k: self.sample.column(k) for k in ("n", "c", "r", "d2", "dt", "weight")}
+        fits = [self._emotion(cols, i, e, degree) for i, e in enumerate(EMOTIONS)]
         sim = logged = None
         if degree <= 3:
             sim, logged = self._check(fits)
         return fit_table(fits, sim, logged)
 
-    def _emotion(self, i: int, name: str, degree: int) -> EmotionFit:
-        s = self.sample
-        n, c = (s.column(k)[:, i].astype(np.float64) for k in ("n", "c"))
-        r, w, dt = s.column("r")[:, i], s.column("weight"), s.column("dt")
-        noise = _noise(s.column("d2")[:, i])
+    def _emotion(self, cols: dict[str, np.ndarray], i: int, name: str, degree: int
+                 ) -> EmotionFit:
+        n, c = (cols[k][:, i].astype(np.float64) for k in ("n", "c"))
+        r, w, dt = cols["r"][:, i], cols["weight"], cols["dt"]
+        noise = _noise(cols["d2"][:, i])
         step = 6.0 * float(np.median(dt)) if len(dt) else 0.1
         rate_noise = noise * np.sqrt(2.0) / step
         up = _bound(self.up[i], r, w, rate_noise)

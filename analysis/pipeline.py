@@ -194,18 +194,18 @@ def streamed_frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
     at a time (:mod:`analysis.stream`); also returns the notes the frames gave."""
     stages = stages or Stages(False)
     stages("exploration, dynamics and fit aggregates, one session at a time")
-    raw, profiles, notes = merged(study, progress=stages.show and sys.stderr.isatty())
-    if raw.empty:
-        return {}, {}, None, notes
-    metrics = finish_metrics(raw, study.trials, answers)
+    state = merged(study, progress=stages.show and sys.stderr.isatty())
+    if state.metrics.empty:
+        return {}, {}, None, state.notes
+    metrics = finish_metrics(state.metrics, study.trials, answers)
     tables, extra = _metric_tables(metrics)
     if fit:
         stages("profile fits")
-        tables["profile_fits"] = fit_tables(profiles)
+        tables["profile_fits"] = fit_tables(study, state)
     typical = typical_trial(metrics)
     ex = example_frames(study, *metrics.loc[typical, ["participant", "session", "trial"]])
     ex.attrs["title"] = example_title(metrics, typical)
-    return tables, extra, ex, notes
+    return tables, extra, ex, state.notes
 
 
 def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray

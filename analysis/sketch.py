@@ -53,44 +53,69 @@ class RowSample:
 
 @dataclass
 class TopSet:
-    """The ``limit`` largest ``value`` s with their rows; complete above ``floor``."""
+    """The ``limit`` largest ``value`` s with their rows; complete above ``floor``.
+
+    Parts are collected and cut down to ``limit`` (by :func:`top_of`) only when they hold
+    four times as many, so merging many small parts costs linear time.
+    """
 
     limit: int
-    value: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    rows: dict[str, np.ndarray] = field(default_factory=dict)
     floor: float = -np.inf
+    _values: list[np.ndarray] = field(default_factory=list)
+    _rows: list[dict[str, np.ndarray]] = field(default_factory=list)
+    _pending: int = 0
 
     def add(self, value: np.ndarray, rows: dict[str, np.ndarray], floor: float = -np.inf
             ) -> None:
         """Merge values (complete above ``floor``) and their rows."""
-        self.value = np.concatenate([self.value, value])
-        self.rows = {k: np.concatenate([self.rows[k], v]) if k in self.rows else v
-                     for k, v in rows.items()}
+        self._values.append(value)
+        self._rows.append(rows)
+        self._pending += len(value)
         self.floor = max(self.floor, floor)
-        if len(self.value) > self.limit:
-            order = np.argsort(-self.value, kind="stable")
-            self.floor = max(self.floor, float(self.value[order[self.limit]]))
-            keep = np.sort(order[: self.limit])
-            self.value = self.value[keep]
-            self.rows = {k: v[keep] for k, v in self.rows.items()}
+        if self._pending > 4 * self.limit:
+            self._compact()
+
+    def _compact(self) -> None:
+        if len(self._values) <= 1 and self._pending <= self.limit:
+            return
+        value = np.concatenate(self._values) if self._values else np.zeros(0)
+        names = self._rows[0].keys() if self._rows else ()
+        rows = {k: np.concatenate([r[k] for r in self._rows]) for k in names}
+        value, rows, floor = top_of(value, rows, self.limit)
+        self.floor = max(self.floor, floor)
+        self._values, self._rows, self._pending = [value], [rows], len(value)
+
+    @property
+    def value(self) -> np.ndarray:
+        """The values kept."""
+        self._compact()
+        return self._values[0] if self._values else np.zeros(0)
+
+    @property
+    def rows(self) -> dict[str, np.ndarray]:
+        """The rows of the values kept, by column."""
+        self._compact()
+        return self._rows[0] if self._rows else {}
 
     def complete_above(self, threshold: float) -> bool:
         """Whether every row of the data with a value >= ``threshold`` is in the set."""
+        self._compact()
         return threshold > self.floor
 
     @property
     def top(self) -> float:
         """The largest value (-inf when empty)."""
-        return float(self.value.max()) if len(self.value) else -np.inf
+        value = self.value
+        return float(value.max()) if len(value) else -np.inf
 
 
 def top_of(value: np.ndarray, rows: dict[str, np.ndarray], limit: int
            ) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
     """The ``limit`` largest entries of ``value`` (in their original order), their rows,
-    and the floor above which the selection is complete."""
+    and the floor above which the selection is complete (the largest value left out)."""
     if len(value) <= limit:
         return value, rows, -np.inf
-    order = np.argsort(-value, kind="stable")
-    floor = float(value[order[limit]])
-    keep = np.sort(order[:limit])
+    part = np.argpartition(-value, limit)
+    floor = float(value[part[limit:]].max())
+    keep = np.sort(part[:limit])
     return value[keep], {k: v[keep] for k, v in rows.items()}, floor

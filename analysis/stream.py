@@ -4,19 +4,23 @@ For a study loaded with ``frames="stream"``, :func:`stream_tables` reads each se
 frames (from its Arrow cache or frames.csv), reduces them to a
 :class:`~analysis.aggregate.SessionAggregate`, drops the frames and merges the aggregate:
 memory holds one session's frames plus bounded accumulators. The aggregate is cached as
-``<session>/analysis-cache/aggregates-<key>.npz``, the key a hash of frames.csv's and
+``<session>/analysis-cache/aggregates-<key>.bin``, the key a hash of frames.csv's and
 trials.csv's size and modification time, the trials wanted (practice or not), the columns and the
 aggregate's version; a re-run then reads only those small files.
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+import pyarrow as pa
+import pyarrow.feather as feather
 from tqdm import tqdm
 
 from analysis.aggregate import VERSION, SessionAggregate, fit_parts, load_aggregate, save
@@ -38,7 +42,7 @@ def aggregate_path(folder: Path, wanted: list[int], columns: tuple[str, ...]) ->
             return None
         parts.append(f"{name}:{st.st_size}:{st.st_mtime_ns}")
     key = hashlib.sha1("|".join(parts).encode()).hexdigest()[:16]  # noqa: S324 (a cache key)
-    return folder / FOLDER / f"aggregates-{key}.npz"
+    return folder / FOLDER / f"aggregates-{key}.bin"
 
 
 def _compute(folder: Path, key: tuple[str, str], trials: pd.DataFrame, columns: tuple[str, ...],
@@ -89,19 +93,43 @@ def aggregates(study: Study, progress: bool = False
             yield row, agg
 
 
-def merged(study: Study, progress: bool = False
-           ) -> tuple[pd.DataFrame, dict[str, ProfileAccumulator], list[str]]:
-    """Per-trial metrics of every session, the profiles' merged fit parts, and notes."""
+@dataclass
+class Merged:
+    """Every session's per-trial metrics, the profiles' merged fit parts, the notes, and
+    the aggregates' cache keys (None when a session's aggregate is not cached)."""
+
+    metrics: pd.DataFrame
+    profiles: dict[str, ProfileAccumulator]
+    notes: list[str]
+    keys: list[str] | None
+
+
+def merged(study: Study, progress: bool = False) -> Merged:
+    """Stream every session and merge its aggregate."""
     metrics, notes = [], []
     profiles: dict[str, ProfileAccumulator] = {}
-    for _, agg in aggregates(study, progress):
+    keys: list[str] | None = []
+    for row, agg in aggregates(study, progress):
+        path = _cached_path(study, row)
+        keys = keys + [path.name] if keys is not None and path is not None else None
         notes += agg.notes
         if len(agg.metrics):
             metrics.append(agg.metrics)
         for name, part in agg.parts.items():
             profiles.setdefault(name, ProfileAccumulator()).add(part)
     table = pd.concat(metrics, ignore_index=True) if metrics else pd.DataFrame()
-    return table, profiles, notes
+    return Merged(table, profiles, notes, keys)
+
+
+def _cached_path(study: Study, row: pd.Series) -> Path | None:
+    assert study.stream is not None
+    if not study.stream.cache:
+        return None
+    trials = study.trials[(study.trials["participant"] == row["participant"])
+                          & (study.trials["session"] == row["session"])]
+    path = aggregate_path(Path(row["path"]), sorted(int(t) for t in trials["trial"]),
+                          study.stream.columns)
+    return path if path is not None and path.exists() else None
 
 
 def example_frames(study: Study, participant: str, session: str, trial: int
@@ -119,8 +147,31 @@ def example_frames(study: Study, participant: str, session: str, trial: int
         else frames
 
 
-def fit_tables(profiles: dict[str, ProfileAccumulator]) -> pd.DataFrame:
-    """``profile_fits``: one block of eight emotion rows per profile."""
+def fit_tables(study: Study, state: Merged) -> pd.DataFrame:
+    """``profile_fits``: one block of eight emotion rows per profile.
+
+    When every session's aggregate is cached, the table is cached too, in the sessions'
+    common folder (``analysis-cache/profile-fits-<key>.arrow``, the key a hash of the
+    aggregates' keys in order), so that a re-run does not fit again.
+    """
+    path = None
+    if state.keys is not None and len(study.sessions):
+        root = Path(os.path.commonpath(list(study.sessions["path"])))
+        digest = hashlib.sha1("|".join([f"v{VERSION}", *state.keys]).encode()).hexdigest()
+        path = root / FOLDER / f"profile-fits-{digest[:16]}.arrow"  # noqa: S324 (a cache key)
+        with contextlib.suppress(OSError, pa.ArrowException):
+            return feather.read_feather(path)
+    table = _fit_all(state.profiles)
+    if path is not None:
+        with contextlib.suppress(OSError, pa.ArrowException):
+            path.parent.mkdir(exist_ok=True)
+            for old in path.parent.glob("profile-fits-*"):
+                old.unlink(missing_ok=True)
+            feather.write_feather(table, path, compression="uncompressed")
+    return table
+
+
+def _fit_all(profiles: dict[str, ProfileAccumulator]) -> pd.DataFrame:
     parts = []
     for name, acc in profiles.items():
         table = acc.fit()
