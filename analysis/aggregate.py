@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import mmap
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -164,17 +165,19 @@ def save(agg: SessionAggregate, path: Path) -> None:
 
 def _part(data: dict[str, np.ndarray], i: int) -> ProfilePart:
     def group(prefix: str) -> dict[str, np.ndarray]:
-        return {k[len(prefix):]: v for k, v in data.items() if k.startswith(prefix)}
+        return {k[len(prefix):]: v.copy() for k, v in data.items() if k.startswith(prefix)}
 
-    ext = {side: Extremes(*(data[f"p{i}.{side}.{k}"] for k in ("value", "n", "c", "floor")))
+    ext = {side: Extremes(*(data[f"p{i}.{side}.{k}"].copy() for k in ("value", "n", "c",
+                                                                        "floor")))
            for side in ("up", "down")}
     stride, count = (int(v) for v in data[f"p{i}.meta"])
-    return ProfilePart(group(f"p{i}.s."), stride, count, data[f"p{i}.n_max"], ext["up"],
+    return ProfilePart(group(f"p{i}.s."), stride, count, data[f"p{i}.n_max"].copy(), ext["up"],
                        ext["down"], group(f"p{i}.k."))
 
 
 def _read(path: Path) -> tuple[dict, dict[str, np.ndarray]]:
-    raw = path.read_bytes()
+    with open(path, "rb") as fh:
+        raw = mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ)
     if raw[: len(_MAGIC)] != _MAGIC:
         raise ValueError("not an aggregate file")
     size = int.from_bytes(raw[len(_MAGIC): len(_MAGIC) + 8], "little")
@@ -185,19 +188,21 @@ def _read(path: Path) -> tuple[dict, dict[str, np.ndarray]]:
     for name, dtype, shape, offset in header["arrays"]:
         count = int(np.prod(shape)) if shape else 1
         data[name] = np.frombuffer(raw, np.dtype(dtype), count, base + offset).reshape(shape)
-    return header, data
+    return header, data  # views of the map: copied by whoever keeps them
 
 
-def load_aggregate(path: Path) -> SessionAggregate | None:
-    """The aggregate stored at ``path``, or None when it is missing, unreadable or of
-    another version."""
+def load_aggregate(path: Path, parts: bool = True) -> SessionAggregate | None:
+    """The aggregate stored at ``path`` (without its fit parts unless ``parts``; the file is
+    memory-mapped, so what is not used is not read), or None when it is missing,
+    unreadable or of another version."""
     try:
         header, data = _read(path)
         if header.get("version") != VERSION:
             return None
-        columns = {c: header["text"][c] if c in header["text"] else data[f"m.{c}"]
+        columns = {c: header["text"][c] if c in header["text"] else data[f"m.{c}"].copy()
                    for c in header["columns"]}
-        parts = {str(p): _part(data, i) for i, p in enumerate(header["profiles"])}
-        return SessionAggregate(pd.DataFrame(columns), parts, tuple(header["notes"]))
+        fit = {str(p): _part(data, i) for i, p in enumerate(header["profiles"])} if parts \
+            else {}
+        return SessionAggregate(pd.DataFrame(columns), fit, tuple(header["notes"]))
     except (OSError, ValueError, KeyError, TypeError, IndexError):
         return None

@@ -194,7 +194,7 @@ def streamed_frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
     at a time (:mod:`analysis.stream`); also returns the notes the frames gave."""
     stages = stages or Stages(False)
     stages("exploration, dynamics and fit aggregates, one session at a time")
-    state = merged(study, progress=stages.show and sys.stderr.isatty())
+    state = merged(study, progress=stages.show and sys.stderr.isatty(), fit=fit)
     if state.metrics.empty:
         return {}, {}, None, state.notes
     metrics = finish_metrics(state.metrics, study.trials, answers)

@@ -14,7 +14,6 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -60,15 +59,19 @@ def _compute(folder: Path, key: tuple[str, str], trials: pd.DataFrame, columns: 
     return SessionAggregate(metrics, parts, tuple(notes))
 
 
-def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame
+def _wanted(trials: pd.DataFrame) -> list[int]:
+    return sorted(int(t) for t in trials["trial"])
+
+
+def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame, parts: bool = True
                       ) -> SessionAggregate | None:
-    """The aggregate of one session of ``study.sessions`` (cached when allowed)."""
+    """The aggregate of one session of ``study.sessions`` (cached when allowed; with
+    ``parts=False`` a cached aggregate is read without its fit parts)."""
     folder, stream = Path(row["path"]), study.stream
     assert stream is not None
-    wanted = sorted(int(t) for t in trials["trial"])
-    path = aggregate_path(folder, wanted, stream.columns) if stream.cache else None
+    path = aggregate_path(folder, _wanted(trials), stream.columns) if stream.cache else None
     if path is not None and path.exists():
-        agg = load_aggregate(path)
+        agg = load_aggregate(path, parts)
         if agg is not None:
             return agg
     agg = _compute(folder, (row["participant"], row["session"]), trials, stream.columns,
@@ -81,55 +84,68 @@ def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame
     return agg
 
 
-def aggregates(study: Study, progress: bool = False
-               ) -> Iterator[tuple[pd.Series, SessionAggregate]]:
-    """Each session's aggregate, in the order of ``study.sessions``."""
+def _session_trials(study: Study) -> list[tuple[pd.Series, pd.DataFrame]]:
     by_session = dict(tuple(study.trials.groupby(["participant", "session"], sort=False)))
-    rows = [row for _, row in study.sessions.iterrows()]
-    for row in tqdm(rows, desc="frames", unit="session", disable=not progress):
-        trials = by_session.get((row["participant"], row["session"]), study.trials.iloc[:0])
-        agg = session_aggregate(study, row, trials)
-        if agg is not None:
-            yield row, agg
+    return [(row, by_session.get((row["participant"], row["session"]), study.trials.iloc[:0]))
+            for _, row in study.sessions.iterrows()]
+
+
+def fits_cache_path(study: Study) -> Path | None:
+    """Where the study's profile fits are cached: in the sessions' common folder, keyed by
+    a hash of every session's aggregate key in order (None unless all are cached)."""
+    if study.stream is None or not study.stream.cache or not len(study.sessions):
+        return None
+    keys = [f"v{VERSION}"]
+    for row, trials in _session_trials(study):
+        path = aggregate_path(Path(row["path"]), _wanted(trials), study.stream.columns)
+        if path is None:
+            continue
+        if not path.exists():
+            return None
+        keys.append(path.name)
+    root = Path(os.path.commonpath(list(study.sessions["path"])))
+    digest = hashlib.sha1("|".join(keys).encode()).hexdigest()[:16]  # noqa: S324 (a cache key)
+    return root / FOLDER / f"profile-fits-{digest}.arrow"
 
 
 @dataclass
 class Merged:
-    """Every session's per-trial metrics, the profiles' merged fit parts, the notes, and
-    the aggregates' cache keys (None when a session's aggregate is not cached)."""
+    """Every session's per-trial metrics, the profiles' merged fit parts (empty when the
+    fits come from the cache), the notes, and the cached fits (or None)."""
 
     metrics: pd.DataFrame
     profiles: dict[str, ProfileAccumulator]
     notes: list[str]
-    keys: list[str] | None
+    fits: pd.DataFrame | None = None
 
 
-def merged(study: Study, progress: bool = False) -> Merged:
-    """Stream every session and merge its aggregate."""
+def _read_fits(path: Path | None) -> pd.DataFrame | None:
+    if path is None or not path.exists():
+        return None
+    with contextlib.suppress(OSError, pa.ArrowException):
+        return feather.read_feather(path)
+    return None
+
+
+def merged(study: Study, progress: bool = False, fit: bool = True) -> Merged:
+    """Stream every session and merge its aggregate (its fit parts only when ``fit`` and
+    the fits are not cached)."""
+    fits = _read_fits(fits_cache_path(study)) if fit else None
+    parts = fit and fits is None
     metrics, notes = [], []
     profiles: dict[str, ProfileAccumulator] = {}
-    keys: list[str] | None = []
-    for row, agg in aggregates(study, progress):
-        path = _cached_path(study, row)
-        keys = keys + [path.name] if keys is not None and path is not None else None
+    for row, trials in tqdm(_session_trials(study), desc="frames", unit="session",
+                            disable=not progress):
+        agg = session_aggregate(study, row, trials, parts)
+        if agg is None:
+            continue
         notes += agg.notes
         if len(agg.metrics):
             metrics.append(agg.metrics)
         for name, part in agg.parts.items():
             profiles.setdefault(name, ProfileAccumulator()).add(part)
     table = pd.concat(metrics, ignore_index=True) if metrics else pd.DataFrame()
-    return Merged(table, profiles, notes, keys)
-
-
-def _cached_path(study: Study, row: pd.Series) -> Path | None:
-    assert study.stream is not None
-    if not study.stream.cache:
-        return None
-    trials = study.trials[(study.trials["participant"] == row["participant"])
-                          & (study.trials["session"] == row["session"])]
-    path = aggregate_path(Path(row["path"]), sorted(int(t) for t in trials["trial"]),
-                          study.stream.columns)
-    return path if path is not None and path.exists() else None
+    return Merged(table, profiles, notes, fits)
 
 
 def example_frames(study: Study, participant: str, session: str, trial: int
@@ -148,20 +164,12 @@ def example_frames(study: Study, participant: str, session: str, trial: int
 
 
 def fit_tables(study: Study, state: Merged) -> pd.DataFrame:
-    """``profile_fits``: one block of eight emotion rows per profile.
-
-    When every session's aggregate is cached, the table is cached too, in the sessions'
-    common folder (``analysis-cache/profile-fits-<key>.arrow``, the key a hash of the
-    aggregates' keys in order), so that a re-run does not fit again.
-    """
-    path = None
-    if state.keys is not None and len(study.sessions):
-        root = Path(os.path.commonpath(list(study.sessions["path"])))
-        digest = hashlib.sha1("|".join([f"v{VERSION}", *state.keys]).encode()).hexdigest()
-        path = root / FOLDER / f"profile-fits-{digest[:16]}.arrow"  # noqa: S324 (a cache key)
-        with contextlib.suppress(OSError, pa.ArrowException):
-            return feather.read_feather(path)
+    """``profile_fits``: one block of eight emotion rows per profile; cached (see
+    :func:`fits_cache_path`) when every session's aggregate is."""
+    if state.fits is not None:
+        return state.fits
     table = _fit_all(state.profiles)
+    path = fits_cache_path(study)
     if path is not None:
         with contextlib.suppress(OSError, pa.ArrowException):
             path.parent.mkdir(exist_ok=True)
