@@ -1,9 +1,9 @@
 """Bounded, mergeable summaries of many frames: what streaming keeps instead of the frames.
 
 * :class:`RowSample` — an evenly spaced sample of rows, at most ``limit`` rows whatever
-  is merged into it: each part arrives already thinned (every ``stride``-th row), and
-  when the total passes ``limit`` every part keeps every other row. Each row carries its
-  weight (how many rows of the data it stands for).
+  is merged into it: each part may arrive already thinned (every ``stride``-th row, its
+  weight), and when the total passes ``limit`` every other kept row is dropped. Each row
+  carries its weight (how many rows of the data it stands for).
 * :class:`TopSet` — the largest values of one column, with the rows they came from,
   at most ``limit`` of them, and a ``floor``: every row of the data with a value above
   ``floor`` is in the set (so a count or median above the floor is exact).
@@ -21,31 +21,43 @@ import numpy as np
 
 @dataclass
 class RowSample:
-    """An evenly spaced sample of rows (a dict of equally long arrays), at most ``limit``."""
+    """An evenly spaced sample of rows (a dict of equally long arrays), at most ``limit``.
+
+    Rows are numbered in the order they are offered; row ``g`` is kept while ``g % step``
+    is 0, ``step`` doubling whenever more than ``limit`` rows are kept.
+    """
 
     limit: int
     parts: list[dict[str, np.ndarray]] = field(default_factory=list)
     step: int = 1
+    offered: int = 0
 
     def add(self, part: dict[str, np.ndarray], weight: float) -> None:
         """Add rows that each stand for ``weight`` rows of the data."""
-        first = next(iter(part.values()), np.zeros(0))
-        if not len(first):
+        size = len(next(iter(part.values()), ()))
+        index = np.arange(self.offered, self.offered + size)
+        self.offered += size
+        keep = index % self.step == 0
+        if not keep.any():
             return
-        thinned = {k: v[:: self.step] for k, v in part.items()}
-        thinned["weight"] = np.full(len(thinned[next(iter(part))]), weight * self.step)
+        thinned = {k: v[keep] for k, v in part.items()}
+        thinned["_index"] = index[keep]
+        thinned["_weight"] = np.full(int(keep.sum()), float(weight))
         self.parts.append(thinned)
         while self.size() > self.limit:
             self.step *= 2
-            self.parts = [{k: (v[::2] * 2 if k == "weight" else v[::2]) for k, v in p.items()}
+            self.parts = [{k: v[p["_index"] % self.step == 0] for k, v in p.items()}
                           for p in self.parts]
 
     def size(self) -> int:
         """How many rows are kept."""
-        return sum(len(p["weight"]) for p in self.parts)
+        return sum(len(p["_index"]) for p in self.parts)
 
     def column(self, name: str) -> np.ndarray:
-        """One column over every part, in the order the parts were added."""
+        """One column over every part, in the order the parts were added; ``"weight"``:
+        how many rows of the data each kept row stands for."""
+        if name == "weight":
+            return self.column("_weight") * self.step
         if not self.parts:
             return np.zeros(0)
         return np.concatenate([p[name] for p in self.parts])
