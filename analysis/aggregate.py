@@ -32,7 +32,7 @@ from analysis.sketch import top_of
 SAMPLE_ROWS = 1024
 TOP_ROWS = 128
 _MAGIC = b"PADLAB-AGG\n"
-VERSION = 1  # bump when what an aggregate holds changes: old cache files are then ignored
+VERSION = 1  # bump when an aggregate or the streamed fit changes: old cache files are ignored
 
 
 @dataclass(frozen=True)

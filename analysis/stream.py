@@ -14,8 +14,12 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+from collections import deque
+from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeVar
 
 import pandas as pd
 import pyarrow as pa
@@ -28,6 +32,12 @@ from analysis.fitmerge import ProfileAccumulator
 from analysis.load import Study, finished_trials, frames_frame, session_frames
 from analysis.segments import segment
 from analysis.trialmetrics import frame_arrays, raw_metrics, trial_profiles
+
+T = TypeVar("T")
+R = TypeVar("R")
+#: Sessions aggregated at once (threads: the CSV parse, the FFTs and most of numpy release
+#: the GIL); memory holds at most this many sessions' frames.
+WORKERS = min(2, os.cpu_count() or 1)
 
 
 def aggregate_path(folder: Path, wanted: list[int], columns: tuple[str, ...]) -> Path | None:
@@ -127,6 +137,22 @@ def _read_fits(path: Path | None) -> pd.DataFrame | None:
     return None
 
 
+def _in_order(fn: Callable[[T], R], items: list[T], workers: int) -> Iterator[R]:
+    """``map(fn, items)`` on ``workers`` threads, in order, at most ``workers`` ahead (so at
+    most that many sessions' frames are in memory at once)."""
+    if workers <= 1 or len(items) <= 1:
+        yield from map(fn, items)
+        return
+    with ThreadPoolExecutor(workers) as pool:
+        pending: deque[Future[R]] = deque()
+        for item in items:
+            pending.append(pool.submit(fn, item))
+            if len(pending) >= workers:
+                yield pending.popleft().result()
+        while pending:
+            yield pending.popleft().result()
+
+
 def merged(study: Study, progress: bool = False, fit: bool = True) -> Merged:
     """Stream every session and merge its aggregate (its fit parts only when ``fit`` and
     the fits are not cached)."""
@@ -134,9 +160,13 @@ def merged(study: Study, progress: bool = False, fit: bool = True) -> Merged:
     parts = fit and fits is None
     metrics, notes = [], []
     profiles: dict[str, ProfileAccumulator] = {}
-    for row, trials in tqdm(_session_trials(study), desc="frames", unit="session",
-                            disable=not progress):
-        agg = session_aggregate(study, row, trials, parts)
+    items = _session_trials(study)
+
+    def one(item: tuple[pd.Series, pd.DataFrame]) -> SessionAggregate | None:
+        return session_aggregate(study, item[0], item[1], parts)
+
+    for agg in tqdm(_in_order(one, items, WORKERS), total=len(items), desc="frames",
+                    unit="session", disable=not progress):
         if agg is None:
             continue
         notes += agg.notes
