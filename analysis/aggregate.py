@@ -68,8 +68,9 @@ class SessionAggregate:
     notes: tuple[str, ...]
 
 
-def step_arrays(c: np.ndarray, dt: np.ndarray, first: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def step_arrays(
+    c: np.ndarray, dt: np.ndarray, first: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Usable steps (not a trial's first frame, dt > 0), the rate per frame and emotion
     (-inf where unusable) and |second difference of C| (NaN where it spans trials)."""
     valid = ~first & (dt > 0)
@@ -85,12 +86,15 @@ def step_arrays(c: np.ndarray, dt: np.ndarray, first: np.ndarray
 
 
 def _extremes(value: np.ndarray, n: np.ndarray, c: np.ndarray) -> Extremes:
-    cols = [top_of(value[:, i], {"n": n[:, i], "c": c[:, i]}, TOP_ROWS)
-            for i in range(value.shape[1])]
-    return Extremes(np.column_stack([v for v, _, _ in cols]),
-                    np.column_stack([r["n"] for _, r, _ in cols]),
-                    np.column_stack([r["c"] for _, r, _ in cols]),
-                    np.array([f for _, _, f in cols]))
+    cols = [
+        top_of(value[:, i], {"n": n[:, i], "c": c[:, i]}, TOP_ROWS) for i in range(value.shape[1])
+    ]
+    return Extremes(
+        np.column_stack([v for v, _, _ in cols]),
+        np.column_stack([r["n"] for _, r, _ in cols]),
+        np.column_stack([r["c"] for _, r, _ in cols]),
+        np.array([f for _, _, f in cols]),
+    )
 
 
 def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) -> ProfilePart:
@@ -104,12 +108,20 @@ def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) ->
     nv, cv, rv = n[valid], c[valid], r[valid]
     first_trial = slice(int(seg.starts[0]), int(seg.starts[0] + seg.lengths[0]))
     check = {"n": n[first_trial], "c": c[first_trial], "dt": dt[first_trial]}
-    return ProfilePart(sample, stride, len(idx), n_max.astype(np.float64),
-                       _extremes(rv, nv, cv), _extremes(-rv, nv, cv), check)
+    return ProfilePart(
+        sample,
+        stride,
+        len(idx),
+        n_max.astype(np.float64),
+        _extremes(rv, nv, cv),
+        _extremes(-rv, nv, cv),
+        check,
+    )
 
 
-def fit_parts(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
-              profile: np.ndarray) -> dict[str, ProfilePart]:
+def fit_parts(
+    n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
+) -> dict[str, ProfilePart]:
     """One :class:`ProfilePart` per profile of the trials in ``seg``."""
     parts = {}
     for name in pd.unique(profile):
@@ -127,8 +139,7 @@ def _arrays(agg: SessionAggregate) -> dict[str, np.ndarray]:
         out[f"p{i}.n_max"] = part.n_max
         for side in ("up", "down"):
             ext = getattr(part, side)
-            out.update({f"p{i}.{side}.{k}": getattr(ext, k) for k in ("value", "n", "c",
-                                                                         "floor")})
+            out.update({f"p{i}.{side}.{k}": getattr(ext, k) for k in ("value", "n", "c", "floor")})
     return out
 
 
@@ -139,8 +150,11 @@ def save(agg: SessionAggregate, path: Path) -> None:
     then the arrays' bytes, so that reading it is one read and no parsing of numbers.
     """
     arrays = _arrays(agg)
-    text = {c: agg.metrics[c].astype(str).tolist() for c in agg.metrics
-            if not pd.api.types.is_numeric_dtype(agg.metrics[c])}
+    text = {
+        c: agg.metrics[c].astype(str).tolist()
+        for c in agg.metrics
+        if not pd.api.types.is_numeric_dtype(agg.metrics[c])
+    }
     arrays.update({f"m.{c}": agg.metrics[c].to_numpy() for c in agg.metrics if c not in text})
     index, offset = [], 0
     for name, value in arrays.items():
@@ -148,9 +162,16 @@ def save(agg: SessionAggregate, path: Path) -> None:
         arrays[name] = value
         index.append((name, value.dtype.str, value.shape, offset))
         offset += -(-value.nbytes // 8) * 8
-    header = json.dumps({"version": VERSION, "arrays": index, "text": text,
-                         "columns": list(agg.metrics.columns), "notes": list(agg.notes),
-                         "profiles": list(agg.parts)}).encode()
+    header = json.dumps(
+        {
+            "version": VERSION,
+            "arrays": index,
+            "text": text,
+            "columns": list(agg.metrics.columns),
+            "notes": list(agg.notes),
+            "profiles": list(agg.parts),
+        }
+    ).encode()
     with contextlib.suppress(OSError):
         path.parent.mkdir(exist_ok=True)
         tmp = path.with_name(path.name + ".tmp")
@@ -165,14 +186,22 @@ def save(agg: SessionAggregate, path: Path) -> None:
 
 def _part(data: dict[str, np.ndarray], i: int) -> ProfilePart:
     def group(prefix: str) -> dict[str, np.ndarray]:
-        return {k[len(prefix):]: v.copy() for k, v in data.items() if k.startswith(prefix)}
+        return {k[len(prefix) :]: v.copy() for k, v in data.items() if k.startswith(prefix)}
 
-    ext = {side: Extremes(*(data[f"p{i}.{side}.{k}"].copy() for k in ("value", "n", "c",
-                                                                        "floor")))
-           for side in ("up", "down")}
+    ext = {
+        side: Extremes(*(data[f"p{i}.{side}.{k}"].copy() for k in ("value", "n", "c", "floor")))
+        for side in ("up", "down")
+    }
     stride, count = (int(v) for v in data[f"p{i}.meta"])
-    return ProfilePart(group(f"p{i}.s."), stride, count, data[f"p{i}.n_max"].copy(), ext["up"],
-                       ext["down"], group(f"p{i}.k."))
+    return ProfilePart(
+        group(f"p{i}.s."),
+        stride,
+        count,
+        data[f"p{i}.n_max"].copy(),
+        ext["up"],
+        ext["down"],
+        group(f"p{i}.k."),
+    )
 
 
 def _read(path: Path) -> tuple[dict, dict[str, np.ndarray]]:
@@ -180,9 +209,9 @@ def _read(path: Path) -> tuple[dict, dict[str, np.ndarray]]:
         raw = mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ)
     if raw[: len(_MAGIC)] != _MAGIC:
         raise ValueError("not an aggregate file")
-    size = int.from_bytes(raw[len(_MAGIC): len(_MAGIC) + 8], "little")
+    size = int.from_bytes(raw[len(_MAGIC) : len(_MAGIC) + 8], "little")
     start = len(_MAGIC) + 8
-    header = json.loads(raw[start: start + size])
+    header = json.loads(raw[start : start + size])
     base = start + size + (-(start + size) % 8)
     data = {}
     for name, dtype, shape, offset in header["arrays"]:
@@ -199,10 +228,11 @@ def load_aggregate(path: Path, parts: bool = True) -> SessionAggregate | None:
         header, data = _read(path)
         if header.get("version") != VERSION:
             return None
-        columns = {c: header["text"][c] if c in header["text"] else data[f"m.{c}"].copy()
-                   for c in header["columns"]}
-        fit = {str(p): _part(data, i) for i, p in enumerate(header["profiles"])} if parts \
-            else {}
+        columns = {
+            c: header["text"][c] if c in header["text"] else data[f"m.{c}"].copy()
+            for c in header["columns"]
+        }
+        fit = {str(p): _part(data, i) for i, p in enumerate(header["profiles"])} if parts else {}
         return SessionAggregate(pd.DataFrame(columns), fit, tuple(header["notes"]))
     except (OSError, ValueError, KeyError, TypeError, IndexError):
         return None

@@ -89,8 +89,14 @@ def _bound(top: TopSet, r: np.ndarray, w: np.ndarray, rate_noise: float) -> Boun
     return Bound(rate, threshold, int(round(w[on_s].sum())))
 
 
-def _lagging(top: TopSet, bound: Bound, lags: np.ndarray, sample_on: np.ndarray,
-             sample_lags: np.ndarray, w: np.ndarray) -> bool:
+def _lagging(
+    top: TopSet,
+    bound: Bound,
+    lags: np.ndarray,
+    sample_on: np.ndarray,
+    sample_lags: np.ndarray,
+    w: np.ndarray,
+) -> bool:
     """At least three steps on the bound lag the fitted curve."""
     on = top.value >= bound.threshold
     k = int(lags[on].sum())
@@ -129,8 +135,7 @@ class ProfileAccumulator:
             sim, logged = self._check(fits)
         return fit_table(fits, sim, logged)
 
-    def _emotion(self, cols: dict[str, np.ndarray], i: int, name: str, degree: int
-                 ) -> EmotionFit:
+    def _emotion(self, cols: dict[str, np.ndarray], i: int, name: str, degree: int) -> EmotionFit:
         n, c = (cols[k][:, i].astype(np.float64) for k in ("n", "c"))
         r, w, dt = cols["r"][:, i], cols["weight"], cols["dt"]
         noise = _noise(cols["d2"][:, i])
@@ -142,24 +147,36 @@ class ProfileAccumulator:
         free = ~on_up & ~on_down
         n_max = float(self.n_max[i])
         if self.count - up.count - down.count < 2 or free.sum() < 2:
-            return EmotionFit(name, up.rate, False, down.rate, False, (), n_max, 0, np.nan,
-                              noise)
+            return EmotionFit(name, up.rate, False, down.rate, False, (), n_max, 0, np.nan, noise)
         pts, rmse = fit_curve(n[free], c[free], degree)
         lag = max(5e-4, 3.0 * noise)
         basis = _basis(degree)
         top_u, top_d = self.up[i], self.down[i]
-        inc_ok = _lagging(top_u, up, curve_on(pts, top_u.rows["n"], basis) - top_u.rows["c"]
-                          > lag, on_up, curve_on(pts, n, basis) - c > lag, w)
-        dec_ok = _lagging(top_d, down, top_d.rows["c"] - curve_on(pts, top_d.rows["n"], basis)
-                          > lag, on_down, c - curve_on(pts, n, basis) > lag, w)
+        inc_ok = _lagging(
+            top_u,
+            up,
+            curve_on(pts, top_u.rows["n"], basis) - top_u.rows["c"] > lag,
+            on_up,
+            curve_on(pts, n, basis) - c > lag,
+            w,
+        )
+        dec_ok = _lagging(
+            top_d,
+            down,
+            top_d.rows["c"] - curve_on(pts, top_d.rows["n"], basis) > lag,
+            on_down,
+            c - curve_on(pts, n, basis) > lag,
+            w,
+        )
         n_free = self.count - up.count - down.count
         if not (inc_ok and dec_ok):
             free = ~(on_up & inc_ok) & ~(on_down & dec_ok)
             n_free = self.count - up.count * inc_ok - down.count * dec_ok
             pts, rmse = fit_curve(n[free], c[free], degree)
         curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
-        return EmotionFit(name, up.rate, inc_ok, down.rate, dec_ok, curve, n_max, int(n_free),
-                          rmse, noise)
+        return EmotionFit(
+            name, up.rate, inc_ok, down.rate, dec_ok, curve, n_max, int(n_free), rmse, noise
+        )
 
     def _check(self, fits: list[EmotionFit]) -> tuple[np.ndarray, np.ndarray]:
         trials = self.checks.chosen()

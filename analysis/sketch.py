@@ -46,8 +46,9 @@ class RowSample:
         self.parts.append(thinned)
         while self.size() > self.limit:
             self.step *= 2
-            self.parts = [{k: v[p["_index"] % self.step == 0] for k, v in p.items()}
-                          for p in self.parts]
+            self.parts = [
+                {k: v[p["_index"] % self.step == 0] for k, v in p.items()} for p in self.parts
+            ]
 
     def size(self) -> int:
         """How many rows are kept."""
@@ -77,8 +78,7 @@ class TopSet:
     _rows: list[dict[str, np.ndarray]] = field(default_factory=list)
     _pending: int = 0
 
-    def add(self, value: np.ndarray, rows: dict[str, np.ndarray], floor: float = -np.inf
-            ) -> None:
+    def add(self, value: np.ndarray, rows: dict[str, np.ndarray], floor: float = -np.inf) -> None:
         """Merge values (complete above ``floor``) and their rows."""
         self._values.append(value)
         self._rows.append(rows)
@@ -121,8 +121,9 @@ class TopSet:
         return float(value.max()) if len(value) else -np.inf
 
 
-def top_of(value: np.ndarray, rows: dict[str, np.ndarray], limit: int
-           ) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
+def top_of(
+    value: np.ndarray, rows: dict[str, np.ndarray], limit: int
+) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
     """The ``limit`` largest entries of ``value`` (in their original order), their rows,
     and the floor above which the selection is complete (the largest value left out)."""
     if len(value) <= limit:

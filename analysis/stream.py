@@ -54,11 +54,13 @@ def aggregate_path(folder: Path, wanted: list[int], columns: tuple[str, ...]) ->
     return folder / FOLDER / f"aggregates-{key}.bin"
 
 
-def _compute(folder: Path, key: tuple[str, str], trials: pd.DataFrame, columns: tuple[str, ...],
-             cache: bool) -> SessionAggregate | None:
+def _compute(
+    folder: Path, key: tuple[str, str], trials: pd.DataFrame, columns: tuple[str, ...], cache: bool
+) -> SessionAggregate | None:
     notes: list[str] = []
-    table = session_frames(folder, finished_trials(folder), set(trials["trial"].tolist()),
-                           notes, columns, cache)
+    table = session_frames(
+        folder, finished_trials(folder), set(trials["trial"].tolist()), notes, columns, cache
+    )
     if table is None or not table.num_rows:
         return SessionAggregate(pd.DataFrame(), {}, tuple(notes)) if table is not None else None
     frames, seg = segment(frames_frame([table], [key]))
@@ -73,8 +75,9 @@ def _wanted(trials: pd.DataFrame) -> list[int]:
     return sorted(int(t) for t in trials["trial"])
 
 
-def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame, parts: bool = True
-                      ) -> SessionAggregate | None:
+def session_aggregate(
+    study: Study, row: pd.Series, trials: pd.DataFrame, parts: bool = True
+) -> SessionAggregate | None:
     """The aggregate of one session of ``study.sessions`` (cached when allowed; with
     ``parts=False`` a cached aggregate is read without its fit parts)."""
     folder, stream = Path(row["path"]), study.stream
@@ -84,8 +87,9 @@ def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame, parts:
         agg = load_aggregate(path, parts)
         if agg is not None:
             return agg
-    agg = _compute(folder, (row["participant"], row["session"]), trials, stream.columns,
-                   stream.cache)
+    agg = _compute(
+        folder, (row["participant"], row["session"]), trials, stream.columns, stream.cache
+    )
     if agg is not None and path is not None:
         for old in path.parent.glob("aggregates-*"):
             if old != path:
@@ -96,8 +100,10 @@ def session_aggregate(study: Study, row: pd.Series, trials: pd.DataFrame, parts:
 
 def _session_trials(study: Study) -> list[tuple[pd.Series, pd.DataFrame]]:
     by_session = dict(tuple(study.trials.groupby(["participant", "session"], sort=False)))
-    return [(row, by_session.get((row["participant"], row["session"]), study.trials.iloc[:0]))
-            for _, row in study.sessions.iterrows()]
+    return [
+        (row, by_session.get((row["participant"], row["session"]), study.trials.iloc[:0]))
+        for _, row in study.sessions.iterrows()
+    ]
 
 
 def fits_cache_path(study: Study) -> Path | None:
@@ -165,8 +171,13 @@ def merged(study: Study, progress: bool = False, fit: bool = True) -> Merged:
     def one(item: tuple[pd.Series, pd.DataFrame]) -> SessionAggregate | None:
         return session_aggregate(study, item[0], item[1], parts)
 
-    for agg in tqdm(_in_order(one, items, WORKERS), total=len(items), desc="frames",
-                    unit="session", disable=not progress):
+    for agg in tqdm(
+        _in_order(one, items, WORKERS),
+        total=len(items),
+        desc="frames",
+        unit="session",
+        disable=not progress,
+    ):
         if agg is None:
             continue
         notes += agg.notes
@@ -178,19 +189,19 @@ def merged(study: Study, progress: bool = False, fit: bool = True) -> Merged:
     return Merged(table, profiles, notes, fits)
 
 
-def example_frames(study: Study, participant: str, session: str, trial: int
-                   ) -> pd.DataFrame:
+def example_frames(study: Study, participant: str, session: str, trial: int) -> pd.DataFrame:
     """The frames of one trial (read again from its session's cache or CSV)."""
     assert study.stream is not None
-    row = study.sessions[(study.sessions["participant"] == participant)
-                         & (study.sessions["session"] == session)].iloc[0]
-    table = session_frames(Path(row["path"]), {trial}, {trial}, [], study.stream.columns,
-                           study.stream.cache)
+    row = study.sessions[
+        (study.sessions["participant"] == participant) & (study.sessions["session"] == session)
+    ].iloc[0]
+    table = session_frames(
+        Path(row["path"]), {trial}, {trial}, [], study.stream.columns, study.stream.cache
+    )
     assert table is not None
     frames = frames_frame([table], [(participant, session)])
     frames = frames[frames["trial"] == trial].reset_index(drop=True)
-    return frames.sort_values("frame", kind="stable", ignore_index=True) if len(frames) \
-        else frames
+    return frames.sort_values("frame", kind="stable", ignore_index=True) if len(frames) else frames
 
 
 def fit_tables(study: Study, state: Merged) -> pd.DataFrame:
@@ -216,4 +227,3 @@ def _fit_all(profiles: dict[str, ProfileAccumulator]) -> pd.DataFrame:
         table.insert(0, "profile", name)
         parts.append(table)
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
-

@@ -43,8 +43,9 @@ def trial_profiles(keys: pd.DataFrame, trials: pd.DataFrame) -> np.ndarray:
     return keys[KEYS].merge(table, how="left", on=KEYS)["profile"].to_numpy()
 
 
-def finish_metrics(metrics: pd.DataFrame, trials: pd.DataFrame, answers: pd.DataFrame
-                   ) -> pd.DataFrame:
+def finish_metrics(
+    metrics: pd.DataFrame, trials: pd.DataFrame, answers: pd.DataFrame
+) -> pd.DataFrame:
     """``metrics`` with ``profile``, the per-trial summaries and ``correct`` added."""
     metrics = metrics.reset_index(drop=True)
     metrics.insert(3, "profile", trial_profiles(metrics, trials))
@@ -64,6 +65,8 @@ def typical_trial(metrics: pd.DataFrame) -> int:
 
 def example_title(metrics: pd.DataFrame, row: int) -> str:
     """The caption of the example trial's figures."""
-    return (f"participant {metrics.at[row, 'participant']}, trial "
-            f"{metrics.at[row, 'trial']} ({metrics.at[row, 'profile']};"
-            " the trial of median path length)")
+    return (
+        f"participant {metrics.at[row, 'participant']}, trial "
+        f"{metrics.at[row, 'trial']} ({metrics.at[row, 'profile']};"
+        " the trial of median path length)"
+    )

@@ -47,8 +47,7 @@ def test_streamed_equals_in_memory(frames_study):
     _same_tables(memory, streamed)
     assert sorted(memory.notes) == sorted(streamed.notes)
     as_text = {"participant": str, "session": str}  # categories: all sessions' or one's
-    pd.testing.assert_frame_equal(memory.example.astype(as_text),
-                                  streamed.example.astype(as_text))
+    pd.testing.assert_frame_equal(memory.example.astype(as_text), streamed.example.astype(as_text))
     assert memory.example.attrs["title"] == streamed.example.attrs["title"]
 
 
@@ -67,8 +66,10 @@ def test_rerun_reads_the_aggregates_and_parses_nothing(frames_study, monkeypatch
 
 
 def test_a_changed_session_is_aggregated_again(tmp_path):
-    write_study(tmp_path, StudySpec(participants=2, repeats=1, duration=0.5,
-                                    observer=Observer(0.5), seed=21))
+    write_study(
+        tmp_path,
+        StudySpec(participants=2, repeats=1, duration=0.5, observer=Observer(0.5), seed=21),
+    )
     analysis.analyse(tmp_path)
     frames = sorted(tmp_path.rglob("frames.csv"))[0]
     before = sorted(p.name for p in frames.parent.glob("analysis-cache/aggregates-*"))
@@ -117,20 +118,24 @@ def test_merged_fit_with_thinning_matches_the_in_memory_fit(monkeypatch, sd):
     assert streamed["dec"].to_numpy() == pytest.approx(memory["dec"].to_numpy(), rel=0.01)
     assert streamed["inc_reached"].tolist() == memory["inc_reached"].tolist()
     assert streamed["dec_reached"].tolist() == memory["dec_reached"].tolist()
-    assert streamed["noise_c"].to_numpy() == pytest.approx(memory["noise_c"].to_numpy(),
-                                                           rel=0.1, abs=1e-7)
+    assert streamed["noise_c"].to_numpy() == pytest.approx(
+        memory["noise_c"].to_numpy(), rel=0.1, abs=1e-7
+    )
     assert streamed["n_max"].tolist() == memory["n_max"].tolist()
     if sd:
         return  # with noise, neither fit's curve is close to the truth (see the report)
     # Clean log: the curves agree within 0.001 over the range of N explored (both are
     # within 1e-4 of the truth, measured), the counts of curve frames within 1 %.
     for a, b, top in zip(memory["curve"], streamed["curve"], memory["n_max"], strict=True):
-        pa_, pb = (np.array([[float(v) for v in p.strip("()").split(",")]
-                             for p in s.split(") (")]) for s in (a, b))
+        pa_, pb = (
+            np.array([[float(v) for v in p.strip("()").split(",")] for p in s.split(") (")])
+            for s in (a, b)
+        )
         grid = np.linspace(0, top, 201)
         assert np.abs(bezier_eval(pa_, grid) - bezier_eval(pb, grid)).max() < 1e-3
     assert streamed["n_curve_frames"].to_numpy() == pytest.approx(
-        memory["n_curve_frames"].to_numpy(), rel=0.01)
+        memory["n_curve_frames"].to_numpy(), rel=0.01
+    )
 
 
 def test_row_sample_stays_bounded_and_evenly_spaced():
