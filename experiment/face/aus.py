@@ -58,9 +58,9 @@ AUS: MappingProxyType = MappingProxyType(
         5: ("upper lid raiser", _au(_pair(19, -360))),
         6: (
             "cheek raiser",
-            _au(_pair(41, 150), _pair(21, 230), _pair(19, 70), _pair(59, 40)),
+            _au(_pair(41, 150), _pair(21, 320), _pair(19, 70), _pair(59, 40)),
         ),
-        7: ("lid tightener", _au(_pair(21, 330), _pair(19, 60))),
+        7: ("lid tightener", _au(_pair(21, 400), _pair(19, 60))),
         10: (
             "upper lip raiser",
             _au((51, -190), _pair(55, -210), (4, -170), _pair(8, -190), _pair(41, 40)),

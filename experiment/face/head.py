@@ -196,9 +196,11 @@ def _abs_x(p: np.ndarray) -> np.ndarray:
 
 def _ears(m: np.ndarray, g: Geometry) -> np.ndarray:
     """Ears: a tilted disc with a rolled helix, a scapha groove, the antihelix and the concha."""
-    W, D, E = g.width, g.depth, g.ear_size
-    c = np.array([7.15 * W, -1.7, -0.8 * D])
-    q = S.rotate(S.rotate(m, c, "x", 0.25), c, "z", -0.3)  # ear plane: y-z, the face side +x
+    # a tenth smaller than the first head's and set closer to it (11 degrees off
+    # the side of the head, not 17), so they do not stick out
+    W, D, E = g.width, g.depth, 0.9 * g.ear_size
+    c = np.array([7.0 * W, -1.7, -0.8 * D])
+    q = S.rotate(S.rotate(m, c, "x", 0.25), c, "z", -0.2)  # ear plane: y-z, the face side +x
     disc = S.ellipsoid(q, c, (0.7, 3.0 * E, 1.8 * E))
     u = (q - c)[:, 1:] / np.array([3.0 * E, 1.8 * E])
     rho = np.sqrt(np.einsum("ij,ij->i", u, u))

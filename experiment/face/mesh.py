@@ -180,21 +180,24 @@ def generate(params: FaceParams, spacing_mm: float | None = None) -> FaceMesh:
                 )
             )
     # the right eye mirrors the left: azimuth is measured towards each ear
-    front = lm.lip_front_z - 1.12
+    front = lm.lip_front_z - 0.62
     my = lm.mouth_y
-    # the arches run back to the molars, inside the cheeks, so their ends never show
-    hw = 2.2 * g.mouth_width
+    # the arches are wider than the mouth slit and run back to the molars inside the
+    # cheeks, so no end of a band ever shows and the far side of an open mouth seen in
+    # three-quarter view shows the far canine and premolars, not the cheek's inside;
+    # the upper incisors end just above the mouth line (hidden in the closed slit)
+    hw = 2.9 * g.mouth_width
     parts.append(
         (
             "teeth_upper",
-            dental_arch(front, my + 0.95, my - 0.16, half_width=hw, depth=2.7, upper=True),
+            dental_arch(front, my + 0.95, my + 0.02, half_width=hw, depth=2.3, upper=True),
         )
     )
     parts.append(
         (
             "teeth_lower",
             dental_arch(
-                front - 0.14, my - 0.12, my - 1.0, half_width=hw - 0.1, depth=2.85, upper=False
+                front - 0.14, my - 0.08, my - 1.0, half_width=hw - 0.15, depth=2.45, upper=False
             ),
         )
     )

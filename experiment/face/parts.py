@@ -168,8 +168,11 @@ def dental_arch(
 ) -> Part:
     """A band of teeth along a parabolic arch; ``aux.x`` is the tooth coordinate."""
     u = np.linspace(-1.0, 1.0, cols)
+    # a broad front (incisors and canines close to the lips, as in a real arch, so an
+    # open mouth in three-quarter view shows the whole front row) curving back fast
+    # behind the canines towards the molars
     x = half_width * np.sin(u * 1.25) / np.sin(1.25)
-    z = front_z - depth * (1.0 - np.cos(u * 1.25)) / (1.0 - np.cos(1.25))
+    z = front_z - depth * np.abs(u) ** 2.6
     tangent = np.stack([np.gradient(x), np.zeros_like(x), np.gradient(z)], -1)
     tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
     outward = np.stack([tangent[:, 2], np.zeros_like(x), -tangent[:, 0]], -1)

@@ -597,7 +597,7 @@ void main() {
     // oilier T-zone
     spec_w *= 1.0 + 0.5 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair);
     // mouth interior and the inner sides of the lips
-    albedo = mix(albedo, vec3(0.035, 0.006, 0.008), smoothstep(0.0, 0.6, v_mask.z));
+    albedo = mix(albedo, vec3(0.09, 0.02, 0.025), smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
 #else
     if (dot(n, v) < 0.0) n = -n;   // thin lid seen from behind
@@ -667,7 +667,7 @@ void main() {
         ao *= 0.85;
         albedo = mix(albedo, vec3(0.55, 0.22, 0.22), smoothstep(0.75, 0.95, v_aux.y));
         // the arch runs back into the cheeks: the back teeth lie in the mouth's shadow
-        float back = smoothstep(1.2, 3.0, abs(v_aux.x));
+        float back = smoothstep(2.4, 4.2, abs(v_aux.x));
         albedo *= 1.0 - 0.85 * back;
         ao *= 1.0 - 0.7 * back;
         spec_w = 0.4;
@@ -675,8 +675,8 @@ void main() {
         wrap_w = 0.5;
         sss = vec3(0.1, 0.08, 0.05);
     } else {
-        albedo = vec3(0.16, 0.04, 0.04) * (0.9 + 0.2 * noise(p * 8.0));
-        ao *= 0.6;
+        albedo = vec3(0.42, 0.14, 0.14) * (0.9 + 0.2 * noise(p * 8.0));
+        ao *= 0.5;
         spec_w = 0.5;
         rough = 0.3;
     }

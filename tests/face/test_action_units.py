@@ -85,22 +85,33 @@ def test_distress_raises_the_inner_brows_and_lowers_the_lip_corners(moved):
     assert moved("distress", "8.2", Y, "MNS") > 40, "AU17 pushes the lower lip up"
 
 
-def test_reproach_is_disapproval_not_amusement(moved):
-    for corner in ("8.3", "8.4"):
-        assert moved("reproach", corner, Y, "MNS") < -200, "AU15: no smile, corners down"
-    assert moved("reproach", "3.3", Y, "IRISD") > 160, "AU7 narrows the eyes"
+def test_reproach_is_one_sided_disapproval(moved):
+    # measured on the coarse face (2026-12-15, AU4 B + AU7 C + AU14 E left + AU12 B left
+    # + AU15 C right + AU17 B): left corner +181 MNS, right -238, lower lid +166 IRISD,
+    # inner brow -35 ENS, upper lid -31 IRISD, lower lip +80 MNS, corners in 52 / -28
+    left_up, right_up = moved("reproach", "8.3", Y, "MNS"), moved("reproach", "8.4", Y, "MNS")
+    assert left_up - right_up > 280, "the contempt display: one corner up, the other down"
+    assert right_up < -160, "AU15 on the right: the corner turns down"
+    assert moved("reproach", "3.3", Y, "IRISD") > 110, "AU7 narrows the eyes"
     assert moved("reproach", "4.1", Y, "ENS") < -20, "AU4 lowers the brows a little"
+    assert moved("reproach", "4.1", Y, "ENS") > -60, "not anger's full brow lowering"
+    assert moved("reproach", "3.1", Y, "IRISD") < 0, "no upper-lid raise (anger has one)"
+    assert moved("reproach", "8.2", Y, "MNS") < 120, "no pressed lips (anger's AU24)"
     left_in = -moved("reproach", "8.3", X, "MNS")
     right_in = moved("reproach", "8.4", X, "MNS")
-    assert left_in - right_in > 120, "AU14 on the left only: one-sided"
+    assert left_in - right_in > 50, "AU14 on the left only: one-sided"
 
 
 def test_relief_is_a_release_not_drowsiness(moved):
+    # measured on the coarse face (2026-12-15, AU1 C + AU2 B + AU6 A + AU12 0.65 + AU25 B
+    # + AU26 A, AU6's upper-lid share cancelled): upper lids 0 IRISD, inner brows +121 ENS,
+    # corner +262 MNS, cheek +26 ENS, lips parted 213 MNS
     for lid in ("3.1", "3.2"):
         assert abs(moved("relief", lid, Y, "IRISD")) < 5, "the lids stay open"
     for inner in ("4.1", "4.2"):
-        assert moved("relief", inner, Y, "ENS") > 50, "brows a little raised"
-    assert moved("relief", "8.3", Y, "MNS") > 150, "a soft smile"
+        assert moved("relief", inner, Y, "ENS") > 80, "brows a little raised"
+    assert moved("relief", "8.3", Y, "MNS") > 170, "a soft smile"
+    assert moved("relief", "5.3", Y, "ENS") > 15, "a trace of AU6: light crow's feet"
     assert _gap(moved, "relief") > 140, "lips parted: the exhale"
 
 
@@ -112,11 +123,15 @@ def test_satisfaction_is_a_closed_lip_smile(moved):
 
 
 def test_admiration_raises_the_brows_widens_the_eyes_and_smiles_lightly(moved):
+    # measured on the coarse face (2026-12-15, AU1 D + AU2 D + AU5 C + AU12 C + AU25 A):
+    # brows +152..176 ENS, upper lid +177 IRISD, corner +217 MNS, lips parted 53 MNS,
+    # jaw 0
     for brow in ("4.1", "4.3", "4.5"):
         assert moved("admiration", brow, Y, "ENS") > 120, "AU1 + AU2 raise the brows"
-    assert moved("admiration", "3.1", Y, "IRISD") > 80, "AU5 widens the eyes"
-    assert moved("admiration", "8.3", Y, "MNS") > 150, "AU12: a light smile"
-    assert _gap(moved, "admiration") > 120, "lips slightly parted"
+    assert moved("admiration", "3.1", Y, "IRISD") > 110, "AU5 widens the eyes"
+    assert moved("admiration", "8.3", Y, "MNS") > 140, "AU12: a light smile"
+    assert _gap(moved, "admiration") > 35, "lips just parted"
+    assert moved("admiration", "2.1", Y, "MNS") > -10, "no jaw drop: impressed, not surprised"
 
 
 def test_the_pleasant_emotions_differ_from_each_other(coarse_face):

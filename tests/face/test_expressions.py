@@ -105,12 +105,12 @@ def test_structure_errors(tmp_path):
 
 
 def test_corrupted_table_exits_2_with_positions(tmp_path, capsys):
-    bad = tmp_path / "relief.xml"
-    shutil.copy(expressions_dir() / "relief.xml", bad)
+    bad = tmp_path / "distress.xml"
+    shutil.copy(expressions_dir() / "distress.xml", bad)
     bad.write_text(bad.read_text().replace('value="120"', 'value="12000"', 1))
     assert main(["validate", str(bad)]) == 2
     err = capsys.readouterr().err
-    assert re.search(rf"^{re.escape(str(bad))}:\d+:\d+: <fap>: FAP 16 .* found 12000$", err, re.M)
+    assert re.search(rf"^{re.escape(str(bad))}:\d+:\d+: <fap>: FAP 19 .* found 12000$", err, re.M)
 
 
 def test_write_then_read_round_trip(tmp_path):
