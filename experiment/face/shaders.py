@@ -431,15 +431,20 @@ float wrinkle_height(vec3 p) {
         h -= v_wr0.z * gmask * 0.4 * exp(-(ax - 0.05) * (ax - 0.05) / 0.06)
              * smoothstep(ey.y + 0.8, ey.y + 1.4, p.y);
     }
-    // crow's feet: radial lines fanning from the outer eye corner
+    // crow's feet: a few radial folds fanning from the outer eye corner, each a narrow
+    // crease between rounded ridges of bunched skin (not an even stripe texture), close
+    // to the corner so both sides show in an angled view
     float cw = mix(v_wr1.x, v_wr0.w, side_l);
-    vec2 d = vec2(ax, p.y) - vec2(ey.x + 1.55, ey.y + 0.05);
-    if (cw > 0.0 && d.x > -0.3 && abs(d.y) < 1.9 && d.x < 1.9) {
+    vec2 d = vec2(ax, p.y) - vec2(ey.x + 1.4, ey.y + 0.05);
+    if (cw > 0.0 && d.x > -0.3 && abs(d.y) < 1.7 && d.x < 1.7) {
         float r = length(d);
         float a = atan(d.y, d.x);
-        float cmask = smoothstep(0.15, 0.45, r) * (1.0 - smoothstep(1.2, 1.9, r))
-                      * smoothstep(-1.4, -0.9, a) * (1.0 - smoothstep(0.9, 1.4, a));
-        h -= cw * cmask * (0.5 + 0.5 * sin(a * 14.0 + 2.0 * noise(p * 2.0))) * 0.9;
+        float cmask = smoothstep(0.1, 0.4, r) * (1.0 - smoothstep(0.9, 1.6, r))
+                      * smoothstep(-1.3, -0.8, a) * (1.0 - smoothstep(0.8, 1.3, a));
+        float w = 0.5 + 0.5 * sin(a * 9.0 + 1.5 * noise(p * 1.5));
+        float crease = pow(w, 6.0);
+        float ridge = 0.5 - 0.5 * cos(6.2832 * w);
+        h -= cw * cmask * (1.3 * crease - 0.25 * ridge);
     }
     // nasolabial fold: a crease from the nose wing to beyond the mouth corner
     float nw = mix(v_wr1.z, v_wr1.y, side_l);
