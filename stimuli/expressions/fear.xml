@@ -2,9 +2,12 @@
 <!-- Fear: the EMFACS fear prototype AU1 + AU2 + AU4 + AU5 + AU20 + AU26 (Ekman, Friesen
      & Hager 2002): brows raised and drawn together (the flattened, straightened brow of
      1 + 2 + 4), upper lids raised showing white above the iris, lips stretched
-     sideways, jaw dropped with the lips parted. -->
+     sideways, jaw dropped with the lips parted; the lower lip drawn down off the lower
+     teeth (the lower-lip depressor, AU16, which often accompanies 20 + 25 in fear, here
+     as `<fap>` adjustments: PADlab models no AU16) and the upper lip a little up, so the
+     open mouth shows both tooth rows instead of a dark hole. -->
 <expression emotion="fear" version="1">
-  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D</description>
+  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D, lower lip drawn down</description>
   <au id="1" intensity="E"/>   <!-- inner brow raiser -->
   <au id="2" intensity="D"/>   <!-- outer brow raiser -->
   <au id="4" intensity="C"/>   <!-- brow lowerer: draws the raised brows together -->
@@ -12,5 +15,14 @@
   <au id="20" intensity="D"/>  <!-- lip stretcher -->
   <au id="25" intensity="C"/>  <!-- lips part -->
   <au id="26" intensity="D"/>  <!-- jaw drop -->
+  <fap id="5" name="raise_b_midlip" value="-140"/>   <!-- AU16: lower lip down -->
+  <fap id="52" name="raise_b_midlip_o" value="-140"/>
+  <fap id="57" name="raise_b_lip_lm_o" value="-110"/>
+  <fap id="58" name="raise_b_lip_rm_o" value="-110"/>
+  <fap id="10" name="raise_b_lip_lm" value="-110"/>
+  <fap id="11" name="raise_b_lip_rm" value="-110"/>
+  <fap id="4" name="lower_t_midlip" value="-60"/>    <!-- the upper lip a little up -->
+  <fap id="8" name="lower_t_lip_lm" value="-60"/>
+  <fap id="9" name="lower_t_lip_rm" value="-60"/>
   <skin pallor="1"/>
 </expression>
