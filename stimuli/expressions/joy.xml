@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Joy: the Duchenne smile at apex. EMFACS happiness prototype AU6 + AU12 (Ekman,
+<!-- Joy: a Duchenne smile at apex. EMFACS happiness prototype AU6 + AU12 (Ekman,
      Friesen & Hager 2002; Ekman, Davidson & Friesen 1990 on AU6 in enjoyment smiles),
      lips parted (AU25) with the upper lip lifted (AU10 D) so the upper tooth row shows,
      the jaw a little open (AU26 A: a broad smile, not a gape, so the lower lip does not
