@@ -28,7 +28,8 @@ REFERENCE = Path(__file__).parent / "reference"
 #: (the contact sheet's tolerance, tests/face/test_sheet.py).
 TOLERANCE = 4.0
 #: Vertex budget of a shipped face at its 3 mm spacing: software OpenGL runs the vertex
-#: shader for every vertex (33k before the hair and teeth were rebuilt, 32-37k after).
+#: shader for every vertex (33k before the hair and teeth were rebuilt, 31.9-36.6k after,
+#: counted 2026-12-15).
 BUDGET_3MM = 40_000
 
 
