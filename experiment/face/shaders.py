@@ -431,15 +431,20 @@ float wrinkle_height(vec3 p) {
         h -= v_wr0.z * gmask * 0.4 * exp(-(ax - 0.05) * (ax - 0.05) / 0.06)
              * smoothstep(ey.y + 0.8, ey.y + 1.4, p.y);
     }
-    // crow's feet: radial lines fanning from the outer eye corner
+    // crow's feet: a few radial folds fanning from the outer eye corner, each a narrow
+    // crease between rounded ridges of bunched skin (not an even stripe texture), close
+    // to the corner so both sides show in an angled view
     float cw = mix(v_wr1.x, v_wr0.w, side_l);
-    vec2 d = vec2(ax, p.y) - vec2(ey.x + 1.55, ey.y + 0.05);
-    if (cw > 0.0 && d.x > -0.3 && abs(d.y) < 1.9 && d.x < 1.9) {
+    vec2 d = vec2(ax, p.y) - vec2(ey.x + 1.4, ey.y + 0.05);
+    if (cw > 0.0 && d.x > -0.3 && abs(d.y) < 1.7 && d.x < 1.7) {
         float r = length(d);
         float a = atan(d.y, d.x);
-        float cmask = smoothstep(0.15, 0.45, r) * (1.0 - smoothstep(1.2, 1.9, r))
-                      * smoothstep(-1.4, -0.9, a) * (1.0 - smoothstep(0.9, 1.4, a));
-        h -= cw * cmask * (0.5 + 0.5 * sin(a * 14.0 + 2.0 * noise(p * 2.0))) * 0.9;
+        float cmask = smoothstep(0.1, 0.4, r) * (1.0 - smoothstep(0.9, 1.6, r))
+                      * smoothstep(-1.3, -0.8, a) * (1.0 - smoothstep(0.8, 1.3, a));
+        float w = 0.5 + 0.5 * sin(a * 9.0 + 1.5 * noise(p * 1.5));
+        float crease = pow(w, 6.0);
+        float ridge = 0.5 - 0.5 * cos(6.2832 * w);
+        h -= cw * cmask * (1.3 * crease - 0.25 * ridge);
     }
     // nasolabial fold: a crease from the nose wing to beyond the mouth corner
     float nw = mix(v_wr1.z, v_wr1.y, side_l);
@@ -597,7 +602,7 @@ void main() {
     // oilier T-zone
     spec_w *= 1.0 + 0.5 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair);
     // mouth interior and the inner sides of the lips
-    albedo = mix(albedo, vec3(0.035, 0.006, 0.008), smoothstep(0.0, 0.6, v_mask.z));
+    albedo = mix(albedo, vec3(0.09, 0.02, 0.025), smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
 #else
     if (dot(n, v) < 0.0) n = -n;   // thin lid seen from behind
@@ -667,7 +672,7 @@ void main() {
         ao *= 0.85;
         albedo = mix(albedo, vec3(0.55, 0.22, 0.22), smoothstep(0.75, 0.95, v_aux.y));
         // the arch runs back into the cheeks: the back teeth lie in the mouth's shadow
-        float back = smoothstep(1.2, 3.0, abs(v_aux.x));
+        float back = smoothstep(2.4, 4.2, abs(v_aux.x));
         albedo *= 1.0 - 0.85 * back;
         ao *= 1.0 - 0.7 * back;
         spec_w = 0.4;
@@ -675,8 +680,8 @@ void main() {
         wrap_w = 0.5;
         sss = vec3(0.1, 0.08, 0.05);
     } else {
-        albedo = vec3(0.16, 0.04, 0.04) * (0.9 + 0.2 * noise(p * 8.0));
-        ao *= 0.6;
+        albedo = vec3(0.42, 0.14, 0.14) * (0.9 + 0.2 * noise(p * 8.0));
+        ao *= 0.5;
         spec_w = 0.5;
         rough = 0.3;
     }
