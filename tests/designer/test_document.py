@@ -33,7 +33,8 @@ def test_edit_keeps_comments_and_key_order_and_validates(tmp_path):
     doc.set("joy", "inc", 0.8)
     path = doc.save(tmp_path / "mine.yaml")
     text = path.read_text()
-    assert text.startswith("# Negative: the agent favours negative emotions.")
+    head = (profiles_dir() / "negative.yaml").read_text().splitlines()[:2]
+    assert text.splitlines()[:2] == head  # the schema line and the first comment, as they were
     keys = [line.split(":")[0] for line in text.splitlines() if line and line[0].isalpha()]
     assert keys == ["name", "description", "defaults", "groups", "emotions"]
     assert "name: mine\n" in text
