@@ -8,6 +8,7 @@ prints the recognition table of the session it just recorded.
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
@@ -76,7 +77,11 @@ def run(args: argparse.Namespace) -> int:
     print(f"ran in {time.perf_counter() - t0:.0f} s")
     if folder.exists():
         print(frame_rate_line(folder) + "\n")
-        print(recognition_table(folder))
+        if code == 0:
+            print(recognition_table(folder))
+        else:
+            print(f"padlab demo: no recognition table: the session did not complete "
+                  f"(see {folder / 'events.csv'})", file=sys.stderr)
     return code
 
 

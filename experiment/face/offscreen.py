@@ -91,9 +91,16 @@ class ScaledFaceStim:
         self._fade = FaceStim._make_fade(self, fade) if fade > 0 else None  # type: ignore[arg-type]
 
     def draw(
-        self, c: np.ndarray, pose: tuple[float, float, float] | None = None, view: str = "front"
+        self,
+        c: np.ndarray,
+        pose: tuple[float, float, float] | None = None,
+        view: str = "front",
+        *,
+        blink: float = 0.0,
+        gaze: tuple[float, float] = (0.0, 0.0),
     ) -> None:
-        """Draw the face now, in the window's current frame."""
+        """Draw the face now, in the window's current frame (the arguments as
+        :meth:`FaceStim.draw`'s)."""
         c = check_c(c)
         gl = self._state.gl
         saved = self._state.save()
@@ -106,7 +113,7 @@ class ScaledFaceStim:
             gl.glDepthMask(gl.GL_TRUE)
             gl.glDepthFunc(gl.GL_LESS)
             self.ctx.clear(*self._clear, 1.0, depth=1.0)
-            self.renderer.draw(c, pose=pose, view=view)
+            self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
             x, y, sw, sh = self.rect
             gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo.glo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved["draw_fbo"])

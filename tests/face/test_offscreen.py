@@ -63,3 +63,36 @@ def test_reduced_it_fills_the_square_and_restores_the_window_state(window, coars
         stim.release()
     with pytest.raises(ValueError, match=r"render_px must be in \[16, 4096\], found 8"):
         ScaledFaceStim(window, coarse_face, 8, size=90)
+
+
+def _draw_with(window, stim, c, **life):  # noqa: F811 - window is the fixture
+    stim.draw(c, **life)
+    img = np.asarray(window.getMovieFrame(buffer="back")).astype(int)
+    window.movieFrames.clear()
+    window.flip()
+    return img
+
+
+def test_blink_gaze_and_pose_reach_the_scaled_face(window, coarse_face):  # noqa: F811
+    """The session's agent life draws through ScaledFaceStim on software OpenGL (the demo)."""
+    from experiment.face.offscreen import ScaledFaceStim
+    from experiment.face.psychopy_stim import FaceStim
+
+    life = {"blink": 1.0, "gaze": (6.0, 0.0), "pose": (0.05, 0.0, 0.0)}
+    images = []
+    for make in (
+        lambda: FaceStim(window, coarse_face, size=90, pos=(0, 0), mode="direct"),
+        lambda: ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0)),
+    ):
+        stim = make()
+        try:
+            images.append(_draw_with(window, stim, c_of(), **life))
+            if isinstance(stim, ScaledFaceStim):
+                images.append(_draw_with(window, stim, c_of()))
+        finally:
+            stim.release()
+    direct, scaled, still = images
+    # same tolerance as the plain draw above: a few depth-edge pixels differ
+    assert (np.abs(direct - scaled).max(axis=2) > 2).sum() <= 0.02 * 90 * 90
+    # and the blink, gaze and breathing pose change the face (measured: hundreds of pixels)
+    assert (np.abs(scaled - still).max(axis=2) > 10).sum() > 100
