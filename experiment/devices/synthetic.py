@@ -11,6 +11,7 @@ a return to the centre. A small smooth tremor (a few sinusoids) is added.
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -64,9 +65,16 @@ class SyntheticGesture:
         s = self.settings
         self._freq = noise_rng.uniform(*s.noise_hz, size=(3, 3)) * 2 * np.pi
         self._phase = noise_rng.uniform(0, 2 * np.pi, size=(3, 3))
+        # the per-frame path works on Python floats (numpy on a handful of scalars
+        # costs more than the arithmetic): the tremor's (frequency, phase) per axis
+        self._tremor = tuple(
+            tuple(zip(self._freq[k].tolist(), self._phase[k].tolist(), strict=True))
+            for k in range(3))
         self._starts: list[float] = [0.0]
         self._segments: list[tuple[float, float, np.ndarray, np.ndarray]] = [
             (0.0, s.start_hold, np.zeros(3), np.zeros(3))]
+        self._floats: list[tuple[float, float, tuple[float, ...], tuple[float, ...]]] = [
+            (0.0, s.start_hold, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))]
 
     # -- building the plan -------------------------------------------------------------
     def _target(self) -> tuple[str, np.ndarray]:
@@ -93,6 +101,7 @@ class SyntheticGesture:
         else:
             dur = rng.uniform(*s.hold)
         self._segments.append((t0, t0 + dur, p0, p1))
+        self._floats.append((t0, t0 + dur, tuple(p0.tolist()), tuple(p1.tolist())))
         self._starts.append(t0)
 
     def _extend(self, t: float) -> None:
@@ -112,13 +121,31 @@ class SyntheticGesture:
 
     # -- evaluation --------------------------------------------------------------------
     def __call__(self, t: float) -> np.ndarray:
+        return np.array(self.xyz(t))
+
+    def xyz(self, t: float) -> tuple[float, float, float]:
+        """The position at ``t`` as three floats (the per-frame path: no numpy)."""
         t = max(0.0, float(t))
         self._extend(t)
         i = bisect.bisect_right(self._starts, t) - 1
-        t0, t1, p0, p1 = self._segments[i]
-        pos = p0 + (p1 - p0) * min_jerk((t - t0) / (t1 - t0))
-        tremor = np.sin(self._freq * t + self._phase).sum(axis=1) * (self.settings.noise / 3)
-        return np.clip(pos + tremor, -1.0, 1.0)
+        t0, t1, p0, p1 = self._floats[i]
+        s = min_jerk((t - t0) / (t1 - t0))
+        gain = self.settings.noise / 3
+        x, y, z = (_clip(a + (b - a) * s + _tremor(waves, t) * gain)
+                   for a, b, waves in zip(p0, p1, self._tremor, strict=True))
+        return x, y, z
+
+
+def _tremor(waves: tuple[tuple[float, float], ...], t: float) -> float:
+    """The sum of ``sin(freq * t + phase)`` over one axis' sinusoids."""
+    total = 0.0
+    for freq, phase in waves:
+        total += math.sin(freq * t + phase)
+    return total
+
+
+def _clip(v: float) -> float:
+    return -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)
 
 
 class SyntheticSource(ClockDrivenSource):
@@ -135,8 +162,8 @@ class SyntheticSource(ClockDrivenSource):
         super().start()
 
     def evaluate(self, t: float) -> Sample:
-        x, y, z = self.gesture(t - self._t0)
-        return Sample(t, float(x), float(y), float(z), 0, True)
+        x, y, z = self.gesture.xyz(t - self._t0)
+        return Sample(t, x, y, z, 0, True)
 
     def describe(self) -> dict[str, Any]:
         return {"kind": "simulated", "name": "synthetic gesture", "vid_pid": None,

@@ -62,8 +62,8 @@ class SimulatedParticipant(SessionObserver):
         """The stick at session time ``t``: the gesture while exploring, else at rest."""
         if self._gesture is None:
             return Sample(t, 0.0, 0.0, 0.0, 0, True)
-        x, y, z = self._gesture(t - self._t0)
-        return Sample(t, float(x), float(y), float(z), 0, True)
+        x, y, z = self._gesture.xyz(t - self._t0)
+        return Sample(t, x, y, z, 0, True)
 
     # -- as an observer -----------------------------------------------------------------
     def trial_started(self, trial: Any, profile_name: str) -> None:

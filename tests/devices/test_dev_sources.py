@@ -146,6 +146,22 @@ def test_synthetic_noise_is_small():
     assert 0.0 < diff <= 0.01  # three sinusoids of amplitude noise/3 each
 
 
+def test_synthetic_gesture_scalar_path_equals_the_array_formula():
+    # the frame loop's xyz() uses math on floats; it must give exactly what the array
+    # formula (the gesture's definition, as written before issue #11's frame-CPU work) gives
+    g = SyntheticGesture(11)
+    ts = np.arange(0, 90, 1 / 60)
+    g.plan(90)
+    starts = np.array([seg[0] for seg in g._segments])
+    for t in ts:
+        t0, t1, p0, p1 = g._segments[int(np.searchsorted(starts, t, side="right")) - 1]
+        pos = p0 + (p1 - p0) * min_jerk((t - t0) / (t1 - t0))
+        tremor = np.sin(g._freq * t + g._phase).sum(axis=1) * (g.settings.noise / 3)
+        expected = np.clip(pos + tremor, -1.0, 1.0).tolist()
+        assert list(g.xyz(t)) == expected == g(t).tolist()
+        assert all(type(v) is float for v in g.xyz(t))
+
+
 def test_synthetic_source_evaluates_on_the_clock_without_threads():
     clock = FakeClock(100.0)
     source = SyntheticSource(SyntheticGesture(2), clock=clock)
