@@ -2,8 +2,11 @@
 
 :class:`PsychoPyScreen` draws with PsychoPy stimuli in ``height`` units (one
 stimulus per role, created once, its text changed only when it changes, since
-re-laying out text is the expensive part). :class:`RecordingScreen` draws
-nothing and remembers what it was asked to show, for tests.
+re-laying out text is the expensive part). The exploration's hint, the one
+text drawn on every frame of a trial, is drawn from an image of it captured
+once before the trial's first frame (``prepare_exploration``): a textured quad
+costs the main thread less than the text's glyphs. :class:`RecordingScreen`
+draws nothing and remembers what it was asked to show, for tests.
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ XY = tuple[float, float]
 TEXT_COLOUR: Colour = (0.9, 0.9, 0.9)
 HIGHLIGHT = (0.2, 0.45, 0.8)
 DIM = (-0.4, -0.4, -0.4)
+HINT_COLOUR: Colour = (0.6, 0.6, 0.6)
 
 
 class RecordingScreen:
@@ -49,6 +53,9 @@ class RecordingScreen:
     def gate(self, text: str, xy: tuple[float, float], radius: float, inside: bool) -> None:
         self._log("gate", text)
 
+    def prepare_exploration(self, hint: str | None) -> None:
+        pass
+
     def exploration(self, hint: str | None) -> None:
         self._log("exploration", hint or "")
 
@@ -67,6 +74,7 @@ class PsychoPyScreen:
         w, h = win.size
         self.layout = Layout(w / h)
         self._stims: dict[str, Any] = {}
+        self._hint_images: dict[str, Any] = {}  # hint text -> its captured image
         self.confirm_label = confirm_label
         found = text_font()  # DejaVu Sans: accented letters of localised protocols
         self._font = {"font": FAMILY, "fontFiles": [str(found)]} if found else {}
@@ -74,6 +82,10 @@ class PsychoPyScreen:
     # -- stimuli ----------------------------------------------------------------------
     def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
               colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> None:
+        self._text_stim(role, text, pos, height, colour, wrap).draw()
+
+    def _text_stim(self, role: str, text: str, pos: tuple[float, float], height: float,
+                   colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> Any:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.TextStim(
@@ -87,7 +99,7 @@ class PsychoPyScreen:
                 stim.pos = pos
             if tuple(stim.color) != tuple(colour):
                 stim.color = colour
-        stim.draw()
+        return stim
 
     def _rect(self, role: str, pos: XY, size: XY, fill: Colour,
               line: Colour | None = None) -> None:
@@ -114,7 +126,30 @@ class PsychoPyScreen:
 
     def _hint(self, hint: str | None) -> None:
         if hint:
-            self._text("hint", hint, (0.0, HINT_Y), 0.028, colour=(0.6, 0.6, 0.6))
+            self._text("hint", hint, (0.0, HINT_Y), 0.028, colour=HINT_COLOUR)
+
+    def _capture_hint(self, hint: str) -> Any:
+        """The hint drawn once, read back and kept as an image of its box (pixel-aligned).
+
+        Clears the back buffer before and after: called only while nothing of the
+        coming frame is drawn.
+        """
+        stim = self._text_stim("hint", hint, (0.0, HINT_Y), 0.028, colour=HINT_COLOUR)
+        fw, fh = (int(v) for v in self.win.size)
+        w, h = stim.boundingBox  # pixels
+        # a 4 px margin; the box's size has the window's parity, so that centred on the
+        # window its edges fall on pixel edges and each texel is one pixel
+        bw, bh = min(fw, _parity(int(w) + 8, fw)), min(fh, _parity(int(h) + 8, fh))
+        cy = int(round(HINT_Y * fh))  # the text's centre, pixels from the window's centre
+        self.win.clearBuffer()
+        stim.draw()
+        frame = self.win.getMovieFrame(buffer="back")
+        self.win.movieFrames.remove(frame)
+        self.win.clearBuffer()
+        left, top = (fw - bw) // 2, (fh - bh) // 2 - cy  # image rows run top down
+        box = frame.crop((left, top, left + bw, top + bh))
+        return self._visual.ImageStim(self.win, image=box, units="pix", pos=(0, cy),
+                                      size=(bw, bh), interpolate=False)
 
     # -- screens ------------------------------------------------------------------------
     def message(self, text: str, hint: str | None = None) -> None:
@@ -129,8 +164,16 @@ class PsychoPyScreen:
         dot = (xy[0] * GATE_SCALE, xy[1] * GATE_SCALE)
         self._circle("gate_dot", dot, 0.012, fill=TEXT_COLOUR)
 
+    def prepare_exploration(self, hint: str | None) -> None:
+        if hint and hint not in self._hint_images:
+            self._hint_images[hint] = self._capture_hint(hint)
+
     def exploration(self, hint: str | None) -> None:
-        self._hint(hint)
+        image = self._hint_images.get(hint) if hint else None
+        if image is None:
+            self._hint(hint)
+        else:
+            image.draw()
 
     def question(self, state: AnswerState, hint: str | None) -> None:
         q = state.question
@@ -179,3 +222,7 @@ class PsychoPyScreen:
                 label = value_text(state.question, state.value)
                 self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)
 
+
+def _parity(n: int, like: int) -> int:
+    """``n``, or ``n + 1``, whichever is even or odd as ``like`` is."""
+    return n + (n - like) % 2

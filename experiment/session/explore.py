@@ -61,6 +61,7 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
     lv = np.zeros(4)
     step_dt, prev_flip, excluded, frame = period, None, 0.0, 0
     loop.reader.hold_buttons()
+    loop.screen.prepare_exploration(hint)  # the back buffer is empty: the last flip cleared it
     while True:
         loop.display.wait_for_frame()
         step = loop.read()
