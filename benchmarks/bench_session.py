@@ -15,6 +15,13 @@ the frame loop is timed with perf_counter around the collaborator call:
 - thread CPU per frame: the main thread's ``time.thread_time`` over a whole
   frame, ``win.flip`` included, the clock's spinning waits excluded (the
   figure the goal of issue #11 is about)
+- flip thread CPU and draw thread CPU: the main thread's CPU inside ``win.flip``
+  (pacing sleep excluded) and inside ``renderer.draw``: on software OpenGL the
+  GL driver's share; "PADlab's own CPU per frame" is the thread CPU per frame
+  minus those two (PADlab's and PsychoPy's Python work outside the driver)
+
+The demo protocol is run with agent life off (the reduced face of software GL
+does not take life arguments yet); ``--renderer none`` draws no agent at all.
 
 and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
@@ -43,15 +50,18 @@ sys.path.insert(0, str(ROOT))
 class Clocked:
     """Wraps ``method`` of ``target`` and records each call's duration (seconds)."""
 
-    def __init__(self, target, method: str, sink: list):
+    def __init__(self, target, method: str, sink: list, thread_sink: list | None = None):
         self._target, self._method, self._sink = target, method, sink
+        self._thread_sink = thread_sink
         self._call = getattr(target, method)
         setattr(self, method, self._timed)
 
     def _timed(self, *args):
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         out = self._call(*args)
         self._sink.append(time.perf_counter() - t0)
+        if self._thread_sink is not None:
+            self._thread_sink.append(time.thread_time() - c0)
         return out
 
     def __getattr__(self, name):
@@ -71,8 +81,9 @@ class FrameTimer:
       and GPU waits cost no thread time.
     """
 
-    def __init__(self, display, sink: list, thread_sink: list):
+    def __init__(self, display, sink: list, thread_sink: list, flip_sink: list):
         self._display, self._sink, self._thread_sink = display, sink, thread_sink
+        self._flip_sink = flip_sink
         self._last = self._last_cpu = None
         self.period, self.refresh, self.win = display.period, display.refresh, display.win
         self.clock = display.clock
@@ -98,10 +109,12 @@ class FrameTimer:
         t0 = time.perf_counter()
         if self.active and self._last is not None:
             self._sink.append(t0 - self._last - self._waited)
+        c0, spun0 = time.thread_time(), self.spun_total
         out = self._display.flip()
         cpu, spun = time.thread_time(), self.spun_total
         if self.active and self._last_cpu is not None:
             self._thread_sink.append(cpu - self._last_cpu - (spun - self._spun))
+            self._flip_sink.append(cpu - c0 - (spun - spun0))
         self._last, self._waited = time.perf_counter(), 0.0
         self._last_cpu, self._spun = cpu, spun
         return out
@@ -167,12 +180,13 @@ def build(seconds: float, size, data: Path, renderer: str):
     from experiment.app import wiring
     from experiment.app.options import Prepared, RunOptions
     from experiment.files.paths import protocols_dir
+    from experiment.life import LIFE_OFF
     from experiment.protocol import load_protocol, make_plan
     from experiment.protocol.schema import Block, CentreGate
 
     proto = load_protocol(protocols_dir() / "demo.yaml")
     label = proto.blocks[0].agents[0]
-    proto = replace(proto, blocks=(Block("bench", (label,)),), questions=(),
+    proto = replace(proto, blocks=(Block("bench", (label,)),), questions=(), life=LIFE_OFF,
                     trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)))
     plan = make_plan(proto, "bench", 1)
     opts = RunOptions(protocol=Path("demo.yaml"), participant="bench", input="simulated",
@@ -202,12 +216,14 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
     sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "keys poll",
-                             "hint text", "CPU per frame", "thread CPU per frame")}
+                             "hint text", "CPU per frame", "thread CPU per frame",
+                             "flip thread CPU", "draw thread CPU")}
     with tempfile.TemporaryDirectory() as tmp:
         built, _ = build(seconds, size, Path(tmp), renderer)
         spec, io = built.spec, built.io
         log = spec.observers[0]
-        timer = FrameTimer(io.display, sinks["CPU per frame"], sinks["thread CPU per frame"])
+        timer = FrameTimer(io.display, sinks["CPU per frame"], sinks["thread CPU per frame"],
+                           sinks["flip thread CPU"])
         models_made, base_models, base_renderers = {}, spec.models, io.renderers
 
         def models(name):
@@ -219,7 +235,8 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
 
         def renderer(face):
             if face not in renderers:
-                renderers[face] = Clocked(base_renderers(face), "draw", sinks["draw"])
+                renderers[face] = Clocked(base_renderers(face), "draw", sinks["draw"],
+                                          sinks["draw thread CPU"])
             return renderers[face]
 
         observers = (Clocked(log, "frame", sinks["log write"]), *spec.observers[1:], Gate(timer))
@@ -246,6 +263,9 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
         latency = (frames["time"] - frames["input_time"]).to_numpy()
         n_frames, span = len(frames), frames["time"].iloc[-1] - frames["time"].iloc[0]
     out = {k: np.array(v) for k, v in sinks.items()}
+    n = min(len(out["thread CPU per frame"]), len(out["draw thread CPU"]))
+    out["PADlab's own CPU/frame"] = (out["thread CPU per frame"][-n:] - out["flip thread CPU"][-n:]
+                                     - out["draw thread CPU"][-n:])
     out["input-to-flip latency"] = latency
     out.update(hot)
     gaps = np.diff(frames["time"].to_numpy())
@@ -262,7 +282,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--size", default="800x600")
-    ap.add_argument("--renderer", choices=("auto", "face", "shape"), default="shape",
+    ap.add_argument("--renderer", choices=("auto", "face", "shape", "none"), default="shape",
                     help="the agent drawing (default: the stand-in disc; the face in "
                     "software OpenGL costs far more than a frame)")
     args = ap.parse_args()

@@ -27,6 +27,7 @@ from experiment.session.clock import FakeClock
 from experiment.session.context import SessionWarning
 from experiment.session.interfaces import PacedClock
 from experiment.session.lead import AdaptiveLead, Lead
+from experiment.session.leanflip import LeanFlip
 
 #: Measured rates above this are taken as "no vsync" (virtual display).
 MAX_PLAUSIBLE_HZ = 300.0
@@ -140,6 +141,8 @@ class WindowDisplay:
         self.refresh = refresh
         self.period = refresh.period
         self.lead = lead if lead is not None else AdaptiveLead(refresh.period)
+        # paced (no vsync): PsychoPy's flip minus what only vsync needs (leanflip)
+        self._lean = LeanFlip(win)
         self._due = clock() + self.period  # paced: the next slot of the grid
         self._next: float | None = None  # the predicted time of the next flip
         self._started: float | None = None  # when the current frame started
@@ -157,7 +160,9 @@ class WindowDisplay:
         called = self.clock()
         if self.refresh.paced:  # the slot is the call of the window's flip
             self.clock.sleep_until(self._due)
-        self.win.flip()
+            self._lean.flip()
+        else:
+            self.win.flip()
         now = self.clock()
         if self._started is not None:
             self.lead.add(self._cost(called, now))
