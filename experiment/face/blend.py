@@ -30,13 +30,17 @@ lower face at the eye line). ``linear`` gives ``s_r = 1``: the paper's sum.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numba
 import numpy as np
 
 from experiment.face.expressions import ExpressionTable
 from experiment.vocabulary import EMOTIONS
+
+if TYPE_CHECKING:
+    from experiment.face.mesh import FaceMesh
 
 #: The display rules ``blend:`` accepts.
 RULES: tuple[str, ...] = ("saturate", "linear")
@@ -73,7 +77,14 @@ def soft_limit(x: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True, nogil=True)
-def _region_scales(c, table, high, low, region, out) -> None:  # pragma: no cover - numba
+def _region_scales(  # pragma: no cover - numba
+    c: np.ndarray,
+    table: np.ndarray,
+    high: np.ndarray,
+    low: np.ndarray,
+    region: np.ndarray,
+    out: np.ndarray,
+) -> None:
     """``s_r = min_f soft(|b_f| / L_f) / (|b_f| / L_f)`` per region, into ``out`` (ones)."""
     n_e, n_f = table.shape
     for f in range(n_f):
@@ -103,6 +114,8 @@ class Blender:
     region: np.ndarray  # (F,) index into REGIONS, non-decreasing (columns sorted by region)
     starts: np.ndarray  # (R',) first column of each region that has FAPs
     present: np.ndarray  # (R',) which region each start is
+    # high, low with zeros as 1 (set in __post_init__; not compared, not shown)
+    _safe: np.ndarray = field(init=False, repr=False, compare=False)
 
     @property
     def high_safe(self) -> np.ndarray:
@@ -162,7 +175,7 @@ def build_blender(tables: Mapping[str, ExpressionTable], rule: str = "saturate")
     return Blender(rule, ids, table, high, low, region, starts, present)
 
 
-def vertex_regions(mesh) -> np.ndarray:
+def vertex_regions(mesh: FaceMesh) -> np.ndarray:
     """(n, 3) weight of each vertex in each region (rows sum to 1), as the shader computes."""
     from experiment.face.mesh import EYE, LID, TEETH, TONGUE
 

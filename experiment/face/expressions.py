@@ -21,19 +21,24 @@ Problems are reported as ``FILE:LINE:COL: message``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
-from xml.parsers import expat
 
 from experiment.face.aus import AUS, INTENSITY, SIDES, compose, letter, parse_intensity
 from experiment.face.faps import BY_ID, BY_NAME, NOT_EXPRESSION
 from experiment.files.errors import InputError, Problem, suggest
 from experiment.files.paths import stimuli_dir
-from experiment.files.xmlio import parse_xml
+from experiment.files.xmlio import XmlNode, parse_xml
 from experiment.vocabulary import EMOTIONS
 
 FORMAT_VERSION = "1"
+
+# The reporters load_table hands its element helpers: one problem at an element, and the
+# attribute check (allowed, required).
+_Err = Callable[[XmlNode, str], None]
+_Attrs = Callable[[XmlNode, tuple[str, ...], tuple[str, ...]], None]
 
 
 @dataclass(frozen=True)
@@ -45,55 +50,6 @@ class ExpressionTable:
     description: str = ""
     source: str = "built-in"
     aus: tuple[tuple[int, float, str], ...] = ()  # (AU, intensity as a fraction of E, side)
-
-
-@dataclass
-class _Node:
-    tag: str
-    attrs: dict[str, str]
-    line: int
-    col: int
-    text: str = ""
-    children: list[_Node] = field(default_factory=list)
-
-
-def _parse(path: Path) -> _Node:
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise InputError([Problem(str(path), 0, 0, "no such file")]) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), 0, 0, f"cannot read the file: {exc}")]) from None
-    parser = expat.ParserCreate()
-    stack: list[_Node] = []
-    root: list[_Node] = []
-
-    def start(tag: str, attrs: dict[str, str]) -> None:
-        node = _Node(tag, dict(attrs), parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
-        if stack:
-            stack[-1].children.append(node)
-        else:
-            root.append(node)
-        stack.append(node)
-
-    def end(tag: str) -> None:
-        stack.pop()
-
-    def text(data: str) -> None:
-        if stack:
-            stack[-1].text += data
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    parser.CharacterDataHandler = text
-    try:
-        parser.Parse(data, True)
-    except expat.ExpatError as exc:
-        msg = expat.ErrorString(exc.code)
-        raise InputError(
-            [Problem(str(path), exc.lineno, exc.offset + 1, f"malformed XML: {msg}")]
-        ) from None
-    return root[0]
 
 
 def _number(text: str) -> float | None:
@@ -125,10 +81,10 @@ def load_table(path: str | Path) -> ExpressionTable:
     f = str(path)
     problems: list[Problem] = []
 
-    def err(node: _Node, message: str) -> None:
+    def err(node: XmlNode, message: str) -> None:
         problems.append(Problem(f, node.line, node.col, message))
 
-    def attrs(node: _Node, allowed: tuple[str, ...], required: tuple[str, ...]) -> None:
+    def attrs(node: XmlNode, allowed: tuple[str, ...], required: tuple[str, ...]) -> None:
         for a in node.attrs:
             if a not in allowed:
                 err(
@@ -162,7 +118,7 @@ def load_table(path: str | Path) -> ExpressionTable:
 
     values: dict[int, float] = {}
     units: list[tuple[int, float, str]] = []
-    seen_at: dict[int, _Node] = {}
+    seen_at: dict[int, XmlNode] = {}
     blush = pallor = 0.0
     description = ""
     skin_seen = False
@@ -259,7 +215,7 @@ def load_table(path: str | Path) -> ExpressionTable:
     return ExpressionTable(emotion, total, blush, pallor, description, f, tuple(units))
 
 
-def _action_unit(node: _Node, attrs, err) -> tuple[int, float, str] | None:
+def _action_unit(node: XmlNode, attrs: _Attrs, err: _Err) -> tuple[int, float, str] | None:
     """One ``<au id= intensity= side=>`` element, or None after reporting its problems."""
     attrs(node, ("id", "intensity", "side"), ("id", "intensity"))
     raw_id, raw_i = node.attrs.get("id"), node.attrs.get("intensity")
@@ -290,7 +246,9 @@ def _action_unit(node: _Node, attrs, err) -> tuple[int, float, str] | None:
     return (au, intensity, side)
 
 
-def _with_units(values: dict[int, float], units, root: _Node, err) -> dict[int, float]:
+def _with_units(
+    values: dict[int, float], units: tuple[tuple[int, float, str], ...], root: XmlNode, err: _Err
+) -> dict[int, float]:
     """The table's FAPs: the action units' composition plus the explicit ``<fap>`` values."""
     if not units:
         return dict(sorted(values.items()))

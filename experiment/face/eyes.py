@@ -17,8 +17,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from experiment.face.head import Landmarks
+    from experiment.face.model import FaceModel
 
 #: How much of the gaze pitch the upper lids follow (at the lid centre).
 LID_FOLLOW = 0.4
@@ -58,7 +63,7 @@ def check_eyes(blink: float, gaze: tuple[float, float]) -> EyeState:
     return EyeState(b, yaw, pitch)
 
 
-def lid_travel(face, c: np.ndarray) -> tuple[float, float, float, float]:
+def lid_travel(face: FaceModel, c: np.ndarray) -> tuple[float, float, float, float]:
     """The shown lid travel (degrees at the lid centre, + = closing) for C under the rule.
 
     Upper left, upper right, lower left, lower right (FAPs 19, 20, 21, 22).
@@ -67,10 +72,11 @@ def lid_travel(face, c: np.ndarray) -> tuple[float, float, float, float]:
         return (0.0, 0.0, 0.0, 0.0)
     shown = face.fap_values(c)
     scale = face.fapu.IRISD / face.mesh.landmarks.lid_outer
-    return tuple(math.degrees(shown.get(f, 0.0) * scale) for f in (19, 20, 21, 22))
+    ul, ur, ll, lr = (math.degrees(shown.get(f, 0.0) * scale) for f in (19, 20, 21, 22))
+    return (ul, ur, ll, lr)
 
 
-def margin_contact(landmarks) -> float:
+def margin_contact(landmarks: Landmarks) -> float:
     """Degrees short of the margin lines at which the two rounded lid margins touch.
 
     Each margin is a half-round of radius ``(r_out - r_in) / 2`` bulging past its line
@@ -89,7 +95,7 @@ def _meridian_rotate(v: np.ndarray, h: np.ndarray, a: np.ndarray) -> np.ndarray:
 
 
 def apply_eyes(
-    face, positions: np.ndarray, c: np.ndarray, blink: float, gaze: tuple[float, float]
+    face: FaceModel, positions: np.ndarray, c: np.ndarray, blink: float, gaze: tuple[float, float]
 ) -> np.ndarray:
     """CPU reference of the shader's ``eyes()``: blended positions -> with blink and gaze."""
     eyes = check_eyes(blink, gaze)

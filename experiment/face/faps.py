@@ -39,7 +39,18 @@ class FapDef:
         return f"FAP {self.id} {self.name} ({self.unit}, feature point {self.fp})"
 
 
-def _t(i, name, fp, unit, direction, region, radii, low=-1000.0, high=1000.0, uni=False):
+def _t(
+    i: int,
+    name: str,
+    fp: str,
+    unit: str,
+    direction: tuple[float, float, float],
+    region: str,
+    radii: tuple[float, float, float, float],
+    low: float = -1000.0,
+    high: float = 1000.0,
+    uni: bool = False,
+) -> FapDef:
     return FapDef(i, name, fp, unit, uni, "translate", direction, region, radii, low, high)
 
 

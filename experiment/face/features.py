@@ -20,6 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from experiment.face.mesh import FaceMesh
 
@@ -113,7 +114,9 @@ class FAPU:
         return cls(es0 / 1024, irisd0 / 1024, ens0 / 1024, mns0 / 1024, mw0 / 1024)
 
 
-def _nearest(p: np.ndarray, mask: np.ndarray, target, scale=(1.0, 1.0, 1.0)) -> int:
+def _nearest(
+    p: np.ndarray, mask: np.ndarray, target: npt.ArrayLike, scale: npt.ArrayLike = (1.0, 1.0, 1.0)
+) -> int:
     idx = np.flatnonzero(mask)
     if len(idx) == 0:
         raise ValueError("no candidate vertex for a feature point")
@@ -133,7 +136,13 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
     my, mw, lz = lm.mouth_y, lm.mouth_half_width, lm.lip_front_z
     out: dict[str, int] = {}
 
-    def side_pairs(code_l: str, code_r: str, mask, target, scale=(1.0, 1.0, 1.0)):
+    def side_pairs(
+        code_l: str,
+        code_r: str,
+        mask: np.ndarray,
+        target: npt.ArrayLike,
+        scale: npt.ArrayLike = (1.0, 1.0, 1.0),
+    ) -> None:
         t = np.asarray(target, dtype=float)
         out[code_l] = _nearest(p, mask & (p[:, 0] > 0), t, scale)
         out[code_r] = _nearest(p, mask & (p[:, 0] < 0), t * (-1, 1, 1), scale)
@@ -173,7 +182,7 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
         ring_up = margin_up & (r > r[margin_up].max() - 1e-4)
         ring_lo = margin_lo & (r > r[margin_lo].max() - 1e-4)
 
-        def at_az(mask, az, aux=aux):
+        def at_az(mask: np.ndarray, az: float, aux: np.ndarray = aux) -> int:
             idx = np.flatnonzero(mask)
             return int(idx[np.argmin(np.abs(aux[idx, 1] - az))])
 
@@ -199,7 +208,7 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
     side_pairs("5.3", "5.4", front, (ex + 1.3, -1.9, 20.0), (1.0, 1.0, 0.05))
 
     # -- group 8: outer lip contour = the border of the lip colour on the front
-    def extreme(mask, key) -> int:
+    def extreme(mask: np.ndarray, key: np.ndarray) -> int:
         idx = np.flatnonzero(mask)
         if len(idx) == 0:
             raise ValueError("no candidate vertex for an outer-lip feature point")

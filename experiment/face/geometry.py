@@ -15,7 +15,12 @@ cube corners; each returns the offending elements so a failure can say where.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from experiment.face.mesh import FaceMesh
 
 #: An edge longer than this multiple of its rest length counts as torn.
 TEAR_STRETCH = 2.5
@@ -24,14 +29,14 @@ TEAR_STRETCH = 2.5
 MIN_AREA = 1e-4
 
 
-def head_faces(mesh) -> np.ndarray:
+def head_faces(mesh: FaceMesh) -> np.ndarray:
     """The skin's triangles (vertex indices)."""
     sl = mesh.part("head")
     f = mesh.faces
     return f[(f[:, 0] >= sl.start) & (f[:, 0] < sl.stop)]
 
 
-def folded(mesh, positions: np.ndarray) -> np.ndarray:
+def folded(mesh: FaceMesh, positions: np.ndarray) -> np.ndarray:
     """Indices (into ``head_faces``) of the skin triangles the deformation turns over.
 
     A fold (the skin passing through itself, a ghost brow, a lip through the other)
@@ -51,7 +56,7 @@ def folded(mesh, positions: np.ndarray) -> np.ndarray:
     return np.flatnonzero(judged & (np.einsum("ij,ij->i", n0, n1) < 0.0))
 
 
-def torn(mesh, positions: np.ndarray) -> np.ndarray:
+def torn(mesh: FaceMesh, positions: np.ndarray) -> np.ndarray:
     """Skin edges (pairs of vertex indices) stretched past ``TEAR_STRETCH`` x rest length.
 
     The lips, the mouth interior and the commissures (within 0.4 cm of the mouth line up
@@ -71,7 +76,7 @@ def torn(mesh, positions: np.ndarray) -> np.ndarray:
     return e[l1 > TEAR_STRETCH * np.maximum(l0, 1e-6)]
 
 
-def lids_in_eyeballs(mesh, positions: np.ndarray) -> np.ndarray:
+def lids_in_eyeballs(mesh: FaceMesh, positions: np.ndarray) -> np.ndarray:
     """Lid vertices (indices) inside their eyeball sphere."""
     lm = mesh.landmarks
     out = []

@@ -10,6 +10,7 @@ minus the eye sockets, the mouth slit and the mouth cavity.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 
@@ -274,6 +275,19 @@ def _hair(
     return hair, cover
 
 
+class HeadParts(TypedDict):
+    """The head's distance field and its sub-fields (``HeadField.parts``)."""
+
+    d: np.ndarray
+    solid: np.ndarray
+    before_mouth: np.ndarray
+    skin: np.ndarray
+    hair: np.ndarray | None  # None: no hair on this head
+    hair_cover: np.ndarray | None  # None exactly when hair is
+    lips: np.ndarray
+    mouthcut: np.ndarray
+
+
 @dataclass(frozen=True)
 class HeadField:
     """The head's distance function and the sub-fields that colour it."""
@@ -281,7 +295,7 @@ class HeadField:
     g: Geometry
     lm: Landmarks
 
-    def parts(self, p: np.ndarray) -> dict[str, np.ndarray]:
+    def parts(self, p: np.ndarray) -> HeadParts:
         g, lm = self.g, self.lm
         m = _mirror(p)
         skull = _skull(p, m, g)

@@ -14,7 +14,8 @@ BACKGROUND = (0.46, 0.47, 0.49)
 
 def standalone_context() -> moderngl.Context:
     """A headless OpenGL 3.3+ context (EGL; Mesa's software renderer on a server)."""
-    return moderngl.create_standalone_context(backend="egl", require=330)
+    # moderngl's stub types **settings as Dict[str, Any]; backend is a str at run time
+    return moderngl.create_standalone_context(backend="egl", require=330)  # type: ignore[arg-type]
 
 
 class HeadlessRenderer:
@@ -38,11 +39,11 @@ class HeadlessRenderer:
         self._colour = self.ctx.renderbuffer(self.size, 4, samples=self.samples)
         self._depth = self.ctx.depth_renderbuffer(self.size, samples=self.samples)
         self.fbo = self.ctx.framebuffer([self._colour], self._depth)
+        self._resolve_rb: moderngl.Renderbuffer | None = None
+        self._resolve: moderngl.Framebuffer | None = None
         if self.samples:
             self._resolve_rb = self.ctx.renderbuffer(self.size, 4)
             self._resolve = self.ctx.framebuffer([self._resolve_rb])
-        else:
-            self._resolve_rb = self._resolve = None
         self.renderer = FaceRenderer(self.ctx, face, blend=blend)
 
     def render(

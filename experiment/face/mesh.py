@@ -99,7 +99,12 @@ def _bounds(g: Geometry) -> tuple[np.ndarray, np.ndarray]:
 
 
 def ambient_occlusion(
-    field, p: np.ndarray, n: np.ndarray, step: float = 0.32, count: int = 5, strength: float = 1.1
+    field: HeadField,
+    p: np.ndarray,
+    n: np.ndarray,
+    step: float = 0.32,
+    count: int = 5,
+    strength: float = 1.1,
 ) -> np.ndarray:
     """Distance-field ambient occlusion (1 = open, 0 = fully occluded)."""
     occ = np.zeros(len(p))
@@ -126,10 +131,11 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
 
     parts = field.parts(v.astype(np.float32))
     hair = np.zeros(len(v))
-    if parts["hair"] is not None:
+    hair_d, cover = parts["hair"], parts["hair_cover"]
+    if hair_d is not None and cover is not None:
         # hair where the point is in the hair's cover and the hair is the outer surface
-        outer = smoothstep(0.35, 0.02, parts["hair"] - parts["solid"])
-        hair = parts["hair_cover"] * outer
+        outer = smoothstep(0.35, 0.02, hair_d - parts["solid"])
+        hair = cover * outer
     up, lo = lip_contours(v[:, 0], field.lm, field.g)
     y = v[:, 1]
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])

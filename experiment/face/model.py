@@ -8,6 +8,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 import numpy as np
+import numpy.typing as npt
 
 from experiment.face.bake import WRINKLES, Baked, bake
 from experiment.face.blend import Blender, build_blender, vertex_regions
@@ -112,7 +113,7 @@ def _lids_on_sphere(mesh: FaceMesh, out: np.ndarray) -> None:
         p[moved] = centre + d / np.linalg.norm(d, axis=1, keepdims=True) * r0
 
 
-def check_c(c) -> np.ndarray:
+def check_c(c: npt.ArrayLike) -> np.ndarray:
     """C as a float array of shape (8,), finite; raises ValueError otherwise."""
     arr = np.asarray(c, dtype=np.float64)
     if arr.shape != (len(EMOTIONS),):

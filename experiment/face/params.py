@@ -178,8 +178,9 @@ def _section(ck: Checker, value: Any, path: tuple, cls: type, ranges: dict) -> A
                 ck.error(where, f"expected an sRGB colour [r, g, b], found {len(items)} numbers")
                 continue
             comps = [ck.number(c, (*where, i), low=0.0, high=1.0) for i, c in enumerate(items)]
-            if None not in comps:
-                kwargs[f.name] = tuple(float(c) for c in comps)
+            nums = [c for c in comps if c is not None]
+            if len(nums) == len(comps):
+                kwargs[f.name] = tuple(float(c) for c in nums)
         else:
             low, high = ranges.get(f.name, (-1e9, 1e9))
             num = ck.number(v, where, low=low, high=high)

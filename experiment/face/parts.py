@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 
 @dataclass(frozen=True)
@@ -213,7 +214,9 @@ def dental_arch(
     return Part(verts, faces, aux)
 
 
-def ellipsoid_mesh(centre, radii, rings: int = 16, segments: int = 24) -> Part:
+def ellipsoid_mesh(
+    centre: npt.ArrayLike, radii: npt.ArrayLike, rings: int = 16, segments: int = 24
+) -> Part:
     theta = np.linspace(0.0, np.pi, rings)
     phi = np.linspace(0.0, 2 * np.pi, segments, endpoint=False)
     t, p = np.meshgrid(theta, phi, indexing="ij")

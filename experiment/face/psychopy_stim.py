@@ -21,11 +21,17 @@ pixels (about 1 MB at 512x512, a few milliseconds), on top of the draw itself.
 from __future__ import annotations
 
 import ctypes
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from experiment.face.model import FaceModel, check_c
+
+if TYPE_CHECKING:  # imported where used: this module loads without a GL stack
+    import moderngl
+
+    from experiment.face.headless import HeadlessRenderer
+    from experiment.face.renderer import FaceRenderer
 
 
 def _gl():
@@ -142,11 +148,11 @@ class FaceStim:
         self.size = size
         self.pos = pos
         self.rect = window_rect(win, size, pos)
-        self._state = None
-        self._image = None
-        self._offscreen = None
-        self.ctx = None
-        self.renderer = None
+        self._state: GLState | None = None
+        self._image: Any = None  # a psychopy.visual.ImageStim (offscreen mode)
+        self._offscreen: HeadlessRenderer | None = None
+        self.ctx: moderngl.Context | None = None
+        self.renderer: FaceRenderer | None = None
         reason = ""
         if mode in ("auto", "direct"):
             reason = self._try_direct()
@@ -271,8 +277,11 @@ class FaceStim:
             if self._fade is not None:
                 self._fade.draw()
             return
-        gl = self._state.gl
-        saved = self._state.save()
+        state, ctx, renderer = self._state, self.ctx, self.renderer
+        if state is None or ctx is None or renderer is None:
+            raise RuntimeError("FaceStim.draw after release()")
+        gl = state.gl
+        saved = state.save()
         try:
             x, y, w, h = self.rect
             gl.glEnable(gl.GL_SCISSOR_TEST)
@@ -282,15 +291,15 @@ class FaceStim:
             gl.glDisable(gl.GL_SCISSOR_TEST)
             gl.glDisable(gl.GL_BLEND)
             gl.glDepthFunc(gl.GL_LESS)
-            self.ctx.viewport = (x, y, w, h)
-            self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
+            ctx.viewport = (x, y, w, h)
+            renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
         finally:
-            self._state.restore(saved)
+            state.restore(saved)
         if self._fade is not None:
             self._fade.draw()
 
     def release(self) -> None:
-        if self.renderer is not None:
+        if self.renderer is not None and self._state is not None:  # set together
             saved = self._state.save()
             self.renderer.release()
             self._state.restore(saved)

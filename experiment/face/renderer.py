@@ -10,9 +10,11 @@ eight C values, the head pose and (when they change) the camera matrices.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, cast
 
 import moderngl
 import numpy as np
+import numpy.typing as npt
 
 from experiment.face import camera
 from experiment.face.blend import UPPER_BAND
@@ -22,6 +24,12 @@ from experiment.face.model import FaceModel, check_c
 from experiment.face.shaders import GROUPS, feedback_source, fragment_source, vertex_source
 from experiment.vocabulary import EMOTIONS
 
+if TYPE_CHECKING:
+    from experiment.face.mesh import FaceMesh
+
+#: What a uniform takes: a float or a vector of them.
+UniformValue = float | tuple[float, ...]
+
 #: Shading groups whose surfaces are closed (back faces never show): the head, the eyeballs.
 CLOSED = (0, 1)
 
@@ -29,13 +37,14 @@ CLOSED = (0, 1)
 BLEND_ATTRIBUTES = tuple(f"a_b{k}" for k in range(12))
 
 
-def srgb_to_linear(c) -> tuple[float, float, float]:
+def srgb_to_linear(c: npt.ArrayLike) -> tuple[float, float, float]:
     c = np.asarray(c, dtype=np.float64)
     lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-    return tuple(float(x) for x in lin)
+    r, g, b = (float(x) for x in lin)
+    return (r, g, b)
 
 
-def restore_framebuffer(ctx: moderngl.Context, previous) -> None:
+def restore_framebuffer(ctx: moderngl.Context, previous: moderngl.Framebuffer | None) -> None:
     """Bind ``previous`` again, or the default framebuffer if it is gone (released or None)."""
     if isinstance(previous, moderngl.Framebuffer):
         previous.use()
@@ -43,7 +52,7 @@ def restore_framebuffer(ctx: moderngl.Context, previous) -> None:
         ctx.detect_framebuffer(0).use()
 
 
-def face_ranges(mesh) -> list[tuple[int, int]]:
+def face_ranges(mesh: FaceMesh) -> list[tuple[int, int]]:
     """(first index, index count) of each shading group in the index buffer.
 
     The mesh stores its triangles part after part, in the order of ``shaders.GROUPS``.
@@ -65,9 +74,26 @@ def face_ranges(mesh) -> list[tuple[int, int]]:
     return out
 
 
+def _uniform(prog: moderngl.Program, name: str) -> moderngl.Uniform:
+    """``prog[name]``, a uniform: every name this module looks up is declared ``uniform``."""
+    return cast(moderngl.Uniform, prog[name])
+
+
+def _optional_uniform(prog: moderngl.Program, name: str) -> moderngl.Uniform | None:
+    """``prog.get(name, None)``: the uniform, or None where the compiler dropped it."""
+    return cast("moderngl.Uniform | None", prog.get(name, None))
+
+
 def _mat4_bytes(m: np.ndarray) -> bytes:
     """A (4, 4) matrix as GLSL expects it (column-major)."""
     return np.ascontiguousarray(m, dtype="f4").T.tobytes()
+
+
+#: The transform-feedback objects, made on the first ``feedback`` call.
+_Feedback = tuple[
+    moderngl.Program, moderngl.VertexArray, moderngl.Buffer, moderngl.Framebuffer,
+    moderngl.Renderbuffer,
+]
 
 
 class FaceRenderer:
@@ -91,8 +117,10 @@ class FaceRenderer:
         ).astype("f4")
         self._vbo = ctx.buffer(attrs.tobytes())
         self._ibo = ctx.buffer(mesh.faces.astype("u4").tobytes())
-        content = [(self._vbo, "3f 3f 4f 4f", "a_pos", "a_nrm", "a_mask", "a_aux")]
-        self._blend_vbo = None
+        content: list[tuple[moderngl.Buffer | str, ...]] = [
+            (self._vbo, "3f 3f 4f 4f", "a_pos", "a_nrm", "a_mask", "a_aux")
+        ]
+        self._blend_vbo: moderngl.Buffer | None = None
         if blend:
             self._blend_vbo = ctx.buffer(self._blend_data().tobytes())
             content.append((self._blend_vbo, " ".join(["4f"] * 12), *BLEND_ATTRIBUTES))
@@ -108,15 +136,24 @@ class FaceRenderer:
         # per draw: the C uniforms (None where the compiler dropped them), vao, range,
         # and whether back faces may be culled (closed surfaces: the head, the eyeballs)
         self._draws = [
-            (prog.get("u_c_lo", None), prog.get("u_c_hi", None), vao, first, count, mat in CLOSED)
+            (
+                _optional_uniform(prog, "u_c_lo"),
+                _optional_uniform(prog, "u_c_hi"),
+                vao,
+                first,
+                count,
+                mat in CLOSED,
+            )
             for (prog, vao, first, count), (mat, _) in zip(self._groups, GROUPS, strict=True)
         ]
         # per draw, per program: the region factors, the gaze/blink and the lid travel
         self._frame_uniforms = [
-            tuple(prog.get(name, None) for name in ("u_region_s", "u_gaze", "u_lid_travel"))
+            tuple(
+                _optional_uniform(prog, name) for name in ("u_region_s", "u_gaze", "u_lid_travel")
+            )
             for prog in self.programs
         ]
-        self._feedback = None
+        self._feedback: _Feedback | None = None
         self._set_static_uniforms()
         self._last_camera: tuple[str, float] | None = None
         self._last_pose: tuple[float, float, float] | None = None
@@ -133,15 +170,15 @@ class FaceRenderer:
         data[:, :, 3:] = np.transpose(b.normal_deltas, (1, 0, 2))
         return data.reshape(self._n, 48)
 
-    def _set(self, name: str, value) -> None:
+    def _set(self, name: str, value: UniformValue) -> None:
         for prog in self.programs:
             if name in prog:
-                prog[name].value = value
+                _uniform(prog, name).value = value
 
     def _write(self, name: str, data: bytes) -> None:
         for prog in self.programs:
             if name in prog:
-                prog[name].write(data)
+                _uniform(prog, name).write(data)
 
     def _set_static_uniforms(self) -> None:
         face = self.face
@@ -243,7 +280,8 @@ class FaceRenderer:
         if self._last_c is None or not np.array_equal(c, self._last_c):
             s = self.face.region_scales(c) if c.any() else np.ones(3)
             self._last_c = c.copy()
-            self._last_s = tuple(float(x) for x in s)
+            s0, s1, s2 = (float(x) for x in s)
+            self._last_s = (s0, s1, s2)
         key = (self._last_s, eyes, self._last_c.tobytes() if eyes.active else None)
         if key == self._last_frame:
             return
@@ -254,6 +292,7 @@ class FaceRenderer:
             if u_s is not None:
                 u_s.value = self._last_s
             if u_gaze is not None:
+                assert u_travel is not None  # declared with u_gaze in every program
                 u_gaze.value = gaze
                 u_travel.value = travel
 
@@ -289,6 +328,7 @@ class FaceRenderer:
         ctx.cull_face = "back"
         for u_lo, u_hi, vao, first, count, closed in self._draws:
             if u_lo is not None:
+                assert u_hi is not None  # declared with u_c_lo in every program
                 u_lo.value = lo
                 u_hi.value = hi
             if closed:
@@ -306,7 +346,7 @@ class FaceRenderer:
         c = check_c(c)
         eyes = check_eyes(blink, gaze)
         if self._feedback is None:
-            prog = self.ctx.program(vertex_shader=feedback_source(), varyings=["tf_pos", "tf_nrm"])
+            prog = self.ctx.program(vertex_shader=feedback_source(), varyings=("tf_pos", "tf_nrm"))
             vao = self.ctx.vertex_array(
                 prog,
                 [
@@ -323,13 +363,13 @@ class FaceRenderer:
             self._set_feedback_static(prog)
         prog, vao, out, fbo, _ = self._feedback
         s = self.face.region_scales(c) if c.any() else np.ones(3)
-        prog["u_region_s"].value = tuple(float(x) for x in s)
-        prog["u_gaze"].value = (
+        _uniform(prog, "u_region_s").value = tuple(float(x) for x in s)
+        _uniform(prog, "u_gaze").value = (
             math.radians(eyes.yaw), math.radians(eyes.pitch), eyes.blink, LID_FOLLOW
         )
-        prog["u_lid_travel"].value = lid_travel(self.face, c)
-        prog["u_c_lo"].value = tuple(float(x) for x in c[:4])
-        prog["u_c_hi"].value = tuple(float(x) for x in c[4:])
+        _uniform(prog, "u_lid_travel").value = lid_travel(self.face, c)
+        _uniform(prog, "u_c_lo").value = tuple(float(x) for x in c[:4])
+        _uniform(prog, "u_c_hi").value = tuple(float(x) for x in c[4:])
         previous = self.ctx.fbo
         fbo.use()
         vao.transform(out, moderngl.POINTS, vertices=self._n)
@@ -340,13 +380,13 @@ class FaceRenderer:
     def _set_feedback_static(self, prog: moderngl.Program) -> None:
         lm = self.face.mesh.landmarks
         shape = self.face.mesh.lid_shape
-        prog["u_region_y"].value = (float(lm.eye_left[1]), *UPPER_BAND)
-        prog["u_eye"].value = (*(float(x) for x in lm.eye_left), float(lm.eye_radius))
-        prog["u_lid_contact"].value = margin_contact(lm)
-        prog["u_lid_a"].value = (
+        _uniform(prog, "u_region_y").value = (float(lm.eye_left[1]), *UPPER_BAND)
+        _uniform(prog, "u_eye").value = (*(float(x) for x in lm.eye_left), float(lm.eye_radius))
+        _uniform(prog, "u_lid_contact").value = margin_contact(lm)
+        _uniform(prog, "u_lid_a").value = (
             shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev
         )
-        prog["u_lid_b"].value = (
+        _uniform(prog, "u_lid_b").value = (
             shape.upper_peak, shape.upper_peak_az, shape.lower_peak, shape.lower_peak_az
         )
 
@@ -360,8 +400,8 @@ class FaceRenderer:
             if obj is not None:
                 obj.release()
         if self._feedback is not None:
-            for obj in self._feedback:
-                obj.release()
+            for part in self._feedback:
+                part.release()
         self._feedback = None
         self._blend_vbo = None
 

@@ -9,17 +9,18 @@ from it), which is all marching cubes and ambient occlusion need.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 
 def _norm(q: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", q, q))
 
 
-def sphere(p: np.ndarray, c, r: float) -> np.ndarray:
+def sphere(p: np.ndarray, c: npt.ArrayLike, r: float) -> np.ndarray:
     return _norm(p - np.asarray(c, dtype=p.dtype)) - r
 
 
-def ellipsoid(p: np.ndarray, c, radii) -> np.ndarray:
+def ellipsoid(p: np.ndarray, c: npt.ArrayLike, radii: npt.ArrayLike) -> np.ndarray:
     r = np.asarray(radii, dtype=p.dtype)
     q = p - np.asarray(c, dtype=p.dtype)
     qr = q / r
@@ -28,7 +29,9 @@ def ellipsoid(p: np.ndarray, c, radii) -> np.ndarray:
     return k0 * (k0 - 1.0) / np.maximum(k1, 1e-9)
 
 
-def capsule(p: np.ndarray, a, b, ra: float, rb: float | None = None) -> np.ndarray:
+def capsule(
+    p: np.ndarray, a: npt.ArrayLike, b: npt.ArrayLike, ra: float, rb: float | None = None
+) -> np.ndarray:
     """A segment ``a``-``b`` thickened by a radius going linearly from ``ra`` to ``rb``."""
     a = np.asarray(a, dtype=p.dtype)
     b = np.asarray(b, dtype=p.dtype)
@@ -39,7 +42,7 @@ def capsule(p: np.ndarray, a, b, ra: float, rb: float | None = None) -> np.ndarr
     return d - (ra + (rb - ra) * t)
 
 
-def rotate(p: np.ndarray, c, axis: str, angle: float) -> np.ndarray:
+def rotate(p: np.ndarray, c: npt.ArrayLike, axis: str, angle: float) -> np.ndarray:
     """Points expressed in a frame rotated by ``angle`` (radians) about ``axis`` at ``c``."""
     c = np.asarray(c, dtype=p.dtype)
     q = p - c
@@ -64,6 +67,6 @@ def smax(a: np.ndarray, b: np.ndarray, k: float) -> np.ndarray:
     return -smin(-a, -b, k)
 
 
-def smoothstep(e0: float, e1: float, x):
+def smoothstep(e0: float | np.ndarray, e1: float | np.ndarray, x: npt.ArrayLike) -> np.ndarray:
     t = np.clip((np.asarray(x) - e0) / (e1 - e0), 0.0, 1.0)
     return t * t * (3.0 - 2.0 * t)

@@ -6,8 +6,10 @@ The corner sheet of a profile (C computed by the model) is built in
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+import moderngl
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
@@ -46,7 +48,7 @@ def default_tiles() -> list[Tile]:
     return tiles
 
 
-def _font(size: int) -> ImageFont.ImageFont:
+def _font(size: int) -> ImageFont.ImageFont | ImageFont.FreeTypeFont:
     try:
         return ImageFont.load_default(size=size)
     except TypeError:  # Pillow < 10.1
@@ -60,7 +62,7 @@ def contact_sheet(
     view: str = "front",
     tiles: list[Tile | None] | None = None,
     columns: int = 5,
-    ctx=None,
+    ctx: moderngl.Context | None = None,
     samples: int = 4,
     legend: str | None = None,
 ) -> np.ndarray:
@@ -70,13 +72,13 @@ def contact_sheet(
     free cell holds the legend). A label may have two lines (``\n``).
     """
     standard = tiles is None
-    tiles = default_tiles() if tiles is None else tiles
+    chosen: Sequence[Tile | None] = default_tiles() if tiles is None else tiles
     layout: list[Tile | None]
     if standard:
         # neutral | fear distress anger reproach / - | joy relief satisfaction admiration / blends
-        layout = [tiles[0], *tiles[1:5], None, *tiles[5:9], *tiles[9:13], None]
+        layout = [chosen[0], *chosen[1:5], None, *chosen[5:9], *chosen[9:13], None]
     else:
-        layout = list(tiles)
+        layout = list(chosen)
     rows = int(np.ceil(len(layout) / columns))
     lines_per_label = max((t.label.count("\n") + 1 for t in layout if t is not None), default=1)
     line_h = max(12, tile // 12)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+import numpy.typing as npt
 from scipy import sparse
 from skimage.measure import marching_cubes
 
@@ -12,7 +13,13 @@ Field = Callable[[np.ndarray], np.ndarray]
 
 
 def sample_grid(
-    field: Field, lo, hi, spacing: float, *, align_y: float | None = None, block: int = 8
+    field: Field,
+    lo: npt.ArrayLike,
+    hi: npt.ArrayLike,
+    spacing: float,
+    *,
+    align_y: float | None = None,
+    block: int = 8,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Sample ``field`` on a regular grid covering [lo, hi]; returns (values, origin).
 
