@@ -17,6 +17,7 @@ Per trial and emotion:
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 from scipy.fft import irfft, next_fast_len, rfft
 
@@ -32,7 +33,7 @@ def _block(frames: pd.DataFrame, prefix: str) -> np.ndarray:
 
 
 def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray,
-           dtype: type = np.float64) -> np.ndarray:
+           dtype: npt.DTypeLike = np.float64) -> np.ndarray:
     """(trials, max length, k) copy of the rows of each trial, zero-padded."""
     out = np.zeros((len(starts), int(lengths.max()), values.shape[1]), dtype=dtype)
     rows = np.repeat(np.arange(len(starts)), lengths)

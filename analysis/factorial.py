@@ -7,6 +7,8 @@ accuracy and kappa per level in the summary.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import pandas as pd
 
 from analysis.errors import DataError
@@ -14,7 +16,7 @@ from analysis.question import Choice
 from analysis.recognition import confusion, hit_table, kappa
 
 
-def check_attributes(trials: pd.DataFrame, names: tuple[str, ...], known: list[str]) -> None:
+def check_attributes(trials: pd.DataFrame, names: tuple[str, ...], known: Sequence[str]) -> None:
     """Every name must be a column of the trials table (from trials.csv or protocol agents)."""
     for name in names:
         if name not in trials or trials[name].isna().all():

@@ -317,7 +317,7 @@ def fit_table(fits: list[EmotionFit], sim: np.ndarray | None, logged: np.ndarray
     rows = []
     for i, f in enumerate(fits):
         rmse_c = (float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))
-                  if sim is not None else np.nan)
+                  if sim is not None and logged is not None else np.nan)
         flag = curve_flag(f.n_max)
         shown = "" if f.n_max < MIN_N_RANGE else " ".join(f"({x:g}, {y:g})" for x, y in f.curve)
         rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached, shown, f.n_max,

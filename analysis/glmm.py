@@ -18,12 +18,16 @@ small, and tested against reference computations.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import minimize
 from scipy.special import expit, log_expit
+
+#: What the optimiser minimises: parameters -> the negative log-likelihood.
+_Objective = Callable[[np.ndarray], float]
 
 NODES = 15
 _NEWTON_STEPS = 10
@@ -121,7 +125,7 @@ def _negloglik(theta: np.ndarray, data: Clustered, nodes: int) -> float:
     return value if np.isfinite(value) else 1e300
 
 
-def _hessian(f, theta: np.ndarray, step: float = 1e-4) -> np.ndarray:
+def _hessian(f: _Objective, theta: np.ndarray, step: float = 1e-4) -> np.ndarray:
     """Central-difference Hessian of ``f`` at ``theta``."""
     k = len(theta)
     h = np.zeros((k, k))
@@ -144,12 +148,14 @@ def _start(data: Clustered) -> np.ndarray:
     return np.r_[np.clip(beta, -8, 8), 0.0]
 
 
-def _gradient(f, theta: np.ndarray, step: float = 1e-5) -> np.ndarray:
+def _gradient(f: _Objective, theta: np.ndarray, step: float = 1e-5) -> np.ndarray:
     eye = np.eye(len(theta)) * step
     return np.array([(f(theta + e) - f(theta - e)) / (2.0 * step) for e in eye])
 
 
-def _polish(f, theta: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _polish(
+    f: _Objective, theta: np.ndarray, steps: int = 2
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Newton steps on central differences from the optimiser's end; (theta, grad, hess)."""
     for _ in range(steps):
         grad, hess = _gradient(f, theta), _hessian(f, theta)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -221,7 +222,8 @@ def _add_agent_attributes(trials: pd.DataFrame, agents: dict[str, dict[str, str]
 
 
 def _session_row(meta: dict, folder: Path, n_trials: int) -> dict:
-    proto = meta.get("protocol") if isinstance(meta.get("protocol"), dict) else {}
+    raw_proto = meta.get("protocol")
+    proto = raw_proto if isinstance(raw_proto, dict) else {}
     return {
         "participant": str(meta["participant"]), "session": str(meta["session"]),
         "protocol": str(proto.get("name", meta.get("protocol", ""))),
@@ -255,7 +257,7 @@ def frames_frame(tables: list[pa.Table], keys: list[tuple[str, str]]) -> pd.Data
     return frames
 
 
-def _frame_columns(wanted) -> tuple[str, ...]:
+def _frame_columns(wanted: Iterable[str] | None) -> tuple[str, ...]:
     if wanted is None:
         return FRAME_COLUMNS
     unknown = [c for c in wanted if c not in FRAME_COLUMNS]

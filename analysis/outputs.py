@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from analysis import plots
 from analysis.formatting import fmt
@@ -53,7 +54,7 @@ def recognition_text(results: Results) -> str:
     return "\n".join(lines)
 
 
-def _jsonable(obj):
+def _jsonable(obj: object) -> object:
     if isinstance(obj, dict):
         return {str(k): _jsonable(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
@@ -65,7 +66,7 @@ def _jsonable(obj):
     return obj
 
 
-def figures(results: Results) -> dict[str, object]:
+def figures(results: Results) -> dict[str, Figure]:
     """The report's figures by file stem (Figure objects)."""
     t = results.tables
     figs = {

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -118,7 +119,7 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     notes.append(note)
     if mixed is not None:
         tables["mixed_model"] = mixed
-    summary = {
+    summary: dict[str, Any] = {
         "question": choice.id, "question_chosen": choice.how, "truth_column": choice.truth,
         "k": k, "chance": 1.0 / k, "alternative": alternative,
         "accuracy": float(answers["correct"].mean()), "n_trials": int(len(answers)),
@@ -260,14 +261,17 @@ def analyse(study: Study | str | Path, question: str | None = None,
     means = {q: participant_means(study.trials, q) for q in qids}
     if qids:
         stages("ratings")
-        scales = {q: (study.question(q).low, study.question(q).high) for q in qids}
+        # rating_questions takes its ids from study.questions: every one is found
+        rated = {qid: found for qid in qids if (found := study.question(qid)) is not None}
+        scales = {q: (rated[q].low, rated[q].high) for q in qids}
         tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]),
                                            scales)
         tables["rating_poles"] = pole_comparisons(study.trials, qids)
         summary["scales"] = scales
-        summary["prompts"] = {q: study.question(q).prompt for q in qids}
-        summary["question_types"] = {q: study.question(q).type for q in qids}
-    example, more = None, {}
+        summary["prompts"] = {q: rated[q].prompt for q in qids}
+        summary["question_types"] = {q: rated[q].type for q in qids}
+    example: pd.DataFrame | None = None
+    more: dict[str, pd.DataFrame] = {}
     if study.stream is not None:
         more, extra, example, frame_notes = streamed_frame_tables(study, answers, fit, stages)
         notes += frame_notes

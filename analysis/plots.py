@@ -11,7 +11,9 @@ import textwrap
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from analysis.contract import AXES, EMOTIONS
@@ -32,7 +34,7 @@ def save(fig: Figure, path: str | Path, dpi: int = 150) -> Path:
     return path
 
 
-def error_bars(centre, low, high) -> np.ndarray:
+def error_bars(centre: npt.ArrayLike, low: npt.ArrayLike, high: npt.ArrayLike) -> np.ndarray:
     """``yerr`` for matplotlib: (2, n) distances below and above, never negative.
 
     NaN limits (an interval that does not exist) draw no bar instead of failing.
@@ -137,7 +139,7 @@ def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
     return fig
 
 
-def _scale_axis(ax, scale: tuple[float | None, float | None], kind: str) -> None:
+def _scale_axis(ax: Axes, scale: tuple[float | None, float | None], kind: str) -> None:
     low, high = scale
     if low is None or high is None:
         return

@@ -16,8 +16,10 @@ SIMULATED = "simulated"
 
 def input_kind(meta: dict) -> str:
     """``description.kind`` of the input (hid, mouse, scripted, simulated, ...), else the spec."""
-    inp = meta.get("input") if isinstance(meta.get("input"), dict) else {}
-    desc = inp.get("description") if isinstance(inp.get("description"), dict) else {}
+    raw_inp = meta.get("input")
+    inp = raw_inp if isinstance(raw_inp, dict) else {}
+    raw_desc = inp.get("description")
+    desc = raw_desc if isinstance(raw_desc, dict) else {}
     kind = desc.get("kind") or inp.get("device") or "not recorded"
     return str(kind).split(":", 1)[0]
 

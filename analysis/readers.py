@@ -135,7 +135,7 @@ def drop_duplicate_trials(path: Path, header: list[str], rows: list[list[str]],
 
 
 def _convert(path: Path, name: str, values: list[str], kind: str) -> pd.Series:
-    out = []
+    out: list[bool | int | float] = []
     for i, v in enumerate(values, start=2):
         s = v.strip()
         try:
@@ -237,7 +237,7 @@ def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...], n_head
                                    f"(integers for trial, frame, buttons); {msg}") from None
 
 
-def _number(value, where: str, path: Path) -> float | None:
+def _number(value: object, where: str, path: Path) -> float | None:
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -245,7 +245,7 @@ def _number(value, where: str, path: Path) -> float | None:
     return float(value)
 
 
-def _question(item, i: int, path: Path) -> Question:
+def _question(item: object, i: int, path: Path) -> Question:
     where = f"questions[{i}]"
     if not isinstance(item, dict) or "id" not in item or "type" not in item:
         raise DataError(str(path), f"{where}: expected a mapping with id and type, found {item!r}")
@@ -266,7 +266,8 @@ def _question(item, i: int, path: Path) -> Question:
                                        f"label, found {opt!r}")
     if qtype == "choice" and not ids:
         raise DataError(str(path), f"{where}: a choice question needs options, found none")
-    scale = item.get("scale") if isinstance(item.get("scale"), dict) else item
+    raw_scale = item.get("scale")
+    scale = raw_scale if isinstance(raw_scale, dict) else item
     low = _number(scale.get("min"), f"{where}.min", path)
     high = _number(scale.get("max"), f"{where}.max", path)
     if qtype == "likert" and high is None and scale.get("points") is not None:

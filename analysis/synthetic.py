@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 import pyarrow as pa
 import pyarrow.csv as pacsv
@@ -106,7 +107,7 @@ def load_dynamics(name: str) -> Dynamics:
                     tuple(e.curve.points for e in emo))
 
 
-def curve_table(points, size: int = 8193) -> tuple[np.ndarray, np.ndarray]:
+def curve_table(points: npt.ArrayLike, size: int = 8193) -> tuple[np.ndarray, np.ndarray]:
     """Dense samples ``(N, B(N))`` of a curve, for fast interpolation."""
     grid = np.linspace(0.0, 1.0, size)
     return grid, bezier_eval(np.asarray(points), grid)
@@ -206,7 +207,7 @@ def _rating_means(profile: str) -> tuple[float, float]:
     return intensity.get(profile, 50.0), natural.get(profile, 4.5)
 
 
-def _answers(rng, spec: StudySpec, profiles: list[str], practice: np.ndarray,
+def _answers(rng: np.random.Generator, spec: StudySpec, profiles: list[str], practice: np.ndarray,
              agents: list[str]) -> dict:
     options = spec.profiles
     out: dict[str, list] = {QUESTION: [], "intensity": [], "naturalness": []}
