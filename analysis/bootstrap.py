@@ -114,8 +114,9 @@ def _hits(tables: np.ndarray, diag: np.ndarray) -> np.ndarray:
     return np.where(diag >= 0, hits, 0.0)
 
 
-def cluster_intervals(answers: pd.DataFrame, choice: Choice, resamples: int = RESAMPLES,
-                      seed: int = SEED) -> tuple[pd.DataFrame, dict]:
+def cluster_intervals(
+    answers: pd.DataFrame, choice: Choice, resamples: int = RESAMPLES, seed: int = SEED
+) -> tuple[pd.DataFrame, dict]:
     """Participant-bootstrap 95 % intervals of the recognition statistics.
 
     Parameters
@@ -140,18 +141,30 @@ def cluster_intervals(answers: pd.DataFrame, choice: Choice, resamples: int = RE
     boot = resample(counts, resamples, seed)
     rate_lo, rate_hi = percentile(hit_rates(boot.tables, diag))
     hu_lo, hu_hi = percentile(unbiased_hit_rates(boot.tables, diag))
-    table = pd.DataFrame({"profile": list(choice.presented), "ci_low_participants": rate_lo,
-                          "ci_high_participants": rate_hi, "hu_ci_low_participants": hu_lo,
-                          "hu_ci_high_participants": hu_hi})
+    table = pd.DataFrame(
+        {
+            "profile": list(choice.presented),
+            "ci_low_participants": rate_lo,
+            "ci_high_participants": rate_hi,
+            "hu_ci_low_participants": hu_lo,
+            "hu_ci_high_participants": hu_hi,
+        }
+    )
     acc_lo, acc_hi = percentile(accuracy(boot.tables, diag))
     kap = kappas(boot.tables, diag)
     kap_lo, kap_hi = percentile(kap)
     summary = {
         "accuracy": {"ci_low_participants": float(acc_lo), "ci_high_participants": float(acc_hi)},
-        "kappa": {"ci_low_participants": float(kap_lo), "ci_high_participants": float(kap_hi),
-                  "se_participants": float(np.nanstd(kap, ddof=1))},
-        "settings": {"method": "percentile bootstrap over participants",
-                     "resamples": resamples, "seed": seed,
-                     "participants": int(counts.shape[0])},
+        "kappa": {
+            "ci_low_participants": float(kap_lo),
+            "ci_high_participants": float(kap_hi),
+            "se_participants": float(np.nanstd(kap, ddof=1)),
+        },
+        "settings": {
+            "method": "percentile bootstrap over participants",
+            "resamples": resamples,
+            "seed": seed,
+            "participants": int(counts.shape[0]),
+        },
     }
     return table, summary

@@ -11,18 +11,40 @@ from types import MappingProxyType
 
 #: The eight corner emotions in canonical order.
 EMOTIONS: tuple[str, ...] = (
-    "fear", "distress", "anger", "reproach", "joy", "relief", "satisfaction", "admiration",
+    "fear",
+    "distress",
+    "anger",
+    "reproach",
+    "joy",
+    "relief",
+    "satisfaction",
+    "admiration",
 )
 #: Signs (P, A, D) of each corner in the default corner table, EMOTIONS order.
 CORNER_SIGNS: tuple[tuple[int, int, int], ...] = (
-    (-1, 1, -1), (-1, -1, -1), (-1, 1, 1), (-1, -1, 1),
-    (1, 1, 1), (1, -1, 1), (1, -1, -1), (1, 1, -1),
+    (-1, 1, -1),
+    (-1, -1, -1),
+    (-1, 1, 1),
+    (-1, -1, 1),
+    (1, 1, 1),
+    (1, -1, 1),
+    (1, -1, -1),
+    (1, 1, -1),
 )
 AXES: tuple[str, ...] = ("pleasure", "arousal", "dominance")
 
 TRIAL_COLUMNS: tuple[str, ...] = (
-    "trial", "block", "practice", "profile", "agent", "start_time", "end_time",
-    "duration", "n_frames", "dropped_frames", "end_reason",
+    "trial",
+    "block",
+    "practice",
+    "profile",
+    "agent",
+    "start_time",
+    "end_time",
+    "duration",
+    "n_frames",
+    "dropped_frames",
+    "end_reason",
 )
 FRAME_COLUMNS: tuple[str, ...] = (
     ("trial", "frame", "time", "dt", "input_time", "x", "y", "z", "buttons")
@@ -39,13 +61,20 @@ STATUSES: tuple[str, ...] = ("running", "complete", "aborted", "crashed")
 QUESTION_TYPES: tuple[str, ...] = ("choice", "slider", "likert", "text")
 
 #: The paper's dimensions: (pole_a, pole_b). d' treats pole_b as the signal.
-DIMENSIONS = MappingProxyType({
-    "expressivity": ("low_expressivity", "high_expressivity"),
-    "speed": ("slow", "fast"),
-    "valence": ("negative", "positive"),
-})
+DIMENSIONS = MappingProxyType(
+    {
+        "expressivity": ("low_expressivity", "high_expressivity"),
+        "speed": ("slow", "fast"),
+        "valence": ("negative", "positive"),
+    }
+)
 #: The order in which the paper's profiles are listed when present.
 PAPER_ORDER: tuple[str, ...] = (
-    "low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive",
+    "low_expressivity",
+    "high_expressivity",
+    "slow",
+    "fast",
+    "negative",
+    "positive",
 )
 PRACTICE_PROFILE = "neutral"

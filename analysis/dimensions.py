@@ -56,8 +56,12 @@ def _sdt_counts(sub: pd.DataFrame, a: str, b: str) -> tuple[int, int, int, int]:
     both = sub[sub["answer"].isin([a, b])]
     sig = both[both["profile"] == b]
     noise = both[both["profile"] == a]
-    return (int((sig["answer"] == b).sum()), len(sig),
-            int((noise["answer"] == b).sum()), len(noise))
+    return (
+        int((sig["answer"] == b).sum()),
+        len(sig),
+        int((noise["answer"] == b).sum()),
+        len(noise),
+    )
 
 
 def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
@@ -65,8 +69,19 @@ def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
     both = sub[sub["answer"].isin([a, b])]
     sig = (both["profile"] == b).to_numpy()
     yes = (both["answer"] == b).to_numpy()
-    g = pd.DataFrame({"participant": both["participant"].to_numpy(), "h": sig & yes,
-                      "ns": sig, "f": ~sig & yes, "nn": ~sig}).groupby("participant").sum()
+    g = (
+        pd.DataFrame(
+            {
+                "participant": both["participant"].to_numpy(),
+                "h": sig & yes,
+                "ns": sig,
+                "f": ~sig & yes,
+                "nn": ~sig,
+            }
+        )
+        .groupby("participant")
+        .sum()
+    )
     n_yes = g["h"] + g["f"]
     g = g[(g["ns"] > 0) & (g["nn"] > 0) & (n_yes > 0) & (n_yes < g["ns"] + g["nn"])]
     h = (g["h"].to_numpy() + 0.5) / (g["ns"].to_numpy() + 1.0)
@@ -74,8 +89,9 @@ def _participant_dprimes(sub: pd.DataFrame, a: str, b: str) -> np.ndarray:
     return stats.norm.ppf(h) - stats.norm.ppf(f)
 
 
-def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
-                    alternative: str = "two-sided") -> pd.DataFrame:
+def dimension_table(
+    answers: pd.DataFrame, options: tuple[str, ...], alternative: str = "two-sided"
+) -> pd.DataFrame:
     """Recognition by dimension and pole d', one row per dimension with both poles shown.
 
     Parameters
@@ -109,18 +125,59 @@ def dimension_table(answers: pd.DataFrame, options: tuple[str, ...],
         p = stats.binomtest(within, n, chance, alternative=alternative).pvalue
         h, ns, f, nn = _sdt_counts(sub, a, b)
         one_pole = ns and nn and (h + f == 0 or h + f == ns + nn)
-        note = (f"d' not computed: {b if h + f else a} was the only pole answered"
-                if one_pole else "")
+        note = (
+            f"d' not computed: {b if h + f else a} was the only pole answered" if one_pole else ""
+        )
         per = _participant_dprimes(sub, a, b)
         if len(per) >= 2 and np.ptp(per) > 0:
             res = stats.ttest_1samp(per, 0.0, alternative=alternative)
             t, pt = float(res.statistic), float(res.pvalue)
         else:
             t, pt = np.nan, np.nan
-        rows.append((dim, a, b, n, within, within / n, low, high, chance, p, h, ns, f, nn,
-                     d_prime(h, ns, f, nn) if ns and nn and not one_pole else np.nan,
-                     len(per), per.mean() if len(per) else np.nan, t, pt, note))
-    cols = ["dimension", "pole_a", "pole_b", "n", "within", "within_rate", "ci_low", "ci_high",
-            "chance", "p_binom", "hits", "signal_n", "false_alarms", "noise_n", "d_prime",
-            "n_participants", "mean_d_prime", "t", "p_t", "note"]
+        rows.append(
+            (
+                dim,
+                a,
+                b,
+                n,
+                within,
+                within / n,
+                low,
+                high,
+                chance,
+                p,
+                h,
+                ns,
+                f,
+                nn,
+                d_prime(h, ns, f, nn) if ns and nn and not one_pole else np.nan,
+                len(per),
+                per.mean() if len(per) else np.nan,
+                t,
+                pt,
+                note,
+            )
+        )
+    cols = [
+        "dimension",
+        "pole_a",
+        "pole_b",
+        "n",
+        "within",
+        "within_rate",
+        "ci_low",
+        "ci_high",
+        "chance",
+        "p_binom",
+        "hits",
+        "signal_n",
+        "false_alarms",
+        "noise_n",
+        "d_prime",
+        "n_participants",
+        "mean_d_prime",
+        "t",
+        "p_t",
+        "note",
+    ]
     return pd.DataFrame(rows, columns=cols)

@@ -32,8 +32,9 @@ def _block(frames: pd.DataFrame, prefix: str) -> np.ndarray:
     return frames[[f"{prefix}_{e}" for e in EMOTIONS]].to_numpy(np.float32)
 
 
-def padded(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray,
-           dtype: npt.DTypeLike = np.float64) -> np.ndarray:
+def padded(
+    values: np.ndarray, starts: np.ndarray, lengths: np.ndarray, dtype: npt.DTypeLike = np.float64
+) -> np.ndarray:
     """(trials, max length, k) copy of the rows of each trial, zero-padded."""
     out = np.zeros((len(starts), int(lengths.max()), values.shape[1]), dtype=dtype)
     rows = np.repeat(np.arange(len(starts)), lengths)
@@ -48,12 +49,14 @@ def _centred(mat: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     return np.where(mask[..., None], mat - mean[:, None, :], mat.dtype.type(0))
 
 
-def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
-                  max_lag_s: float = MAX_LAG_S) -> np.ndarray:
+def response_lags(
+    n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray, max_lag_s: float = MAX_LAG_S
+) -> np.ndarray:
     """Lag (s) of C behind N per trial and emotion, shape (trials, 8)."""
     out = np.full((len(seg.starts), n.shape[1]), np.nan)
-    med_dt = np.array([np.median(dt[s:s + k]) for s, k in zip(seg.starts, seg.lengths,
-                                                               strict=True)])
+    med_dt = np.array(
+        [np.median(dt[s : s + k]) for s, k in zip(seg.starts, seg.lengths, strict=True)]
+    )
     for lo in range(0, len(seg.starts), _CHUNK):
         sl = slice(lo, lo + _CHUNK)
         starts, lengths = seg.starts[sl], seg.lengths[sl]
@@ -73,12 +76,14 @@ def response_lags(n: np.ndarray, c: np.ndarray, seg: Segments, dt: np.ndarray,
 
 def dynamics_metrics(frames: pd.DataFrame, seg: Segments) -> pd.DataFrame:
     """Peaks, apex gain, response lag and attack/decay estimates, one row per trial."""
-    return dynamics_from_arrays(_block(frames, "n"), _block(frames, "c"),
-                                frames["dt"].to_numpy(np.float64), seg)
+    return dynamics_from_arrays(
+        _block(frames, "n"), _block(frames, "c"), frames["dt"].to_numpy(np.float64), seg
+    )
 
 
-def dynamics_from_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments
-                         ) -> pd.DataFrame:
+def dynamics_from_arrays(
+    n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments
+) -> pd.DataFrame:
     """:func:`dynamics_metrics` on arrays ``n``, ``c`` (rows, 8) and ``dt`` (rows,)."""
     peak_n = np.maximum.reduceat(n, seg.starts, axis=0)
     peak_c = np.maximum.reduceat(c, seg.starts, axis=0)
@@ -92,8 +97,14 @@ def dynamics_from_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segm
     del rate
     lags = response_lags(n, c, seg, dt)
     cols: dict[str, np.ndarray] = {}
-    for name, arr in (("peak_n", peak_n), ("peak_c", peak_c), ("gain", gain),
-                      ("lag", lags), ("attack", attack), ("decay", decay)):
+    for name, arr in (
+        ("peak_n", peak_n),
+        ("peak_c", peak_c),
+        ("gain", gain),
+        ("lag", lags),
+        ("attack", attack),
+        ("decay", decay),
+    ):
         for i, e in enumerate(EMOTIONS):
             cols[f"{name}_{e}"] = arr[:, i].astype(np.float64)
     return pd.concat([seg.keys.reset_index(drop=True), pd.DataFrame(cols)], axis=1)

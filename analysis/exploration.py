@@ -28,8 +28,9 @@ def _octant_index() -> np.ndarray:
     return table
 
 
-def gesture_metrics(frames: pd.DataFrame, seg: Segments,
-                    centre_radius: float = CENTRE_RADIUS) -> pd.DataFrame:
+def gesture_metrics(
+    frames: pd.DataFrame, seg: Segments, centre_radius: float = CENTRE_RADIUS
+) -> pd.DataFrame:
     """Path length, distances and time per octant, one row per trial of ``seg``."""
     m = frames[list(AXES)].to_numpy(np.float64)
     dt = frames["dt"].to_numpy(np.float64)
@@ -89,8 +90,11 @@ def amplitude_correlation(metrics: pd.DataFrame) -> dict:
     """
     from scipy import stats
 
-    per = metrics.dropna(subset=["mean_distance", "correct"]).groupby("participant").agg(
-        amplitude=("mean_distance", "mean"), accuracy=("correct", "mean"))
+    per = (
+        metrics.dropna(subset=["mean_distance", "correct"])
+        .groupby("participant")
+        .agg(amplitude=("mean_distance", "mean"), accuracy=("correct", "mean"))
+    )
     if len(per) < 3 or per["amplitude"].nunique() < 2 or per["accuracy"].nunique() < 2:
         return {"n": len(per), "rho": None, "p": None}
     res = stats.spearmanr(per["amplitude"], per["accuracy"])

@@ -21,13 +21,17 @@ def check_attributes(trials: pd.DataFrame, names: tuple[str, ...], known: Sequen
     for name in names:
         if name not in trials or trials[name].isna().all():
             have = ", ".join(known) or "none"
-            raise DataError("--by", f"expected an agent attribute (a trials.csv column or an "
-                                    f"attribute of the protocol's agents: {have}), found "
-                                    f"{name!r}")
+            raise DataError(
+                "--by",
+                f"expected an agent attribute (a trials.csv column or an "
+                f"attribute of the protocol's agents: {have}), found "
+                f"{name!r}",
+            )
 
 
-def by_attribute(answers: pd.DataFrame, choice: Choice, attribute: str,
-                 alternative: str = "two-sided") -> tuple[pd.DataFrame, dict]:
+def by_attribute(
+    answers: pd.DataFrame, choice: Choice, attribute: str, alternative: str = "two-sided"
+) -> tuple[pd.DataFrame, dict]:
     """The hit table within each level of ``attribute``, and accuracy and kappa per level.
 
     Returns
@@ -46,7 +50,10 @@ def by_attribute(answers: pd.DataFrame, choice: Choice, attribute: str,
         table = table[table["n"] > 0]
         table.insert(0, attribute, level)
         parts.append(table)
-        summary[level] = {"n_trials": int(len(sub)),
-                          "n_participants": int(sub["participant"].nunique()),
-                          "accuracy": float(sub["correct"].mean()), "kappa": kappa(counts)}
+        summary[level] = {
+            "n_trials": int(len(sub)),
+            "n_participants": int(sub["participant"].nunique()),
+            "accuracy": float(sub["correct"].mean()),
+            "kappa": kappa(counts),
+        }
     return pd.concat(parts, ignore_index=True), summary

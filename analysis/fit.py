@@ -106,13 +106,14 @@ def _cost(inner: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray, degree
     return float(np.sum((a @ y - c * w) ** 2))
 
 
-def _grid_costs(cands: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray,
-                degree: int) -> np.ndarray:
+def _grid_costs(
+    cands: np.ndarray, n: np.ndarray, c: np.ndarray, w: np.ndarray, degree: int
+) -> np.ndarray:
     """:func:`_cost` of every candidate row of ``cands`` at once (batched pseudo-inverse)."""
     m = len(cands)
     xs = np.column_stack([np.zeros(m), np.sort(np.clip(cands, 0.0, 1.0), axis=1), np.ones(m)])
-    curves = xs @ _basis(degree).T                                 # (m, 513): x(t)
-    t = np.stack([np.interp(n, x, _T) for x in curves])            # (m, bins)
+    curves = xs @ _basis(degree).T  # (m, 513): x(t)
+    t = np.stack([np.interp(n, x, _T) for x in curves])  # (m, bins)
     a = _bernstein(t.ravel(), degree).reshape(m, len(n), degree + 1) * w[None, :, None]
     rhs = c * w
     y = np.clip(np.einsum("mkb,b->mk", np.linalg.pinv(a), rhs), 0.0, 1.0)
@@ -145,8 +146,13 @@ def fit_curve(n: np.ndarray, c: np.ndarray, degree: int = 3) -> tuple[np.ndarray
         grid = np.linspace(0.0, 1.0, 13)
         cands = np.array(list(combinations_with_replacement(grid, degree - 1)))
         inner = cands[int(np.argmin(_grid_costs(cands, bn, bc, w, degree)))]
-        res = minimize(_cost, inner, args=(bn, bc, w, degree), method="Nelder-Mead",
-                       options={"xatol": 1e-5, "fatol": 1e-12, "maxiter": 400})
+        res = minimize(
+            _cost,
+            inner,
+            args=(bn, bc, w, degree),
+            method="Nelder-Mead",
+            options={"xatol": 1e-5, "fatol": 1e-12, "maxiter": 400},
+        )
         inner = np.sort(np.clip(res.x, 0.0, 1.0))
     a = _design(inner, bn, degree)
     ys = lsq_linear(a * w[:, None], bc * w, bounds=(0.0, 1.0)).x
@@ -194,8 +200,14 @@ def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarr
     return float(np.median(r[on])), on
 
 
-def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
-                emotion: str = "", degree: int = 3) -> EmotionFit:
+def fit_emotion(
+    n: np.ndarray,
+    c: np.ndarray,
+    dt: np.ndarray,
+    first: np.ndarray,
+    emotion: str = "",
+    degree: int = 3,
+) -> EmotionFit:
     """Fit one emotion's inc, dec and curve from its logged N and C.
 
     Parameters
@@ -242,8 +254,7 @@ def fit_emotion(n: np.ndarray, c: np.ndarray, dt: np.ndarray, first: np.ndarray,
         free = valid & ~(up & inc_ok) & ~(down & dec_ok)
         pts, rmse = fit_curve(n[free], c[free], degree)
     curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
-    return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, n_max, int(free.sum()), rmse,
-                      noise)
+    return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, n_max, int(free.sum()), rmse, noise)
 
 
 def curve_flag(n_max: float) -> str:
@@ -255,8 +266,9 @@ def curve_flag(n_max: float) -> str:
     return ""
 
 
-def simulate_c(fits: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c: np.ndarray,
-               seg: Segments) -> np.ndarray:
+def simulate_c(
+    fits: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c: np.ndarray, seg: Segments
+) -> np.ndarray:
     """C re-simulated from logged N with the fitted values, as padded (trials, frames, 8).
 
     Each trial starts at its logged first C; frames past a trial's end are NaN.
@@ -266,9 +278,15 @@ def simulate_c(fits: list[EmotionFit], n: np.ndarray, dt: np.ndarray, c: np.ndar
     n_pad = padded(n, seg.starts, seg.lengths)
     dt_pad = padded(dt[:, None], seg.starts, seg.lengths)[..., 0]
     basis = _basis(3)
-    target = np.stack([
-        curve_on(_elevate(np.asarray(f.curve), 3), n_pad[..., i], basis) if f.curve
-        else n_pad[..., i] for i, f in enumerate(fits)], axis=-1)
+    target = np.stack(
+        [
+            curve_on(_elevate(np.asarray(f.curve), 3), n_pad[..., i], basis)
+            if f.curve
+            else n_pad[..., i]
+            for i, f in enumerate(fits)
+        ],
+        axis=-1,
+    )
     inc = np.array([f.inc if np.isfinite(f.inc) else 1.0 for f in fits]) * 6.0
     dec = np.array([f.dec if np.isfinite(f.dec) else 1.0 for f in fits]) * 6.0
     out = np.full_like(target, np.nan)
@@ -292,8 +310,9 @@ def _elevate(points: np.ndarray, degree: int) -> np.ndarray:
     return pts
 
 
-def fit_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
-               degree: int = 3) -> pd.DataFrame:
+def fit_arrays(
+    n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, degree: int = 3
+) -> pd.DataFrame:
     """:func:`fit_profile` on arrays: ``n``, ``c`` (rows, 8) and ``dt`` (rows,) of ``seg``."""
     first = seg.first
     fits = [fit_emotion(n[:, i], c[:, i], dt, first, e, degree) for i, e in enumerate(EMOTIONS)]
@@ -310,20 +329,50 @@ def fit_arrays(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments,
     return fit_table(fits, sim, logged)
 
 
-def fit_table(fits: list[EmotionFit], sim: np.ndarray | None, logged: np.ndarray | None
-              ) -> pd.DataFrame:
+def fit_table(
+    fits: list[EmotionFit], sim: np.ndarray | None, logged: np.ndarray | None
+) -> pd.DataFrame:
     """One row per emotion fit; ``rmse_c`` from C re-simulated (``sim``) against the logged C
     (both padded (trials, frames, 8), NaN past a trial's end), NaN without them."""
     rows = []
     for i, f in enumerate(fits):
-        rmse_c = (float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))
-                  if sim is not None and logged is not None else np.nan)
+        rmse_c = (
+            float(np.sqrt(np.nanmean((sim[..., i] - logged[..., i]) ** 2)))
+            if sim is not None and logged is not None
+            else np.nan
+        )
         flag = curve_flag(f.n_max)
         shown = "" if f.n_max < MIN_N_RANGE else " ".join(f"({x:g}, {y:g})" for x, y in f.curve)
-        rows.append((f.emotion, f.inc, f.inc_reached, f.dec, f.dec_reached, shown, f.n_max,
-                     flag, f.n_curve_frames, f.rmse_curve, rmse_c, f.noise_c))
-    cols = ["emotion", "inc", "inc_reached", "dec", "dec_reached", "curve", "n_max",
-            "curve_flag", "n_curve_frames", "rmse_curve", "rmse_c", "noise_c"]
+        rows.append(
+            (
+                f.emotion,
+                f.inc,
+                f.inc_reached,
+                f.dec,
+                f.dec_reached,
+                shown,
+                f.n_max,
+                flag,
+                f.n_curve_frames,
+                f.rmse_curve,
+                rmse_c,
+                f.noise_c,
+            )
+        )
+    cols = [
+        "emotion",
+        "inc",
+        "inc_reached",
+        "dec",
+        "dec_reached",
+        "curve",
+        "n_max",
+        "curve_flag",
+        "n_curve_frames",
+        "rmse_curve",
+        "rmse_c",
+        "noise_c",
+    ]
     return pd.DataFrame(rows, columns=cols)
 
 

@@ -98,17 +98,17 @@ def _rule(nodes: int) -> tuple[np.ndarray, np.ndarray]:
     return z, w
 
 
-def cluster_loglik(beta: np.ndarray, sigma: float, data: Clustered,
-                   nodes: int = NODES) -> np.ndarray:
+def cluster_loglik(
+    beta: np.ndarray, sigma: float, data: Clustered, nodes: int = NODES
+) -> np.ndarray:
     """The marginal log likelihood of each cluster (adaptive Gauss-Hermite)."""
     eta = data.x @ beta
     mode, curv = _modes(eta, sigma, data)
     z, w = _rule(nodes)
-    scale = np.sqrt(2.0 / curv)                             # sqrt(2) * posterior SD
-    u = mode[:, None] + scale[:, None] * z[None, :]         # (clusters, nodes)
+    scale = np.sqrt(2.0 / curv)  # sqrt(2) * posterior SD
+    u = mode[:, None] + scale[:, None] * z[None, :]  # (clusters, nodes)
     lin = eta[:, None] + sigma * u[data.cluster]
-    obs = (data.hits[:, None] * log_expit(lin)
-           + (data.n - data.hits)[:, None] * log_expit(-lin))
+    obs = data.hits[:, None] * log_expit(lin) + (data.n - data.hits)[:, None] * log_expit(-lin)
     h = _cluster_sum(obs, data) - 0.5 * u**2 - 0.5 * np.log(2.0 * np.pi) + z[None, :] ** 2
     top = h.max(axis=1, keepdims=True)
     return np.log(scale) + top[:, 0] + np.log(np.exp(h - top) @ w)
@@ -132,9 +132,12 @@ def _hessian(f: _Objective, theta: np.ndarray, step: float = 1e-4) -> np.ndarray
     eye = np.eye(k) * step
     for i in range(k):
         for j in range(i, k):
-            h[i, j] = h[j, i] = (f(theta + eye[i] + eye[j]) - f(theta + eye[i] - eye[j])
-                                 - f(theta - eye[i] + eye[j]) + f(theta - eye[i] - eye[j])
-                                 ) / (4.0 * step**2)
+            h[i, j] = h[j, i] = (
+                f(theta + eye[i] + eye[j])
+                - f(theta + eye[i] - eye[j])
+                - f(theta - eye[i] + eye[j])
+                + f(theta - eye[i] - eye[j])
+            ) / (4.0 * step**2)
     return h
 
 
@@ -212,5 +215,12 @@ def fit_glmm(x: np.ndarray, y: np.ndarray, groups: np.ndarray, nodes: int = NODE
         problems.append("the participant SD ran off to infinity (complete separation?)")
     se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
     sd = float(np.exp(np.clip(theta[-1], *LOG_SD_RANGE)))
-    return GlmmFit(theta[:-1], se[:-1], sd, float(se[-1]), -f(theta), not problems,
-                   "; ".join(problems) or "converged")
+    return GlmmFit(
+        theta[:-1],
+        se[:-1],
+        sd,
+        float(se[-1]),
+        -f(theta),
+        not problems,
+        "; ".join(problems) or "converged",
+    )

@@ -28,8 +28,10 @@ from analysis.readers import (
 
 #: The frames.csv columns that :func:`analysis.analyse` uses.
 ANALYSIS_COLUMNS: tuple[str, ...] = (
-    ("trial", "frame", "time", "dt", *AXES) + tuple(f"n_{e}" for e in EMOTIONS)
-    + tuple(f"c_{e}" for e in EMOTIONS))
+    ("trial", "frame", "time", "dt", *AXES)
+    + tuple(f"n_{e}" for e in EMOTIONS)
+    + tuple(f"c_{e}" for e in EMOTIONS)
+)
 
 
 @dataclass(frozen=True)
@@ -93,8 +95,9 @@ def find_sessions(path: str | Path) -> list[Path]:
     """
     root = Path(path)
     if not root.exists():
-        raise DataError(str(root), "expected a session folder or a folder of them, "
-                                   "found nothing at this path")
+        raise DataError(
+            str(root), "expected a session folder or a folder of them, found nothing at this path"
+        )
     if root.is_file():
         if root.name == "session.json":
             return [root.parent]
@@ -103,15 +106,18 @@ def find_sessions(path: str | Path) -> list[Path]:
         return [root]
     found = sorted(p.parent for p in root.rglob("session.json"))
     if not found:
-        hint = (" (it has trials.csv but no session.json)"
-                if (root / "trials.csv").exists() else "")
-        raise DataError(str(root), "expected session folders (each with session.json, as in "
-                                   f"data/<protocol>/sub-<id>/ses-<n>/), found none{hint}")
+        hint = " (it has trials.csv but no session.json)" if (root / "trials.csv").exists() else ""
+        raise DataError(
+            str(root),
+            "expected session folders (each with session.json, as in "
+            f"data/<protocol>/sub-<id>/ses-<n>/), found none{hint}",
+        )
     return found
 
 
-def _answer_kinds(header: list[str], rows: list[list[str]],
-                  questions: tuple[Question, ...] | None) -> tuple[dict, tuple[Question, ...]]:
+def _answer_kinds(
+    header: list[str], rows: list[list[str]], questions: tuple[Question, ...] | None
+) -> tuple[dict, tuple[Question, ...]]:
     if questions is not None:
         kinds = {q.id: "float" if q.type in ("slider", "likert") else "str" for q in questions}
         return kinds, questions
@@ -134,16 +140,27 @@ def _answer_kinds(header: list[str], rows: list[list[str]],
 def _check_questions(path: Path, header: list[str], questions: tuple[Question, ...]) -> None:
     for q in questions:
         if q.id not in header:
-            raise DataError(str(path), f"protocol.yaml declares question {q.id!r}; expected a "
-                                       f"column {q.id!r}, found none", 1)
+            raise DataError(
+                str(path),
+                f"protocol.yaml declares question {q.id!r}; expected a column {q.id!r}, found none",
+                1,
+            )
 
 
-def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, frames: bool,
-                  columns: tuple[str, ...], cache: bool = True):
+def _load_session(
+    folder: Path,
+    meta: dict,
+    notes: list[str],
+    practice: bool,
+    frames: bool,
+    columns: tuple[str, ...],
+    cache: bool = True,
+):
     trials_path = folder / "trials.csv"
     if not trials_path.exists():
-        raise DataError(str(trials_path), "expected trials.csv in every session folder, "
-                                          "found no such file")
+        raise DataError(
+            str(trials_path), "expected trials.csv in every session folder, found no such file"
+        )
     proto_path = folder / "protocol.yaml"
     questions = read_questions(proto_path) if proto_path.exists() else None
     header, rows = read_trials_raw(trials_path, notes)
@@ -158,14 +175,20 @@ def _load_session(folder: Path, meta: dict, notes: list[str], practice: bool, fr
         trials = trials[~trials["practice"]].reset_index(drop=True)
     table = None
     if frames:
-        table = session_frames(folder, finished, set(trials["trial"].tolist()), notes, columns,
-                               cache)
+        table = session_frames(
+            folder, finished, set(trials["trial"].tolist()), notes, columns, cache
+        )
     return trials, table, questions, proto_path.exists()
 
 
-def session_frames(folder: Path, finished: set[int], wanted: set[int], notes: list[str],
-                   columns: tuple[str, ...] = FRAME_COLUMNS, cache: bool = True
-                   ) -> pa.Table | None:
+def session_frames(
+    folder: Path,
+    finished: set[int],
+    wanted: set[int],
+    notes: list[str],
+    columns: tuple[str, ...] = FRAME_COLUMNS,
+    cache: bool = True,
+) -> pa.Table | None:
     """The frames of one session's ``wanted`` trials (None without frames.csv).
 
     Rows with missing values are left out, and frames of trials that are not
@@ -177,9 +200,11 @@ def session_frames(folder: Path, finished: set[int], wanted: set[int], notes: li
     table = _drop_missing(read_frames(frames_path, notes, columns, cache), frames_path, notes)
     logged = set(pc.unique(table["trial"]).to_pylist())
     if logged - finished:
-        notes.append(f"{frames_path}: frames of trial(s) "
-                     f"{', '.join(map(str, sorted(logged - finished)))} left out: not in "
-                     "trials.csv (unfinished)")
+        notes.append(
+            f"{frames_path}: frames of trial(s) "
+            f"{', '.join(map(str, sorted(logged - finished)))} left out: not in "
+            "trials.csv (unfinished)"
+        )
     if not logged <= wanted:
         keep = pc.is_in(table["trial"], pa.array(sorted(wanted), pa.int32()))
         table = table.filter(keep)
@@ -225,13 +250,20 @@ def _session_row(meta: dict, folder: Path, n_trials: int) -> dict:
     raw_proto = meta.get("protocol")
     proto = raw_proto if isinstance(raw_proto, dict) else {}
     return {
-        "participant": str(meta["participant"]), "session": str(meta["session"]),
+        "participant": str(meta["participant"]),
+        "session": str(meta["session"]),
         "protocol": str(proto.get("name", meta.get("protocol", ""))),
-        "protocol_sha256": str(proto.get("sha256", "")), "status": meta["status"],
-        "flagged": meta["status"] != "complete", "n_trials": n_trials,
-        "start": meta.get("start"), "end": meta.get("end"),
-        "refresh_rate": meta.get("refresh_rate"), "dropped_frames": meta.get("dropped_frames"),
-        "seed": meta.get("seed"), **provenance(meta), "path": str(folder),
+        "protocol_sha256": str(proto.get("sha256", "")),
+        "status": meta["status"],
+        "flagged": meta["status"] != "complete",
+        "n_trials": n_trials,
+        "start": meta.get("start"),
+        "end": meta.get("end"),
+        "refresh_rate": meta.get("refresh_rate"),
+        "dropped_frames": meta.get("dropped_frames"),
+        "seed": meta.get("seed"),
+        **provenance(meta),
+        "path": str(folder),
     }
 
 
@@ -240,8 +272,9 @@ def _merge_questions(found: list[tuple[Question, ...]], notes: list[str]) -> tup
     for qs in found:
         for q in qs:
             if q.id in merged and merged[q.id] != q:
-                notes.append(f"question {q.id!r} differs between sessions; "
-                             "using its first definition")
+                notes.append(
+                    f"question {q.id!r} differs between sessions; using its first definition"
+                )
             merged.setdefault(q.id, q)
     return tuple(merged.values())
 
@@ -266,9 +299,16 @@ def _frame_columns(wanted: Iterable[str] | None) -> tuple[str, ...]:
     return tuple(c for c in FRAME_COLUMNS if c in set(wanted) | {"trial", "frame"})
 
 
-def load(path: str | Path, *, practice: bool = False, frames: bool | str = True,
-         frame_columns: tuple[str, ...] | None = None, progress: bool | None = None,
-         include_simulated: bool = False, cache: bool = True) -> Study:
+def load(
+    path: str | Path,
+    *,
+    practice: bool = False,
+    frames: bool | str = True,
+    frame_columns: tuple[str, ...] | None = None,
+    progress: bool | None = None,
+    include_simulated: bool = False,
+    cache: bool = True,
+) -> Study:
     """Load every session folder at or under ``path``.
 
     Parameters
@@ -316,20 +356,28 @@ def load(path: str | Path, *, practice: bool = False, frames: bool | str = True,
     show = progress if progress is not None else (len(folders) > 1 and sys.stderr.isatty())
     rows, trials, tables, keys, questions = [], [], [], [], []
     seen: dict[tuple[str, str], Path] = {}
-    bar = tqdm(list(zip(folders, metas, strict=True)), desc="loading sessions", unit="session",
-               disable=not show)
+    bar = tqdm(
+        list(zip(folders, metas, strict=True)),
+        desc="loading sessions",
+        unit="session",
+        disable=not show,
+    )
     for folder, meta in bar:
-        tr, table, qs, has_protocol = _load_session(folder, meta, notes, practice,
-                                                    frames is True,
-                                                    _frame_columns(frame_columns), cache)
+        tr, table, qs, has_protocol = _load_session(
+            folder, meta, notes, practice, frames is True, _frame_columns(frame_columns), cache
+        )
         key = (str(meta["participant"]), str(meta["session"]))
         if key in seen:
-            raise DataError(str(folder / "session.json"), f"participant {key[0]} session "
-                            f"{key[1]} was already loaded from {seen[key]}")
+            raise DataError(
+                str(folder / "session.json"),
+                f"participant {key[0]} session {key[1]} was already loaded from {seen[key]}",
+            )
         seen[key] = folder
         if meta["status"] != "complete":
-            notes.append(f"{folder}: session {meta['status']}; its {len(tr)} finished trials "
-                         "are included and flagged")
+            notes.append(
+                f"{folder}: session {meta['status']}; its {len(tr)} finished trials "
+                "are included and flagged"
+            )
         if not has_protocol:
             notes.append(f"{folder}: no protocol.yaml; question types inferred from trials.csv")
         rows.append(_session_row(meta, folder, len(tr)))
@@ -348,14 +396,25 @@ def load(path: str | Path, *, practice: bool = False, frames: bool | str = True,
     sessions = pd.DataFrame(rows)
     notes += protocol_notes(sessions)
     merged = _consistent_types(all_trials, _merge_questions(questions, notes), notes)
-    stream = (FrameStream(_frame_columns(frame_columns or ANALYSIS_COLUMNS), cache)
-              if frames == "stream" else None)
-    return Study(sessions, all_trials, frames_df, merged, tuple(notes),
-                 _attributes(all_trials, merged), stream)
+    stream = (
+        FrameStream(_frame_columns(frame_columns or ANALYSIS_COLUMNS), cache)
+        if frames == "stream"
+        else None
+    )
+    return Study(
+        sessions,
+        all_trials,
+        frames_df,
+        merged,
+        tuple(notes),
+        _attributes(all_trials, merged),
+        stream,
+    )
 
 
-def _consistent_types(trials: pd.DataFrame, questions: tuple[Question, ...],
-                      notes: list[str]) -> tuple[Question, ...]:
+def _consistent_types(
+    trials: pd.DataFrame, questions: tuple[Question, ...], notes: list[str]
+) -> tuple[Question, ...]:
     """A rating column that holds text in some sessions (types inferred without
     protocol.yaml) is analysed as text, with a note, instead of failing to average."""
     out = []
@@ -366,8 +425,10 @@ def _consistent_types(trials: pd.DataFrame, questions: tuple[Question, ...],
             text = sorted({str(v) for v in column[numbers.isna() & column.notna()]})
             if text:
                 trials[q.id] = column.map(lambda v: None if pd.isna(v) else str(v)).astype("str")
-                notes.append(f"question {q.id!r}: numbers in some sessions, text in others "
-                             f"(e.g. {text[0]!r}); analysed as text, so no rating statistics")
+                notes.append(
+                    f"question {q.id!r}: numbers in some sessions, text in others "
+                    f"(e.g. {text[0]!r}); analysed as text, so no rating statistics"
+                )
                 q = Question(q.id, "text")
             else:
                 trials[q.id] = numbers
@@ -378,5 +439,6 @@ def _consistent_types(trials: pd.DataFrame, questions: tuple[Question, ...],
 def _attributes(trials: pd.DataFrame, questions: tuple[Question, ...]) -> tuple[str, ...]:
     own = {"participant", "session", "session_status", *TRIAL_COLUMNS}
     asked = {q.id for q in questions} | {f"{q.id}_rt" for q in questions}
-    return tuple(c for c in trials.columns
-                 if c not in own and c not in asked and not c.endswith("_rt"))
+    return tuple(
+        c for c in trials.columns if c not in own and c not in asked and not c.endswith("_rt")
+    )

@@ -76,13 +76,16 @@ def between_within_df(x: np.ndarray, groups: np.ndarray) -> np.ndarray:
     return np.where(between, df_between, df_within).astype(float)
 
 
-def _rows(names: list[str], est: np.ndarray, se: np.ndarray, df: np.ndarray,
-          method: str) -> list[tuple]:
+def _rows(
+    names: list[str], est: np.ndarray, se: np.ndarray, df: np.ndarray, method: str
+) -> list[tuple]:
     t = stats.t.ppf(0.975, df)
     p = 2.0 * stats.t.sf(np.abs(est / se), df)
     prob = expit(est[0] + np.r_[0.0, est[1:]])
-    return [(n, e, s, e - q * s, e + q * s, pv, method, pr)
-            for n, e, s, q, pv, pr in zip(names, est, se, t, p, prob, strict=True)]
+    return [
+        (n, e, s, e - q * s, e + q * s, pv, method, pr)
+        for n, e, s, q, pv, pr in zip(names, est, se, t, p, prob, strict=True)
+    ]
 
 
 def _logistic(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -105,8 +108,9 @@ def _gee(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[np.ndarray, 
     from statsmodels.genmod import cov_struct, families
     from statsmodels.genmod.generalized_estimating_equations import GEE
 
-    res = GEE(y, x, groups=groups, family=families.Binomial(),
-              cov_struct=cov_struct.Exchangeable()).fit()
+    res = GEE(
+        y, x, groups=groups, family=families.Binomial(), cov_struct=cov_struct.Exchangeable()
+    ).fit()
     return np.asarray(res.params), np.asarray(res.bse)
 
 
@@ -120,30 +124,45 @@ def fit_table(answers: pd.DataFrame, levels: dict[str, list[str]]) -> tuple[pd.D
     if fit.sigma < BOUNDARY_SD or (not fit.converged and fit.sigma < 0.1):
         est, se = _logistic(x, y)
         rows = _rows(names, est, se, df, "ML logistic (participant SD at 0)")
-        rows.append(("participant SD", 0.0, np.nan, 0.0, np.nan, np.nan,
-                     "ML, on the boundary", np.nan))
+        rows.append(
+            ("participant SD", 0.0, np.nan, 0.0, np.nan, np.nan, "ML, on the boundary", np.nan)
+        )
         return pd.DataFrame(rows, columns=COLUMNS), (
             "mixed model: the participant SD is estimated at 0 (no variation between "
-            "participants beyond chance); fixed effects from the ordinary logistic regression")
+            "participants beyond chance); fixed effects from the ordinary logistic regression"
+        )
     if not fit.converged:
         est, se = _gee(x, y, groups)
         rows = _rows(names, est, se, df, "GEE (exchangeable, robust SE)")
         return pd.DataFrame(rows, columns=COLUMNS), (
             f"mixed model: the maximum-likelihood fit did not converge ({fit.message}); "
             "population-averaged GEE estimates (exchangeable, cluster-robust SEs) reported "
-            "instead (smaller in magnitude than subject-specific ones)")
+            "instead (smaller in magnitude than subject-specific ones)"
+        )
     method = "ML GLMM (adaptive Gauss-Hermite)"
     rows = _rows(names, fit.beta, fit.se, df, method)
     half = _Z * fit.se_log_sigma
-    rows.append(("participant SD", fit.sigma, fit.sigma * fit.se_log_sigma,
-                 fit.sigma * np.exp(-half), fit.sigma * np.exp(half), np.nan, method, np.nan))
+    rows.append(
+        (
+            "participant SD",
+            fit.sigma,
+            fit.sigma * fit.se_log_sigma,
+            fit.sigma * np.exp(-half),
+            fit.sigma * np.exp(half),
+            np.nan,
+            method,
+            np.nan,
+        )
+    )
     return pd.DataFrame(rows, columns=COLUMNS), (
         f"mixed model fitted by maximum likelihood (adaptive Gauss-Hermite quadrature, "
-        f"converged; log likelihood {fit.loglik:.2f})")
+        f"converged; log likelihood {fit.loglik:.2f})"
+    )
 
 
-def mixed_model(answers: pd.DataFrame, presented: tuple[str, ...],
-                factors: tuple[str, ...] = ("profile",)) -> tuple[pd.DataFrame | None, str]:
+def mixed_model(
+    answers: pd.DataFrame, presented: tuple[str, ...], factors: tuple[str, ...] = ("profile",)
+) -> tuple[pd.DataFrame | None, str]:
     """Fit the model; returns (table, note). The table is None when it was skipped.
 
     Parameters
@@ -164,8 +183,9 @@ def mixed_model(answers: pd.DataFrame, presented: tuple[str, ...],
     """
     n_part = answers["participant"].nunique()
     if n_part < MIN_PARTICIPANTS:
-        return None, (f"mixed model skipped: {n_part} participant(s), at least "
-                      f"{MIN_PARTICIPANTS} needed")
+        return None, (
+            f"mixed model skipped: {n_part} participant(s), at least {MIN_PARTICIPANTS} needed"
+        )
     separated = separated_levels(answers, factors)
     keep = np.ones(len(answers), dtype=bool)
     for factor, level, _ in separated:
@@ -173,15 +193,36 @@ def mixed_model(answers: pd.DataFrame, presented: tuple[str, ...],
     sub = answers[keep]
     if sub.empty or sub["correct"].nunique() < 2:
         return None, "mixed model skipped: every answer was correct (or every one wrong)"
-    levels = {f: [v for v in (presented if f == "profile" else sorted(set(sub[f].astype(str))))
-                  if v in set(sub[f].astype(str))] for f in factors}
+    levels = {
+        f: [
+            v
+            for v in (presented if f == "profile" else sorted(set(sub[f].astype(str))))
+            if v in set(sub[f].astype(str))
+        ]
+        for f in factors
+    }
     table, note = fit_table(sub, levels)
     if separated:
-        extra = [(f"{f}: {lv}" if f != "profile" else lv, np.nan, np.nan, np.nan, np.nan,
-                  np.nan, f"separation ({what}): not estimable", np.nan)
-                 for f, lv, what in separated]
-        table = pd.concat([table.iloc[:-1], pd.DataFrame(extra, columns=COLUMNS),
-                           table.iloc[-1:]], ignore_index=True)
-        note += ("; separation: " + ", ".join(f"{lv} {what}" for _, lv, what in separated)
-                 + " (an infinite contrast, so those levels were left out of the fit)")
+        extra = [
+            (
+                f"{f}: {lv}" if f != "profile" else lv,
+                np.nan,
+                np.nan,
+                np.nan,
+                np.nan,
+                np.nan,
+                f"separation ({what}): not estimable",
+                np.nan,
+            )
+            for f, lv, what in separated
+        ]
+        table = pd.concat(
+            [table.iloc[:-1], pd.DataFrame(extra, columns=COLUMNS), table.iloc[-1:]],
+            ignore_index=True,
+        )
+        note += (
+            "; separation: "
+            + ", ".join(f"{lv} {what}" for _, lv, what in separated)
+            + " (an infinite contrast, so those levels were left out of the fit)"
+        )
     return table, note

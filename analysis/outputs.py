@@ -31,25 +31,40 @@ def recognition_text(results: Results) -> str:
     """
     s = results.summary
     rec = results.tables["recognition"]
-    head = (f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
-            f"{'p binom':>9} {'Hu':>6} {'pc':>6}")
-    banner = ["SIMULATED DATA (every session was run by the simulated participant)"
-              ] if s.get("simulated_only") else []
-    lines = [*banner, f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
-             f"{s['n_participants']} participant(s), k = {s['k']} (chance {s['chance']:.3f})",
-             head, "-" * len(head)]
+    head = (
+        f"{'profile':<20} {'n':>5} {'hits':>5} {'hit rate':>8}  {'95% CI (Wilson)':<15} "
+        f"{'p binom':>9} {'Hu':>6} {'pc':>6}"
+    )
+    banner = (
+        ["SIMULATED DATA (every session was run by the simulated participant)"]
+        if s.get("simulated_only")
+        else []
+    )
+    lines = [
+        *banner,
+        f"Recognition: question {s['question']!r}, {s['n_trials']} trials, "
+        f"{s['n_participants']} participant(s), k = {s['k']} (chance {s['chance']:.3f})",
+        head,
+        "-" * len(head),
+    ]
     for r in rec.itertuples(index=False):
         ci = f"[{r.ci_low:.3f}, {r.ci_high:.3f}]"
-        lines.append(f"{plots.label(r.profile):<20} {r.n:>5} {r.hits:>5} {r.hit_rate:>8.3f}  "
-                     f"{ci:<15} {fmt(r.p_binom):>9} {r.hu:>6.3f} {r.pc:>6.3f}")
+        lines.append(
+            f"{plots.label(r.profile):<20} {r.n:>5} {r.hits:>5} {r.hit_rate:>8.3f}  "
+            f"{ci:<15} {fmt(r.p_binom):>9} {r.hu:>6.3f} {r.pc:>6.3f}"
+        )
     kap = s["kappa"]
-    lines.append(f"overall accuracy {s['accuracy']:.3f}; Cohen's kappa {kap['kappa']:.3f} "
-                 f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}]; binomial tests {s['alternative']}")
+    lines.append(
+        f"overall accuracy {s['accuracy']:.3f}; Cohen's kappa {kap['kappa']:.3f} "
+        f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}]; binomial tests {s['alternative']}"
+    )
     if "ci_low_participants" in kap:
         acc = s["accuracy_participants"]
-        lines.append(f"resampling participants: accuracy [{fmt(acc['ci_low_participants'])}, "
-                     f"{fmt(acc['ci_high_participants'])}], kappa "
-                     f"[{fmt(kap['ci_low_participants'])}, {fmt(kap['ci_high_participants'])}]")
+        lines.append(
+            f"resampling participants: accuracy [{fmt(acc['ci_low_participants'])}, "
+            f"{fmt(acc['ci_high_participants'])}], kappa "
+            f"[{fmt(kap['ci_low_participants'])}, {fmt(kap['ci_high_participants'])}]"
+        )
     lines += [f"note: {n}" for n in s["notes"]]
     return "\n".join(lines)
 
@@ -76,9 +91,13 @@ def figures(results: Results) -> dict[str, Figure]:
     }
     if "ratings" in t:
         s = results.summary
-        figs["ratings"] = plots.ratings_plot(t["ratings"], results.rating_means,
-                                             s.get("scales"), s.get("prompts"),
-                                             s.get("question_types"))
+        figs["ratings"] = plots.ratings_plot(
+            t["ratings"],
+            results.rating_means,
+            s.get("scales"),
+            s.get("prompts"),
+            s.get("question_types"),
+        )
     if results.example is not None:
         title = results.example.attrs.get("title", "")
         figs["trajectory"] = plots.trajectory_plot(results.example, f"PAD trajectory: {title}")
@@ -151,4 +170,3 @@ def recognition_report(path: str | Path, question: str | None = None) -> str:
 
     study = load(path, frames=False, progress=False)
     return recognition_text(analyse(study, question=question, fit=False))
-

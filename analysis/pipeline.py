@@ -45,10 +45,29 @@ from analysis.trialmetrics import (
 )
 
 ALTERNATIVES = ("two-sided", "greater")
-_PROVENANCE = ("participant", "session", "status", "simulated", "input_kind", "renderer", "clock",
-               "protocol", "protocol_sha256", "n_trials")
-_SUMMARY_METRICS = ["duration", "path_length", "mean_distance", "max_distance", "time_centre",
-                    "peak_c_max", "lag_median", "attack_max", "decay_max"]
+_PROVENANCE = (
+    "participant",
+    "session",
+    "status",
+    "simulated",
+    "input_kind",
+    "renderer",
+    "clock",
+    "protocol",
+    "protocol_sha256",
+    "n_trials",
+)
+_SUMMARY_METRICS = [
+    "duration",
+    "path_length",
+    "mean_distance",
+    "max_distance",
+    "time_centre",
+    "peak_c_max",
+    "lag_median",
+    "attack_max",
+    "decay_max",
+]
 
 
 @dataclass(frozen=True)
@@ -80,21 +99,23 @@ class Results:
         return list(self.summary["notes"])
 
 
-def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sided",
-                       by: tuple[str, ...] = ()
-                       ) -> tuple[dict[str, pd.DataFrame], dict, list[str], pd.DataFrame]:
+def recognition_tables(
+    study: Study, choice: Choice, alternative: str = "two-sided", by: tuple[str, ...] = ()
+) -> tuple[dict[str, pd.DataFrame], dict, list[str], pd.DataFrame]:
     """Confusion, hit rates, Hu (pooled, per participant, tests), kappa, dimensions, mixed;
     with ``by``, the hit table per level of each agent attribute."""
     answers, notes = answer_table(study.trials, choice, by)
     if answers.empty:
-        raise DataError("trials.csv", f"expected answered trials for question {choice.id!r}, "
-                        "found none")
+        raise DataError(
+            "trials.csv", f"expected answered trials for question {choice.id!r}, found none"
+        )
     answered = set(answers["profile"])
     choice = replace(choice, presented=tuple(p for p in choice.presented if p in answered))
     k = len(choice.options)
     counts = confusion(answers, choice)
-    rec, boot = _with_participant_intervals(hit_table(counts, k, alternative), answers, choice,
-                                            notes)
+    rec, boot = _with_participant_intervals(
+        hit_table(counts, k, alternative), answers, choice, notes
+    )
     per = by_participant(answers, choice, alternative)
     plain = counts.rename_axis(columns=None)
     tables = {
@@ -102,14 +123,17 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
         "confusion_percent": row_percent(plain).round(2).reset_index(),
         "recognition": rec,
         "recognition_by_participant": per.drop(columns="p_binom"),
-        "binomial_by_participant": per[["participant", "profile", "n", "hits", "hit_rate",
-                                        "p_binom"]],
+        "binomial_by_participant": per[
+            ["participant", "profile", "n", "hits", "hit_rate", "p_binom"]
+        ],
         "hu_tests": hu_tests(per, choice.presented, alternative),
         "dimensions": dimension_table(answers, choice.options, alternative),
     }
     if tables["dimensions"].empty:
-        notes.append("no dimension has both poles presented (low/high_expressivity, "
-                     "slow/fast, negative/positive): dimension analysis not applicable")
+        notes.append(
+            "no dimension has both poles presented (low/high_expressivity, "
+            "slow/fast, negative/positive): dimension analysis not applicable"
+        )
     notes += [f"{r.dimension}: {r.note}" for r in tables["dimensions"].itertuples() if r.note]
     unused = [p for p in choice.presented if p in counts.columns and counts[p].sum() == 0]
     if unused:
@@ -120,9 +144,14 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     if mixed is not None:
         tables["mixed_model"] = mixed
     summary: dict[str, Any] = {
-        "question": choice.id, "question_chosen": choice.how, "truth_column": choice.truth,
-        "k": k, "chance": 1.0 / k, "alternative": alternative,
-        "accuracy": float(answers["correct"].mean()), "n_trials": int(len(answers)),
+        "question": choice.id,
+        "question_chosen": choice.how,
+        "truth_column": choice.truth,
+        "k": k,
+        "chance": 1.0 / k,
+        "alternative": alternative,
+        "accuracy": float(answers["correct"].mean()),
+        "n_trials": int(len(answers)),
         "n_participants": int(answers["participant"].nunique()),
         "accuracy_participants": boot.get("accuracy"),
         "kappa": {**kappa(counts), **boot.get("kappa", {})},
@@ -134,27 +163,45 @@ def recognition_tables(study: Study, choice: Choice, alternative: str = "two-sid
     summary["by"] = {}
     for attribute in by:
         tables[f"recognition_by_{attribute}"], summary["by"][attribute] = by_attribute(
-            answers, choice, attribute, alternative)
+            answers, choice, attribute, alternative
+        )
     return tables, summary, notes, answers
 
 
-_POOLED_NOTE = ("pooled Wilson intervals, binomial tests and kappa's asymptotic interval treat "
-                "trials as independent; the *_participants intervals resample participants")
+_POOLED_NOTE = (
+    "pooled Wilson intervals, binomial tests and kappa's asymptotic interval treat "
+    "trials as independent; the *_participants intervals resample participants"
+)
 
 
-def _with_participant_intervals(rec: pd.DataFrame, answers: pd.DataFrame, choice: Choice,
-                                notes: list[str]) -> tuple[pd.DataFrame, dict]:
+def _with_participant_intervals(
+    rec: pd.DataFrame, answers: pd.DataFrame, choice: Choice, notes: list[str]
+) -> tuple[pd.DataFrame, dict]:
     """The hit table with participant-bootstrap intervals beside the pooled ones."""
     if answers["participant"].nunique() < 2:
         notes.append("one participant: no participant-level intervals")
         return rec, {}
     table, boot = cluster_intervals(answers, choice)
-    notes.append(_POOLED_NOTE + f" ({boot['settings']['resamples']} resamples, percentile "
-                 f"intervals, seed {boot['settings']['seed']})")
+    notes.append(
+        _POOLED_NOTE + f" ({boot['settings']['resamples']} resamples, percentile "
+        f"intervals, seed {boot['settings']['seed']})"
+    )
     rec = rec.merge(table, on="profile", how="left")
-    order = ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high", "ci_low_participants",
-             "ci_high_participants", "p_binom", "hu", "hu_ci_low_participants",
-             "hu_ci_high_participants", "pc"]
+    order = [
+        "profile",
+        "n",
+        "hits",
+        "hit_rate",
+        "ci_low",
+        "ci_high",
+        "ci_low_participants",
+        "ci_high_participants",
+        "p_binom",
+        "hu",
+        "hu_ci_low_participants",
+        "hu_ci_high_participants",
+        "pc",
+    ]
     return rec[order], boot
 
 
@@ -167,9 +214,9 @@ def _metric_tables(metrics: pd.DataFrame) -> tuple[dict[str, pd.DataFrame], dict
     return tables, {"amplitude_correlation": amplitude_correlation(metrics)}
 
 
-def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
-                 stages: Stages | None = None
-                 ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
+def frame_tables(
+    study: Study, answers: pd.DataFrame, fit: bool = True, stages: Stages | None = None
+) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame]:
     """Per-trial exploration and dynamics metrics, summaries, amplitude relation, fits
     (from ``study.frames``, all in memory)."""
     stages = stages or Stages(False)
@@ -187,10 +234,9 @@ def frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
     return tables, extra, ex
 
 
-def streamed_frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
-                          stages: Stages | None = None
-                          ) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame | None,
-                                     list[str]]:
+def streamed_frame_tables(
+    study: Study, answers: pd.DataFrame, fit: bool = True, stages: Stages | None = None
+) -> tuple[dict[str, pd.DataFrame], dict, pd.DataFrame | None, list[str]]:
     """:func:`frame_tables` for a study loaded with ``frames="stream"``: one session's frames
     at a time (:mod:`analysis.stream`); also returns the notes the frames gave."""
     stages = stages or Stages(False)
@@ -209,8 +255,9 @@ def streamed_frame_tables(study: Study, answers: pd.DataFrame, fit: bool = True,
     return tables, extra, ex, state.notes
 
 
-def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
-          ) -> pd.DataFrame:
+def _fits(
+    n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
+) -> pd.DataFrame:
     parts = []
     for name in pd.unique(profile):
         rows, sub = take_rows(seg, profile == name)
@@ -220,9 +267,14 @@ def _fits(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: 
     return pd.concat(parts, ignore_index=True)
 
 
-def analyse(study: Study | str | Path, question: str | None = None,
-            alternative: str = "two-sided", fit: bool = True, by: tuple[str, ...] = (),
-            progress: bool = False) -> Results:
+def analyse(
+    study: Study | str | Path,
+    question: str | None = None,
+    alternative: str = "two-sided",
+    fit: bool = True,
+    by: tuple[str, ...] = (),
+    progress: bool = False,
+) -> Results:
     """Run every analysis on a study (or on the session folders under a path).
 
     Parameters
@@ -264,8 +316,7 @@ def analyse(study: Study | str | Path, question: str | None = None,
         # rating_questions takes its ids from study.questions: every one is found
         rated = {qid: found for qid in qids if (found := study.question(qid)) is not None}
         scales = {q: (rated[q].low, rated[q].high) for q in qids}
-        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]),
-                                           scales)
+        tables["ratings"] = rating_summary(study.trials, qids, tuple(summary["presented"]), scales)
         tables["rating_poles"] = pole_comparisons(study.trials, qids)
         summary["scales"] = scales
         summary["prompts"] = {q: rated[q].prompt for q in qids}
@@ -281,8 +332,10 @@ def analyse(study: Study | str | Path, question: str | None = None,
         tables.update(more)
         summary.update(extra)
     else:
-        notes.append("no frame data (no frames.csv, or loaded without frames): exploration "
-                     "and dynamics were not computed")
+        notes.append(
+            "no frame data (no frames.csv, or loaded without frames): exploration "
+            "and dynamics were not computed"
+        )
     sessions = study.sessions[[c for c in _PROVENANCE if c in study.sessions]]
     tables["sessions"] = sessions
     summary["sessions"] = sessions.to_dict(orient="records")

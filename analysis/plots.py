@@ -18,8 +18,16 @@ from matplotlib.figure import Figure
 
 from analysis.contract import AXES, EMOTIONS
 
-_EMOTION_COLOURS = ("#6a3d9a", "#1f78b4", "#e31a1c", "#fb9a99", "#ff7f00", "#33a02c",
-                    "#b2df8a", "#a6cee3")
+_EMOTION_COLOURS = (
+    "#6a3d9a",
+    "#1f78b4",
+    "#e31a1c",
+    "#fb9a99",
+    "#ff7f00",
+    "#33a02c",
+    "#b2df8a",
+    "#a6cee3",
+)
 
 
 def label(name: str) -> str:
@@ -56,8 +64,15 @@ def confusion_heatmap(counts: pd.DataFrame, title: str = "") -> Figure:
         for j in range(n_cols):
             v = pct[i, j]
             text = "–" if np.isnan(v) else f"{v:.0f}%\n({counts.iat[i, j]})"
-            ax.text(j, i, text, ha="center", va="center", fontsize=8,
-                    color="white" if (not np.isnan(v) and v > 55) else "black")
+            ax.text(
+                j,
+                i,
+                text,
+                ha="center",
+                va="center",
+                fontsize=8,
+                color="white" if (not np.isnan(v) and v > 55) else "black",
+            )
     ax.set_xticks(range(n_cols), [label(c) for c in counts.columns], rotation=35, ha="right")
     ax.set_yticks(range(n_rows), [label(r) for r in counts.index])
     ax.set_xlabel("answer")
@@ -94,10 +109,18 @@ def hu_plot(table: pd.DataFrame, per_participant: pd.DataFrame) -> Figure:
     ax.bar(x, table["hu"].fillna(0), color="#c7e9c0", edgecolor="#31a354", label="Hu (pooled)")
     for i, prof in enumerate(table["profile"]):
         pts = per_participant.loc[per_participant["profile"] == prof, "hu"].dropna()
-        ax.scatter(i + rng.uniform(-0.18, 0.18, len(pts)), pts, s=12, color="#006d2c",
-                   alpha=0.6, label="participants" if i == 0 else None, zorder=3)
-    ax.scatter(x, table["pc"], marker="_", s=400, color="#e6550d", label="chance pc (pooled)",
-               zorder=4)
+        ax.scatter(
+            i + rng.uniform(-0.18, 0.18, len(pts)),
+            pts,
+            s=12,
+            color="#006d2c",
+            alpha=0.6,
+            label="participants" if i == 0 else None,
+            zorder=3,
+        )
+    ax.scatter(
+        x, table["pc"], marker="_", s=400, color="#e6550d", label="chance pc (pooled)", zorder=4
+    )
     ax.set_xticks(x, [label(p) for p in table["profile"]], rotation=30, ha="right")
     ax.set_ylim(0, 1)
     ax.set_ylim(-0.02, 1.04)
@@ -107,10 +130,13 @@ def hu_plot(table: pd.DataFrame, per_participant: pd.DataFrame) -> Figure:
     return fig
 
 
-def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
-                 scales: dict[str, tuple[float | None, float | None]] | None = None,
-                 prompts: dict[str, str] | None = None,
-                 kinds: dict[str, str] | None = None) -> Figure:
+def ratings_plot(
+    summary: pd.DataFrame,
+    means: dict[str, pd.DataFrame],
+    scales: dict[str, tuple[float | None, float | None]] | None = None,
+    prompts: dict[str, str] | None = None,
+    kinds: dict[str, str] | None = None,
+) -> Figure:
     """One panel per rating question: participant means (points) and mean ± 95 % CI.
 
     ``scales`` maps a question to its (min, max), used as the y range when known (a
@@ -125,13 +151,19 @@ def ratings_plot(summary: pd.DataFrame, means: dict[str, pd.DataFrame],
         sub = summary[summary["question"] == qid].reset_index(drop=True)
         for i, prof in enumerate(sub["profile"]):
             pts = means[qid].loc[means[qid]["profile"] == prof, "mean"]
-            ax.scatter(i + rng.uniform(-0.15, 0.15, len(pts)), pts, s=10, color="#9e9ac8",
-                       alpha=0.6, zorder=2)
+            ax.scatter(
+                i + rng.uniform(-0.15, 0.15, len(pts)),
+                pts,
+                s=10,
+                color="#9e9ac8",
+                alpha=0.6,
+                zorder=2,
+            )
         err = error_bars(sub["mean"], sub["ci_low"], sub["ci_high"])
-        ax.errorbar(range(len(sub)), sub["mean"], yerr=err, fmt="o", color="#54278f",
-                    capsize=4, zorder=3)
-        ax.set_xticks(range(len(sub)), [label(p) for p in sub["profile"]], rotation=30,
-                      ha="right")
+        ax.errorbar(
+            range(len(sub)), sub["mean"], yerr=err, fmt="o", color="#54278f", capsize=4, zorder=3
+        )
+        ax.set_xticks(range(len(sub)), [label(p) for p in sub["profile"]], rotation=30, ha="right")
         _scale_axis(ax, (scales or {}).get(qid, (None, None)), (kinds or {}).get(qid, ""))
         prompt = (prompts or {}).get(qid) or qid
         ax.set_ylabel(textwrap.fill(prompt, 40), fontsize=9)
@@ -181,8 +213,14 @@ def timecourse_plot(trial: pd.DataFrame, title: str = "") -> Figure:
     ax.set_xlabel("time in trial (s)")
     ax.set_ylabel("value")
     ax.set_ylim(-0.02, 1.02)
-    fig.legend(ncol=8, fontsize=8, frameon=False, loc="outside lower center",
-               title="solid: displayed C, dashed: activation N", title_fontsize=8)
+    fig.legend(
+        ncol=8,
+        fontsize=8,
+        frameon=False,
+        loc="outside lower center",
+        title="solid: displayed C, dashed: activation N",
+        title_fontsize=8,
+    )
     ax.set_title(title or "Activation and displayed expression")
     return fig
 

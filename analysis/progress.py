@@ -17,5 +17,8 @@ class Stages:
 
     def __call__(self, stage: str) -> None:
         if self.show:
-            print(f"padlab analyse: {stage} ({time.perf_counter() - self.start:.1f} s)",
-                  file=self.stream or sys.stderr, flush=True)
+            print(
+                f"padlab analyse: {stage} ({time.perf_counter() - self.start:.1f} s)",
+                file=self.stream or sys.stderr,
+                flush=True,
+            )

@@ -42,8 +42,12 @@ def is_simulated(meta: dict) -> bool:
 
 def provenance(meta: dict) -> dict:
     """The provenance columns of one session's row."""
-    return {"input_kind": input_kind(meta), "renderer": renderer(meta),
-            "clock": str(meta.get("clock") or "not recorded"), "simulated": is_simulated(meta)}
+    return {
+        "input_kind": input_kind(meta),
+        "renderer": renderer(meta),
+        "clock": str(meta.get("clock") or "not recorded"),
+        "simulated": is_simulated(meta),
+    }
 
 
 def choose(metas: list[dict], include_simulated: bool) -> tuple[list[bool], list[str]]:
@@ -52,11 +56,13 @@ def choose(metas: list[dict], include_simulated: bool) -> tuple[list[bool], list
     if all(sim):
         return [True] * len(metas), [
             "SIMULATED DATA: every session was run by the simulated participant (a demo or "
-            "pilot); these numbers are not from people"]
+            "pilot); these numbers are not from people"
+        ]
     if any(sim) and not include_simulated:
         return [not s for s in sim], [
             f"{sum(sim)} simulated session(s) left out (the folder also holds real ones); "
-            "--include-simulated keeps them"]
+            "--include-simulated keeps them"
+        ]
     notes = [f"{sum(sim)} simulated session(s) included with the real ones"] if any(sim) else []
     return [True] * len(metas), notes
 
@@ -67,8 +73,11 @@ def protocol_notes(sessions: pd.DataFrame) -> list[str]:
     for name, group in sessions.groupby("protocol", sort=True):
         hashes = sorted(h for h in set(group["protocol_sha256"]) if h)
         if len(hashes) > 1:
-            counts = ", ".join(f"{h[:12]}… ({int((group['protocol_sha256'] == h).sum())})"
-                               for h in hashes)
-            notes.append(f"protocol {name!r} comes in {len(hashes)} versions (sha256 {counts}): "
-                         "sessions of different protocol files are pooled")
+            counts = ", ".join(
+                f"{h[:12]}… ({int((group['protocol_sha256'] == h).sum())})" for h in hashes
+            )
+            notes.append(
+                f"protocol {name!r} comes in {len(hashes)} versions (sha256 {counts}): "
+                "sessions of different protocol files are pooled"
+            )
     return notes

@@ -44,17 +44,23 @@ def _from_options(study: Study, qid: str, options: tuple[str, ...], how: str) ->
         if shown and shown <= set(options):
             presented = tuple(o for o in options if o in shown)
             return Choice(qid, truth, presented, options, how)
-    raise DataError("protocol.yaml", f"question {qid!r}: expected options that include every "
-                    f"presented profile ({', '.join(sorted(_values(trials, 'profile')))}), "
-                    f"found options {', '.join(options)}")
+    raise DataError(
+        "protocol.yaml",
+        f"question {qid!r}: expected options that include every "
+        f"presented profile ({', '.join(sorted(_values(trials, 'profile')))}), "
+        f"found options {', '.join(options)}",
+    )
 
 
 def _inferred(study: Study, qid: str, how: str) -> Choice:
     shown = _values(study.trials, "profile")
     answers = _values(study.trials, qid)
     if not answers <= shown | {""}:
-        raise DataError("trials.csv", f"column {qid!r}: expected answers that are profile "
-                        f"names, found {', '.join(sorted(answers - shown)[:5])}")
+        raise DataError(
+            "trials.csv",
+            f"column {qid!r}: expected answers that are profile "
+            f"names, found {', '.join(sorted(answers - shown)[:5])}",
+        )
     cats = _ordered(shown, PAPER_ORDER)
     return Choice(qid, "profile", cats, cats, how)
 
@@ -85,11 +91,11 @@ def resolve_choice(study: Study, qid: str | None = None) -> Choice:
         q = study.question(qid)
         if q is None:
             known = ", ".join(x.id for x in study.questions) or "none"
-            raise DataError("--question", f"expected one of the questions ({known}), "
-                            f"found {qid!r}")
+            raise DataError("--question", f"expected one of the questions ({known}), found {qid!r}")
         if q.type != "choice":
-            raise DataError("--question", f"expected a choice question, found {qid!r} of "
-                            f"type {q.type}")
+            raise DataError(
+                "--question", f"expected a choice question, found {qid!r} of type {q.type}"
+            )
         if q.options:
             return _from_options(study, q.id, q.options, "as requested")
         return _inferred(study, q.id, "as requested (no protocol.yaml: options inferred)")
@@ -98,14 +104,21 @@ def resolve_choice(study: Study, qid: str | None = None) -> Choice:
         values = _values(study.trials, truth)
         for q in study.questions:
             if q.type == "choice" and q.options and values and values <= set(q.options):
-                return _from_options(study, q.id, q.options,
-                                     f"the choice question whose options are the {truth}s")
+                return _from_options(
+                    study, q.id, q.options, f"the choice question whose options are the {truth}s"
+                )
     for q in study.questions:
         if q.type == "choice" and not q.options and q.id in study.trials:
             answers = _values(study.trials, q.id)
             if answers and answers <= shown:
-                return _inferred(study, q.id, "no protocol.yaml; the trials.csv column whose "
-                                 "values are all profile names")
-    raise DataError("trials.csv", "expected a choice question whose options are the presented "
-                    f"profiles ({', '.join(sorted(shown))}), found none; name one with "
-                    "--question ID")
+                return _inferred(
+                    study,
+                    q.id,
+                    "no protocol.yaml; the trials.csv column whose values are all profile names",
+                )
+    raise DataError(
+        "trials.csv",
+        "expected a choice question whose options are the presented "
+        f"profiles ({', '.join(sorted(shown))}), found none; name one with "
+        "--question ID",
+    )

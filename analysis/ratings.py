@@ -40,16 +40,20 @@ def _t_interval(values: np.ndarray) -> tuple[float, float, float, float]:
     return mean, sd, mean - half, mean + half
 
 
-def _clip(interval: tuple[float, float, float, float], scale: tuple[float | None, float | None]
-          ) -> tuple[float, float, float, float]:
+def _clip(
+    interval: tuple[float, float, float, float], scale: tuple[float | None, float | None]
+) -> tuple[float, float, float, float]:
     mean, sd, low, high = interval
     lo, hi = scale
     return (mean, sd, low if lo is None else max(low, lo), high if hi is None else min(high, hi))
 
 
-def rating_summary(trials: pd.DataFrame, qids: list[str], profiles: tuple[str, ...],
-                   scales: dict[str, tuple[float | None, float | None]] | None = None
-                   ) -> pd.DataFrame:
+def rating_summary(
+    trials: pd.DataFrame,
+    qids: list[str],
+    profiles: tuple[str, ...],
+    scales: dict[str, tuple[float | None, float | None]] | None = None,
+) -> pd.DataFrame:
     """Per question and profile: ``question, profile, n_trials, n_participants, mean, sd,
     ci_low, ci_high`` (mean, sd and interval over participant means).
 
@@ -64,8 +68,7 @@ def rating_summary(trials: pd.DataFrame, qids: list[str], profiles: tuple[str, .
             vals = means.loc[means["profile"] == prof, "mean"].to_numpy(float)
             n_trials = int(trials.loc[trials["profile"] == prof, qid].notna().sum())
             rows.append((qid, prof, n_trials, len(vals), *_clip(_t_interval(vals), scale)))
-    cols = ["question", "profile", "n_trials", "n_participants", "mean", "sd", "ci_low",
-            "ci_high"]
+    cols = ["question", "profile", "n_trials", "n_participants", "mean", "sd", "ci_low", "ci_high"]
     return pd.DataFrame(rows, columns=cols)
 
 
@@ -83,14 +86,36 @@ def pole_comparisons(trials: pd.DataFrame, qids: list[str]) -> pd.DataFrame:
     rows = []
     for qid in qids:
         wide = participant_means(trials, qid).pivot(
-            index="participant", columns="profile", values="mean")
+            index="participant", columns="profile", values="mean"
+        )
         for dim, (a, b) in DIMENSIONS.items():
             if a not in wide or b not in wide:
                 continue
             pair = wide[[a, b]].dropna()
             va, vb = pair[a].to_numpy(float), pair[b].to_numpy(float)
-            rows.append((qid, dim, a, b, len(pair), va.mean() if len(va) else np.nan,
-                         vb.mean() if len(vb) else np.nan, *_paired(va, vb)))
-    cols = ["question", "dimension", "pole_a", "pole_b", "n", "mean_a", "mean_b", "t", "p_t",
-            "w", "p_wilcoxon"]
+            rows.append(
+                (
+                    qid,
+                    dim,
+                    a,
+                    b,
+                    len(pair),
+                    va.mean() if len(va) else np.nan,
+                    vb.mean() if len(vb) else np.nan,
+                    *_paired(va, vb),
+                )
+            )
+    cols = [
+        "question",
+        "dimension",
+        "pole_a",
+        "pole_b",
+        "n",
+        "mean_a",
+        "mean_b",
+        "t",
+        "p_t",
+        "w",
+        "p_wilcoxon",
+    ]
     return pd.DataFrame(rows, columns=cols)

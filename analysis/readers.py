@@ -62,17 +62,20 @@ def read_session_json(path: Path) -> dict:
     try:
         meta = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
-        raise DataError(str(path), f"expected JSON, found a syntax error: {exc.msg}",
-                        exc.lineno) from None
+        raise DataError(
+            str(path), f"expected JSON, found a syntax error: {exc.msg}", exc.lineno
+        ) from None
     if not isinstance(meta, dict):
         raise DataError(str(path), f"expected a JSON object, found {type(meta).__name__}")
     missing = [k for k in ("status", "participant", "session") if k not in meta]
     if missing:
-        raise DataError(str(path), f"expected keys status, participant, session; "
-                                   f"missing: {', '.join(missing)}")
+        raise DataError(
+            str(path), f"expected keys status, participant, session; missing: {', '.join(missing)}"
+        )
     if meta["status"] not in STATUSES:
-        raise DataError(str(path), f"expected status one of {', '.join(STATUSES)}, "
-                                   f"found {meta['status']!r}")
+        raise DataError(
+            str(path), f"expected status one of {', '.join(STATUSES)}, found {meta['status']!r}"
+        )
     return meta
 
 
@@ -96,8 +99,12 @@ def read_trials_raw(path: Path, notes: list[str]) -> tuple[list[str], list[list[
     missing = [c for c in TRIAL_COLUMNS if c not in header]
     if missing:
         hint = " (this looks like frames.csv)" if "pleasure" in header else ""
-        raise DataError(str(path), f"expected the trials.csv columns {', '.join(TRIAL_COLUMNS)}"
-                                   f"; missing: {', '.join(missing)}{hint}", 1)
+        raise DataError(
+            str(path),
+            f"expected the trials.csv columns {', '.join(TRIAL_COLUMNS)}"
+            f"; missing: {', '.join(missing)}{hint}",
+            1,
+        )
     text = _cut_partial_last_line(text, len(header), path, notes)
     rows = list(csv.reader(io.StringIO(text)))[1:]
     for i, row in enumerate(rows, start=2):
@@ -106,8 +113,9 @@ def read_trials_raw(path: Path, notes: list[str]) -> tuple[list[str], list[list[
     return header, drop_duplicate_trials(path, header, rows, notes)
 
 
-def drop_duplicate_trials(path: Path, header: list[str], rows: list[list[str]],
-                          notes: list[str]) -> list[list[str]]:
+def drop_duplicate_trials(
+    path: Path, header: list[str], rows: list[list[str]], notes: list[str]
+) -> list[list[str]]:
     """Drop repeated identical rows (with a note); two different rows of one trial are an error.
 
     A row written twice (a copy-paste, a resumed session merged by hand) would count its
@@ -125,12 +133,18 @@ def drop_duplicate_trials(path: Path, header: list[str], rows: list[list[str]],
         elif first[key][1] == row:
             dropped.append(line)
         else:
-            raise DataError(str(path), f"column 'trial': expected each trial once, found trial "
-                                       f"{key} again with different values (first on line "
-                                       f"{first[key][0]})", line)
+            raise DataError(
+                str(path),
+                f"column 'trial': expected each trial once, found trial "
+                f"{key} again with different values (first on line "
+                f"{first[key][0]})",
+                line,
+            )
     if dropped:
-        notes.append(f"{path}: {len(dropped)} duplicated row(s) dropped (line(s) "
-                     f"{', '.join(map(str, dropped))} repeat an earlier row exactly)")
+        notes.append(
+            f"{path}: {len(dropped)} duplicated row(s) dropped (line(s) "
+            f"{', '.join(map(str, dropped))} repeat an earlier row exactly)"
+        )
     return kept
 
 
@@ -149,21 +163,29 @@ def _convert(path: Path, name: str, values: list[str], kind: str) -> pd.Series:
                 out.append(float(s) if s else np.nan)
         except ValueError:
             expected = {"bool": "0/1 or true/false", "int": "an integer", "float": "a number"}
-            raise DataError(str(path), f"column {name!r}: expected {expected[kind]}, "
-                                       f"found {v!r}", i) from None
+            raise DataError(
+                str(path), f"column {name!r}: expected {expected[kind]}, found {v!r}", i
+            ) from None
     dtype = {"bool": "bool", "int": "int64", "float": "float64"}[kind]
     return pd.Series(out, dtype=dtype)
 
 
-def typed_trials(path: Path, header: list[str], rows: list[list[str]],
-                 kinds: dict[str, str]) -> pd.DataFrame:
+def typed_trials(
+    path: Path, header: list[str], rows: list[list[str]], kinds: dict[str, str]
+) -> pd.DataFrame:
     """Build the trials table; ``kinds`` maps answer columns to ``'float'`` or ``'str'``."""
     cols = {name: [r[j] for r in rows] for j, name in enumerate(header)}
     out: dict[str, pd.Series] = {}
     for name, values in cols.items():
-        kind = ("int" if name in _INT_COLUMNS else "bool" if name == "practice"
-                else "float" if name in _FLOAT_COLUMNS or name.endswith("_rt")
-                else kinds.get(name, "str"))
+        kind = (
+            "int"
+            if name in _INT_COLUMNS
+            else "bool"
+            if name == "practice"
+            else "float"
+            if name in _FLOAT_COLUMNS or name.endswith("_rt")
+            else kinds.get(name, "str")
+        )
         if kind == "str":
             out[name] = pd.Series([v if v != "" else None for v in values], dtype="str")
         else:
@@ -172,8 +194,16 @@ def typed_trials(path: Path, header: list[str], rows: list[list[str]],
 
 
 _FRAME_TYPES = {c: pa.float32() for c in FRAME_COLUMNS}
-_FRAME_TYPES.update({"trial": pa.int32(), "frame": pa.int32(), "buttons": pa.int32(),
-                     "time": pa.float64(), "dt": pa.float64(), "input_time": pa.float64()})
+_FRAME_TYPES.update(
+    {
+        "trial": pa.int32(),
+        "frame": pa.int32(),
+        "buttons": pa.int32(),
+        "time": pa.float64(),
+        "dt": pa.float64(),
+        "input_time": pa.float64(),
+    }
+)
 
 
 def _tail(path: Path, size: int = 65536) -> bytes:
@@ -182,8 +212,9 @@ def _tail(path: Path, size: int = 65536) -> bytes:
         return fh.read()
 
 
-def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS,
-                cache: bool = True) -> pa.Table:
+def read_frames(
+    path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_COLUMNS, cache: bool = True
+) -> pa.Table:
     """Read ``frames.csv`` with pyarrow: float32 values, float64 times, int32 counters.
 
     The whole header is checked; only ``columns`` are converted and returned. With
@@ -196,10 +227,19 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
     if header not in (FRAME_COLUMNS, FRAME_COLUMNS + LIFE_COLUMNS):  # life columns: optional
         missing = [c for c in FRAME_COLUMNS if c not in header]
         extra = [c for c in header if c not in FRAME_COLUMNS + LIFE_COLUMNS]
-        what = (f"missing: {', '.join(missing)}" if missing else
-                f"unexpected: {', '.join(extra)}" if extra else "the columns are out of order")
-        raise DataError(str(path), f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
-                                   f"trial, frame, time, ... c_admiration; {what}", 1)
+        what = (
+            f"missing: {', '.join(missing)}"
+            if missing
+            else f"unexpected: {', '.join(extra)}"
+            if extra
+            else "the columns are out of order"
+        )
+        raise DataError(
+            str(path),
+            f"expected the {len(FRAME_COLUMNS)} frames.csv columns "
+            f"trial, frame, time, ... c_admiration; {what}",
+            1,
+        )
     cached = read_cached(path, columns) if cache else None
     if cached is not None:
         if cached[1]:
@@ -211,8 +251,9 @@ def read_frames(path: Path, notes: list[str], columns: tuple[str, ...] = FRAME_C
     return table
 
 
-def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...], n_header: int
-                  ) -> tuple[pa.Table, bool]:
+def _parse_frames(
+    path: Path, notes: list[str], columns: tuple[str, ...], n_header: int
+) -> tuple[pa.Table, bool]:
     source: str | pa.Buffer = str(path)
     truncated = False
     tail = _tail(path)
@@ -223,8 +264,9 @@ def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...], n_head
             source = pa.py_buffer(data[: data.rfind(b"\n") + 1])
             notes.append(f"{path}: dropped a truncated last line")
             truncated = True
-    convert = pacsv.ConvertOptions(column_types=_FRAME_TYPES, strings_can_be_null=False,
-                                   include_columns=list(columns))
+    convert = pacsv.ConvertOptions(
+        column_types=_FRAME_TYPES, strings_can_be_null=False, include_columns=list(columns)
+    )
     try:
         stream = pa.BufferReader(source) if isinstance(source, pa.Buffer) else source
         return pacsv.read_csv(stream, convert_options=convert), truncated
@@ -233,8 +275,11 @@ def _parse_frames(path: Path, notes: list[str], columns: tuple[str, ...], n_head
         col = re.search(r"column #(\d+)", msg)
         if col and int(col.group(1)) < len(FRAME_COLUMNS):
             msg = msg.replace(col.group(0), f"column {FRAME_COLUMNS[int(col.group(1))]!r}")
-        raise DataError(str(path), f"expected {len(FRAME_COLUMNS)} numeric fields per line "
-                                   f"(integers for trial, frame, buttons); {msg}") from None
+        raise DataError(
+            str(path),
+            f"expected {len(FRAME_COLUMNS)} numeric fields per line "
+            f"(integers for trial, frame, buttons); {msg}",
+        ) from None
 
 
 def _number(value: object, where: str, path: Path) -> float | None:
@@ -251,8 +296,9 @@ def _question(item: object, i: int, path: Path) -> Question:
         raise DataError(str(path), f"{where}: expected a mapping with id and type, found {item!r}")
     qtype = str(item["type"])
     if qtype not in QUESTION_TYPES:
-        raise DataError(str(path), f"{where}.type: expected one of {', '.join(QUESTION_TYPES)}"
-                                   f", found {qtype!r}")
+        raise DataError(
+            str(path), f"{where}.type: expected one of {', '.join(QUESTION_TYPES)}, found {qtype!r}"
+        )
     ids, labels = [], []
     for j, opt in enumerate(item.get("options") or ()):
         if isinstance(opt, dict) and "id" in opt:
@@ -262,8 +308,10 @@ def _question(item: object, i: int, path: Path) -> Question:
             ids.append(str(opt))
             labels.append(str(opt))
         else:
-            raise DataError(str(path), f"{where}.options[{j}]: expected a mapping with id and "
-                                       f"label, found {opt!r}")
+            raise DataError(
+                str(path),
+                f"{where}.options[{j}]: expected a mapping with id and label, found {opt!r}",
+            )
     if qtype == "choice" and not ids:
         raise DataError(str(path), f"{where}: a choice question needs options, found none")
     raw_scale = item.get("scale")
@@ -272,8 +320,9 @@ def _question(item: object, i: int, path: Path) -> Question:
     high = _number(scale.get("max"), f"{where}.max", path)
     if qtype == "likert" and high is None and scale.get("points") is not None:
         low, high = 1.0, _number(scale.get("points"), f"{where}.points", path)
-    return Question(str(item["id"]), qtype, tuple(ids), tuple(labels), low, high,
-                    str(item.get("prompt") or ""))
+    return Question(
+        str(item["id"]), qtype, tuple(ids), tuple(labels), low, high, str(item.get("prompt") or "")
+    )
 
 
 def read_questions(path: Path) -> tuple[Question, ...]:
@@ -301,8 +350,11 @@ def read_agents(path: Path) -> dict[str, dict[str, str]]:
         attrs = {"face": str(item.get("face") or "default")}
         labels = item.get("labels") or {}
         if not isinstance(labels, dict):
-            raise DataError(str(path), f"agents.{label}.labels: expected a mapping of "
-                                       f"attribute to value, found {labels!r}")
+            raise DataError(
+                str(path),
+                f"agents.{label}.labels: expected a mapping of "
+                f"attribute to value, found {labels!r}",
+            )
         attrs.update({str(k): str(v) for k, v in labels.items()})
         out[str(label)] = attrs
     return out
@@ -314,8 +366,9 @@ def _protocol_data(path: Path) -> dict:
         data = yaml.load(path.read_text(encoding="utf-8"), Loader=loader)  # noqa: S506 (safe)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
-        raise DataError(str(path), f"expected YAML, found a syntax error: {exc}",
-                        mark.line + 1 if mark else 0) from None
+        raise DataError(
+            str(path), f"expected YAML, found a syntax error: {exc}", mark.line + 1 if mark else 0
+        ) from None
     if not isinstance(data, dict):
         raise DataError(str(path), f"expected a mapping, found {type(data).__name__}")
     return data

@@ -22,8 +22,9 @@ from statsmodels.stats.proportion import proportion_confint
 from analysis.question import Choice
 
 
-def answer_table(trials: pd.DataFrame, choice: Choice, extra: tuple[str, ...] = ()
-                 ) -> tuple[pd.DataFrame, list[str]]:
+def answer_table(
+    trials: pd.DataFrame, choice: Choice, extra: tuple[str, ...] = ()
+) -> tuple[pd.DataFrame, list[str]]:
     """The answered trials of the recognition question, one row each.
 
     Parameters
@@ -42,23 +43,28 @@ def answer_table(trials: pd.DataFrame, choice: Choice, extra: tuple[str, ...] = 
         left out for lack of an answer, answers outside the options).
     """
     notes = []
-    df = pd.DataFrame({
-        "participant": trials["participant"].astype("str"),
-        "session": trials["session"].astype("str"),
-        "trial": trials["trial"].to_numpy(),
-        "profile": trials[choice.truth].astype("str"),
-        "answer": trials[choice.id].astype("str"),
-        **{name: trials[name].astype("str") for name in extra},
-    })
+    df = pd.DataFrame(
+        {
+            "participant": trials["participant"].astype("str"),
+            "session": trials["session"].astype("str"),
+            "trial": trials["trial"].to_numpy(),
+            "profile": trials[choice.truth].astype("str"),
+            "answer": trials[choice.id].astype("str"),
+            **{name: trials[name].astype("str") for name in extra},
+        }
+    )
     missing = trials[choice.id].isna()
     if missing.any():
-        notes.append(f"{int(missing.sum())} trial(s) without an answer to {choice.id!r} "
-                     "were left out")
+        notes.append(
+            f"{int(missing.sum())} trial(s) without an answer to {choice.id!r} were left out"
+        )
     df = df[~missing.to_numpy()].reset_index(drop=True)
     stray = sorted(set(df["answer"]) - set(choice.options))
     if stray:
-        notes.append(f"answers outside the options of {choice.id!r}: {', '.join(stray)} "
-                     "(kept as extra columns)")
+        notes.append(
+            f"answers outside the options of {choice.id!r}: {', '.join(stray)} "
+            "(kept as extra columns)"
+        )
     df["correct"] = df["profile"] == df["answer"]
     return df, notes
 
@@ -176,14 +182,14 @@ def hit_table(counts: pd.DataFrame, k: int, alternative: str = "two-sided") -> p
             continue
         low, high = wilson(hits, n)
         p = stats.binomtest(hits, n, 1.0 / k, alternative=alternative).pvalue
-        rows.append((prof, n, hits, hits / n, low, high, p,
-                     hu.loc[prof, "hu"], hu.loc[prof, "pc"]))
+        rows.append((prof, n, hits, hits / n, low, high, p, hu.loc[prof, "hu"], hu.loc[prof, "pc"]))
     cols = ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high", "p_binom", "hu", "pc"]
     return pd.DataFrame(rows, columns=cols)
 
 
-def participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
-                        ) -> tuple[list[str], np.ndarray]:
+def participant_counts(
+    answers: pd.DataFrame, choice: Choice, cols: list[str]
+) -> tuple[list[str], np.ndarray]:
     """Participants (sorted) and their confusion counts, shape (participants, rows, cols)."""
     people = sorted(set(answers["participant"]))
     p = pd.Categorical(answers["participant"], categories=people).codes
@@ -196,12 +202,16 @@ def participant_counts(answers: pd.DataFrame, choice: Choice, cols: list[str]
 
 def answer_columns(answers: pd.DataFrame, choice: Choice) -> list[str]:
     """The confusion columns: the options in protocol order, then answers outside them."""
-    return list(confusion(answers.iloc[:0], choice).columns.union(
-        pd.Index(sorted(set(answers["answer"]))), sort=False))
+    return list(
+        confusion(answers.iloc[:0], choice).columns.union(
+            pd.Index(sorted(set(answers["answer"]))), sort=False
+        )
+    )
 
 
-def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
-                   ) -> pd.DataFrame:
+def by_participant(
+    answers: pd.DataFrame, choice: Choice, alternative: str = "two-sided"
+) -> pd.DataFrame:
     """Hit rates, Hu and binomial tests per participant and profile.
 
     Parameters
@@ -222,8 +232,8 @@ def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "tw
     """
     cols = answer_columns(answers, choice)
     people, counts = participant_counts(answers, choice, cols)
-    n_row = counts.sum(axis=2)                     # (participants, profiles)
-    n_col = counts.sum(axis=1)                     # (participants, answers)
+    n_row = counts.sum(axis=2)  # (participants, profiles)
+    n_col = counts.sum(axis=1)  # (participants, answers)
     total = counts.sum(axis=(1, 2))[:, None]
     out = []
     for i, prof in enumerate(choice.presented):
@@ -239,19 +249,23 @@ def by_participant(answers: pd.DataFrame, choice: Choice, alternative: str = "tw
             n = int(n_row[pi, i])
             if n == 0:
                 continue
-            p = stats.binomtest(int(hits[pi]), n, 1.0 / len(choice.options),
-                                alternative=alternative).pvalue
-            out.append((pid, prof, n, int(hits[pi]), hits[pi] / n, float(hu[pi]),
-                        float(pc[pi]), p))
+            p = stats.binomtest(
+                int(hits[pi]), n, 1.0 / len(choice.options), alternative=alternative
+            ).pvalue
+            out.append((pid, prof, n, int(hits[pi]), hits[pi] / n, float(hu[pi]), float(pc[pi]), p))
     cols_out = ["participant", "profile", "n", "hits", "hit_rate", "hu", "pc", "p_binom"]
     table = pd.DataFrame(out, columns=cols_out)
     order = {p: i for i, p in enumerate(choice.presented)}
-    return table.sort_values(["participant", "profile"], key=lambda s: s.map(order)
-                             if s.name == "profile" else s, kind="stable").reset_index(drop=True)
+    return table.sort_values(
+        ["participant", "profile"],
+        key=lambda s: s.map(order) if s.name == "profile" else s,
+        kind="stable",
+    ).reset_index(drop=True)
 
 
-def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
-             alternative: str = "two-sided") -> pd.DataFrame:
+def hu_tests(
+    per_participant: pd.DataFrame, presented: tuple[str, ...], alternative: str = "two-sided"
+) -> pd.DataFrame:
     """Paired t-test across participants of ``asin(sqrt(Hu))`` against ``asin(sqrt(pc))``.
 
     Parameters
@@ -279,8 +293,9 @@ def hu_tests(per_participant: pd.DataFrame, presented: tuple[str, ...],
         else:
             res = stats.ttest_rel(a, b, alternative=alternative)
             t, p = float(res.statistic), float(res.pvalue)
-        rows.append((prof, a.mean() if len(a) else np.nan, b.mean() if len(b) else np.nan,
-                     t, len(a) - 1, p))
+        rows.append(
+            (prof, a.mean() if len(a) else np.nan, b.mean() if len(b) else np.nan, t, len(a) - 1, p)
+        )
     return pd.DataFrame(rows, columns=["profile", "mean_asin_hu", "mean_asin_pc", "t", "df", "p"])
 
 
@@ -311,5 +326,9 @@ def kappa(counts: pd.DataFrame) -> dict:
         res = cohens_kappa(square)
     if np.isclose(float(res.kappa), 1.0, rtol=0.0, atol=1e-12):
         return {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0}
-    return {"kappa": float(res.kappa), "ci_low": max(float(res.kappa_low), -1.0),
-            "ci_high": min(float(res.kappa_upp), 1.0), "se": float(res.std_kappa)}
+    return {
+        "kappa": float(res.kappa),
+        "ci_low": max(float(res.kappa_low), -1.0),
+        "ci_high": min(float(res.kappa_upp), 1.0),
+        "se": float(res.std_kappa),
+    }

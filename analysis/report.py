@@ -27,38 +27,66 @@ details summary { cursor: pointer; color: #0645ad; }
 
 #: (table name, section title, caption). Tables not listed are appended at the end.
 _TABLES = (
-    ("recognition", "Recognition per profile",
-     "Pooled over participants: presentations n, hits, raw hit rate with Wilson 95 % interval, "
-     "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc (pooled: trials "
-     "treated as independent); *_participants: 95 % percentile intervals from a bootstrap over "
-     "participants."),
+    (
+        "recognition",
+        "Recognition per profile",
+        "Pooled over participants: presentations n, hits, raw hit rate with Wilson 95 % interval, "
+        "exact binomial p against 1/k, Wagner's Hu and its chance proportion pc (pooled: trials "
+        "treated as independent); *_participants: 95 % percentile intervals from a bootstrap over "
+        "participants.",
+    ),
     ("confusion", "Confusion matrix (counts)", "Rows: profile presented; columns: answer."),
     ("confusion_percent", "Confusion matrix (row %)", ""),
-    ("hu_tests", "Hu against chance across participants",
-     "Paired t-test of asin(sqrt(Hu)) against asin(sqrt(pc)), radians, one pair per participant."),
-    ("dimensions", "Recognition by dimension",
-     "within: answered with either pole; d': pole b as signal, log-linear correction."),
-    ("mixed_model", "Mixed-effects logistic regression (maximum likelihood)",
-     "correct ~ profile + (1 | participant) on the logit scale: estimates, Wald SEs and 95 % "
-     "intervals, z-test p; method says how each row was obtained (a separated level has no "
-     "number); probability: predicted P(correct) for a typical participant."),
-    ("sessions", "Sessions: how each was run",
-     "Input kind, renderer and clock from session.json; simulated: run by the simulated "
-     "participant; the protocol's name and the sha256 of its file."),
+    (
+        "hu_tests",
+        "Hu against chance across participants",
+        "Paired t-test of asin(sqrt(Hu)) against asin(sqrt(pc)), radians, "
+        "one pair per participant.",
+    ),
+    (
+        "dimensions",
+        "Recognition by dimension",
+        "within: answered with either pole; d': pole b as signal, log-linear correction.",
+    ),
+    (
+        "mixed_model",
+        "Mixed-effects logistic regression (maximum likelihood)",
+        "correct ~ profile + (1 | participant) on the logit scale: estimates, Wald SEs and 95 % "
+        "intervals, z-test p; method says how each row was obtained (a separated level has no "
+        "number); probability: predicted P(correct) for a typical participant.",
+    ),
+    (
+        "sessions",
+        "Sessions: how each was run",
+        "Input kind, renderer and clock from session.json; simulated: run by the simulated "
+        "participant; the protocol's name and the sha256 of its file.",
+    ),
     ("recognition_by_participant", "Recognition per participant", ""),
     ("binomial_by_participant", "Binomial tests per participant", ""),
     ("ratings", "Ratings per profile", "Mean of participant means with a t 95 % interval."),
-    ("rating_poles", "Ratings: the two poles of each dimension",
-     "Paired t-test and Wilcoxon signed-rank test across participants (two-sided)."),
-    ("exploration_by_profile", "Exploration and dynamics by profile",
-     "Means and SDs over trials of per-trial metrics."),
-    ("amplitude_accuracy", "Recognition against gesture amplitude",
-     "Accuracy per quartile of the mean distance from the centre (trials pooled)."),
-    ("profile_fits", "Profiles fitted from the logged N and C",
-     "inc/dec: largest observed rate (a lower bound where *_reached* is false); curve: "
-     "Bézier control points fitted on the frames where the rate limit was not active; "
-     "curve_flag: the range of N the curve is identified on; noise_c: noise SD on C "
-     "estimated from the log (tolerances scale with it)."),
+    (
+        "rating_poles",
+        "Ratings: the two poles of each dimension",
+        "Paired t-test and Wilcoxon signed-rank test across participants (two-sided).",
+    ),
+    (
+        "exploration_by_profile",
+        "Exploration and dynamics by profile",
+        "Means and SDs over trials of per-trial metrics.",
+    ),
+    (
+        "amplitude_accuracy",
+        "Recognition against gesture amplitude",
+        "Accuracy per quartile of the mean distance from the centre (trials pooled).",
+    ),
+    (
+        "profile_fits",
+        "Profiles fitted from the logged N and C",
+        "inc/dec: largest observed rate (a lower bound where *_reached* is false); curve: "
+        "Bézier control points fitted on the frames where the rate limit was not active; "
+        "curve_flag: the range of N the curve is identified on; noise_c: noise SD on C "
+        "estimated from the log (tolerances scale with it).",
+    ),
 )
 _LONG = 40  # tables longer than this are folded
 _FIGURES = (
@@ -87,8 +115,7 @@ def _img(path: Path, alt: str) -> str:
 
 def _boot(s: dict) -> str:
     b = s.get("bootstrap") or {}
-    return (f"{b['resamples']} resamples, seed {b['seed']}" if b else
-            "not computed: one participant")
+    return f"{b['resamples']} resamples, seed {b['seed']}" if b else "not computed: one participant"
 
 
 def methods(results: Results) -> str:
@@ -163,38 +190,54 @@ def render_report(results: Results, pngs: dict[str, Path]) -> str:
     """The report as one HTML string; ``pngs`` maps figure stems to PNG files to embed."""
     s = results.summary
     kap = s["kappa"]
-    parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-             f"<title>PADlab analysis</title><style>{_CSS}</style></head><body>",
-             "<h1>PADlab analysis report</h1>",
-             *(["<p class='banner'>SIMULATED DATA: every session was run by the simulated "
-                "participant (a demo or pilot). These numbers are not from people.</p>"]
-               if s.get("simulated_only") else []),
-             f"<p>{s['n_sessions']} session(s), {s['n_participants']} participants, "
-             f"{s['n_trials']} answered trials. Overall accuracy <b>{s['accuracy']:.3f}</b> "
-             f"(chance {s['chance']:.3f}); Cohen's κ = <b>{kap['kappa']:.3f}</b> "
-             f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}].</p>"]
+    parts = [
+        f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        f"<title>PADlab analysis</title><style>{_CSS}</style></head><body>",
+        "<h1>PADlab analysis report</h1>",
+        *(
+            [
+                "<p class='banner'>SIMULATED DATA: every session was run by the simulated "
+                "participant (a demo or pilot). These numbers are not from people.</p>"
+            ]
+            if s.get("simulated_only")
+            else []
+        ),
+        f"<p>{s['n_sessions']} session(s), {s['n_participants']} participants, "
+        f"{s['n_trials']} answered trials. Overall accuracy <b>{s['accuracy']:.3f}</b> "
+        f"(chance {s['chance']:.3f}); Cohen's κ = <b>{kap['kappa']:.3f}</b> "
+        f"[{kap['ci_low']:.3f}, {kap['ci_high']:.3f}].</p>",
+    ]
     if s["notes"]:
-        parts.append("<h2>Notes</h2><ul>" + "".join(
-            f"<li class='note'>{html.escape(n)}</li>" for n in s["notes"]) + "</ul>")
+        parts.append(
+            "<h2>Notes</h2><ul>"
+            + "".join(f"<li class='note'>{html.escape(n)}</li>" for n in s["notes"])
+            + "</ul>"
+        )
     parts.append("<h2>Figures</h2>")
     for stem, caption in _FIGURES:
         if stem in pngs:
-            parts.append(f"<figure>{_img(pngs[stem], caption)}<figcaption>{html.escape(caption)}"
-                         "</figcaption></figure>")
+            parts.append(
+                f"<figure>{_img(pngs[stem], caption)}<figcaption>{html.escape(caption)}"
+                "</figcaption></figure>"
+            )
     shown = set()
     for name, title, caption in _TABLES:
         if name in results.tables:
             shown.add(name)
-            parts.append(f"<h2>{html.escape(title)}</h2><p>{html.escape(caption)}</p>"
-                         f"{_table_html(results.tables[name], name.endswith('percent'))}")
+            parts.append(
+                f"<h2>{html.escape(title)}</h2><p>{html.escape(caption)}</p>"
+                f"{_table_html(results.tables[name], name.endswith('percent'))}"
+            )
     for name, table in results.tables.items():
         if name not in shown and name != "trial_metrics":
             parts.append(f"<h2>{html.escape(name)}</h2>{_table_html(table)}")
     if "trial_metrics" in results.tables:
         n = len(results.tables["trial_metrics"])
-        parts.append(f"<h2>Per-trial metrics</h2><p>{n} rows × "
-                     f"{results.tables['trial_metrics'].shape[1]} columns, in "
-                     "<code>trial_metrics.csv</code> (too wide to show here).</p>")
+        parts.append(
+            f"<h2>Per-trial metrics</h2><p>{n} rows × "
+            f"{results.tables['trial_metrics'].shape[1]} columns, in "
+            "<code>trial_metrics.csv</code> (too wide to show here).</p>"
+        )
     parts.append(f"<h2>Methods</h2><div class='methods'>{methods(results)}</div>")
     parts.append("</body></html>")
     return "\n".join(parts)

@@ -51,15 +51,19 @@ def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
     (pandas.DataFrame, Segments)
         The frames (the same object when already ordered) and their segments.
     """
-    key = (_codes(frames, "participant") << 40) | (_codes(frames, "session") << 20) \
+    key = (
+        (_codes(frames, "participant") << 40)
+        | (_codes(frames, "session") << 20)
         | frames["trial"].to_numpy().astype(np.int64)
+    )
     frame_no = frames["frame"].to_numpy()
     change = np.flatnonzero(key[1:] != key[:-1]) + 1
     boundary = np.zeros(max(len(key) - 1, 0), dtype=bool)
     boundary[change - 1] = True
     heads = key[np.concatenate([[0], change])] if len(key) else key
-    ordered = len(np.unique(heads)) == len(heads) and \
-        bool(np.all((np.diff(frame_no) > 0) | boundary))
+    ordered = len(np.unique(heads)) == len(heads) and bool(
+        np.all((np.diff(frame_no) > 0) | boundary)
+    )
     if not ordered:
         order = np.lexsort((frame_no, key))
         frames = frames.iloc[order].reset_index(drop=True)
@@ -67,11 +71,13 @@ def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
         change = np.flatnonzero(key[1:] != key[:-1]) + 1
     starts = np.concatenate([[0], change]).astype(np.int64)
     lengths = np.diff(np.concatenate([starts, [len(frames)]])).astype(np.int64)
-    keys = pd.DataFrame({
-        "participant": frames["participant"].to_numpy()[starts].astype(str),
-        "session": frames["session"].to_numpy()[starts].astype(str),
-        "trial": frames["trial"].to_numpy()[starts].astype(np.int64),
-    })
+    keys = pd.DataFrame(
+        {
+            "participant": frames["participant"].to_numpy()[starts].astype(str),
+            "session": frames["session"].to_numpy()[starts].astype(str),
+            "trial": frames["trial"].to_numpy()[starts].astype(np.int64),
+        }
+    )
     return frames, Segments(starts, lengths, keys)
 
 
@@ -81,8 +87,7 @@ def take_rows(seg: Segments, which: np.ndarray) -> tuple[np.ndarray, Segments]:
     starts, lengths = seg.starts[which], seg.lengths[which]
     offsets = np.cumsum(lengths) - lengths
     rows = np.repeat(starts - offsets, lengths) + np.arange(int(lengths.sum()))
-    return rows, Segments(offsets.astype(np.int64), lengths,
-                          seg.keys[which].reset_index(drop=True))
+    return rows, Segments(offsets.astype(np.int64), lengths, seg.keys[which].reset_index(drop=True))
 
 
 def take(frames: pd.DataFrame, seg: Segments, which: np.ndarray) -> tuple[pd.DataFrame, Segments]:

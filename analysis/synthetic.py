@@ -103,8 +103,12 @@ def load_dynamics(name: str) -> Dynamics:
         return Dynamics(name, (0.3,) * 8, (0.3,) * 8, (line,) * 8)
     prof = load_profile(name)
     emo = prof.ordered()
-    return Dynamics(name, tuple(e.inc for e in emo), tuple(e.dec for e in emo),
-                    tuple(e.curve.points for e in emo))
+    return Dynamics(
+        name,
+        tuple(e.inc for e in emo),
+        tuple(e.dec for e in emo),
+        tuple(e.curve.points for e in emo),
+    )
 
 
 def curve_table(points: npt.ArrayLike, size: int = 8193) -> tuple[np.ndarray, np.ndarray]:
@@ -113,8 +117,9 @@ def curve_table(points: npt.ArrayLike, size: int = 8193) -> tuple[np.ndarray, np
     return grid, bezier_eval(np.asarray(points), grid)
 
 
-def gestures(rng: np.random.Generator, n_trials: int, n_frames: int, rate: float,
-             amplitude: float) -> np.ndarray:
+def gestures(
+    rng: np.random.Generator, n_trials: int, n_frames: int, rate: float, amplitude: float
+) -> np.ndarray:
     """Stick paths (n_trials, n_frames, 3): smooth moves between random waypoints."""
     hold = max(int(1.2 * rate), 1)
     n_way = n_frames // hold + 1
@@ -147,8 +152,9 @@ def simulate_dynamics(dyn: Dynamics, n: np.ndarray, dt: np.ndarray) -> tuple[np.
     return target, c
 
 
-def _frames_table(trials: np.ndarray, m: np.ndarray, dt: np.ndarray, t0: np.ndarray,
-                  dyn_by_trial: list[Dynamics]) -> pa.Table:
+def _frames_table(
+    trials: np.ndarray, m: np.ndarray, dt: np.ndarray, t0: np.ndarray, dyn_by_trial: list[Dynamics]
+) -> pa.Table:
     n_trials, n_frames, _ = m.shape
     corners = np.asarray(CORNER_SIGNS, dtype=np.float64)
     act = np.clip(m @ (corners / 3.0).T, 0.0, 1.0)
@@ -161,17 +167,21 @@ def _frames_table(trials: np.ndarray, m: np.ndarray, dt: np.ndarray, t0: np.ndar
     cols: dict[str, np.ndarray] = {
         "trial": np.repeat(trials, n_frames),
         "frame": np.tile(np.arange(n_frames), n_trials),
-        "time": time.ravel(), "dt": dt.ravel(), "input_time": (time - 0.008).ravel(),
-        "x": m[..., 0].ravel(), "y": m[..., 1].ravel(), "z": m[..., 2].ravel(),
+        "time": time.ravel(),
+        "dt": dt.ravel(),
+        "input_time": (time - 0.008).ravel(),
+        "x": m[..., 0].ravel(),
+        "y": m[..., 1].ravel(),
+        "z": m[..., 2].ravel(),
         "buttons": np.zeros(n_trials * n_frames, dtype=np.int64),
-        "pleasure": m[..., 0].ravel(), "arousal": m[..., 1].ravel(),
+        "pleasure": m[..., 0].ravel(),
+        "arousal": m[..., 1].ravel(),
         "dominance": m[..., 2].ravel(),
     }
     for group, arr in (("n", act), ("target", target), ("c", c)):
         for i, e in enumerate(EMOTIONS):
             cols[f"{group}_{e}"] = arr[..., i].ravel()
-    return pa.table({k: (np.round(v, 6) if v.dtype.kind == "f" else v)
-                     for k, v in cols.items()})
+    return pa.table({k: (np.round(v, 6) if v.dtype.kind == "f" else v) for k, v in cols.items()})
 
 
 def write_frames(path: Path, table: pa.Table) -> None:
@@ -185,18 +195,39 @@ def write_frames(path: Path, table: pa.Table) -> None:
 
 def _protocol(spec: StudySpec) -> dict:
     options = [{"id": p, "label": p.replace("_", " ").capitalize()} for p in spec.profiles]
-    agents = ({f"{p}@{f}": {"profile": p, "face": f} for p in spec.profiles for f in spec.faces}
-              if spec.faces else {})
+    agents = (
+        {f"{p}@{f}": {"profile": p, "face": f} for p in spec.profiles for f in spec.faces}
+        if spec.faces
+        else {}
+    )
     return {
-        "name": spec.protocol, "version": "1", "seed": spec.seed,
+        "name": spec.protocol,
+        "version": "1",
+        "seed": spec.seed,
         **({"agents": agents} if agents else {}),
         "questions": [
-            {"id": QUESTION, "type": "choice", "prompt": "Which face did you see?",
-             "options": options},
-            {"id": "intensity", "type": "slider", "prompt": "How intense?", "min": 0,
-             "max": 100, "labels": ["weak", "strong"]},
-            {"id": "naturalness", "type": "likert", "prompt": "How natural?", "min": 1,
-             "max": 7, "labels": ["not at all", "very"]},
+            {
+                "id": QUESTION,
+                "type": "choice",
+                "prompt": "Which face did you see?",
+                "options": options,
+            },
+            {
+                "id": "intensity",
+                "type": "slider",
+                "prompt": "How intense?",
+                "min": 0,
+                "max": 100,
+                "labels": ["weak", "strong"],
+            },
+            {
+                "id": "naturalness",
+                "type": "likert",
+                "prompt": "How natural?",
+                "min": 1,
+                "max": 7,
+                "labels": ["not at all", "very"],
+            },
         ],
     }
 
@@ -207,8 +238,13 @@ def _rating_means(profile: str) -> tuple[float, float]:
     return intensity.get(profile, 50.0), natural.get(profile, 4.5)
 
 
-def _answers(rng: np.random.Generator, spec: StudySpec, profiles: list[str], practice: np.ndarray,
-             agents: list[str]) -> dict:
+def _answers(
+    rng: np.random.Generator,
+    spec: StudySpec,
+    profiles: list[str],
+    practice: np.ndarray,
+    agents: list[str],
+) -> dict:
     options = spec.profiles
     out: dict[str, list] = {QUESTION: [], "intensity": [], "naturalness": []}
     for prof, prac, agent in zip(profiles, practice, agents, strict=True):
@@ -227,8 +263,7 @@ def _answers(rng: np.random.Generator, spec: StudySpec, profiles: list[str], pra
     return out
 
 
-def write_session(root: Path, spec: StudySpec, index: int,
-                  dynamics: dict[str, Dynamics]) -> Path:
+def write_session(root: Path, spec: StudySpec, index: int, dynamics: dict[str, Dynamics]) -> Path:
     """Write participant ``index`` (0-based) of ``spec`` under ``root``; returns the folder."""
     rng = np.random.default_rng([spec.seed, index])
     pid = f"{index + 1:03d}"
@@ -238,8 +273,9 @@ def write_session(root: Path, spec: StudySpec, index: int,
     main = [(p, f) for p in spec.profiles for f in faces for _ in range(spec.repeats)]
     order = [main[i] for i in rng.permutation(len(main))]
     profiles = ["neutral"] * spec.practice + [p for p, _ in order]
-    agents = (["agent_neutral"] * spec.practice
-              + [f"{p}@{f}" if f else f"agent_{p}" for p, f in order])
+    agents = ["agent_neutral"] * spec.practice + [
+        f"{p}@{f}" if f else f"agent_{p}" for p, f in order
+    ]
     practice = np.array([1] * spec.practice + [0] * len(main))
     n_trials = len(profiles)
     n_frames = int(round(spec.duration * spec.rate))
@@ -251,11 +287,17 @@ def write_session(root: Path, spec: StudySpec, index: int,
     trials = np.arange(1, n_trials + 1)
     answers = _answers(rng, spec, profiles, practice, agents)
     rows = {
-        "trial": trials, "block": np.where(practice == 1, "practice", "main"),
-        "practice": practice, "profile": profiles, "agent": agents,
-        "start_time": np.round(t0, 6), "end_time": np.round(t0 + span, 6),
-        "duration": np.round(span, 6), "n_frames": n_frames,
-        "dropped_frames": (dt > 1.5 / spec.rate).sum(axis=1), "end_reason": "time",
+        "trial": trials,
+        "block": np.where(practice == 1, "practice", "main"),
+        "practice": practice,
+        "profile": profiles,
+        "agent": agents,
+        "start_time": np.round(t0, 6),
+        "end_time": np.round(t0 + span, 6),
+        "duration": np.round(span, 6),
+        "n_frames": n_frames,
+        "dropped_frames": (dt > 1.5 / spec.rate).sum(axis=1),
+        "end_reason": "time",
     }
     for q in (QUESTION, *RATINGS):
         rows[q] = answers[q]
@@ -265,19 +307,35 @@ def write_session(root: Path, spec: StudySpec, index: int,
         m = gestures(rng, n_trials, n_frames, spec.rate, amplitude)
         table = _frames_table(trials, m, dt, t0, [dynamics[p] for p in profiles])
         write_frames(folder / "frames.csv", table)
-    events = pd.DataFrame({"time": np.round(np.concatenate([t0, t0 + span]), 6),
-                           "trial": np.concatenate([trials, trials]),
-                           "kind": ["trial_start"] * n_trials + ["trial_end"] * n_trials,
-                           "detail": ""}).sort_values("time")
+    events = pd.DataFrame(
+        {
+            "time": np.round(np.concatenate([t0, t0 + span]), 6),
+            "trial": np.concatenate([trials, trials]),
+            "kind": ["trial_start"] * n_trials + ["trial_end"] * n_trials,
+            "detail": "",
+        }
+    ).sort_values("time")
     events.to_csv(folder / "events.csv", index=False)
     _write_meta(folder, spec, pid, int((dt > 1.5 / spec.rate).sum()))
     for name in sorted(set(profiles)):
         d = dynamics[name]
-        (folder / "profiles" / f"{name}.yaml").write_text(yaml.safe_dump({
-            "name": name, "description": "synthetic copy",
-            "emotions": {e: {"inc": d.inc[i], "dec": d.dec[i],
-                             "curve": [list(p) for p in d.curves[i]]}
-                         for i, e in enumerate(EMOTIONS)}}, sort_keys=False))
+        (folder / "profiles" / f"{name}.yaml").write_text(
+            yaml.safe_dump(
+                {
+                    "name": name,
+                    "description": "synthetic copy",
+                    "emotions": {
+                        e: {
+                            "inc": d.inc[i],
+                            "dec": d.dec[i],
+                            "curve": [list(p) for p in d.curves[i]],
+                        }
+                        for i, e in enumerate(EMOTIONS)
+                    },
+                },
+                sort_keys=False,
+            )
+        )
     return folder
 
 
@@ -285,13 +343,19 @@ def _write_meta(folder: Path, spec: StudySpec, pid: str, dropped: int) -> None:
     text = yaml.safe_dump(_protocol(spec), sort_keys=False)
     (folder / "protocol.yaml").write_text(text)
     meta = {
-        "status": "complete", "participant": pid, "session": "1",
-        "protocol": {"name": spec.protocol,
-                     "sha256": hashlib.sha256(text.encode()).hexdigest()},
-        "seed": spec.seed, "start": "2026-01-05T09:00:00Z", "end": "2026-01-05T09:30:00Z",
+        "status": "complete",
+        "participant": pid,
+        "session": "1",
+        "protocol": {"name": spec.protocol, "sha256": hashlib.sha256(text.encode()).hexdigest()},
+        "seed": spec.seed,
+        "start": "2026-01-05T09:00:00Z",
+        "end": "2026-01-05T09:30:00Z",
         "versions": {"padlab": "synthetic", "psychopy": None, "python": "3"},
-        "os": "synthetic", "screen": [1920, 1080], "refresh_rate": spec.rate,
-        "dropped_frames": dropped, "input": {"device": "simulated", "calibration": None},
+        "os": "synthetic",
+        "screen": [1920, 1080],
+        "refresh_rate": spec.rate,
+        "dropped_frames": dropped,
+        "input": {"device": "simulated", "calibration": None},
         "counterbalancing": {"cell": 0},
     }
     (folder / "session.json").write_text(json.dumps(meta, indent=2))

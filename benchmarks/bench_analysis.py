@@ -49,9 +49,16 @@ def generate(data: Path) -> None:
         import shutil
 
         shutil.rmtree(data)
-    spec = StudySpec(participants=PARTICIPANTS, repeats=REPEATS_PER_PROFILE, duration=DURATION,
-                     practice=0, observer=Observer(accuracy=0.6), seed=2026, drop_rate=0.002,
-                     protocol="bench")
+    spec = StudySpec(
+        participants=PARTICIPANTS,
+        repeats=REPEATS_PER_PROFILE,
+        duration=DURATION,
+        practice=0,
+        observer=Observer(accuracy=0.6),
+        seed=2026,
+        drop_rate=0.002,
+        protocol="bench",
+    )
     t0 = time.perf_counter()
     write_study(data, spec)
     marker.write_text(f"generated in {time.perf_counter() - t0:.0f} s\n")
@@ -96,8 +103,13 @@ def _timed(study_of, data: Path) -> dict:
     with tempfile.TemporaryDirectory() as out:
         analysis.write_outputs(results, out)
     t3 = time.perf_counter()
-    return {"load": t1 - t0, "analyse": t2 - t1, "write": t3 - t2,
-            "trials": len(results.tables["trial_metrics"]), "peak_mb": _peak_mb()}
+    return {
+        "load": t1 - t0,
+        "analyse": t2 - t1,
+        "write": t3 - t2,
+        "trials": len(results.tables["trial_metrics"]),
+        "peak_mb": _peak_mb(),
+    }
 
 
 def worker_memory(data: Path) -> dict:
@@ -120,8 +132,12 @@ def worker_rerun(data: Path) -> dict:
     return _timed(lambda d: analysis.load(d, frames="stream"), data)
 
 
-WORKERS = {"baseline": worker_baseline, "memory": worker_memory, "first": worker_first,
-           "rerun": worker_rerun}
+WORKERS = {
+    "baseline": worker_baseline,
+    "memory": worker_memory,
+    "first": worker_first,
+    "rerun": worker_rerun,
+}
 
 
 def scaled(data: Path, participants: int) -> Path:
@@ -145,8 +161,13 @@ def scaled(data: Path, participants: int) -> Path:
 
 
 def run_child(kind: str, data: Path) -> dict:
-    out = subprocess.run([sys.executable, __file__, "--worker", kind, "--data", str(data)],
-                         capture_output=True, text=True, check=True, cwd=ROOT)
+    out = subprocess.run(
+        [sys.executable, __file__, "--worker", kind, "--data", str(data)],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    )
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -169,26 +190,39 @@ def main() -> int:
     def med(kind: str, key: str) -> float:
         return statistics.median(r[key] for r in runs[kind])
 
-    print(f"study: {PARTICIPANTS} participants x 36 trials x {DURATION:.0f} s, "
-          f"{runs['baseline'][0]['rows']:,} frame rows; medians of {args.repeats} runs, each in "
-          f"a fresh process; load average {os.getloadavg()[0]:.1f} at the end")
+    print(
+        f"study: {PARTICIPANTS} participants x 36 trials x {DURATION:.0f} s, "
+        f"{runs['baseline'][0]['rows']:,} frame rows; medians of {args.repeats} runs, each in "
+        f"a fresh process; load average {os.getloadavg()[0]:.1f} at the end"
+    )
     base = med("baseline", "load")
-    print(f"load only, pandas.read_csv defaults     {base:7.2f} s   "
-          f"peak {med('baseline', 'peak_mb'):6.0f} MB")
+    print(
+        f"load only, pandas.read_csv defaults     {base:7.2f} s   "
+        f"peak {med('baseline', 'peak_mb'):6.0f} MB"
+    )
     totals = {}
-    for kind, label in (("memory", "first run, all frames in memory"),
-                        ("first", "first run, streamed"), ("rerun", "re-run, streamed")):
+    for kind, label in (
+        ("memory", "first run, all frames in memory"),
+        ("first", "first run, streamed"),
+        ("rerun", "re-run, streamed"),
+    ):
         totals[kind] = med(kind, "load") + med(kind, "analyse")
-        print(f"{label:<34} load {med(kind, 'load'):6.2f} s + analyse "
-              f"{med(kind, 'analyse'):6.2f} s = {totals[kind]:6.2f} s   peak "
-              f"{med(kind, 'peak_mb'):6.0f} MB   (write outputs {med(kind, 'write'):.2f} s)")
-    print(f"first run streamed / pandas defaults load: {totals['first'] / base:.2f}; "
-          f"targets: first <= 30 s, re-run <= 5 s")
+        print(
+            f"{label:<34} load {med(kind, 'load'):6.2f} s + analyse "
+            f"{med(kind, 'analyse'):6.2f} s = {totals[kind]:6.2f} s   peak "
+            f"{med(kind, 'peak_mb'):6.0f} MB   (write outputs {med(kind, 'write'):.2f} s)"
+        )
+    print(
+        f"first run streamed / pandas defaults load: {totals['first'] / base:.2f}; "
+        f"targets: first <= 30 s, re-run <= 5 s"
+    )
     if args.scale:
         for n in (200, 400):
             r = run_child("first", scaled(args.data, n))
-            print(f"streamed first run, {n} participants: {r['load'] + r['analyse']:.1f} s, "
-                  f"peak {r['peak_mb']:.0f} MB ({r['trials']} trials)")
+            print(
+                f"streamed first run, {n} participants: {r['load'] + r['analyse']:.1f} s, "
+                f"peak {r['peak_mb']:.0f} MB ({r['trials']} trials)"
+            )
     return 0 if totals["first"] <= 30 and totals["rerun"] <= 5 else 1
 
 

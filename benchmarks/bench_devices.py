@@ -69,17 +69,20 @@ def row(name: str, xs: list[float], base: float | None = None, target: float | N
 
 def bench_decode() -> None:
     print("decode one input report (baseline: int.from_bytes of the same bytes)")
-    for label, desc, report in (("T.16000M (64 B, no ID)", T16000M, T16000M_REPORT),
-                                ("Xbox One (15 B, no ID)", XBOX, XBOX_REPORT),
-                                ("DualShock 4 (64 B, report ID 1)", DS4, DS4_REPORT)):
+    for label, desc, report in (
+        ("T.16000M (64 B, no ID)", T16000M, T16000M_REPORT),
+        ("Xbox One (15 B, no ID)", XBOX, XBOX_REPORT),
+        ("DualShock 4 (64 B, report ID 1)", DS4, DS4_REPORT),
+    ):
         dec = ReportDecoder(parse_descriptor(desc))
-        base = row(f"baseline {label}", per_call_us(lambda r: int.from_bytes(r, "little"),
-                                                    report))
+        base = row(f"baseline {label}", per_call_us(lambda r: int.from_bytes(r, "little"), report))
         row(f"decode {label}", per_call_us(dec.decode, report), base, target=10.0)
     dec = ReportDecoder(parse_descriptor(T16000M))
     cal = Calibration().for_ranges(dec.ranges())
-    row("decode + calibrate T.16000M (reader work)",
-        per_call_us(lambda r: cal.apply(dec.decode(r)), T16000M_REPORT))
+    row(
+        "decode + calibrate T.16000M (reader work)",
+        per_call_us(lambda r: cal.apply(dec.decode(r)), T16000M_REPORT),
+    )
 
 
 class Plain:
@@ -91,8 +94,10 @@ class Plain:
 
 
 def bench_latest() -> None:
-    print("latest() in the frame loop while the reader publishes at 1 kHz "
-          "(baseline: a plain method returning an attribute)")
+    print(
+        "latest() in the frame loop while the reader publishes at 1 kHz "
+        "(baseline: a plain method returning an attribute)"
+    )
     stick = FakeStick(T16000M_INFO, T16000M, counting_report, rate_hz=1000.0)
     source = HidSource(FakeTransport([stick]), T16000M_INFO, clock=time.perf_counter)
     source.start()
@@ -109,8 +114,10 @@ def bench_latest() -> None:
             time.sleep(0.0005)
         print(f"  reader published {rate:7.0f} reports/s during the measurement")
         med, p99 = summary(ages)
-        print(f"  age of the latest sample, main thread idle between reads: median {med:6.0f} us"
-              f"  p99 {p99:6.0f} us  (1 kHz: ~500 us median expected)")
+        print(
+            f"  age of the latest sample, main thread idle between reads: median {med:6.0f} us"
+            f"  p99 {p99:6.0f} us  (1 kHz: ~500 us median expected)"
+        )
         ages = []
         for _ in range(500):
             t_end = time.perf_counter() + 0.002
@@ -118,16 +125,20 @@ def bench_latest() -> None:
                 pass
             ages.append((time.perf_counter() - source.latest().time) * 1e6)
         med, p99 = summary(ages)
-        print(f"  age of the latest sample, main thread busy (GIL held):  median {med:6.0f} us"
-              f"  p99 {p99:6.0f} us")
+        print(
+            f"  age of the latest sample, main thread busy (GIL held):  median {med:6.0f} us"
+            f"  p99 {p99:6.0f} us"
+        )
     finally:
         source.stop()
 
 
 def main() -> int:
-    print(f"devices benchmark, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
-          f"Python {platform.python_version()}, {platform.machine()}, "
-          f"{platform.processor() or 'cpu'}")
+    print(
+        f"devices benchmark, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+        f"Python {platform.python_version()}, {platform.machine()}, "
+        f"{platform.processor() or 'cpu'}"
+    )
     bench_decode()
     bench_latest()
     return 0

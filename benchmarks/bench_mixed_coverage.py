@@ -38,8 +38,13 @@ def simulate(rng: np.random.Generator) -> pd.DataFrame:
     prof = np.tile(np.arange(len(PROFILES)), PEOPLE * REPEATS)
     eta = BETA[0] + np.r_[0.0, BETA[1:]][prof] + SD * rng.normal(size=PEOPLE)[group]
     correct = rng.random(len(group)) < expit(eta)
-    return pd.DataFrame({"participant": [f"p{g:02d}" for g in group],
-                         "profile": [PROFILES[p] for p in prof], "correct": correct})
+    return pd.DataFrame(
+        {
+            "participant": [f"p{g:02d}" for g in group],
+            "profile": [PROFILES[p] for p in prof],
+            "correct": correct,
+        }
+    )
 
 
 def reported(answers: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, str] | None:
@@ -48,18 +53,24 @@ def reported(answers: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, str] | None
     table, _ = mixed_model(answers, PROFILES)
     if table is None or table["estimate"].isna().any():
         return None  # skipped or separated: no interval to check
-    return (table[["ci_low", "ci_high"]].to_numpy(float), table["estimate"].to_numpy(float),
-            table["method"].iloc[0])
+    return (
+        table[["ci_low", "ci_high"]].to_numpy(float),
+        table["estimate"].to_numpy(float),
+        table["method"].iloc[0],
+    )
 
 
 def baseline(answers: pd.DataFrame) -> np.ndarray:
     """The previous analysis.mixed: VB posterior mean +- 1.96 SD, SD row exp(mean +- 1.96 sd)."""
     from statsmodels.genmod.bayes_mixed_glm import BinomialBayesMixedGLM
 
-    data = answers.assign(correct=answers["correct"].astype(float),
-                          profile=pd.Categorical(answers["profile"], categories=PROFILES))
+    data = answers.assign(
+        correct=answers["correct"].astype(float),
+        profile=pd.Categorical(answers["profile"], categories=PROFILES),
+    )
     model = BinomialBayesMixedGLM.from_formula(
-        "correct ~ C(profile)", {"participant": "0 + C(participant)"}, data)
+        "correct ~ C(profile)", {"participant": "0 + C(participant)"}, data
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         fit = model.fit_vb()
@@ -94,16 +105,20 @@ def main() -> int:
         base.append((vb[:, 0] <= truth) & (truth <= vb[:, 1]))
     ours_c, base_c = np.mean(ours, axis=0), np.mean(base, axis=0)
     n = len(ours)
-    print(f"{args.studies} simulated studies (seed {args.seed}): {PEOPLE} participants x "
-          f"{len(PROFILES)} profiles x {REPEATS} trials, participant SD {SD}; {n} fitted, "
-          f"{skipped} left out (separation); methods: {methods}")
+    print(
+        f"{args.studies} simulated studies (seed {args.seed}): {PEOPLE} participants x "
+        f"{len(PROFILES)} profiles x {REPEATS} trials, participant SD {SD}; {n} fitted, "
+        f"{skipped} left out (separation); methods: {methods}"
+    )
     mc_se = np.sqrt(0.95 * 0.05 / n)
     print(f"{'term':<16} {'ML GLMM':>8} {'VB (old)':>9}   Monte Carlo SE {mc_se:.3f}")
     names = ["intercept", *[f"{p} - {PROFILES[0]}" for p in PROFILES[1:]], "participant SD"]
     for name, a, b in zip(names, ours_c, base_c, strict=True):
         print(f"{name:<16} {a:8.3f} {b:9.3f}")
-    print(f"time per fit: ML {1e3 * t_ours / args.studies:.0f} ms, VB "
-          f"{1e3 * t_base / args.studies:.0f} ms")
+    print(
+        f"time per fit: ML {1e3 * t_ours / args.studies:.0f} ms, VB "
+        f"{1e3 * t_base / args.studies:.0f} ms"
+    )
     ok = bool(np.all((ours_c[:6] >= 0.93) & (ours_c[:6] <= 0.97)))
     print("target: 93-97 % for the intercept and the contrasts:", "pass" if ok else "FAIL")
     return 0 if ok else 1

@@ -41,7 +41,7 @@ class NumpyStep:
         xs = np.array([_elevate(s.curve.xs, deg) for s in settings])
         self.ys = np.array([_elevate(s.curve.ys, deg) for s in settings])
         self.ax = np.array([power_coefficients(x) for x in xs])  # (8, deg+1)
-        self.dax = self.ax[:, 1:] * np.arange(1, deg + 1)      # derivative coefficients
+        self.dax = self.ax[:, 1:] * np.arange(1, deg + 1)  # derivative coefficients
         self.powers = np.arange(deg + 1)
         self.binom = np.array([comb(deg, j) for j in range(deg + 1)], dtype=float)
         self.c = np.zeros(8)
@@ -114,15 +114,16 @@ def main() -> None:
     # Cross-check: both implementations give the same C on the baseline's steps.
     check = ExpressiveModel(profile, corners)
     ref = NumpyStep(profile, corners)
-    worst = max(np.max(np.abs(check.step(m, 1 / 60).c - ref.step(m, 1 / 60)[2]))
-                for m in walk[:2000])
+    worst = max(
+        np.max(np.abs(check.step(m, 1 / 60).c - ref.step(m, 1 / 60)[2])) for m in walk[:2000]
+    )
     med, p99 = np.median(ours), np.percentile(ours, 99)
     med_i, p99_i = np.median(ours_into), np.percentile(ours_into, 99)
     bmed, bp99 = np.median(base), np.percentile(base, 99)
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     print(f"""## Model step (benchmarks/bench_model.py)
 
-{stamp}; {platform.machine()} {platform.processor() or ''}, {_cpus()} cores, Python
+{stamp}; {platform.machine()} {platform.processor() or ""}, {_cpus()} cores, Python
 {platform.python_version()}, numpy {np.__version__}; profile `high_expressivity`
 (degree-2 curves), a random walk of {STEPS:,} PAD points at dt = 1/60.
 

@@ -62,8 +62,9 @@ def main() -> None:
     px = int(SIZE * SOFTWARE_SCALE)
     reduced = ScaledImageRenderer(FaceImageRenderer(coarse, px, samples=0), SIZE)
     reduced.render(np.zeros(8))
-    name = (f"face render, reduced ({px} px, no MSAA, {SOFTWARE_MESH_MM:g} mm mesh, "
-            f"resized to {SIZE})")
+    name = (
+        f"face render, reduced ({px} px, no MSAA, {SOFTWARE_MESH_MM:g} mm mesh, resized to {SIZE})"
+    )
     results[name] = per_frame_ms(reduced.render, cs)
     reduced.close()
     panel = Panel(SIZE, "trial 1 · fast", "bench", 10.0)
@@ -72,14 +73,15 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for out, name in ((f"{tmp}/x.mp4", "MP4 append (H.264)"), (f"{tmp}/png/", "PNG write")):
             w = open_writer(out, 60.0)
-            results[name] = per_frame_ms(lambda _, w=w: w.append(frame, 0.0, 0),
-                                         range(FRAMES * 5))
+            results[name] = per_frame_ms(lambda _, w=w: w.append(frame, 0.0, 0), range(FRAMES * 5))
             w.close()
         assert Path(f"{tmp}/x.mp4").stat().st_size > 0
     base = float(np.median(results["face render, 4x MSAA (baseline)"]))
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    print(f"{stamp}, {platform.node()} ({platform.machine()}, Python "
-          f"{platform.python_version()}); load_face('default'): {load_s:.1f} s\n")
+    print(
+        f"{stamp}, {platform.node()} ({platform.machine()}, Python "
+        f"{platform.python_version()}); load_face('default'): {load_s:.1f} s\n"
+    )
     print(f"| per video frame ({SIZE} px face) | median (ms) | p99 (ms) | median / baseline |")
     print("|---|---|---|---|")
     for name, ms in results.items():

@@ -142,8 +142,9 @@ def hot_loop(source, model, n: int = 20000) -> dict[str, np.ndarray]:
             t2 = time.perf_counter()
             model.step_into(m, 1 / 60, ntc)
             t3 = time.perf_counter()
-            rec = pack_frame(1, k, t0, 1 / 60, s.time, SimpleNamespace(
-                x=s.x, y=s.y, z=s.z, buttons=0), m, ntc)
+            rec = pack_frame(
+                1, k, t0, 1 / 60, s.time, SimpleNamespace(x=s.x, y=s.y, z=s.z, buttons=0), m, ntc
+            )
             t4 = time.perf_counter()
             journal.append(rec)
             t5 = time.perf_counter()
@@ -186,11 +187,23 @@ def build(seconds: float, size, data: Path, renderer: str):
 
     proto = load_protocol(protocols_dir() / "demo.yaml")
     label = proto.blocks[0].agents[0]
-    proto = replace(proto, blocks=(Block("bench", (label,)),), questions=(), life=LIFE_OFF,
-                    trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)))
+    proto = replace(
+        proto,
+        blocks=(Block("bench", (label,)),),
+        questions=(),
+        life=LIFE_OFF,
+        trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)),
+    )
     plan = make_plan(proto, "bench", 1)
-    opts = RunOptions(protocol=Path("demo.yaml"), participant="bench", input="simulated",
-                      data=data, windowed=True, size=size, renderer=renderer)
+    opts = RunOptions(
+        protocol=Path("demo.yaml"),
+        participant="bench",
+        input="simulated",
+        data=data,
+        windowed=True,
+        size=size,
+        renderer=renderer,
+    )
     root = data / "bench"
     return wiring.build(opts, Prepared(proto, plan, root)), proto
 
@@ -215,15 +228,31 @@ class Gate:
 def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
-    sinks = {k: [] for k in ("input read", "model step", "log write", "draw", "keys poll",
-                             "hint text", "CPU per frame", "thread CPU per frame",
-                             "flip thread CPU", "draw thread CPU")}
+    sinks = {
+        k: []
+        for k in (
+            "input read",
+            "model step",
+            "log write",
+            "draw",
+            "keys poll",
+            "hint text",
+            "CPU per frame",
+            "thread CPU per frame",
+            "flip thread CPU",
+            "draw thread CPU",
+        )
+    }
     with tempfile.TemporaryDirectory() as tmp:
         built, _ = build(seconds, size, Path(tmp), renderer)
         spec, io = built.spec, built.io
         log = spec.observers[0]
-        timer = FrameTimer(io.display, sinks["CPU per frame"], sinks["thread CPU per frame"],
-                           sinks["flip thread CPU"])
+        timer = FrameTimer(
+            io.display,
+            sinks["CPU per frame"],
+            sinks["thread CPU per frame"],
+            sinks["flip thread CPU"],
+        )
         models_made, base_models, base_renderers = {}, spec.models, io.renderers
 
         def models(name):
@@ -235,16 +264,21 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
 
         def renderer(face):
             if face not in renderers:
-                renderers[face] = Clocked(base_renderers(face), "draw", sinks["draw"],
-                                          sinks["draw thread CPU"])
+                renderers[face] = Clocked(
+                    base_renderers(face), "draw", sinks["draw"], sinks["draw thread CPU"]
+                )
             return renderers[face]
 
         observers = (Clocked(log, "frame", sinks["log write"]), *spec.observers[1:], Gate(timer))
         spec = replace(spec, models=models, observers=observers)
-        io = replace(io, display=timer, renderers=renderer,
-                     source=Clocked(io.source, "latest", sinks["input read"]),
-                     keys=Clocked(io.keys, "poll", sinks["keys poll"]),
-                     screen=Clocked(io.screen, "exploration", sinks["hint text"]))
+        io = replace(
+            io,
+            display=timer,
+            renderers=renderer,
+            source=Clocked(io.source, "latest", sinks["input read"]),
+            keys=Clocked(io.keys, "poll", sinks["keys poll"]),
+            screen=Clocked(io.screen, "exploration", sinks["hint text"]),
+        )
         kind = type(built.io.renderers(proto_face(spec))).__name__
         try:
             assert run_session(spec, io) == "complete"
@@ -264,13 +298,19 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
         n_frames, span = len(frames), frames["time"].iloc[-1] - frames["time"].iloc[0]
     out = {k: np.array(v) for k, v in sinks.items()}
     n = min(len(out["thread CPU per frame"]), len(out["draw thread CPU"]))
-    out["PADlab's own CPU/frame"] = (out["thread CPU per frame"][-n:] - out["flip thread CPU"][-n:]
-                                     - out["draw thread CPU"][-n:])
+    out["PADlab's own CPU/frame"] = (
+        out["thread CPU per frame"][-n:] - out["flip thread CPU"][-n:] - out["draw thread CPU"][-n:]
+    )
     out["input-to-flip latency"] = latency
     out.update(hot)
     gaps = np.diff(frames["time"].to_numpy())
-    out["_meta"] = (kind, n_frames, span, built.io.display.refresh,
-                    float(1 / np.median(gaps)) if len(gaps) else float("nan"))
+    out["_meta"] = (
+        kind,
+        n_frames,
+        span,
+        built.io.display.refresh,
+        float(1 / np.median(gaps)) if len(gaps) else float("nan"),
+    )
     return out
 
 
@@ -282,9 +322,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--size", default="800x600")
-    ap.add_argument("--renderer", choices=("auto", "face", "shape", "none"), default="shape",
-                    help="the agent drawing (default: the stand-in disc; the face in "
-                    "software OpenGL costs far more than a frame)")
+    ap.add_argument(
+        "--renderer",
+        choices=("auto", "face", "shape", "none"),
+        default="shape",
+        help="the agent drawing (default: the stand-in disc; the face in "
+        "software OpenGL costs far more than a frame)",
+    )
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     try:
@@ -298,23 +342,30 @@ def main() -> int:
     base = baselines()
     kind, n_frames, span, refresh, rate = results.pop("_meta")
     load = os.getloadavg()
-    print(f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
-          f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-          f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}")
-    print(f"  {n_frames} frames in {span:.1f} s, median {rate:.1f} frames/s "
-          f"({refresh.note or 'vsync'})")
+    print(
+        f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
+        f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
+        f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}"
+    )
+    print(
+        f"  {n_frames} frames in {span:.1f} s, median {rate:.1f} frames/s "
+        f"({refresh.note or 'vsync'})"
+    )
     print(f"  {'part':<24}{'median':>10}{'p99':>10}   (microseconds)")
     for name, v in {**results, **base}.items():
         print(f"  {name:<24}{np.median(v) * 1e6:>10.1f}{np.percentile(v, 99) * 1e6:>10.1f}")
     cpu = results["thread CPU per frame"]
     log = results["log write"]
-    print(f"  log write / bare os.write (medians): "
-          f"{np.median(log) / np.median(base['os.write(288 B)']):.2f}x")
-    print(f"  thread CPU per frame / frame period (median): "
-          f"{np.median(cpu) / refresh.period:.3f}")
+    print(
+        f"  log write / bare os.write (medians): "
+        f"{np.median(log) / np.median(base['os.write(288 B)']):.2f}x"
+    )
+    print(f"  thread CPU per frame / frame period (median): {np.median(cpu) / refresh.period:.3f}")
     ok = np.median(cpu) <= 0.5e-3 and np.percentile(cpu, 99) <= 1.5e-3 and np.median(log) <= 20e-6
-    print(f"  targets (thread CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
-          f"{'met' if ok else 'NOT met'}")
+    print(
+        f"  targets (thread CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
+        f"{'met' if ok else 'NOT met'}"
+    )
     return 0
 
 

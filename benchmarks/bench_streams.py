@@ -32,8 +32,11 @@ def records(count: int) -> list[FrameRecord]:
     out = []
     for k in range(count):
         n, c = rng.random(8), rng.random(8)
-        out.append(FrameRecord(1, k, k / 60, 1 / 60, k / 60, 0.0, 0.0, 0.0, 0,
-                               *rng.uniform(-1, 1, 3), n, n, c))
+        out.append(
+            FrameRecord(
+                1, k, k / 60, 1 / 60, k / 60, 0.0, 0.0, 0.0, 0, *rng.uniform(-1, 1, 3), n, n, c
+            )
+        )
     return out
 
 
@@ -65,8 +68,9 @@ def osc_cases(recs) -> dict[str, np.ndarray]:
     listener.setblocking(False)
     port = listener.getsockname()[1]
     osc = OscStream(OscTarget("127.0.0.1", port))
-    out = {"OSC frame(), listener on loopback": time_calls(osc.frame, recs,
-                                                            lambda: drain(listener))}
+    out = {
+        "OSC frame(), listener on loopback": time_calls(osc.frame, recs, lambda: drain(listener))
+    }
     summary_listening = osc.close()
     listener.close()
     osc = OscStream(OscTarget("127.0.0.1", port))
@@ -83,7 +87,8 @@ def lsl_cases(recs) -> dict[str, np.ndarray]:
     inlet = pylsl.StreamInlet(found[0])
     inlet.open_stream(timeout=5)
     out["LSL frame(), one inlet pulling"] = time_calls(
-        lsl.frame, recs, lambda: inlet.pull_chunk(timeout=0.0, max_samples=BATCH * 2))
+        lsl.frame, recs, lambda: inlet.pull_chunk(timeout=0.0, max_samples=BATCH * 2)
+    )
     print(f"  {lsl.close()}")
     return out
 
@@ -91,9 +96,12 @@ def lsl_cases(recs) -> dict[str, np.ndarray]:
 def panel_case(recs) -> dict[str, np.ndarray]:
     panel = Panel(360, "trial 1 · fast (A)", "bench", 10.0)
     sub = recs[:500]
-    return {"replay side panel draw (360 px)": time_calls(
-        lambda r: panel.draw(np.array([r.pleasure, r.arousal, r.dominance]), r.n, r.c, r.time),
-        sub)}
+    return {
+        "replay side panel draw (360 px)": time_calls(
+            lambda r: panel.draw(np.array([r.pleasure, r.arousal, r.dominance]), r.n, r.c, r.time),
+            sub,
+        )
+    }
 
 
 def main() -> None:
@@ -102,12 +110,16 @@ def main() -> None:
     cases = {**osc_cases(recs), **lsl_cases(recs), **panel_case(recs)}
     base_med = float(np.median(base))
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    print(f"\n{stamp}, {platform.node()} ({platform.processor() or platform.machine()}, "
-          f"Python {platform.python_version()}), {CALLS} calls per case\n")
+    print(
+        f"\n{stamp}, {platform.node()} ({platform.processor() or platform.machine()}, "
+        f"Python {platform.python_version()}), {CALLS} calls per case\n"
+    )
     print("| per frame | median (us) | p99 (us) | median / no-op observer |")
     print("|---|---|---|---|")
-    print(f"| no-op `SessionObserver.frame` (baseline) | {base_med / 1e3:.2f} | "
-          f"{np.percentile(base, 99) / 1e3:.2f} | 1 |")
+    print(
+        f"| no-op `SessionObserver.frame` (baseline) | {base_med / 1e3:.2f} | "
+        f"{np.percentile(base, 99) / 1e3:.2f} | 1 |"
+    )
     for name, ns in cases.items():
         med = float(np.median(ns))
         ratio = f"{med / base_med:.0f}x" if name.startswith(("OSC", "LSL")) else "—"

@@ -26,8 +26,10 @@ def format_frame(args: tuple) -> str:
     trial, frame, time, p, a, d = args[:6]
     c = args[14:22]
     bars = " ".join(f"{e[:3]} {v:4.2f}" for e, v in zip(EMOTIONS, c, strict=True))
-    return (f"trial {trial:3d} frame {frame:6d} t {time:9.3f}  "
-            f"P {p:+.2f} A {a:+.2f} D {d:+.2f}  C {bars}")
+    return (
+        f"trial {trial:3d} frame {frame:6d} t {time:9.3f}  "
+        f"P {p:+.2f} A {a:+.2f} D {d:+.2f}  C {bars}"
+    )
 
 
 class Printer:
@@ -56,8 +58,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--port", type=int, default=9000)
     parser.add_argument("--every", type=int, default=1, help="print every N-th frame")
     parser.add_argument("--count", type=int, default=0, help="stop after N messages")
-    parser.add_argument("--idle", type=float, default=0.0,
-                        help="stop after this many seconds without a message")
+    parser.add_argument(
+        "--idle", type=float, default=0.0, help="stop after this many seconds without a message"
+    )
     args = parser.parse_args(argv)
 
     printer = Printer(args.every)

@@ -127,8 +127,7 @@ def trial_columns(
     extra: list[str] = []
     for q in question_ids:
         extra += [q, f"{q}_rt"]
-    return (TRIAL_COLUMNS[:cut] + AGENT_COLUMNS + tuple(labels) + TRIAL_COLUMNS[cut:]
-            + tuple(extra))
+    return TRIAL_COLUMNS[:cut] + AGENT_COLUMNS + tuple(labels) + TRIAL_COLUMNS[cut:] + tuple(extra)
 
 
 class StickReading(Protocol):

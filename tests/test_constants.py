@@ -16,8 +16,7 @@ NOT_CHECKED = ("experiment.face", "experiment.__main__")  # __main__ runs the CL
 
 def runtime_modules() -> list[str]:
     names = [m.name for m in pkgutil.walk_packages(experiment.__path__, "experiment.")]
-    return sorted(n for n in names
-                  if not any(n == r or n.startswith(r + ".") for r in NOT_CHECKED))
+    return sorted(n for n in names if not any(n == r or n.startswith(r + ".") for r in NOT_CHECKED))
 
 
 def mutable_globals(module: object) -> list[str]:

@@ -18,8 +18,13 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("experiment.vocabulary", ("experiment",)),
     (
         "experiment.devices",
-        ("experiment.session", "experiment.face", "experiment.model", "experiment.app",
-         "experiment.life"),
+        (
+            "experiment.session",
+            "experiment.face",
+            "experiment.model",
+            "experiment.app",
+            "experiment.life",
+        ),
     ),
     (
         "experiment.model",
@@ -48,9 +53,17 @@ FORBIDDEN: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("experiment.triggers", ("experiment.session", "experiment.app", "experiment.datalog")),
     ("experiment.protocol", ("experiment.session", "experiment.app")),
     # the question kinds: pure rules; the screen and the participants pass themselves in
-    ("experiment.protocol.kinds", ("experiment.session", "experiment.app", "experiment.simulate",
-                                   "experiment.devices", "experiment.face",
-                                   "experiment.datalog")),
+    (
+        "experiment.protocol.kinds",
+        (
+            "experiment.session",
+            "experiment.app",
+            "experiment.simulate",
+            "experiment.devices",
+            "experiment.face",
+            "experiment.datalog",
+        ),
+    ),
     # the session sees interfaces, protocol types and the record type only
     (
         "experiment.session",
@@ -218,8 +231,10 @@ def test_life_imports_only_numpy_and_the_vocabulary(graph):
         f"{m} -> {t}"
         for m in life
         for t in graph[m]
-        if not any(within(t, ok) for ok in (*LIFE_MAY_IMPORT, "numpy", "__future__",
-                                              "dataclasses", "hashlib", "math"))
+        if not any(
+            within(t, ok)
+            for ok in (*LIFE_MAY_IMPORT, "numpy", "__future__", "dataclasses", "hashlib", "math")
+        )
     )
     assert outside == []
 

@@ -31,5 +31,6 @@ def identity(opts: RunOptions, fields: tuple = ()) -> Identity:
 
     A resumed session keeps the form values it recorded, so nothing is asked but the ID.
     """
-    return ask_identity(opts.participant, opts.session, dict(opts.info),
-                        () if opts.resume else fields)
+    return ask_identity(
+        opts.participant, opts.session, dict(opts.info), () if opts.resume else fields
+    )

@@ -17,16 +17,18 @@ import numpy as np
 from experiment.app.facedraw import FaceDrawing
 
 #: One colour per emotion (PsychoPy rgb, EMOTIONS order) for the stand-in disc.
-EMOTION_COLOURS = np.array([
-    (0.2, -0.2, 0.9),   # fear: violet-blue
-    (-0.3, -0.3, 0.5),  # distress: grey-blue
-    (1.0, -0.6, -0.6),  # anger: red
-    (0.6, -0.2, -0.5),  # reproach: brick
-    (1.0, 0.9, -0.4),   # joy: yellow
-    (-0.2, 0.8, 0.3),   # relief: green
-    (0.9, 0.4, -0.2),   # satisfaction: orange
-    (0.8, 0.2, 0.8),    # admiration: pink
-])
+EMOTION_COLOURS = np.array(
+    [
+        (0.2, -0.2, 0.9),  # fear: violet-blue
+        (-0.3, -0.3, 0.5),  # distress: grey-blue
+        (1.0, -0.6, -0.6),  # anger: red
+        (0.6, -0.2, -0.5),  # reproach: brick
+        (1.0, 0.9, -0.4),  # joy: yellow
+        (-0.2, 0.8, 0.3),  # relief: green
+        (0.9, 0.4, -0.2),  # satisfaction: orange
+        (0.8, 0.2, 0.8),  # admiration: pink
+    ]
+)
 EMOTION_COLOURS.setflags(write=False)
 NEUTRAL_COLOUR = np.array((0.1, 0.1, 0.1))
 NEUTRAL_COLOUR.setflags(write=False)
@@ -47,8 +49,15 @@ class ShapeRenderer:
     def __init__(self, win: Any):
         from psychopy import visual
 
-        self._disc = visual.GratingStim(win, tex=None, mask="circle", size=0.2, units="height",
-                                        color=NEUTRAL_COLOUR, pos=(0, 0.05))
+        self._disc = visual.GratingStim(
+            win,
+            tex=None,
+            mask="circle",
+            size=0.2,
+            units="height",
+            color=NEUTRAL_COLOUR,
+            pos=(0, 0.05),
+        )
 
     def draw(self, c: np.ndarray, life: np.ndarray | None = None) -> None:
         total = float(c.sum())
@@ -97,8 +106,11 @@ class FaceStimRenderer:
 
 def life_arguments(life: np.ndarray) -> dict[str, Any]:
     """The face renderer's ``blink``, ``gaze`` and ``pose`` for one life state."""
-    return {"blink": float(life[0]), "gaze": (float(life[1]), float(life[2])),
-            "pose": (math.radians(float(life[3])), 0.0, 0.0)}
+    return {
+        "blink": float(life[0]),
+        "gaze": (float(life[1]), float(life[2])),
+        "pose": (math.radians(float(life[3])), 0.0, 0.0),
+    }
 
 
 class RendererCache:

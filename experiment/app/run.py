@@ -43,14 +43,20 @@ def _record_participant(opts: RunOptions, prep: Prepared) -> None:
     """The participant's row of participants.tsv at the protocol's data root."""
     from experiment.datalog.participants import record_participant
 
-    record_participant(prep.root.parent.parent, prep.plan.participant, prep.participant_info,
-                       prep.protocol.participant_info)
+    record_participant(
+        prep.root.parent.parent,
+        prep.plan.participant,
+        prep.participant_info,
+        prep.protocol.participant_info,
+    )
 
 
 #: Printed when ``padlab run`` starts a virtual display.
-VIRTUAL_NOTE = ("padlab: no display (DISPLAY is not set): running in a virtual display "
-                "(Xvfb), OpenGL in software, frames paced without vsync; recorded in "
-                "session.json as virtual_display")
+VIRTUAL_NOTE = (
+    "padlab: no display (DISPLAY is not set): running in a virtual display "
+    "(Xvfb), OpenGL in software, frames paced without vsync; recorded in "
+    "session.json as virtual_display"
+)
 
 
 def _run_built(b: Built) -> int:
@@ -63,12 +69,17 @@ def _run_built(b: Built) -> int:
         status = run_session(b.spec, b.io)
     except KeyboardInterrupt as exc:
         status = "aborted"
-        print(f"padlab: {exc or 'interrupted (Ctrl-C)'}; the session was saved as aborted",
-              file=sys.stderr)
+        print(
+            f"padlab: {exc or 'interrupted (Ctrl-C)'}; the session was saved as aborted",
+            file=sys.stderr,
+        )
     except Exception:  # noqa: BLE001 - saved by the runner; now show the error
         traceback.print_exc()
-        print(f"padlab: the session crashed; everything recorded is saved in {b.root} "
-              "(status crashed)", file=sys.stderr)
+        print(
+            f"padlab: the session crashed; everything recorded is saved in {b.root} "
+            "(status crashed)",
+            file=sys.stderr,
+        )
     finally:
         signal.signal(signal.SIGTERM, old)
         _close(b)
@@ -83,10 +94,13 @@ def _announce(b: Built) -> None:
     plan, strings = b.spec.plan, b.spec.protocol.strings
     keys = b.spec.control_keys.answering(strings.escape_yes, strings.escape_no)
     left = len(plan.trials) - b.spec.first_trial
-    print(f"padlab run: {plan.protocol}, participant {plan.participant}, session "
-          f"{plan.session}: {left} trial(s) -> {b.root}\n"
-          f"  keys: {keys.abort.capitalize()} ends the session (confirm with "
-          f"{keys.yes[0].upper()}), {keys.pause.upper()} pauses and resumes", flush=True)
+    print(
+        f"padlab run: {plan.protocol}, participant {plan.participant}, session "
+        f"{plan.session}: {left} trial(s) -> {b.root}\n"
+        f"  keys: {keys.abort.capitalize()} ends the session (confirm with "
+        f"{keys.yes[0].upper()}), {keys.pause.upper()} pauses and resumes",
+        flush=True,
+    )
 
 
 def _close(b: Built) -> None:

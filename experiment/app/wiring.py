@@ -52,15 +52,18 @@ def build(opts: RunOptions, prep: Prepared) -> Built:
     start = _clock_start(resume, opts.fast_forward)
     clock = FakeClock(start) if opts.fast_forward else SessionClock(start)
     zero_utc = iso_at(utc_now(), -start)  # the UTC time of session-clock zero
-    win = open_window(WindowOptions.from_protocol(prep.protocol.display, opts.windowed,
-                                                  opts.size), wait_blanking=not opts.fast_forward)
+    win = open_window(
+        WindowOptions.from_protocol(prep.protocol.display, opts.windowed, opts.size),
+        wait_blanking=not opts.fast_forward,
+    )
     source = trigger = None
     try:
         drawing = _face_drawing(win, prep.protocol)
         display = _display(opts, win, clock)
         spec_text = opts.input or prep.protocol.input.source
-        participant, source, observers = _input(spec_text, prep.protocol, prep.plan, clock,
-                                                win, opts)
+        participant, source, observers = _input(
+            spec_text, prep.protocol, prep.plan, clock, win, opts
+        )
         streams = _streams(prep.protocol, opts)
         observers += streams + _console(prep.plan, streams, opts) + list(opts.extra_observers)
         trigger = _triggers(prep.protocol, win, clock, opts.fast_forward)
@@ -104,8 +107,15 @@ def _display(opts: RunOptions, win: Any, clock: Any) -> Display:
     return WindowDisplay(win, clock, measure_refresh(win))
 
 
-def _io(win: Any, display: Display, source: StickSource, clock: Clock,
-        renderers: RendererCache, protocol: Protocol, opts: RunOptions) -> SessionIO:
+def _io(
+    win: Any,
+    display: Display,
+    source: StickSource,
+    clock: Clock,
+    renderers: RendererCache,
+    protocol: Protocol,
+    opts: RunOptions,
+) -> SessionIO:
     from experiment.session.context import SessionIO
     from experiment.session.drawing import PsychoPyScreen
     from experiment.session.inputs import PsychoPyPointer
@@ -114,21 +124,38 @@ def _io(win: Any, display: Display, source: StickSource, clock: Clock,
     note = font_note()
     if note:
         warnings.warn(note, SessionWarning, stacklevel=2)
-    return SessionIO(display=display, screen=PsychoPyScreen(win, protocol.strings.confirm),
-                     renderers=renderers, source=source,
-                     keys=PsychoPyKeys(win, clock), pointer=PsychoPyPointer(win), clock=clock)
+    return SessionIO(
+        display=display,
+        screen=PsychoPyScreen(win, protocol.strings.confirm),
+        renderers=renderers,
+        source=source,
+        keys=PsychoPyKeys(win, clock),
+        pointer=PsychoPyPointer(win),
+        clock=clock,
+    )
 
 
-def _spec(prep: Prepared, participant: Participant, observers: list[SessionObserver],
-          info: dict[str, Any], resume: ResumePoint | None) -> SessionSpec:
+def _spec(
+    prep: Prepared,
+    participant: Participant,
+    observers: list[SessionObserver],
+    info: dict[str, Any],
+    resume: ResumePoint | None,
+) -> SessionSpec:
     from experiment.session.context import SessionSpec
 
-    return SessionSpec(protocol=prep.protocol, plan=prep.plan, participant=participant,
-                       models=ModelCache(prep.protocol), axis_map=_axis_map(prep.protocol),
-                       observers=tuple(observers), info=info,
-                       first_trial=resume.first_trial if resume else 0,
-                       resumed=resume is not None,
-                       life=trial_life(prep.protocol, prep.plan))
+    return SessionSpec(
+        protocol=prep.protocol,
+        plan=prep.plan,
+        participant=participant,
+        models=ModelCache(prep.protocol),
+        axis_map=_axis_map(prep.protocol),
+        observers=tuple(observers),
+        info=info,
+        first_trial=resume.first_trial if resume else 0,
+        resumed=resume is not None,
+        life=trial_life(prep.protocol, prep.plan),
+    )
 
 
 def trial_life(protocol: Protocol, plan: Plan) -> Callable[[int], AgentLife] | None:
@@ -177,8 +204,9 @@ def _resume_point(opts: RunOptions, prep: Prepared) -> ResumePoint | None:
     return prepare_resume(prep.root, prep.protocol, prep.plan)
 
 
-def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
-           opts: RunOptions) -> tuple[Participant, StickSource, list[SessionObserver]]:
+def _input(
+    spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opts: RunOptions
+) -> tuple[Participant, StickSource, list[SessionObserver]]:
     """(participant driver, AxisSource, the observers among them).
 
     ``--answers simulated`` lets the simulated participant answer whatever moves
@@ -189,17 +217,18 @@ def _input(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any,
     if spec == "simulated" or opts.answers == "simulated":
         from experiment.simulate import SimulatedParticipant
 
-        sim = SimulatedParticipant(protocol, ModelCache(protocol), clock, seed=plan.seed,
-                                   noise=opts.noise)
+        sim = SimulatedParticipant(
+            protocol, ModelCache(protocol), clock, seed=plan.seed, noise=opts.noise
+        )
     participant = _answerer(protocol, plan, win, opts, sim)  # a bad answers file: no source
     source = _source(spec, protocol, plan, clock, win, opts, sim)
-    observers: list[SessionObserver] = [o for o in (sim, source)
-                                        if isinstance(o, SessionObserver)]
+    observers: list[SessionObserver] = [o for o in (sim, source) if isinstance(o, SessionObserver)]
     return participant, source, observers
 
 
-def _source(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opts: RunOptions,
-            sim: Any) -> StickSource:
+def _source(
+    spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opts: RunOptions, sim: Any
+) -> StickSource:
     if spec == "simulated":
         from experiment.simulate import SimulatedStick
 
@@ -219,8 +248,7 @@ def _source(spec: str, protocol: Protocol, plan: Plan, clock: Any, win: Any, opt
     return source
 
 
-def _answerer(protocol: Protocol, plan: Plan, win: Any, opts: RunOptions,
-              sim: Any) -> Participant:
+def _answerer(protocol: Protocol, plan: Plan, win: Any, opts: RunOptions, sim: Any) -> Participant:
     from experiment.session.layout import Layout
     from experiment.session.participant import HumanParticipant
 
@@ -232,16 +260,16 @@ def _answerer(protocol: Protocol, plan: Plan, win: Any, opts: RunOptions,
     if sim is not None:
         return cast(Participant, sim)
     w, h = win.size
-    return HumanParticipant(protocol.input.end_button, protocol.input.confirm_button,
-                            Layout(w / h))
+    return HumanParticipant(protocol.input.end_button, protocol.input.confirm_button, Layout(w / h))
 
 
 def _axis_map(protocol: Protocol) -> Callable[[Any], Any]:
     return protocol.input.axis_map.apply
 
 
-def _renderers(win: Any, protocol: Protocol, opts: RunOptions,
-               drawing: FaceDrawing) -> RendererCache:
+def _renderers(
+    win: Any, protocol: Protocol, opts: RunOptions, drawing: FaceDrawing
+) -> RendererCache:
     from experiment.app.renderers import RendererCache
 
     kind = opts.renderer
@@ -266,10 +294,18 @@ def _folder(prep: Prepared, resume: ResumePoint | None) -> SessionPaths:
     if resume:
         return SessionPaths(prep.root)
     protocol = prep.protocol
-    files = {a.profile: a.profile_path for a in protocol.agents.values()
-             if a.profile_path is not None and a.profile in protocol.profiles_used}
-    return create_session_folder(prep.root, protocol_to_yaml(protocol), files,
-                                 [q.id for q in protocol.questions], protocol.label_names)
+    files = {
+        a.profile: a.profile_path
+        for a in protocol.agents.values()
+        if a.profile_path is not None and a.profile in protocol.profiles_used
+    }
+    return create_session_folder(
+        prep.root,
+        protocol_to_yaml(protocol),
+        files,
+        [q.id for q in protocol.questions],
+        protocol.label_names,
+    )
 
 
 def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
@@ -279,8 +315,13 @@ def _datalog(paths: SessionPaths, protocol: Protocol) -> DataLog:
 
 
 def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
-    wanted = opts.osc or opts.lsl or protocol.streams.osc or protocol.streams.lsl \
+    wanted = (
+        opts.osc
+        or opts.lsl
+        or protocol.streams.osc
+        or protocol.streams.lsl
         or protocol.streams.external_face
+    )
     if not wanted:
         return []
     from experiment.streams import make_observers
@@ -288,8 +329,9 @@ def _streams(protocol: Protocol, opts: RunOptions) -> list[SessionObserver]:
     return list(make_observers(protocol, osc=opts.osc, lsl=opts.lsl))
 
 
-def _triggers(protocol: Protocol, win: Any, clock: Clock,
-              fast_forward: bool) -> TriggerObserver | None:
+def _triggers(
+    protocol: Protocol, win: Any, clock: Clock, fast_forward: bool
+) -> TriggerObserver | None:
     """The protocol's trigger output, sending on the window's flips (None: no triggers).
 
     In fast-forward the display advances its clock by one period after the
@@ -304,18 +346,25 @@ def _triggers(protocol: Protocol, win: Any, clock: Clock,
     return TriggerObserver(output, protocol.triggers.codes, win.callOnFlip, flip_time)
 
 
-def _console(plan: Plan, streams: list[SessionObserver],
-             opts: RunOptions) -> list[SessionObserver]:
+def _console(plan: Plan, streams: list[SessionObserver], opts: RunOptions) -> list[SessionObserver]:
     from experiment.app.console import make_console
 
-    names = tuple(type(s).__name__.removesuffix("Stream").removesuffix("Streams").lower()
-                  for s in streams)
+    names = tuple(
+        type(s).__name__.removesuffix("Stream").removesuffix("Streams").lower() for s in streams
+    )
     console = make_console(len(plan.trials), names, opts.console, opts.blind, opts.status)
     return [console] if console is not None else []
 
 
-def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, spec: str,
-          win: Any, resume: ResumePoint | None) -> dict[str, Any]:
+def _info(
+    opts: RunOptions,
+    prep: Prepared,
+    display: Any,
+    source: StickSource,
+    spec: str,
+    win: Any,
+    resume: ResumePoint | None,
+) -> dict[str, Any]:
     if resume:
         return resume.info
     protocol, plan = prep.protocol, prep.plan
@@ -325,26 +374,41 @@ def _info(opts: RunOptions, prep: Prepared, display: Any, source: StickSource, s
     except Exception:  # noqa: BLE001 - informative only
         described = {}
     return {
-        "status": "running", "participant": plan.participant, "session": plan.session,
-        "protocol": {"name": protocol.name, "version": protocol.version,
-                     "sha256": protocol.sha256, "file": str(protocol.source_path or "")},
+        "status": "running",
+        "participant": plan.participant,
+        "session": plan.session,
+        "protocol": {
+            "name": protocol.name,
+            "version": protocol.version,
+            "sha256": protocol.sha256,
+            "file": str(protocol.source_path or ""),
+        },
         "seed": plan.seed,
         "counterbalancing": {"cell": plan.cell, "n_cells": plan.n_cells},
         "participant_info": dict(prep.participant_info),
-        "start": None, "end": None,
-        "versions": versions(), "os": platform.platform(),
-        "screen": [int(v) for v in win.size], "fullscreen": bool(win.fullscr),
-        "refresh_rate": refresh.measured_hz, "frame_interval": refresh.period,
-        "frame_pacing": "software" if refresh.paced else (
-            "fast-forward" if opts.fast_forward else "vsync"),
+        "start": None,
+        "end": None,
+        "versions": versions(),
+        "os": platform.platform(),
+        "screen": [int(v) for v in win.size],
+        "fullscreen": bool(win.fullscr),
+        "refresh_rate": refresh.measured_hz,
+        "frame_interval": refresh.period,
+        "frame_pacing": "software"
+        if refresh.paced
+        else ("fast-forward" if opts.fast_forward else "vsync"),
         "refresh_note": refresh.note or None,
         "clock": "fast-forward" if opts.fast_forward else "real-time",
-        "dropped_frames": 0, "n_trials": len(plan.trials), "trials_completed": 0,
-        "input": {"device": spec, "description": described,
-                  "calibration": str(opts.calibration or protocol.input.calibration or "")
-                  or None,
-                  "answers": opts.answers,
-                  "axis_map": _axis_names(protocol.input.axis_map)},
+        "dropped_frames": 0,
+        "n_trials": len(plan.trials),
+        "trials_completed": 0,
+        "input": {
+            "device": spec,
+            "description": described,
+            "calibration": str(opts.calibration or protocol.input.calibration or "") or None,
+            "answers": opts.answers,
+            "axis_map": _axis_names(protocol.input.axis_map),
+        },
         "host": os.uname().nodename if hasattr(os, "uname") else None,
         "life": protocol.life.to_dict(),  # agent life (issue #10); seeds: docs/face.md
     }
@@ -366,5 +430,9 @@ def versions() -> dict[str, str | None]:
         pp = None
     import numpy
 
-    return {"padlab": __version__, "psychopy": pp, "python": platform.python_version(),
-            "numpy": numpy.__version__}
+    return {
+        "padlab": __version__,
+        "psychopy": pp,
+        "python": platform.python_version(),
+        "numpy": numpy.__version__,
+    }

@@ -15,21 +15,38 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("path", metavar="PATH", help="a session folder or a folder of them")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--question", metavar="ID",
-                   help="the choice question to analyse (default: the one whose options "
-                   "are the profiles)")
-    p.add_argument("--alternative", choices=("two-sided", "greater"), default="two-sided",
-                   help="alternative hypothesis of the tests against chance (default: "
-                   "two-sided)")
+    p.add_argument(
+        "--question",
+        metavar="ID",
+        help="the choice question to analyse (default: the one whose options are the profiles)",
+    )
+    p.add_argument(
+        "--alternative",
+        choices=("two-sided", "greater"),
+        default="two-sided",
+        help="alternative hypothesis of the tests against chance (default: two-sided)",
+    )
     p.add_argument("--practice", action="store_true", help="include practice trials")
-    p.add_argument("--no-fit", dest="fit", action="store_false",
-                   help="skip fitting the profiles from frames.csv")
-    p.add_argument("--include-simulated", action="store_true",
-                   help="keep sessions of the simulated participant when the folder also "
-                   "holds real ones (left out by default)")
-    p.add_argument("--by", action="append", default=[], metavar="ATTRIBUTE",
-                   help="recognition tables per level of an agent attribute (face, or a "
-                   "label the protocol gives its agents); repeatable")
+    p.add_argument(
+        "--no-fit",
+        dest="fit",
+        action="store_false",
+        help="skip fitting the profiles from frames.csv",
+    )
+    p.add_argument(
+        "--include-simulated",
+        action="store_true",
+        help="keep sessions of the simulated participant when the folder also "
+        "holds real ones (left out by default)",
+    )
+    p.add_argument(
+        "--by",
+        action="append",
+        default=[],
+        metavar="ATTRIBUTE",
+        help="recognition tables per level of an agent attribute (face, or a "
+        "label the protocol gives its agents); repeatable",
+    )
     p.set_defaults(handler=run)
 
 
@@ -40,6 +57,13 @@ def run(args: argparse.Namespace) -> int:
     from experiment.cli.args import check_output
 
     check_output(Path(args.out), "--out", folder_ok=True)
-    return analyse(args.path, args.out, question=args.question, alternative=args.alternative,
-                   practice=args.practice, fit=args.fit,
-                   include_simulated=args.include_simulated, by=tuple(args.by))
+    return analyse(
+        args.path,
+        args.out,
+        question=args.question,
+        alternative=args.alternative,
+        practice=args.practice,
+        fit=args.fit,
+        include_simulated=args.include_simulated,
+        by=tuple(args.by),
+    )

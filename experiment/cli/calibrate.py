@@ -20,8 +20,11 @@ from experiment.files.errors import UsageError
 
 STEPS = (
     ("rest", "Let go of the stick so that it rests at its centre, then press Enter."),
-    ("extremes", "Move the stick slowly to all its extremes (full circles, all the way "
-                 "forward, back, left and right). Press Enter when done."),
+    (
+        "extremes",
+        "Move the stick slowly to all its extremes (full circles, all the way "
+        "forward, back, left and right). Press Enter when done.",
+    ),
     ("twist", "Twist the stick fully to the left and to the right. Press Enter when done."),
     ("rest2", "Let go of the stick again, then press Enter."),
 )
@@ -30,18 +33,30 @@ REST_S = 1.0  # seconds of samples taken at rest (twice)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("calibrate", help="measure a joystick's centre, range and dead zone",
-                       description="Walk through a joystick calibration on the terminal and "
-                       "save it as a YAML file (use it with --calibration).")
+    p = sub.add_parser(
+        "calibrate",
+        help="measure a joystick's centre, range and dead zone",
+        description="Walk through a joystick calibration on the terminal and "
+        "save it as a YAML file (use it with --calibration).",
+    )
     p.add_argument("--device", metavar="VID:PID", help="the controller (default: the first)")
-    p.add_argument("--input", metavar="SOURCE", default="hid",
-                   help="hid (the stick, default) | simulated (a stick that makes every move "
-                   "by itself) | scripted:FILE.csv (a trajectory time,x,y,z: its first and "
-                   "last second at rest); the last two answer the prompts by themselves")
+    p.add_argument(
+        "--input",
+        metavar="SOURCE",
+        default="hid",
+        help="hid (the stick, default) | simulated (a stick that makes every move "
+        "by itself) | scripted:FILE.csv (a trajectory time,x,y,z: its first and "
+        "last second at rest); the last two answer the prompts by themselves",
+    )
     p.add_argument("--out", required=True, metavar="FILE", help="calibration file to write")
     p.add_argument("--force", action="store_true", help="replace FILE if it exists")
-    p.add_argument("--dead-zone", type=float, default=0.05, metavar="F",
-                   help="smallest dead zone, as a fraction of each half-range (default 0.05)")
+    p.add_argument(
+        "--dead-zone",
+        type=float,
+        default=0.05,
+        metavar="F",
+        help="smallest dead zone, as a fraction of each half-range (default 0.05)",
+    )
     p.set_defaults(handler=run)
 
 
@@ -82,8 +97,14 @@ def _rest(source: Any, seconds: float) -> list[dict[str, Any]]:
     return rec.samples
 
 
-def calibrate(source: Any, ask: Callable[[str], Any], *, min_dead_zone: float = 0.05,
-              rest_s: float = 1.0, say: Callable[[str], Any] = print) -> Any:
+def calibrate(
+    source: Any,
+    ask: Callable[[str], Any],
+    *,
+    min_dead_zone: float = 0.05,
+    rest_s: float = 1.0,
+    say: Callable[[str], Any] = print,
+) -> Any:
     """Run the four steps against a started HID source; returns the Calibration."""
     base = source.describe()
     cal = source.active_calibration  # resolved against the device's logical ranges
@@ -105,20 +126,30 @@ def calibrate(source: Any, ask: Callable[[str], Any], *, min_dead_zone: float = 
         centre = statistics.median(values)
         lo, hi = min(rec.low.get(u, centre), *values), max(rec.high.get(u, centre), *values)
         if (hi - lo) < MIN_TRAVEL * (hi_l - lo_l) or not lo < centre < hi:
-            raise UsageError(f"{stick} ({u}) moved only over {lo}..{hi} of {lo_l}..{hi_l}; "
-                             f"run the calibration again and move the stick to its extremes")
+            raise UsageError(
+                f"{stick} ({u}) moved only over {lo}..{hi} of {lo_l}..{hi_l}; "
+                f"run the calibration again and move the stick to its extremes"
+            )
         jitter = max(abs(v - centre) for v in values)
         half = min(centre - lo, hi - centre)
         dz = round(max(min_dead_zone, 1.5 * jitter / half), 3)
-        axes.append(replace(axis, centre=float(centre), minimum=float(lo), maximum=float(hi),
-                            dead_zone=min(dz, 0.5)))
-        say(f"  {stick} <- {u}: centre {centre:g}, range {lo:g}..{hi:g} (logical "
-            f"{lo_l}..{hi_l}), dead zone {axes[-1].dead_zone:g}")
+        axes.append(
+            replace(
+                axis,
+                centre=float(centre),
+                minimum=float(lo),
+                maximum=float(hi),
+                dead_zone=min(dz, 0.5),
+            )
+        )
+        say(
+            f"  {stick} <- {u}: centre {centre:g}, range {lo:g}..{hi:g} (logical "
+            f"{lo_l}..{hi_l}), dead zone {axes[-1].dead_zone:g}"
+        )
     return replace(cal, x=axes[0], y=axes[1], z=axes[2], device=base["vid_pid"], explicit=True)
 
 
-def run(args: argparse.Namespace, transport: Any = None,
-        ask: Callable[[str], Any] = input) -> int:
+def run(args: argparse.Namespace, transport: Any = None, ask: Callable[[str], Any] = input) -> int:
     from pathlib import Path
 
     from experiment.cli.args import check_input_spec, check_output
@@ -138,8 +169,9 @@ def run(args: argparse.Namespace, transport: Any = None,
     with source:
         d = source.describe()
         print(f"Calibrating {d['name']}" + (f" ({d['vid_pid']})." if d["vid_pid"] else "."))
-        cal = calibrate(source, lambda text: ask(text + " "), min_dead_zone=args.dead_zone,
-                        rest_s=REST_S)
+        cal = calibrate(
+            source, lambda text: ask(text + " "), min_dead_zone=args.dead_zone, rest_s=REST_S
+        )
     save_calibration(cal, out, overwrite=args.force)
     print(f"saved {out}; use it with --calibration {out}")
     return 0
@@ -160,8 +192,10 @@ def _without_hardware(spec: str) -> tuple[Any, Callable[[str], Any]]:
         duration = float(trajectory.times[-1] - trajectory.times[0])
         least = 2 * raw_stick.REST_S + 0.5
         if duration < least:
-            raise UsageError(f"{arg}: a calibration trajectory needs at least {least:g} s "
-                             f"(rest, movement, rest); it lasts {duration:g} s")
+            raise UsageError(
+                f"{arg}: a calibration trajectory needs at least {least:g} s "
+                f"(rest, movement, rest); it lasts {duration:g} s"
+            )
         stick = raw_stick.RawStick("scripted", str(arg), raw_stick.scripted_movement(trajectory))
         return stick, raw_stick.AutoSteps(stick, duration)
     raise UsageError(f"--input: expected hid, simulated or scripted:FILE.csv, found {spec!r}")

@@ -21,23 +21,48 @@ VIRTUAL_SIZE = (640, 480)
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "demo", help="run the demo protocol with a simulated participant and show the results",
+        "demo",
+        help="run the demo protocol with a simulated participant and show the results",
         description="Run protocols/demo.yaml with the simulated participant in a PsychoPy "
         "window (a virtual display is started when there is no screen), then print the "
-        "recognition table. Each run records a new session (participant 'demo').")
-    p.add_argument("--data", metavar="DIR", type=data_folder, default=Path("data"),
-                   help="data folder (default: ./data)")
-    p.add_argument("--size", metavar="WxH", default=None, type=window_size,
-                   help="window size (default: the protocol's; 640x480 in a virtual display, "
-                   "where OpenGL runs in software)")
-    p.add_argument("--renderer", choices=("auto", "face", "shape"), default="auto",
-                   help="how the agent is drawn (default: the face when installed)")
-    p.add_argument("--noise", type=NOISE, default=None, metavar="X",
-                   help="decision noise of the simulated participant (default 0.5)")
-    p.add_argument("--fast-forward", action="store_true",
-                   help="simulated time instead of real time (finishes in seconds)")
-    p.add_argument("--screenshot", metavar="PNG", type=Path,
-                   help="save one frame of the first trial as a PNG")
+        "recognition table. Each run records a new session (participant 'demo').",
+    )
+    p.add_argument(
+        "--data",
+        metavar="DIR",
+        type=data_folder,
+        default=Path("data"),
+        help="data folder (default: ./data)",
+    )
+    p.add_argument(
+        "--size",
+        metavar="WxH",
+        default=None,
+        type=window_size,
+        help="window size (default: the protocol's; 640x480 in a virtual display, "
+        "where OpenGL runs in software)",
+    )
+    p.add_argument(
+        "--renderer",
+        choices=("auto", "face", "shape"),
+        default="auto",
+        help="how the agent is drawn (default: the face when installed)",
+    )
+    p.add_argument(
+        "--noise",
+        type=NOISE,
+        default=None,
+        metavar="X",
+        help="decision noise of the simulated participant (default 0.5)",
+    )
+    p.add_argument(
+        "--fast-forward",
+        action="store_true",
+        help="simulated time instead of real time (finishes in seconds)",
+    )
+    p.add_argument(
+        "--screenshot", metavar="PNG", type=Path, help="save one frame of the first trial as a PNG"
+    )
     p.set_defaults(handler=run)
 
 
@@ -63,15 +88,27 @@ def run(args: argparse.Namespace) -> int:
     protocol = load_protocol(path)
     session = next_session(args.data, protocol.name, PARTICIPANT)
     t0 = time.perf_counter()
-    print(f"padlab demo: {len(protocol.blocks[0].agents)} profiles, simulated participant, "
-          f"session {session}", flush=True)
+    print(
+        f"padlab demo: {len(protocol.blocks[0].agents)} profiles, simulated participant, "
+        f"session {session}",
+        flush=True,
+    )
     with virtual_display(protocol.display.size) as vd:
         size = args.size or (VIRTUAL_SIZE if vd.started else None)
-        opts = RunOptions(protocol=path, participant=PARTICIPANT, session=session,
-                          input="simulated", data=args.data, windowed=True, size=size,
-                          fast_forward=args.fast_forward, noise=args.noise,
-                          renderer=args.renderer, screenshot=args.screenshot,
-                          virtual_display=vd.started)
+        opts = RunOptions(
+            protocol=path,
+            participant=PARTICIPANT,
+            session=session,
+            input="simulated",
+            data=args.data,
+            windowed=True,
+            size=size,
+            fast_forward=args.fast_forward,
+            noise=args.noise,
+            renderer=args.renderer,
+            screenshot=args.screenshot,
+            virtual_display=vd.started,
+        )
         code = run_command(opts)
     folder = Path(args.data) / protocol.name / f"sub-{PARTICIPANT}" / f"ses-{session}"
     print(f"ran in {time.perf_counter() - t0:.0f} s")
@@ -80,8 +117,11 @@ def run(args: argparse.Namespace) -> int:
         if code == 0:
             print(recognition_table(folder))
         else:
-            print(f"padlab demo: no recognition table: the session did not complete "
-                  f"(see {folder / 'events.csv'})", file=sys.stderr)
+            print(
+                f"padlab demo: no recognition table: the session did not complete "
+                f"(see {folder / 'events.csv'})",
+                file=sys.stderr,
+            )
     return code
 
 
@@ -99,11 +139,14 @@ def frame_rate_line(folder: Path) -> str:
     dropped = sum(int(r["dropped_frames"]) for r in trials)
     if not len(gaps):
         return f"{len(rows)} frames"
-    line = (f"{len(rows)} frames at a median {1 / np.median(gaps):.0f} frames/s, "
-            f"{dropped} refreshes missed")
+    line = (
+        f"{len(rows)} frames at a median {1 / np.median(gaps):.0f} frames/s, "
+        f"{dropped} refreshes missed"
+    )
     if np.median(gaps) > 0.05:
-        line += (" (the face draws slowly in software OpenGL; try --renderer shape "
-                 "or a smaller --size)")
+        line += (
+            " (the face draws slowly in software OpenGL; try --renderer shape or a smaller --size)"
+        )
     return line
 
 

@@ -34,8 +34,9 @@ def parse_hex(text: str, what: str) -> bytes:
             continue
         tok = tok[2:] if tok.lower().startswith("0x") else tok
         if len(tok) % 2 or not re.fullmatch(r"[0-9a-fA-F]+", tok):
-            raise UsageError(f"{what}: expected hexadecimal bytes like '05 01 09 04', "
-                             f"found '{tok}'")
+            raise UsageError(
+                f"{what}: expected hexadecimal bytes like '05 01 09 04', found '{tok}'"
+            )
         out += bytes.fromhex(tok)
     if not out:
         raise UsageError(f"{what}: expected hexadecimal bytes, found nothing")
@@ -61,17 +62,31 @@ def read_descriptor_arg(value: str) -> bytes:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("hid", help="inspect HID report descriptors and reports",
-                       description="Tools for HID joysticks that misbehave.")
+    p = sub.add_parser(
+        "hid",
+        help="inspect HID report descriptors and reports",
+        description="Tools for HID joysticks that misbehave.",
+    )
     hs = p.add_subparsers(dest="hid_command", metavar="SUBCOMMAND")
-    d = hs.add_parser("decode", help="print a descriptor's fields and decode a report",
-                      description="Print the fields of a HID report descriptor and, with "
-                      "--report, the decoded values as one JSON object (last line).")
-    d.add_argument("--descriptor", required=True, metavar="HEX_OR_FILE",
-                   help="hex bytes (spaces allowed) or a file of hex text "
-                   "(// # /* */ comments allowed) or raw bytes")
-    d.add_argument("--report", metavar="HEX", help="an input report as hex bytes "
-                   "(with its report-ID byte when the descriptor declares report IDs)")
+    d = hs.add_parser(
+        "decode",
+        help="print a descriptor's fields and decode a report",
+        description="Print the fields of a HID report descriptor and, with "
+        "--report, the decoded values as one JSON object (last line).",
+    )
+    d.add_argument(
+        "--descriptor",
+        required=True,
+        metavar="HEX_OR_FILE",
+        help="hex bytes (spaces allowed) or a file of hex text "
+        "(// # /* */ comments allowed) or raw bytes",
+    )
+    d.add_argument(
+        "--report",
+        metavar="HEX",
+        help="an input report as hex bytes "
+        "(with its report-ID byte when the descriptor declares report IDs)",
+    )
     d.set_defaults(handler=run_decode)
     p.set_defaults(handler=lambda args: (p.print_help(), 2)[1])
 
@@ -85,8 +100,10 @@ def run_decode(args: argparse.Namespace) -> int:
     ids = ", ".join(str(i) for i in desc.input_report_ids()) if desc.numbered else "none"
     print(f"application collection: {app}; report IDs: {ids}")
     for rid in desc.input_report_ids():
-        print(f"input report{f' {rid}' if rid else ''}: {desc.report_bytes(rid)} bytes"
-              + (" + 1 ID byte" if desc.numbered else ""))
+        print(
+            f"input report{f' {rid}' if rid else ''}: {desc.report_bytes(rid)} bytes"
+            + (" + 1 ID byte" if desc.numbered else "")
+        )
     for f in desc.fields:
         print("  " + f.describe())
     if args.report is None:
@@ -97,8 +114,10 @@ def run_decode(args: argparse.Namespace) -> int:
     decoder = ReportDecoder(desc)
     values = decoder.decode(report)
     if values is None:
-        raise UsageError(f"--report: report ID {report[0]} is not an input report of this "
-                         f"descriptor (input report IDs: {ids})")
+        raise UsageError(
+            f"--report: report ID {report[0]} is not an input report of this "
+            f"descriptor (input report IDs: {ids})"
+        )
     _warn_length(desc, report)
     print(json.dumps(to_json_values(values)))
     return 0
@@ -108,5 +127,8 @@ def _warn_length(desc: Any, report: bytes) -> None:
     rid = report[0] if desc.numbered else 0
     want = desc.report_bytes(rid) + (1 if desc.numbered else 0)
     if len(report) < want:
-        print(f"note: the report has {len(report)} bytes, the descriptor says {want}; "
-              f"missing bytes read as zero", file=sys.stderr)
+        print(
+            f"note: the report has {len(report)} bytes, the descriptor says {want}; "
+            f"missing bytes read as zero",
+            file=sys.stderr,
+        )

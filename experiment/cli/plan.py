@@ -15,12 +15,18 @@ def register(sub: argparse._SubParsersAction) -> None:
         "running anything. The list depends only on the protocol, the participant ID "
         "and the session number.",
     )
-    p.add_argument("protocol", metavar="PROTOCOL",
-                   help="a protocol file, or the name of one in protocols/")
-    p.add_argument("--participant", required=True, metavar="ID",
-                   help="participant ID; Latin squares use the number in it (007 -> 7)")
-    p.add_argument("--session", type=int, default=1, metavar="N",
-                   help="session number (default: 1)")
+    p.add_argument(
+        "protocol", metavar="PROTOCOL", help="a protocol file, or the name of one in protocols/"
+    )
+    p.add_argument(
+        "--participant",
+        required=True,
+        metavar="ID",
+        help="participant ID; Latin squares use the number in it (007 -> 7)",
+    )
+    p.add_argument(
+        "--session", type=int, default=1, metavar="N", help="session number (default: 1)"
+    )
     p.set_defaults(handler=run)
 
 

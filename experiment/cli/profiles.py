@@ -10,13 +10,17 @@ if TYPE_CHECKING:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("profiles", help="list expressive profiles, or show one",
-                       description="List the profiles in profiles/, or show one as a table.")
+    p = sub.add_parser(
+        "profiles",
+        help="list expressive profiles, or show one",
+        description="List the profiles in profiles/, or show one as a table.",
+    )
     actions = p.add_subparsers(dest="action", metavar="ACTION")
     show = actions.add_parser("show", help="print a profile as a table (and plot it)")
     show.add_argument("profile", metavar="NAME|PATH")
-    show.add_argument("--plot", metavar="FILE.png",
-                      help="draw each emotion's curve and step response")
+    show.add_argument(
+        "--plot", metavar="FILE.png", help="draw each emotion's curve and step response"
+    )
     p.set_defaults(handler=run)
 
 
@@ -44,17 +48,23 @@ def format_table(profile: Profile) -> str:
     from experiment.model.dynamics import frames_to_apex
     from experiment.model.pad import EMOTIONS
 
-    lines = [f"{profile.name}: {profile.description}", f"  ({profile.source})", "",
-             f"{'emotion':<13}{'inc':>6}{'dec':>6}{'rise s':>8}{'fall s':>8}  "
-             f"{'B(.25)':>6}{'B(.5)':>6}{'B(1)':>6}  control points"]
+    lines = [
+        f"{profile.name}: {profile.description}",
+        f"  ({profile.source})",
+        "",
+        f"{'emotion':<13}{'inc':>6}{'dec':>6}{'rise s':>8}{'fall s':>8}  "
+        f"{'B(.25)':>6}{'B(.5)':>6}{'B(1)':>6}  control points",
+    ]
     for e in EMOTIONS:
         s = profile.emotions[e]
         pts = " ".join(f"({x:g},{y:g})" for x, y in s.curve.points)
         lines.append(
             f"{e:<13}{s.inc:>6.3g}{s.dec:>6.3g}{frames_to_apex(s.inc) / 60:>8.2f}"
             f"{frames_to_apex(s.dec) / 60:>8.2f}  {s.curve(0.25):>6.2f}{s.curve(0.5):>6.2f}"
-            f"{s.curve(1.0):>6.2f}  {pts}")
+            f"{s.curve(1.0):>6.2f}  {pts}"
+        )
     lines.append("")
-    lines.append("rise/fall s: seconds from 0 to 1 (and back) at full step: "
-                 "10/rate frames at 60 Hz")
+    lines.append(
+        "rise/fall s: seconds from 0 to 1 (and back) at full step: 10/rate frames at 60 Hz"
+    )
     return "\n".join(lines)

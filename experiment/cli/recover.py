@@ -8,13 +8,16 @@ from pathlib import Path
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "recover", help="rebuild a crashed session's data from its frame journal",
+        "recover",
+        help="rebuild a crashed session's data from its frame journal",
         description="Turn the frame journal of a session that was killed or crashed into "
         "frames.csv and trials.csv rows, mark it crashed and report what was recovered. "
-        "Complete and aborted sessions are left alone unless --force.")
+        "Complete and aborted sessions are left alone unless --force.",
+    )
     p.add_argument("folder", metavar="SESSION_DIR", type=Path)
-    p.add_argument("--force", action="store_true",
-                   help="rebuild even a session marked complete or aborted")
+    p.add_argument(
+        "--force", action="store_true", help="rebuild even a session marked complete or aborted"
+    )
     p.set_defaults(handler=run)
 
 

@@ -50,7 +50,7 @@ def _append(path: Path, text: str, sync: bool) -> None:
     try:
         data = text.encode("utf-8")
         while data:
-            data = data[os.write(fd, data):]
+            data = data[os.write(fd, data) :]
         if sync:
             os.fsync(fd)
     finally:

@@ -60,11 +60,15 @@ def check_label(value: str, what: str) -> str:
     """A participant or protocol label usable in a folder name (else UsageError)."""
     value = str(value).strip()
     if len(value) > MAX_LABEL:
-        raise UsageError(f"{what} is {len(value)} characters long; at most {MAX_LABEL} "
-                         "can be used in a folder name")
+        raise UsageError(
+            f"{what} is {len(value)} characters long; at most {MAX_LABEL} "
+            "can be used in a folder name"
+        )
     if not _LABEL.match(value):
-        raise UsageError(f"{what} {abbreviate(value)!r} cannot be used in a folder name: use "
-                         "letters, digits, '-', '_' or '.', starting with a letter or digit")
+        raise UsageError(
+            f"{what} {abbreviate(value)!r} cannot be used in a folder name: use "
+            "letters, digits, '-', '_' or '.', starting with a letter or digit"
+        )
     return value
 
 
@@ -72,13 +76,21 @@ def session_dir(data_root: Path, protocol: str, participant: str, session: int) 
     """Where a session's data go."""
     label = check_label(participant, "participant")
     label = label[4:] if label.startswith("sub-") else label  # never sub-sub-07
-    return (Path(data_root) / check_label(protocol, "protocol name")
-            / f"sub-{check_label(label, 'participant')}" / f"ses-{int(session)}")
+    return (
+        Path(data_root)
+        / check_label(protocol, "protocol name")
+        / f"sub-{check_label(label, 'participant')}"
+        / f"ses-{int(session)}"
+    )
 
 
-def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[str, Path],
-                          question_ids: list[str],
-                          labels: tuple[str, ...] = ()) -> SessionPaths:
+def create_session_folder(
+    root: Path,
+    protocol_yaml: str,
+    profile_files: dict[str, Path],
+    question_ids: list[str],
+    labels: tuple[str, ...] = (),
+) -> SessionPaths:
     """Create the folder with protocol.yaml, profiles/ and the CSV headers.
 
     ``labels`` are the agents' label names (trials.csv columns after ``face``).
@@ -90,8 +102,10 @@ def create_session_folder(root: Path, protocol_yaml: str, profile_files: dict[st
     try:
         os.mkdir(root)
     except FileExistsError:
-        raise UsageError(f"{root} already exists; PADlab never overwrites a session: use "
-                         "--resume to continue it, or another --session number") from None
+        raise UsageError(
+            f"{root} already exists; PADlab never overwrites a session: use "
+            "--resume to continue it, or another --session number"
+        ) from None
     paths = SessionPaths(root)
     paths.protocol_yaml.write_text(protocol_yaml, encoding="utf-8")
     paths.profiles.mkdir()

@@ -82,8 +82,20 @@ class FrameJournal:
         if r.packed is not None:
             row[:] = r.packed
         else:
-            row[:_SCALARS] = (r.trial, r.frame, r.time, r.dt, r.input_time, r.x, r.y, r.z,
-                              r.buttons, r.pleasure, r.arousal, r.dominance)
+            row[:_SCALARS] = (
+                r.trial,
+                r.frame,
+                r.time,
+                r.dt,
+                r.input_time,
+                r.x,
+                r.y,
+                r.z,
+                r.buttons,
+                r.pleasure,
+                r.arousal,
+                r.dominance,
+            )
             row[_N:_T] = r.n
             row[_T:_C] = r.target
             row[_C:_LIFE] = r.c
@@ -121,7 +133,7 @@ class FrameJournal:
         if self._n and self._fd >= 0:
             data = memoryview(self._pending[: self._n].data).cast("B")
             while data:
-                data = data[os.write(self._fd, data):]
+                data = data[os.write(self._fd, data) :]
             self._n = 0
 
     def read_from(self, offset: int) -> np.ndarray:
@@ -157,9 +169,14 @@ def _check_header(path: Path, legacy: bool = False) -> int:
     (n_fields,) = struct.unpack("<I", head[8:12])
     if n_fields == N_FIELDS or (legacy and n_fields == LEGACY_FIELDS):
         return n_fields
-    raise JournalError(f"{path}: journal has {n_fields} fields per record, expected {N_FIELDS}"
-                       + (" (a journal of PADlab 0.1 can be recovered, not resumed)"
-                          if n_fields == LEGACY_FIELDS else ""))
+    raise JournalError(
+        f"{path}: journal has {n_fields} fields per record, expected {N_FIELDS}"
+        + (
+            " (a journal of PADlab 0.1 can be recovered, not resumed)"
+            if n_fields == LEGACY_FIELDS
+            else ""
+        )
+    )
 
 
 def _records(path: Path, offset: int, n_fields: int = N_FIELDS) -> np.ndarray:
@@ -191,8 +208,9 @@ def last_attempts(records: np.ndarray) -> dict[int, np.ndarray]:
     out: dict[int, np.ndarray] = {}
     if len(records) == 0:
         return out
-    starts = np.flatnonzero((records[:, 1] == 0) | (np.r_[np.nan, records[:-1, 0]]
-                                                     != records[:, 0]))
+    starts = np.flatnonzero(
+        (records[:, 1] == 0) | (np.r_[np.nan, records[:-1, 0]] != records[:, 0])
+    )
     bounds = np.r_[starts, len(records)]
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         out[int(records[a, 0])] = records[a:b]

@@ -36,8 +36,7 @@ _TIME = FRAME_COLUMNS.index("time")
 class DataLog(SessionObserver):
     """Writes ``paths`` (an existing session folder made by ``create_session_folder``)."""
 
-    def __init__(self, paths: SessionPaths, question_ids: list[str],
-                 labels: tuple[str, ...] = ()):
+    def __init__(self, paths: SessionPaths, question_ids: list[str], labels: tuple[str, ...] = ()):
         self.paths = paths
         self.columns = trial_columns(question_ids, labels)
         # one writer per folder, held until close(); UsageError names the holder
@@ -89,7 +88,8 @@ class DataLog(SessionObserver):
         if row.get("end_reason") not in UNFINISHED:
             self.info["trials_completed"] = self.info.get("trials_completed", 0) + 1
         self.info["dropped_frames"] = self.info.get("dropped_frames", 0) + int(
-            row.get("dropped_frames") or 0)
+            row.get("dropped_frames") or 0
+        )
         self._measured_rate(records)
         self._save()
 
@@ -114,8 +114,10 @@ class DataLog(SessionObserver):
             self.events.close()
         finally:
             self.lock.release()
-        return (f"data: {self.paths.root} ({self.info.get('trials_completed', 0)} trials "
-                f"completed, status {self.info.get('status', 'unknown')})")
+        return (
+            f"data: {self.paths.root} ({self.info.get('trials_completed', 0)} trials "
+            f"completed, status {self.info.get('status', 'unknown')})"
+        )
 
     def _save(self) -> None:
         write_json_atomic(self.paths.session_json, self.info)

@@ -75,12 +75,16 @@ def _read_info(paths: SessionPaths) -> dict[str, Any]:
     try:
         info = read_session(paths.session_json)
     except (OSError, UnicodeDecodeError, ValueError) as exc:
-        raise UsageError(f"{paths.session_json}: session.json is damaged ({abbreviate(str(exc))})"
-                         "; restore it from a backup or write a minimal one: "
-                         '{"status": "running"}') from None
+        raise UsageError(
+            f"{paths.session_json}: session.json is damaged ({abbreviate(str(exc))})"
+            "; restore it from a backup or write a minimal one: "
+            '{"status": "running"}'
+        ) from None
     if not isinstance(info, dict):
-        raise UsageError(f"{paths.session_json}: session.json is damaged: expected a JSON "
-                         f"object, found {type(info).__name__}")
+        raise UsageError(
+            f"{paths.session_json}: session.json is damaged: expected a JSON "
+            f"object, found {type(info).__name__}"
+        )
     return info
 
 
@@ -97,8 +101,10 @@ def _check_trial_numbers(paths: SessionPaths, rows: list[dict[str, str]]) -> Non
     for i, r in enumerate(rows):
         value = r.get("trial")
         if _int(value) is None or str(_int(value)) != str(value).strip():
-            raise UsageError(f"{paths.trials_csv} line {i + 2}: trial {abbreviate(str(value))!r}"
-                             " is not a trial number; fix or remove the row, then run again")
+            raise UsageError(
+                f"{paths.trials_csv} line {i + 2}: trial {abbreviate(str(value))!r}"
+                " is not a trial number; fix or remove the row, then run again"
+            )
 
 
 def _whole_trials(records: np.ndarray) -> np.ndarray:

@@ -58,15 +58,18 @@ class RecoveryReport:
     def lines(self) -> list[str]:
         if not self.changed:
             return [f"{self.root}: status {self.previous_status}, nothing to recover"]
-        out = [f"recovered {self.root} (was {self.previous_status}, now {self.status})",
-               f"  {len(self.finished)} finished trial(s) intact: "
-               f"{_ranges(self.finished) or 'none'}"]
+        out = [
+            f"recovered {self.root} (was {self.previous_status}, now {self.status})",
+            f"  {len(self.finished)} finished trial(s) intact: {_ranges(self.finished) or 'none'}",
+        ]
         for p in self.partial:
             when = "no frames" if p.last_time is None else f"frames up to t = {p.last_time:.3f} s"
             answered = ", ".join(p.answers) or "none"
-            out.append(f"  trial {p.trial} ({p.profile or 'unknown profile'}) was running: "
-                       f"{p.n_frames} frame(s), {when}; answers kept: {answered}; "
-                       "row added with end_reason=crashed")
+            out.append(
+                f"  trial {p.trial} ({p.profile or 'unknown profile'}) was running: "
+                f"{p.n_frames} frame(s), {when}; answers kept: {answered}; "
+                "row added with end_reason=crashed"
+            )
         out.append(f"  frames.csv rebuilt from the journal: {self.n_frames} frame(s)")
         return out
 
@@ -103,19 +106,28 @@ def recover_held(root: Path, force: bool = False) -> RecoveryReport:
     status = _status_after(f, before, rows, partial)
     _update_info(f, status, rows, partial)
     _append_event(f, f"recovered: {len(partial)} partial trial(s), {n_frames} frame(s)")
-    return RecoveryReport(Path(root), before, status, tuple(sorted(f.finished)), tuple(partial),
-                          n_frames, True)
+    return RecoveryReport(
+        Path(root), before, status, tuple(sorted(f.finished)), tuple(partial), n_frames, True
+    )
 
 
 def _check_intact(f: Folder, status: str, missing: list[int]) -> None:
     """A folder that says complete/aborted but lacks files or rows: refuse (``--force`` fixes)."""
-    lacking = [p.name for p in (f.paths.trials_csv, f.paths.frames_csv, f.paths.events_csv)
-               if not p.exists()]
+    lacking = [
+        p.name
+        for p in (f.paths.trials_csv, f.paths.frames_csv, f.paths.events_csv)
+        if not p.exists()
+    ]
     if lacking or missing:
-        what = (f"{', '.join(lacking)} missing" if lacking else
-                f"trial(s) {_ranges(tuple(missing))} started but have no trials.csv row")
-        raise UsageError(f"{f.paths.root}: session.json says {status} but {what}; "
-                         "padlab recover --force rebuilds it (it will be marked crashed)")
+        what = (
+            f"{', '.join(lacking)} missing"
+            if lacking
+            else f"trial(s) {_ranges(tuple(missing))} started but have no trials.csv row"
+        )
+        raise UsageError(
+            f"{f.paths.root}: session.json says {status} but {what}; "
+            "padlab recover --force rebuilds it (it will be marked crashed)"
+        )
 
 
 def _status_after(f: Folder, before: str, rows: list[dict], partial: list) -> str:
@@ -132,26 +144,36 @@ def _status_after(f: Folder, before: str, rows: list[dict], partial: list) -> st
 def _partial_row(f: Folder, trial: int) -> tuple[dict[str, Any], PartialTrial]:
     meta = trial_meta(f, trial)
     frames = f.attempts.get(trial, np.zeros((0, len(FRAME_COLUMNS))))
-    period = number(f.info.get("frame_interval")) or (
-        number(np.median(frames[:, 3])) if len(frames) else 0.0) or 1 / 60
+    period = (
+        number(f.info.get("frame_interval"))
+        or (number(np.median(frames[:, 3])) if len(frames) else 0.0)
+        or 1 / 60
+    )
     times = frames[:, 2]
     start = float(times[0]) if len(times) else None
     end = float(times[-1]) if len(times) else None
     dropped = int(np.maximum(np.round(np.diff(times) / period) - 1, 0).sum()) if len(times) else 0
     row: dict[str, Any] = {
-        "trial": trial, "block": meta.get("block"), "practice": meta.get("practice"),
-        "profile": meta.get("profile"), "agent": meta.get("agent"),
+        "trial": trial,
+        "block": meta.get("block"),
+        "practice": meta.get("practice"),
+        "profile": meta.get("profile"),
+        "agent": meta.get("agent"),
         **{c: meta.get(c) for c in f.header if c in meta and c not in ("trial", "block")},
         "start_time": start,
-        "end_time": end, "duration": None if start is None or end is None else end - start,
-        "n_frames": len(frames), "dropped_frames": dropped, "end_reason": "crashed",
+        "end_time": end,
+        "duration": None if start is None or end is None else end - start,
+        "n_frames": len(frames),
+        "dropped_frames": dropped,
+        "end_reason": "crashed",
     }
     answers = trial_answers(f, trial)
     for qid, (value, rt) in answers.items():
         if qid in f.header:
             row[qid], row[f"{qid}_rt"] = value, rt
-    return row, PartialTrial(trial, str(meta.get("profile") or ""), len(frames), end,
-                             tuple(sorted(answers)))
+    return row, PartialTrial(
+        trial, str(meta.get("profile") or ""), len(frames), end, tuple(sorted(answers))
+    )
 
 
 def _update_info(f: Folder, status: str, rows: list[dict], partial: list[PartialTrial]) -> None:
@@ -163,9 +185,13 @@ def _update_info(f: Folder, status: str, rows: list[dict], partial: list[Partial
         info["end"] = iso_at(info.get("start"), last_time(f)) or utc_now()
     if not isinstance(info.get("recovered"), list):
         info["recovered"] = []
-    info["recovered"].append({
-        "at": utc_now(), "partial_trials": [p.trial for p in partial],
-        "frames": {str(p.trial): p.n_frames for p in partial}})
+    info["recovered"].append(
+        {
+            "at": utc_now(),
+            "partial_trials": [p.trial for p in partial],
+            "frames": {str(p.trial): p.n_frames for p in partial},
+        }
+    )
     write_json_atomic(f.paths.session_json, info)
 
 

@@ -62,9 +62,11 @@ def _prepare(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     for r in f.rows:
         t = by_index.get(int(r["trial"]))
         if int(r["trial"]) in finished and (t is None or t.profile != r.get("profile")):
-            raise UsageError(f"{root}: trial {r['trial']} was run with profile "
-                             f"{r.get('profile')!r} but the plan now has "
-                             f"{getattr(t, 'profile', None)!r}; cannot resume with this plan")
+            raise UsageError(
+                f"{root}: trial {r['trial']} was run with profile "
+                f"{r.get('profile')!r} but the plan now has "
+                f"{getattr(t, 'profile', None)!r}; cannot resume with this plan"
+            )
     positions = [i for i, t in enumerate(plan.trials) if t.index not in finished]
     if not positions:
         raise UsageError(f"{root}: every trial of the plan is finished; nothing to resume")
@@ -79,9 +81,13 @@ def _prepare(root: Path, protocol: Any, plan: Any) -> ResumePoint:
     info["dropped_frames"] = sum(int(number(r.get("dropped_frames"))) for r in keep)
     if not isinstance(info.get("resumed"), list):
         info["resumed"] = []
-    info["resumed"].append({"at": utc_now(), "first_trial":
-                                           plan.trials[positions[0]].index,
-                                           "restarted": list(restarted)})
+    info["resumed"].append(
+        {
+            "at": utc_now(),
+            "first_trial": plan.trials[positions[0]].index,
+            "restarted": list(restarted),
+        }
+    )
     return ResumePoint(positions[0], info, last_time(f) or 0.0, restarted, report)
 
 
@@ -89,10 +95,14 @@ def _check_same_plan(f: Any, protocol: Any, plan: Any, root: Path) -> None:
     recorded = f.info.get("protocol") or {}
     sha = recorded.get("sha256") if isinstance(recorded, dict) else None
     if sha and protocol.sha256 and sha != protocol.sha256:
-        raise UsageError(f"{root}: the protocol file changed since the session started "
-                         f"(sha256 {sha[:12]}... then, {protocol.sha256[:12]}... now); "
-                         "resume with the protocol it was run with")
+        raise UsageError(
+            f"{root}: the protocol file changed since the session started "
+            f"(sha256 {sha[:12]}... then, {protocol.sha256[:12]}... now); "
+            "resume with the protocol it was run with"
+        )
     seed = f.info.get("seed")
     if seed is not None and number(seed, default=-1) != int(plan.seed):
-        raise UsageError(f"{root}: the plan's seed is {plan.seed} but the session ran with "
-                         f"{seed} (another participant or session number?)")
+        raise UsageError(
+            f"{root}: the plan's seed is {plan.seed} but the session ran with "
+            f"{seed} (another participant or session number?)"
+        )

@@ -17,6 +17,14 @@ from experiment.devices.factory import open_source
 from experiment.devices.sample import AxisSource, LossPolicy, Outages, Sample
 
 __all__ = [
-    "AxisCalibration", "AxisMap", "AxisSource", "Calibration", "LossPolicy", "Outages",
-    "Sample", "load_calibration", "open_source", "save_calibration",
+    "AxisCalibration",
+    "AxisMap",
+    "AxisSource",
+    "Calibration",
+    "LossPolicy",
+    "Outages",
+    "Sample",
+    "load_calibration",
+    "open_source",
+    "save_calibration",
 ]

@@ -82,8 +82,10 @@ class Calibration:
     @classmethod
     def unit(cls, dead_zone: float = 0.0) -> Calibration:
         """Sources that already give [-1, 1] values named x, y, z (mouse, pyglet)."""
+
         def ax(name: str) -> AxisCalibration:
             return AxisCalibration(name, 0.0, -1.0, 1.0, dead_zone)
+
         return cls(ax("x"), ax("y"), ax("z"))
 
     def axes(self) -> tuple[AxisCalibration, AxisCalibration, AxisCalibration]:
@@ -98,8 +100,10 @@ class Calibration:
                 axis = replace(axis, usage=found) if found else axis
             if axis.usage not in ranges:
                 have = ", ".join(ranges) or "none"
-                raise UsageError(f"the calibration reads '{axis.usage}' for {stick}, but the "
-                                 f"device reports only these axes: {have}")
+                raise UsageError(
+                    f"the calibration reads '{axis.usage}' for {stick}, but the "
+                    f"device reports only these axes: {have}"
+                )
             out.append(axis.resolved(*ranges[axis.usage]))
         return replace(self, x=out[0], y=out[1], z=out[2])
 
@@ -130,6 +134,7 @@ class Calibration:
 
 # -- files -----------------------------------------------------------------------------
 
+
 def looks_like(path: Path, data: Any) -> bool:
     """Validator detection: a mapping with ``format: padlab-calibration``."""
     return isinstance(data, dict) and data.get("format") == FORMAT
@@ -153,8 +158,10 @@ def load_calibration(path: str | Path) -> Calibration:
     device = top.get("device")
     if device is not None and ck.string(device, ("device",)) is not None:
         if _parse_vid_pid(device) is None:
-            ck.error(("device",), f"expected VID:PID in hexadecimal like 044F:B10A, "
-                                  f"found string {device!r}")
+            ck.error(
+                ("device",),
+                f"expected VID:PID in hexadecimal like 044F:B10A, found string {device!r}",
+            )
     axes_map = ck.mapping(top.get("axes", {}), ("axes",)) or {}
     ck.keys(axes_map, ("axes",), required=STICK_AXES)
     axes = {n: _axis(ck, axes_map[n], ("axes", n), n) for n in STICK_AXES if n in axes_map}
@@ -168,12 +175,16 @@ def _axis(ck: Checker, value: Any, path: tuple, stick: str) -> AxisCalibration |
     m = ck.mapping(value, path)
     if m is None:
         return None
-    ck.keys(m, path, required=("usage",),
-            optional=("centre", "min", "max", "dead_zone", "invert"))
+    ck.keys(m, path, required=("usage",), optional=("centre", "min", "max", "dead_zone", "invert"))
     usage = ck.choice(m.get("usage"), (*path, "usage"), AXIS_NAMES) if "usage" in m else None
     nums = {k: ck.number(m[k], (*path, k)) for k in ("centre", "min", "max") if k in m}
-    dz = ck.number(m.get("dead_zone", DEFAULT_DEAD_ZONE), (*path, "dead_zone"),
-                   low=0.0, high=1.0, high_open=True)
+    dz = ck.number(
+        m.get("dead_zone", DEFAULT_DEAD_ZONE),
+        (*path, "dead_zone"),
+        low=0.0,
+        high=1.0,
+        high_open=True,
+    )
     inv = ck.boolean(m.get("invert", stick == "y"), (*path, "invert"))
     lo, c, hi = nums.get("min"), nums.get("centre"), nums.get("max")
     if lo is not None and hi is not None and lo >= hi:
@@ -250,4 +261,3 @@ class AxisMap:
 
     def to_dict(self) -> dict[str, str]:
         return {"pleasure": self.pleasure, "arousal": self.arousal, "dominance": self.dominance}
-

@@ -18,13 +18,19 @@ from experiment.devices.sample import AxisSource, Clock, LossPolicy
 from experiment.files.errors import UsageError, suggest
 
 KINDS = ("hid", "joystick", "mouse", "scripted", "simulated")
-SPECS = ("hid", "hid:VID:PID", "joystick", "joystick:N", "mouse", "scripted:FILE.csv",
-         "simulated")
+SPECS = ("hid", "hid:VID:PID", "joystick", "joystick:N", "mouse", "scripted:FILE.csv", "simulated")
 
 
-def open_source(spec: str, *, clock: Clock, window: Any = None,
-                calibration: Calibration | None = None, seed: int = 0,
-                loss: str = "hold", transport: HidTransport | None = None) -> AxisSource:
+def open_source(
+    spec: str,
+    *,
+    clock: Clock,
+    window: Any = None,
+    calibration: Calibration | None = None,
+    seed: int = 0,
+    loss: str = "hold",
+    transport: HidTransport | None = None,
+) -> AxisSource:
     """Build the source ``spec`` names; UsageError (with advice) when it cannot."""
     kind, _, arg = spec.partition(":")
     policy = LossPolicy.named(loss)
@@ -46,8 +52,9 @@ def open_source(spec: str, *, clock: Clock, window: Any = None,
         from experiment.devices.synthetic import SyntheticGesture, SyntheticSource
 
         return SyntheticSource(SyntheticGesture(seed), clock=clock, loss=policy)
-    raise UsageError(f"unknown input '{spec}'{suggest(kind, KINDS)}; expected one of "
-                     f"{', '.join(SPECS)}")
+    raise UsageError(
+        f"unknown input '{spec}'{suggest(kind, KINDS)}; expected one of {', '.join(SPECS)}"
+    )
 
 
 def default_transport() -> HidTransport:
@@ -56,14 +63,17 @@ def default_transport() -> HidTransport:
     return HidapiTransport()
 
 
-def find_controller(arg: str, transport: HidTransport,
-                    calibration: Calibration | None = None) -> DeviceInfo:
+def find_controller(
+    arg: str, transport: HidTransport, calibration: Calibration | None = None
+) -> DeviceInfo:
     """The controller ``VID:PID`` names (or the calibration's, or the first one)."""
     found = controllers(transport)
     wanted = arg or (calibration.device if calibration and calibration.device else "")
     if not found:
-        raise UsageError("no HID game controller found; plug the stick in, check with "
-                         "'padlab devices', or pilot with the 'mouse' or 'simulated' input")
+        raise UsageError(
+            "no HID game controller found; plug the stick in, check with "
+            "'padlab devices', or pilot with the 'mouse' or 'simulated' input"
+        )
     if not wanted:
         return found[0]
     vid, pid = parse_vid_pid(wanted)
@@ -76,21 +86,33 @@ def find_controller(arg: str, transport: HidTransport,
 
 def _check_permission(info: DeviceInfo) -> None:
     path = info.path.decode("utf-8", "replace")
-    if sys.platform.startswith("linux") and path.startswith("/dev/") and \
-            os.path.exists(path) and not os.access(path, os.R_OK | os.W_OK):
-        raise UsageError(f"permission denied on {path} ({info.label()}); install the udev "
-                         f"rule described in {DOCS}, then unplug and re-plug the stick")
+    if (
+        sys.platform.startswith("linux")
+        and path.startswith("/dev/")
+        and os.path.exists(path)
+        and not os.access(path, os.R_OK | os.W_OK)
+    ):
+        raise UsageError(
+            f"permission denied on {path} ({info.label()}); install the udev "
+            f"rule described in {DOCS}, then unplug and re-plug the stick"
+        )
 
 
-def _hid(arg: str, clock: Clock, calibration: Calibration | None, loss: LossPolicy,
-         transport: HidTransport | None) -> AxisSource:
+def _hid(
+    arg: str,
+    clock: Clock,
+    calibration: Calibration | None,
+    loss: LossPolicy,
+    transport: HidTransport | None,
+) -> AxisSource:
     from experiment.devices.hid_reader import HidSource, ReaderSettings
 
     transport = transport or default_transport()
     info = find_controller(arg, transport, calibration)
     _check_permission(info)
-    return HidSource(transport, info, clock=clock, calibration=calibration,
-                     settings=ReaderSettings(loss=loss))
+    return HidSource(
+        transport, info, clock=clock, calibration=calibration, settings=ReaderSettings(loss=loss)
+    )
 
 
 def _joystick(arg: str, clock: Clock, window: Any, calibration: Calibration | None) -> AxisSource:
@@ -102,9 +124,11 @@ def _joystick(arg: str, clock: Clock, window: Any, calibration: Calibration | No
     except ValueError:
         raise UsageError(f"expected joystick:N with N a number, found 'joystick:{arg}'") from None
     if not sticks:
-        raise UsageError("no joystick found by PsychoPy/pyglet (no /dev/input devices); "
-                         "see 'padlab devices'")
+        raise UsageError(
+            "no joystick found by PsychoPy/pyglet (no /dev/input devices); see 'padlab devices'"
+        )
     if not 0 <= index < len(sticks):
-        raise UsageError(f"joystick:{index}: only {len(sticks)} joystick(s) attached "
-                         f"(numbered from 0)")
+        raise UsageError(
+            f"joystick:{index}: only {len(sticks)} joystick(s) attached (numbered from 0)"
+        )
     return JoystickSource(sticks[index], clock=clock, window=window, calibration=calibration)

@@ -20,15 +20,28 @@ MAX_REPORT_BITS = 8 * 4096  # longer than any report the OS hands over
 MAIN_KINDS = MappingProxyType({0x8: "input", 0x9: "output", 0xB: "feature"})
 
 #: Generic Desktop (page 0x01) usages with a name PADlab reports.
-GENERIC_DESKTOP = MappingProxyType({
-    0x04: "joystick", 0x05: "gamepad", 0x08: "multi-axis",
-    0x30: "x", 0x31: "y", 0x32: "z", 0x33: "rx", 0x34: "ry", 0x35: "rz",
-    0x36: "slider", 0x37: "dial", 0x38: "wheel", 0x39: "hat",
-})
+GENERIC_DESKTOP = MappingProxyType(
+    {
+        0x04: "joystick",
+        0x05: "gamepad",
+        0x08: "multi-axis",
+        0x30: "x",
+        0x31: "y",
+        0x32: "z",
+        0x33: "rx",
+        0x34: "ry",
+        0x35: "rz",
+        0x36: "slider",
+        0x37: "dial",
+        0x38: "wheel",
+        0x39: "hat",
+    }
+)
 #: Simulation Controls (page 0x02): flight sticks often report these.
 SIMULATION = MappingProxyType({0xBA: "rudder", 0xBB: "throttle"})
-PAGES = MappingProxyType({0x01: "generic desktop", 0x02: "simulation", 0x09: "button",
-                          0x0C: "consumer"})
+PAGES = MappingProxyType(
+    {0x01: "generic desktop", 0x02: "simulation", 0x09: "button", 0x0C: "consumer"}
+)
 
 
 def usage_name(page: int, usage: int) -> str:
@@ -109,8 +122,10 @@ class Field:
             flags += ",null"
         names = ", ".join(_range_name(r) for r in self.usages) or "-"
         rid = f"id {self.report_id}" if self.report_id else "no id"
-        return (f"{self.kind:7s} {rid:6s} bits {self.offset:4d} {self.size:2d}x{self.count:<3d} "
-                f"{flags:14s} logical {self.logical_min}..{self.logical_max}  {names}")
+        return (
+            f"{self.kind:7s} {rid:6s} bits {self.offset:4d} {self.size:2d}x{self.count:<3d} "
+            f"{flags:14s} logical {self.logical_min}..{self.logical_max}  {names}"
+        )
 
 
 def _range_name(r: UsageRange) -> str:
@@ -134,8 +149,14 @@ class Descriptor:
 
     def report_bytes(self, report_id: int, kind: str = "input") -> int:
         """Length of one report in bytes, without the report-ID byte."""
-        bits = max((f.offset + f.size * f.count for f in self.fields
-                    if f.kind == kind and f.report_id == report_id), default=0)
+        bits = max(
+            (
+                f.offset + f.size * f.count
+                for f in self.fields
+                if f.kind == kind and f.report_id == report_id
+            ),
+            default=0,
+        )
         return (bits + 7) // 8
 
     def input_report_ids(self) -> tuple[int, ...]:
@@ -185,7 +206,7 @@ def _items(data: bytes):
         nbytes = (0, 1, 2, 4)[prefix & 0x03]
         if i + 1 + nbytes > len(data):
             raise UsageError(f"report descriptor truncated at byte {i} (item 0x{prefix:02x})")
-        value = int.from_bytes(data[i + 1:i + 1 + nbytes], "little")
+        value = int.from_bytes(data[i + 1 : i + 1 + nbytes], "little")
         yield (prefix >> 2) & 0x03, prefix >> 4, value, nbytes, i
         i += 1 + nbytes
 
@@ -219,22 +240,35 @@ class _Parser:
     def _field(self, kind: str, flags: int, pos: int) -> None:
         g = self.g
         if g.size * g.count > MAX_REPORT_BITS:
-            raise UsageError(f"a main item at byte {pos} declares {g.count} fields of {g.size} "
-                             f"bits, longer than a report can be")
+            raise UsageError(
+                f"a main item at byte {pos} declares {g.count} fields of {g.size} "
+                f"bits, longer than a report can be"
+            )
         lmin, lmax = g.logical_min, g.logical_max
         if lmax < lmin:  # a maximum below the minimum was meant as an unsigned value
             lmax = g.logical_max_raw[0]
         key = (kind, g.report_id)
         offset = self.offsets.get(key, 0)
-        self.fields.append(Field(
-            kind=kind, report_id=g.report_id, offset=offset, size=g.size, count=g.count,
-            flags=flags, logical_min=lmin, logical_max=lmax,
-            usages=self.loc.ranges(g.page), collection=tuple(self.collections),
-        ))
+        self.fields.append(
+            Field(
+                kind=kind,
+                report_id=g.report_id,
+                offset=offset,
+                size=g.size,
+                count=g.count,
+                flags=flags,
+                logical_min=lmin,
+                logical_max=lmax,
+                usages=self.loc.ranges(g.page),
+                collection=tuple(self.collections),
+            )
+        )
         self.offsets[key] = offset + g.size * g.count
         if self.offsets[key] > MAX_REPORT_BITS:
-            raise UsageError(f"the {kind} report {g.report_id} grows past {MAX_REPORT_BITS // 8} "
-                             f"bytes at byte {pos}")
+            raise UsageError(
+                f"the {kind} report {g.report_id} grows past {MAX_REPORT_BITS // 8} "
+                f"bytes at byte {pos}"
+            )
 
     def global_(self, tag: int, value: int, nbytes: int, pos: int) -> None:
         g = self.g

@@ -20,8 +20,16 @@ QUEUE = 64  # reports the kernel keeps for a slow reader
 class FakeStick:
     """One simulated device, shared by the transport and the handles opened on it."""
 
-    def __init__(self, info: DeviceInfo, descriptor: bytes, report: Callable[[int], bytes],
-                 rate_hz: float = 500.0, *, denied: bool = False, silent_unplug: bool = False):
+    def __init__(
+        self,
+        info: DeviceInfo,
+        descriptor: bytes,
+        report: Callable[[int], bytes],
+        rate_hz: float = 500.0,
+        *,
+        denied: bool = False,
+        silent_unplug: bool = False,
+    ):
         self.info = info
         self.descriptor = bytes(descriptor)
         self.report = report

@@ -76,9 +76,15 @@ class HidSource(AxisSource):
     ``time.perf_counter`` and PsychoPy clocks are). A source is started once.
     """
 
-    def __init__(self, transport: HidTransport, info: DeviceInfo, *, clock: Clock,
-                 calibration: Calibration | None = None,
-                 settings: ReaderSettings = ReaderSettings()):
+    def __init__(
+        self,
+        transport: HidTransport,
+        info: DeviceInfo,
+        *,
+        clock: Clock,
+        calibration: Calibration | None = None,
+        settings: ReaderSettings = ReaderSettings(),
+    ):
         self.transport = transport
         self.info = info
         self.clock = clock
@@ -117,13 +123,16 @@ class HidSource(AxisSource):
         if self._thread is not None:
             return
         self._offset = clock_offset(self.clock)
-        self._thread = threading.Thread(target=self._run, name=f"hid {self.info.vid_pid}",
-                                        daemon=True)
+        self._thread = threading.Thread(
+            target=self._run, name=f"hid {self.info.vid_pid}", daemon=True
+        )
         self._thread.start()
         if not self._ready.wait(self.settings.open_timeout_s):
             self.stop()
-            raise UsageError(f"{self.info.label()}: the device did not answer in "
-                             f"{self.settings.open_timeout_s:g} s")
+            raise UsageError(
+                f"{self.info.label()}: the device did not answer in "
+                f"{self.settings.open_timeout_s:g} s"
+            )
         if self._error is not None:
             self.stop()
             message = str(self._error)
@@ -140,10 +149,14 @@ class HidSource(AxisSource):
 
     def describe(self) -> dict[str, Any]:
         cal = self.active_calibration
-        return {"kind": "hid", "name": self.info.name or self.info.label(),
-                "vid_pid": self.info.vid_pid, "manufacturer": self.info.manufacturer,
-                "transport": getattr(self.transport, "name", type(self.transport).__name__),
-                "calibration": cal.to_dict()}
+        return {
+            "kind": "hid",
+            "name": self.info.name or self.info.label(),
+            "vid_pid": self.info.vid_pid,
+            "manufacturer": self.info.manufacturer,
+            "transport": getattr(self.transport, "name", type(self.transport).__name__),
+            "calibration": cal.to_dict(),
+        }
 
     # -- the reader thread -------------------------------------------------------------
     def _run(self) -> None:
@@ -196,8 +209,12 @@ class HidSource(AxisSource):
         """The same stick after a re-plug (its path may have changed)."""
         old = self.info
         for d in self.transport.enumerate():
-            if (d.vendor_id, d.product_id, d.serial, d.interface) == \
-                    (old.vendor_id, old.product_id, old.serial, old.interface):
+            if (d.vendor_id, d.product_id, d.serial, d.interface) == (
+                old.vendor_id,
+                old.product_id,
+                old.serial,
+                old.interface,
+            ):
                 return d
         return None
 

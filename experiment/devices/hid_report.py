@@ -88,8 +88,7 @@ class ReportDecoder:
         by_id: dict[int, list[Field]] = {}
         for f in descriptor.inputs():
             by_id.setdefault(f.report_id, []).append(f)
-        self._plans = {rid: _compile(fs, descriptor.report_bytes(rid)) for rid, fs in
-                       by_id.items()}
+        self._plans = {rid: _compile(fs, descriptor.report_bytes(rid)) for rid, fs in by_id.items()}
         self._single = next(iter(self._plans)) if len(self._plans) == 1 else None
 
     def ranges(self) -> dict[str, tuple[int, int]]:

@@ -88,8 +88,9 @@ def hidapi_module() -> Any:
         else:
             import hid as module
     except ImportError as exc:  # pragma: no cover - hidapi is a dependency
-        raise ImportError(f"the hidapi package is not installed ({exc}); "
-                          "pip install hidapi") from exc
+        raise ImportError(
+            f"the hidapi package is not installed ({exc}); pip install hidapi"
+        ) from exc
     return module
 
 
@@ -103,10 +104,14 @@ def info_from_dict(d: dict[str, Any]) -> DeviceInfo:
     path = d.get("path") or b""
     return DeviceInfo(
         path=path if isinstance(path, bytes) else str(path).encode(),
-        vendor_id=int(d.get("vendor_id") or 0), product_id=int(d.get("product_id") or 0),
-        name=_text(d.get("product_string")), manufacturer=_text(d.get("manufacturer_string")),
-        serial=_text(d.get("serial_number")), usage_page=int(d.get("usage_page") or 0),
-        usage=int(d.get("usage") or 0), interface=int(d.get("interface_number", -1)),
+        vendor_id=int(d.get("vendor_id") or 0),
+        product_id=int(d.get("product_id") or 0),
+        name=_text(d.get("product_string")),
+        manufacturer=_text(d.get("manufacturer_string")),
+        serial=_text(d.get("serial_number")),
+        usage_page=int(d.get("usage_page") or 0),
+        usage=int(d.get("usage") or 0),
+        interface=int(d.get("interface_number", -1)),
     )
 
 
@@ -137,8 +142,9 @@ class HidapiDevice:
         try:
             return bytes(self._dev.get_report_descriptor(4096))
         except (OSError, ValueError) as exc:
-            raise DeviceGone(f"{self.info.vid_pid}: cannot read the report descriptor: "
-                             f"{exc}") from None
+            raise DeviceGone(
+                f"{self.info.vid_pid}: cannot read the report descriptor: {exc}"
+            ) from None
 
     def close(self) -> None:
         if self._dev is not None:
@@ -150,14 +156,20 @@ class HidapiDevice:
 
 def _open_error(info: DeviceInfo, exc: OSError) -> OSError:
     path = info.path.decode("utf-8", "replace")
-    if sys.platform.startswith("linux") and os.path.exists(path) and \
-            not os.access(path, os.R_OK | os.W_OK):
+    if (
+        sys.platform.startswith("linux")
+        and os.path.exists(path)
+        and not os.access(path, os.R_OK | os.W_OK)
+    ):
         return PermissionDenied(
             f"permission denied opening {path} ({info.label()}); install the udev rule "
-            f"described in {DOCS} and plug the stick in again")
+            f"described in {DOCS} and plug the stick in again"
+        )
     if sys.platform == "darwin":
-        return DeviceGone(f"cannot open {info.label()}: macOS opens HID devices exclusively; "
-                          f"quit any program using the stick, or use the 'joystick' source")
+        return DeviceGone(
+            f"cannot open {info.label()}: macOS opens HID devices exclusively; "
+            f"quit any program using the stick, or use the 'joystick' source"
+        )
     return DeviceGone(f"cannot open {info.label()}: {exc}")
 
 

@@ -76,8 +76,9 @@ class MouseSource(AxisSource):
 
         t = self.clock()
         s = self.settings
-        pix = convertToPix(vertices=[0, 0], pos=self._mouse.getPos(), units=self.window.units,
-                           win=self.window)
+        pix = convertToPix(
+            vertices=[0, 0], pos=self._mouse.getPos(), units=self.window.units, win=self.window
+        )
         w, h = self.window.size
         held = int(self._keys[self._codes[1]]) - int(self._keys[self._codes[0]])
         notches, self._scroll.notches = self._scroll.notches, 0.0
@@ -85,12 +86,25 @@ class MouseSource(AxisSource):
         self._t = t
         pressed = self._mouse.getPressed()
         buttons = sum(1 << i for i, b in enumerate(pressed) if b)
-        return Sample(t, _clip(float(pix[0]) / (w / 2)), _clip(float(pix[1]) / (h / 2)),
-                      self._z, buttons, True)
+        return Sample(
+            t,
+            _clip(float(pix[0]) / (w / 2)),
+            _clip(float(pix[1]) / (h / 2)),
+            self._z,
+            buttons,
+            True,
+        )
 
     def describe(self) -> dict[str, Any]:
         s = self.settings
-        return {"kind": "mouse", "name": "mouse and keyboard", "vid_pid": None,
-                "z": {"wheel_step": s.wheel_step, "key_rate": s.key_rate,
-                      "keys": [s.key_down, s.key_up]},
-                "calibration": None}
+        return {
+            "kind": "mouse",
+            "name": "mouse and keyboard",
+            "vid_pid": None,
+            "z": {
+                "wheel_step": s.wheel_step,
+                "key_rate": s.key_rate,
+                "keys": [s.key_down, s.key_up],
+            },
+            "calibration": None,
+        }

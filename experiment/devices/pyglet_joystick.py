@@ -44,8 +44,14 @@ def joystick_axes(joystick: Any) -> tuple[str, ...]:
 class JoystickSource(AxisSource):
     """A pyglet joystick; ``window`` (PsychoPy) makes ``win.flip()`` update it."""
 
-    def __init__(self, joystick: Any, *, clock: Clock, window: Any = None,
-                 calibration: Calibration | None = None):
+    def __init__(
+        self,
+        joystick: Any,
+        *,
+        clock: Clock,
+        window: Any = None,
+        calibration: Calibration | None = None,
+    ):
         self.joystick = joystick
         self.clock = clock
         self.window = window
@@ -83,5 +89,10 @@ class JoystickSource(AxisSource):
         return Sample(self.clock(), x, y, z, buttons, True)
 
     def describe(self) -> dict[str, Any]:
-        return {"kind": "joystick", "name": joystick_name(self.joystick), "vid_pid": None,
-                "backend": "pyglet", "calibration": self.calibration.to_dict()}
+        return {
+            "kind": "joystick",
+            "name": joystick_name(self.joystick),
+            "vid_pid": None,
+            "backend": "pyglet",
+            "calibration": self.calibration.to_dict(),
+        }

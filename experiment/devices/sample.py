@@ -101,8 +101,9 @@ class ClockDrivenSource(AxisSource):
     :meth:`set_connected` simulate unplugging the device.
     """
 
-    def __init__(self, clock: Clock, *, loss: LossPolicy = HOLD_LAST,
-                 outages: Outages = NO_OUTAGES):
+    def __init__(
+        self, clock: Clock, *, loss: LossPolicy = HOLD_LAST, outages: Outages = NO_OUTAGES
+    ):
         self.clock = clock
         self.loss = loss
         self.outages = outages

@@ -80,13 +80,22 @@ def load_trajectory(path: str | Path) -> Trajectory:
         raise InputError([Problem(str(path), 0, 0, f"cannot read the file: {exc}")]) from None
     rows = list(csv.reader(text.splitlines()))
     if not rows:
-        raise InputError([Problem(str(path), 1, 1, "the file is empty; expected a header "
-                                                   "time,x,y,z[,buttons]")])
+        raise InputError(
+            [Problem(str(path), 1, 1, "the file is empty; expected a header time,x,y,z[,buttons]")]
+        )
     header = [h.strip() for h in rows[0]]
     missing = [c for c in COLUMNS if c not in header]
     if missing:
-        raise InputError([Problem(str(path), 1, 1, f"expected columns time,x,y,z[,buttons]; "
-                                                   f"missing {', '.join(missing)}")])
+        raise InputError(
+            [
+                Problem(
+                    str(path),
+                    1,
+                    1,
+                    f"expected columns time,x,y,z[,buttons]; missing {', '.join(missing)}",
+                )
+            ]
+        )
     cols = [header.index(c) for c in COLUMNS]
     bcol = header.index("buttons") if "buttons" in header else None
     tcol = header.index("trial") if "trial" in header else None
@@ -94,8 +103,9 @@ def load_trajectory(path: str | Path) -> Trajectory:
     data: list[tuple[int, tuple[float, ...]]] = []  # (line, values)
     time_cols: dict[int, int] = {}  # line -> character column of its time cell
     for n, row in enumerate(rows[1:], start=2):
-        values = _row(path, n, row, cols, bcol, tcol, problems) \
-            if any(c.strip() for c in row) else None
+        values = (
+            _row(path, n, row, cols, bcol, tcol, problems) if any(c.strip() for c in row) else None
+        )
         if values is not None:
             data.append((n, values))
             time_cols[n] = _char_col(row, cols[0])
@@ -106,13 +116,24 @@ def load_trajectory(path: str | Path) -> Trajectory:
         if cur[5] != prev[5]:
             done.add(prev[5])
             if cur[5] in done:
-                problems.append(Problem(str(path), line, _char_col(rows[line - 1], tcol or 0),
-                                        f"trial: the rows of trial {int(cur[5])} must follow "
-                                        "each other"))
+                problems.append(
+                    Problem(
+                        str(path),
+                        line,
+                        _char_col(rows[line - 1], tcol or 0),
+                        f"trial: the rows of trial {int(cur[5])} must follow each other",
+                    )
+                )
             continue
         if cur[0] <= prev[0]:
-            problems.append(Problem(str(path), line, time_cols[line],
-                                    f"time: expected a time after {prev[0]!r}, found {cur[0]!r}"))
+            problems.append(
+                Problem(
+                    str(path),
+                    line,
+                    time_cols[line],
+                    f"time: expected a time after {prev[0]!r}, found {cur[0]!r}",
+                )
+            )
     if problems:
         raise InputError(problems)
     arr = np.array([values for _, values in data], dtype=np.float64)
@@ -142,8 +163,15 @@ def _char_col(row: list[str], index: int) -> int:
     return 1 + sum(len(cell) + 1 for cell in row[:index])
 
 
-def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | None,
-         tcol: int | None, problems: list[Problem]) -> tuple[float, ...] | None:
+def _row(
+    path: Path,
+    line: int,
+    row: list[str],
+    cols: list[int],
+    bcol: int | None,
+    tcol: int | None,
+    problems: list[Problem],
+) -> tuple[float, ...] | None:
     """time, x, y, z, buttons, trial (0 without a trial column) of one line."""
     out: list[float] = []
     ok = True
@@ -154,16 +182,26 @@ def _row(path: Path, line: int, row: list[str], cols: list[int], bcol: int | Non
         cell = row[c].strip() if c < len(row) else ""
         try:
             v = int(cell) if name in ("buttons", "trial") else float(cell)
-            bad = (name == "buttons" and v < 0) or (name == "trial" and v < 1) \
-                or (name in "xyz" and not -1.0 <= v <= 1.0) or not math.isfinite(v)
+            bad = (
+                (name == "buttons" and v < 0)
+                or (name == "trial" and v < 1)
+                or (name in "xyz" and not -1.0 <= v <= 1.0)
+                or not math.isfinite(v)
+            )
         except ValueError:
             bad = True
         if bad:
             ok = False
-            want = {"time": "a number", "buttons": "a non-negative integer",
-                    "trial": "a trial number (1 or more)"}.get(name, "a number in [-1, 1]")
-            problems.append(Problem(str(path), line, _char_col(row, c),
-                                    f"{name}: expected {want}, found {cell!r}"))
+            want = {
+                "time": "a number",
+                "buttons": "a non-negative integer",
+                "trial": "a trial number (1 or more)",
+            }.get(name, "a number in [-1, 1]")
+            problems.append(
+                Problem(
+                    str(path), line, _char_col(row, c), f"{name}: expected {want}, found {cell!r}"
+                )
+            )
             continue
         out.append(v)
     return tuple(out) if ok else None
@@ -176,8 +214,14 @@ class ScriptedSource(ClockDrivenSource, SessionObserver):
     trial's start (the session must have this source among its observers).
     """
 
-    def __init__(self, trajectory: Trajectory, *, clock: Clock, loss: LossPolicy = HOLD_LAST,
-                 outages: Outages = NO_OUTAGES):
+    def __init__(
+        self,
+        trajectory: Trajectory,
+        *,
+        clock: Clock,
+        loss: LossPolicy = HOLD_LAST,
+        outages: Outages = NO_OUTAGES,
+    ):
         super().__init__(clock, loss=loss, outages=outages)
         self.trajectory = trajectory
         self._t0 = 0.0
@@ -207,6 +251,11 @@ class ScriptedSource(ClockDrivenSource, SessionObserver):
 
     def describe(self) -> dict[str, Any]:
         tr = self.trajectory
-        return {"kind": "scripted", "name": tr.source, "vid_pid": None,
-                "rows": int(len(tr.times)), "duration_s": float(tr.times[-1] - tr.times[0]),
-                "calibration": None}
+        return {
+            "kind": "scripted",
+            "name": tr.source,
+            "vid_pid": None,
+            "rows": int(len(tr.times)),
+            "duration_s": float(tr.times[-1] - tr.times[0]),
+            "calibration": None,
+        }

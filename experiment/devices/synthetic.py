@@ -69,12 +69,15 @@ class SyntheticGesture:
         # costs more than the arithmetic): the tremor's (frequency, phase) per axis
         self._tremor = tuple(
             tuple(zip(self._freq[k].tolist(), self._phase[k].tolist(), strict=True))
-            for k in range(3))
+            for k in range(3)
+        )
         self._starts: list[float] = [0.0]
         self._segments: list[tuple[float, float, np.ndarray, np.ndarray]] = [
-            (0.0, s.start_hold, np.zeros(3), np.zeros(3))]
+            (0.0, s.start_hold, np.zeros(3), np.zeros(3))
+        ]
         self._floats: list[tuple[float, float, tuple[float, ...], tuple[float, ...]]] = [
-            (0.0, s.start_hold, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))]
+            (0.0, s.start_hold, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        ]
 
     # -- building the plan -------------------------------------------------------------
     def _target(self) -> tuple[str, np.ndarray]:
@@ -131,8 +134,10 @@ class SyntheticGesture:
         t0, t1, p0, p1 = self._floats[i]
         s = min_jerk((t - t0) / (t1 - t0))
         gain = self.settings.noise / 3
-        x, y, z = (_clip(a + (b - a) * s + _tremor(waves, t) * gain)
-                   for a, b, waves in zip(p0, p1, self._tremor, strict=True))
+        x, y, z = (
+            _clip(a + (b - a) * s + _tremor(waves, t) * gain)
+            for a, b, waves in zip(p0, p1, self._tremor, strict=True)
+        )
         return x, y, z
 
 
@@ -151,8 +156,14 @@ def _clip(v: float) -> float:
 class SyntheticSource(ClockDrivenSource):
     """A :class:`SyntheticGesture` evaluated at ``clock()`` (time 0 = :meth:`start`)."""
 
-    def __init__(self, gesture: SyntheticGesture, *, clock: Clock,
-                 loss: LossPolicy = HOLD_LAST, outages: Outages = NO_OUTAGES):
+    def __init__(
+        self,
+        gesture: SyntheticGesture,
+        *,
+        clock: Clock,
+        loss: LossPolicy = HOLD_LAST,
+        outages: Outages = NO_OUTAGES,
+    ):
         super().__init__(clock, loss=loss, outages=outages)
         self.gesture = gesture
         self._t0 = 0.0
@@ -166,5 +177,10 @@ class SyntheticSource(ClockDrivenSource):
         return Sample(t, x, y, z, 0, True)
 
     def describe(self) -> dict[str, Any]:
-        return {"kind": "simulated", "name": "synthetic gesture", "vid_pid": None,
-                "seed": self.gesture.seed, "calibration": None}
+        return {
+            "kind": "simulated",
+            "name": "synthetic gesture",
+            "vid_pid": None,
+            "seed": self.gesture.seed,
+            "calibration": None,
+        }

@@ -240,8 +240,10 @@ def _action_unit(node: XmlNode, attrs: _Attrs, err: _Err) -> tuple[int, float, s
         return None
     side = node.attrs.get("side", "both")
     if side not in SIDES:
-        err(node, f"<au>: side must be one of {', '.join(SIDES)}{suggest(side, SIDES)}, "
-            f"found '{side}'")
+        err(
+            node,
+            f"<au>: side must be one of {', '.join(SIDES)}{suggest(side, SIDES)}, found '{side}'",
+        )
         return None
     return (au, intensity, side)
 

@@ -50,8 +50,8 @@ def folded(mesh: FaceMesh, positions: np.ndarray) -> np.ndarray:
     n0 = np.cross(p0[faces[:, 1]] - p0[faces[:, 0]], p0[faces[:, 2]] - p0[faces[:, 0]])
     n1 = np.cross(p1[faces[:, 1]] - p1[faces[:, 0]], p1[faces[:, 2]] - p1[faces[:, 0]])
     masks = mesh.masks[faces].max(axis=1)  # hair, lip, interior, occlusion
-    judged = (0.5 * np.linalg.norm(n0, axis=1) > MIN_AREA) & (masks[:, 1] < 0.05) & (
-        masks[:, 2] < 0.05
+    judged = (
+        (0.5 * np.linalg.norm(n0, axis=1) > MIN_AREA) & (masks[:, 1] < 0.05) & (masks[:, 2] < 0.05)
     )
     return np.flatnonzero(judged & (np.einsum("ij,ij->i", n0, n1) < 0.0))
 

@@ -240,9 +240,7 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     return cut - 1.2 * (1.0 - 0.6 * g.hair_length) * temple + 1.2 * g.hair_length * side
 
 
-def _hair(
-    p: np.ndarray, scalp: np.ndarray, g: Geometry
-) -> tuple[np.ndarray, np.ndarray] | None:
+def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np.ndarray] | None:
     """Hair as a layer over the scalp: thin at the hairline, full on top, long hair draped.
 
     Returns the hair's distance field and its cover (1 where a surface point is hair).

@@ -145,8 +145,11 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     # the skin's edge where it tucks under the lids is a fold, not a cavity: no black seam
     q = v.copy()
     q[:, 0] = np.abs(q[:, 0])
-    near_eye = smoothstep(field.lm.lid_outer + 0.7, field.lm.lid_outer + 0.2,
-                          np.linalg.norm(q - field.lm.eye_left, axis=1))
+    near_eye = smoothstep(
+        field.lm.lid_outer + 0.7,
+        field.lm.lid_outer + 0.2,
+        np.linalg.norm(q - field.lm.eye_left, axis=1),
+    )
     ao = np.maximum(ao, 0.8 * near_eye)
     return np.stack([hair, lip, interior, ao], -1)
 
@@ -260,8 +263,6 @@ def mesh_key(params: FaceParams, spacing_mm: float | None) -> str:
     """Cache key: geometry parameters, generator fingerprint and any resolution override."""
     key = params.geometry_key(generator_fingerprint())
     return key + (f"-{spacing_mm:g}mm" if spacing_mm else "")
-
-
 
 
 def load_mesh(

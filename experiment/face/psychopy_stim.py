@@ -247,9 +247,16 @@ class FaceStim:
         mask = np.repeat((opacity * 2.0 - 1.0)[:, None], 64, axis=1)  # PsychoPy masks: [-1, 1]
         fw, fh = (int(v) for v in self.win.size)
         return visual.ImageStim(
-            self.win, image=np.ones((64, 64)), mask=mask, units="pix", size=(w, band),
-            pos=(x + w / 2 - fw / 2, y + band / 2 - fh / 2), color=self.win.color,
-            colorSpace=self.win.colorSpace, interpolate=False)
+            self.win,
+            image=np.ones((64, 64)),
+            mask=mask,
+            units="pix",
+            size=(w, band),
+            pos=(x + w / 2 - fw / 2, y + band / 2 - fh / 2),
+            color=self.win.color,
+            colorSpace=self.win.colorSpace,
+            interpolate=False,
+        )
 
     # -- drawing -------------------------------------------------------------
     def draw(

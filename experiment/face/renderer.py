@@ -91,7 +91,10 @@ def _mat4_bytes(m: np.ndarray) -> bytes:
 
 #: The transform-feedback objects, made on the first ``feedback`` call.
 _Feedback = tuple[
-    moderngl.Program, moderngl.VertexArray, moderngl.Buffer, moderngl.Framebuffer,
+    moderngl.Program,
+    moderngl.VertexArray,
+    moderngl.Buffer,
+    moderngl.Framebuffer,
     moderngl.Renderbuffer,
 ]
 
@@ -365,7 +368,10 @@ class FaceRenderer:
         s = self.face.region_scales(c) if c.any() else np.ones(3)
         _uniform(prog, "u_region_s").value = tuple(float(x) for x in s)
         _uniform(prog, "u_gaze").value = (
-            math.radians(eyes.yaw), math.radians(eyes.pitch), eyes.blink, LID_FOLLOW
+            math.radians(eyes.yaw),
+            math.radians(eyes.pitch),
+            eyes.blink,
+            LID_FOLLOW,
         )
         _uniform(prog, "u_lid_travel").value = lid_travel(self.face, c)
         _uniform(prog, "u_c_lo").value = tuple(float(x) for x in c[:4])
@@ -384,10 +390,16 @@ class FaceRenderer:
         _uniform(prog, "u_eye").value = (*(float(x) for x in lm.eye_left), float(lm.eye_radius))
         _uniform(prog, "u_lid_contact").value = margin_contact(lm)
         _uniform(prog, "u_lid_a").value = (
-            shape.medial, shape.lateral, shape.medial_elev, shape.lateral_elev
+            shape.medial,
+            shape.lateral,
+            shape.medial_elev,
+            shape.lateral_elev,
         )
         _uniform(prog, "u_lid_b").value = (
-            shape.upper_peak, shape.upper_peak_az, shape.lower_peak, shape.lower_peak_az
+            shape.upper_peak,
+            shape.upper_peak_az,
+            shape.lower_peak,
+            shape.lower_peak_az,
         )
 
     def release(self) -> None:

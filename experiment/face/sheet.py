@@ -106,8 +106,10 @@ def contact_sheet(
                     anchor="mm",
                 )
     if legend is None:
-        legend = (f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
-                  f"(PAD edge midpoint); blend rule {face.blend_rule}; view {view}")
+        legend = (
+            f"{face.name}: C = 1 for single emotions; blends at C = 2/3 each "
+            f"(PAD edge midpoint); blend rule {face.blend_rule}; view {view}"
+        )
     free = [k for k, t in enumerate(layout) if t is None]
     if free and tile >= 160:
         k = free[0]

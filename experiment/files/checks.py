@@ -118,15 +118,21 @@ class Checker:
         if isinstance(value, bool) or not ok_type or not _finite(value):
             self.error(path, f"expected {kind}, found {describe(value)}")
             return None
-        if isinstance(value, int) and not -2**63 <= value < 2**63:
-            self.error(path, f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
-                             f"found {describe(value)}")
+        if isinstance(value, int) and not -(2**63) <= value < 2**63:
+            self.error(
+                path,
+                f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
+                f"found {describe(value)}",
+            )
             return None
         too_low = value <= low if low_open else value < low
         too_high = value >= high if high_open else value > high
         if too_low or too_high:
-            self.error(path, f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
-                             f"found {abbreviate(repr(value))}")
+            self.error(
+                path,
+                f"expected {kind} in {_interval(low, high, low_open, high_open)}, "
+                f"found {abbreviate(repr(value))}",
+            )
             return None
         return value
 

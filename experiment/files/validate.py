@@ -42,10 +42,17 @@ def detect(path: Path) -> tuple[str, Any]:
         module = importlib.import_module(module_name)
         if module.looks_like(path, data):
             return kind, module
-    raise InputError([Problem(
-        str(path), 1, 1,
-        f"cannot tell what kind of file this is; expected one of: {', '.join(kind_names())}",
-    )])
+    raise InputError(
+        [
+            Problem(
+                str(path),
+                1,
+                1,
+                "cannot tell what kind of file this is; expected one of: "
+                f"{', '.join(kind_names())}",
+            )
+        ]
+    )
 
 
 def validate_path(path: str | Path, kind: str | None = None) -> str:

@@ -88,8 +88,11 @@ class _Builder:
     def convert(self, node: yaml.Node, path: Key) -> Any:
         self.count += 1
         if self.count > MAX_NODES:
-            raise self.fail(node, f"more than {MAX_NODES} values once aliases are expanded "
-                                  "(an alias bomb?); write the values out or use fewer aliases")
+            raise self.fail(
+                node,
+                f"more than {MAX_NODES} values once aliases are expanded "
+                "(an alias bomb?); write the values out or use fewer aliases",
+            )
         if len(path) > MAX_DEPTH:
             raise self.fail(node, f"nested deeper than {MAX_DEPTH} levels")
         self.loc.values[path] = (node.start_mark.line + 1, node.start_mark.column + 1)
@@ -108,21 +111,22 @@ class _Builder:
 
     def mapping(self, node: yaml.MappingNode, path: Key) -> dict[Any, Any]:
         if node.tag != _MAP:
-            raise self.fail(node, f"unsupported tag {abbreviate(node.tag)!r} on a mapping; "
-                                  "remove the tag")
+            raise self.fail(
+                node, f"unsupported tag {abbreviate(node.tag)!r} on a mapping; remove the tag"
+            )
         out: dict[Any, Any] = {}
         for key_node, value_node in node.value:
             if key_node.tag == _MERGE:
-                raise self.fail(key_node, "merge keys ('<<') are not supported; write the "
-                                          "keys out")
+                raise self.fail(key_node, "merge keys ('<<') are not supported; write the keys out")
             key = self.convert(key_node, path)
             if isinstance(key, (dict, list)) or isinstance(key, bool) or key is None:
                 key = abbreviate(str(key))
             child = (*path, key)
             self.loc.keys[child] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
             if key in out:
-                raise InputError([self.loc.problem(
-                    child, f"duplicate key '{abbreviate(str(key))}'", key=True)])
+                raise InputError(
+                    [self.loc.problem(child, f"duplicate key '{abbreviate(str(key))}'", key=True)]
+                )
             out[key] = self.convert(value_node, child)
         # the keys were converted at this path too: put the mapping's own position back
         self.loc.values[path] = (node.start_mark.line + 1, node.start_mark.column + 1)
@@ -130,20 +134,27 @@ class _Builder:
 
     def sequence(self, node: yaml.SequenceNode, path: Key) -> list[Any]:
         if node.tag != _SEQ:
-            raise self.fail(node, f"unsupported tag {abbreviate(node.tag)!r} on a list; "
-                                  "remove the tag")
+            raise self.fail(
+                node, f"unsupported tag {abbreviate(node.tag)!r} on a list; remove the tag"
+            )
         return [self.convert(item, (*path, i)) for i, item in enumerate(node.value)]
 
     def scalar(self, node: yaml.ScalarNode) -> Any:
         if node.tag not in SCALAR_TAGS:
-            raise self.fail(node, f"unsupported tag {abbreviate(node.tag)!r}; PADlab files hold "
-                                  "plain text, numbers, true/false and null only")
+            raise self.fail(
+                node,
+                f"unsupported tag {abbreviate(node.tag)!r}; PADlab files hold "
+                "plain text, numbers, true/false and null only",
+            )
         try:
             return self.constructor.construct_object(node, deep=True)
         except (yaml.YAMLError, ValueError, TypeError, OverflowError) as exc:
-            what = node.tag[len(_YAML):]
-            raise self.fail(node, f"{abbreviate(node.value)!r} is not a valid {what} "
-                                  f"({abbreviate(str(exc).splitlines()[0])})") from None
+            what = node.tag[len(_YAML) :]
+            raise self.fail(
+                node,
+                f"{abbreviate(node.value)!r} is not a valid {what} "
+                f"({abbreviate(str(exc).splitlines()[0])})",
+            ) from None
 
 
 def _check_events(text: str, file: str, loader: type = LOADER) -> None:
@@ -155,8 +166,9 @@ def _check_events(text: str, file: str, loader: type = LOADER) -> None:
             if depth > MAX_DEPTH:
                 mark = event.start_mark
                 line, col = (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
-                raise InputError([Problem(file, line, col,
-                                          f"nested deeper than {MAX_DEPTH} levels")])
+                raise InputError(
+                    [Problem(file, line, col, f"nested deeper than {MAX_DEPTH} levels")]
+                )
         elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
             depth -= 1
 
@@ -168,8 +180,13 @@ def _yaml_problem(exc: yaml.YAMLError, text: str, file: str) -> Problem:
         return Problem(file, line, col, f"invalid YAML: {abbreviate(str(exc.problem))}")
     if isinstance(exc, yaml.reader.ReaderError):
         line, col = _line_col(text, exc.position)
-        return Problem(file, line, col, f"invalid YAML: character #x{exc.character:04x} is not "
-                                        "allowed (control characters must not appear in the file)")
+        return Problem(
+            file,
+            line,
+            col,
+            f"invalid YAML: character #x{exc.character:04x} is not "
+            "allowed (control characters must not appear in the file)",
+        )
     return Problem(file, 1, 1, f"invalid YAML: {abbreviate(str(exc))}")
 
 
@@ -219,9 +236,18 @@ def decode_utf8(raw: bytes, file: str) -> str:
         start = exc.start
         line = raw.count(b"\n", 0, start) + 1
         col = start - (raw.rfind(b"\n", 0, start) + 1) + 1
-        raise InputError([Problem(file, line, col, f"not UTF-8 text: byte 0x{raw[start]:02x} "
-                                                   f"at byte offset {start} ({exc.reason}); "
-                                                   "save the file as UTF-8")]) from None
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    line,
+                    col,
+                    f"not UTF-8 text: byte 0x{raw[start]:02x} "
+                    f"at byte offset {start} ({exc.reason}); "
+                    "save the file as UTF-8",
+                )
+            ]
+        ) from None
 
 
 def read_bytes(path: Path) -> bytes:
@@ -236,11 +262,13 @@ def read_bytes(path: Path) -> bytes:
     except IsADirectoryError:
         raise InputError([Problem(str(path), 0, 0, "is a folder, expected a file")]) from None
     except OSError as exc:
-        raise InputError([Problem(str(path), 0, 0,
-                                  f"cannot read the file: {exc.strerror or exc}")]) from None
+        raise InputError(
+            [Problem(str(path), 0, 0, f"cannot read the file: {exc.strerror or exc}")]
+        ) from None
     if len(raw) > MAX_BYTES:
-        raise InputError([Problem(str(path), 0, 0, f"larger than {MAX_BYTES // 2**20} MiB; "
-                                                   "not a PADlab file")])
+        raise InputError(
+            [Problem(str(path), 0, 0, f"larger than {MAX_BYTES // 2**20} MiB; not a PADlab file")]
+        )
     return raw
 
 

@@ -32,13 +32,22 @@ def control_point_problems(points: Sequence[Sequence[float]]) -> list[tuple[int 
     if points[0][0] != 0.0:
         problems.append((0, f"the first control point must have x = 0, found x = {points[0][0]:g}"))
     if points[-1][0] != 1.0:
-        problems.append((len(points) - 1,
-                         f"the last control point must have x = 1, found x = {points[-1][0]:g}"))
+        problems.append(
+            (
+                len(points) - 1,
+                f"the last control point must have x = 1, found x = {points[-1][0]:g}",
+            )
+        )
     for i in range(1, len(points)):
         if points[i][0] < points[i - 1][0]:
-            problems.append((i, f"x must not decrease along the curve: x = {points[i][0]:g} "
-                                f"after x = {points[i - 1][0]:g} (the curve would not be a "
-                                "function of N)"))
+            problems.append(
+                (
+                    i,
+                    f"x must not decrease along the curve: x = {points[i][0]:g} "
+                    f"after x = {points[i - 1][0]:g} (the curve would not be a "
+                    "function of N)",
+                )
+            )
     return problems
 
 
@@ -132,8 +141,9 @@ class BezierCurve:
         pts = tuple((float(x), float(y)) for x, y in self.points)
         problems = control_point_problems(pts)
         if problems:
-            raise ValueError("; ".join(msg if i is None else f"point {i}: {msg}"
-                                       for i, msg in problems))
+            raise ValueError(
+                "; ".join(msg if i is None else f"point {i}: {msg}" for i, msg in problems)
+            )
         object.__setattr__(self, "points", pts)
 
     @property

@@ -17,8 +17,18 @@ from experiment.files.paths import stimuli_dir
 from experiment.files.yamlio import load_located
 from experiment.vocabulary import AXES, EMOTIONS, NEGATIVE, POSITIVE
 
-__all__ = ["AXES", "EMOTIONS", "NEGATIVE", "POSITIVE", "Corners", "activation",
-           "default_corners_path", "load_corners", "looks_like", "validate_file"]
+__all__ = [
+    "AXES",
+    "EMOTIONS",
+    "NEGATIVE",
+    "POSITIVE",
+    "Corners",
+    "activation",
+    "default_corners_path",
+    "load_corners",
+    "looks_like",
+    "validate_file",
+]
 
 
 @dataclass(frozen=True)
@@ -53,6 +63,7 @@ def activation(m: np.ndarray, corners: Corners) -> np.ndarray:
 
 # -- the corner file -----------------------------------------------------------
 
+
 def default_corners_path() -> Path:
     return stimuli_dir() / "pad_corners.yaml"
 
@@ -86,8 +97,9 @@ def load_corners(path: str | Path | None = None) -> Corners:
             if len(items) != 3:
                 ck.error(("emotions", name), f"expected 3 numbers (P, A, D), found {len(items)}")
                 continue
-            vals = [ck.number(x, ("emotions", name, i), low=-1, high=1)
-                    for i, x in enumerate(items)]
+            vals = [
+                ck.number(x, ("emotions", name, i), low=-1, high=1) for i, x in enumerate(items)
+            ]
             if None in vals:
                 continue
             if not any(vals):

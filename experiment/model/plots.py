@@ -13,8 +13,14 @@ from experiment.model.step import ExpressiveModel
 COLOURS = ("#7b2cbf", "#3a0ca3", "#d00000", "#9d4edd", "#f48c06", "#2a9d8f", "#52b788", "#e9c46a")
 
 
-def step_response(profile: Profile, emotion: str, hold: float, release: float,
-                  rate: float = 60.0, corners: Corners | None = None) -> tuple[np.ndarray, ...]:
+def step_response(
+    profile: Profile,
+    emotion: str,
+    hold: float,
+    release: float,
+    rate: float = 60.0,
+    corners: Corners | None = None,
+) -> tuple[np.ndarray, ...]:
     """Stick pushed to ``emotion``'s corner at t = 0, held ``hold`` s, released.
 
     Returns (times, C of that emotion) sampled at ``rate``.
@@ -53,14 +59,25 @@ def plot_profile(profile: Profile, out: str | Path) -> Path:
         style = "-" if i < 4 else "--"
         ax_curve.plot(n, s.curve(n), style, color=COLOURS[i], lw=1.8, label=e)
         t, c = step_response(profile, e, window, window)
-        ax_step.plot(t, c, style, color=COLOURS[i], lw=1.8,
-                     label=f"{e} (inc {s.inc:g}, dec {s.dec:g})")
+        ax_step.plot(
+            t, c, style, color=COLOURS[i], lw=1.8, label=f"{e} (inc {s.inc:g}, dec {s.dec:g})"
+        )
     ax_curve.plot([0, 1], [0, 1], ":", color="0.6", lw=1)
-    ax_curve.set(xlim=(0, 1), ylim=(-0.02, 1.02), xlabel="activation N",
-                 ylabel="target T = B(N)", title="Curves")
+    ax_curve.set(
+        xlim=(0, 1),
+        ylim=(-0.02, 1.02),
+        xlabel="activation N",
+        ylabel="target T = B(N)",
+        title="Curves",
+    )
     ax_step.axvline(window, color="0.6", lw=1, ls=":")
-    ax_step.set(xlim=(0, 2 * window), ylim=(-0.02, 1.02), xlabel="time (s)",
-                ylabel="displayed C", title=f"Step response: corner held {window:.2g} s, released")
+    ax_step.set(
+        xlim=(0, 2 * window),
+        ylim=(-0.02, 1.02),
+        xlabel="time (s)",
+        ylabel="displayed C",
+        title=f"Step response: corner held {window:.2g} s, released",
+    )
     ax_curve.legend(fontsize=7, loc="upper left")
     ax_step.legend(fontsize=7, loc="upper right")
     fig.suptitle(f"Profile '{profile.name}': {profile.description}", fontsize=10)

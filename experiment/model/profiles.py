@@ -59,8 +59,9 @@ class Profile:
         missing = [e for e in EMOTIONS if e not in self.emotions]
         if missing:
             raise ValueError(f"profile {self.name!r} lacks emotions: {', '.join(missing)}")
-        object.__setattr__(self, "emotions",
-                           MappingProxyType({e: self.emotions[e] for e in EMOTIONS}))
+        object.__setattr__(
+            self, "emotions", MappingProxyType({e: self.emotions[e] for e in EMOTIONS})
+        )
 
     def ordered(self) -> tuple[EmotionProfile, ...]:
         """The emotions' settings in canonical order."""
@@ -69,13 +70,20 @@ class Profile:
 
 def looks_like(path: Path, data: Any) -> bool:
     """Validator detection: a mapping with profile keys (and no protocol keys)."""
-    return isinstance(data, dict) and bool({"defaults", "groups", "emotions"} & set(data)) \
-        and "blocks" not in data and not _is_corner_table(data)
+    return (
+        isinstance(data, dict)
+        and bool({"defaults", "groups", "emotions"} & set(data))
+        and "blocks" not in data
+        and not _is_corner_table(data)
+    )
 
 
 def _is_corner_table(data: dict) -> bool:
-    return set(data) == {"emotions"} and isinstance(data["emotions"], dict) and all(
-        isinstance(v, list) for v in data["emotions"].values())
+    return (
+        set(data) == {"emotions"}
+        and isinstance(data["emotions"], dict)
+        and all(isinstance(v, list) for v in data["emotions"].values())
+    )
 
 
 def resolve_profile_path(name_or_path: str | Path) -> Path:
@@ -104,6 +112,7 @@ def available_profiles() -> list[Path]:
 
 # -- building ------------------------------------------------------------------
 
+
 def _build(data: Any, ck: Checker, source: str) -> Profile | None:
     top = ck.mapping(data, ())
     if top is None:
@@ -113,8 +122,11 @@ def _build(data: Any, ck: Checker, source: str) -> Profile | None:
     stem = Path(source).stem
     if name is not None and name != stem:
         # Protocols and the data refer to a profile by its file name: keep them one.
-        ck.error(("name",), f"expected '{stem}' (the file name, which protocols and the data "
-                            f"use), found '{name}'; rename the file or the profile")
+        ck.error(
+            ("name",),
+            f"expected '{stem}' (the file name, which protocols and the data "
+            f"use), found '{name}'; rename the file or the profile",
+        )
     desc = ck.string(top.get("description"), ("description",)) if "description" in top else None
     layers = _layers(top, ck)
     resolved: dict[str, EmotionProfile] = {}
@@ -142,8 +154,12 @@ def _layers(top: Mapping[str, Any], ck: Checker) -> list[tuple[Key, Mapping[str,
             path: Key = (section, key)
             if key not in table:
                 what = "valence group" if section == "groups" else "emotion"
-                ck.error(path, f"unknown {what} '{key}'{suggest(key, table)}; "
-                               f"expected one of: {', '.join(table)}", key=True)
+                ck.error(
+                    path,
+                    f"unknown {what} '{key}'{suggest(key, table)}; "
+                    f"expected one of: {', '.join(table)}",
+                    key=True,
+                )
                 continue
             sub = ck.mapping(value, path)
             if sub is not None:
@@ -201,7 +217,10 @@ def _resolve(emotion: str, layers: list, ck: Checker) -> EmotionProfile | None:
     if missing:
         if not ck.problems:
             group = "positive" if emotion in POSITIVE else "negative"
-            ck.error((), f"emotion '{emotion}' has no {' or '.join(missing)}: give it under "
-                         f"emotions.{emotion}, groups.{group} or defaults")
+            ck.error(
+                (),
+                f"emotion '{emotion}' has no {' or '.join(missing)}: give it under "
+                f"emotions.{emotion}, groups.{group} or defaults",
+            )
         return None
     return EmotionProfile(found["inc"], found["dec"], found["curve"])

@@ -42,13 +42,13 @@ def pack_parameters(profile: Profile, corners: Corners) -> np.ndarray:
     settings = profile.ordered()
     max_deg = max(s.curve.degree for s in settings)
     table = np.zeros((8, _PTS + 2 * (max_deg + 1)))
-    table[:, _A:_A + 3] = corners.vectors
+    table[:, _A : _A + 3] = corners.vectors
     table[:, _NORM2] = corners.norms2
     for i, s in enumerate(settings):
         deg = s.curve.degree
         table[i, _INC], table[i, _DEC], table[i, _DEG] = s.inc, s.dec, deg
-        table[i, _PTS:_PTS + deg + 1] = s.curve.power_x
-        table[i, _PTS + max_deg + 1:_PTS + max_deg + 2 + deg] = s.curve.ys
+        table[i, _PTS : _PTS + deg + 1] = s.curve.power_x
+        table[i, _PTS + max_deg + 1 : _PTS + max_deg + 2 + deg] = s.curve.ys
     return table
 
 
@@ -63,8 +63,8 @@ def _step(m: np.ndarray, dt: float, params: np.ndarray, state: np.ndarray) -> No
         act = (p * params[i, 0] + a * params[i, 1] + d * params[i, 2]) / params[i, _NORM2]
         act = min(max(act, 0.0), 1.0)
         deg = int(params[i, _DEG])
-        ax = params[i, _PTS:_PTS + width]
-        ys = params[i, _PTS + width:]
+        ax = params[i, _PTS : _PTS + width]
+        ys = params[i, _PTS + width :]
         target = evaluate(ax, ys, deg, act)
         state[0, i] = act
         state[1, i] = target

@@ -57,14 +57,22 @@ def corner_tiles(profile: Profile, corners: Corners | None = None) -> list[Tile]
     return tiles
 
 
-def corner_sheet(face: FaceModel, profile: Profile, *, tile: int = 384, view: str = "front",
-                 ctx: moderngl.Context | None = None, samples: int = 4) -> np.ndarray:
+def corner_sheet(
+    face: FaceModel,
+    profile: Profile,
+    *,
+    tile: int = 384,
+    view: str = "front",
+    ctx: moderngl.Context | None = None,
+    samples: int = 4,
+) -> np.ndarray:
     """The corner sheet of ``profile``: centre and negative corners, then positive corners."""
     tiles = corner_tiles(profile)
     layout = [*tiles[:5], None, *tiles[5:]]
-    legend = (f"{face.name}, profile {profile.name}: C at each corner of the PAD cube "
-              f"after the dynamics settle, blend rule {face.blend_rule}; view {view}")
-    return contact_sheet(face, tile=tile, view=view, tiles=layout, ctx=ctx, samples=samples,
-                         legend=legend)
-
-
+    legend = (
+        f"{face.name}, profile {profile.name}: C at each corner of the PAD cube "
+        f"after the dynamics settle, blend rule {face.blend_rule}; view {view}"
+    )
+    return contact_sheet(
+        face, tile=tile, view=view, tiles=layout, ctx=ctx, samples=samples, legend=legend
+    )

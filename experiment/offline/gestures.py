@@ -73,10 +73,14 @@ def parse_gesture(spec: str, duration: float, corners: Corners | None = None) ->
     if spec.startswith("corner:"):
         emotion = spec.split(":", 1)[1]
         if emotion not in EMOTIONS:
-            raise UsageError(f"unknown emotion '{emotion}' in --gesture{suggest(emotion, EMOTIONS)}"
-                             f"; expected one of: {', '.join(EMOTIONS)}")
+            raise UsageError(
+                f"unknown emotion '{emotion}' in --gesture{suggest(emotion, EMOTIONS)}"
+                f"; expected one of: {', '.join(EMOTIONS)}"
+            )
         return Constant(tuple(corners.vectors[EMOTIONS.index(emotion)]))
     if spec.lower().endswith(".csv"):
         return Recorded(scripted.load_trajectory(spec))
-    raise UsageError(f"unknown gesture '{spec}'{suggest(spec, ('center', 'sweep'))}; "
-                     f"expected one of: {', '.join(KINDS)}")
+    raise UsageError(
+        f"unknown gesture '{spec}'{suggest(spec, ('center', 'sweep'))}; "
+        f"expected one of: {', '.join(KINDS)}"
+    )

@@ -12,8 +12,9 @@ from experiment.offline.gestures import Trajectory
 from experiment.record import FRAME_COLUMNS
 
 
-def simulate(model: ExpressiveModel, gesture: Trajectory, duration: float,
-             rate: float = 60.0) -> np.ndarray:
+def simulate(
+    model: ExpressiveModel, gesture: Trajectory, duration: float, rate: float = 60.0
+) -> np.ndarray:
     """Frames at ``t = k / rate`` for ``0 <= t < duration``: an (n, len(FRAME_COLUMNS)) array.
 
     The stick axes map identically to P, A, D; every frame uses ``dt = 1 / rate``

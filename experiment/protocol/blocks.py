@@ -44,17 +44,20 @@ def read_agents(ck: Checker, value: Any, base: Path, seen: dict) -> dict[str, Ag
         if isinstance(spec, str):
             spec = {"profile": spec}
         elif not isinstance(spec, dict):
-            ck.error(path, f"expected a profile name or a mapping with profile (and face), "
-                           f"found {describe(spec)}")
+            ck.error(
+                path,
+                f"expected a profile name or a mapping with profile (and face), "
+                f"found {describe(spec)}",
+            )
             continue
         s = Section.of(ck, spec, path, required=("profile",), optional=AGENT_KEYS[1:])
         if "profile" not in s.data:
             continue
         profile, profile_path = check_profile(ck, s.data["profile"], s.at("profile"), base, seen)
-        face, face_path = check_face(ck, s.data.get("face", DEFAULT_FACE), s.at("face"), base,
-                                     seen)
-        agents[str(label)] = Agent(str(label), profile, face, profile_path, face_path,
-                                   read_labels(s))
+        face, face_path = check_face(ck, s.data.get("face", DEFAULT_FACE), s.at("face"), base, seen)
+        agents[str(label)] = Agent(
+            str(label), profile, face, profile_path, face_path, read_labels(s)
+        )
     _check_same_labels(ck, agents)
     return agents
 
@@ -66,11 +69,19 @@ def read_labels(s: Section) -> Mapping[str, str]:
     for name, value in lab.data.items():
         key = str(name)
         if not _LABEL_NAME.match(key):
-            lab.error(name, f"expected a label name of letters, digits and '_' (it is a "
-                            f"trials.csv column), found {describe(name)}", key_pos=True)
+            lab.error(
+                name,
+                f"expected a label name of letters, digits and '_' (it is a "
+                f"trials.csv column), found {describe(name)}",
+                key_pos=True,
+            )
         elif key in RESERVED_COLUMNS or key.endswith("_rt"):
-            lab.error(name, f"'{key}' is already a trials.csv column (or looks like a response "
-                            "time column); choose another label name", key_pos=True)
+            lab.error(
+                name,
+                f"'{key}' is already a trials.csv column (or looks like a response "
+                "time column); choose another label name",
+                key_pos=True,
+            )
         elif isinstance(value, bool):
             out[key] = "1" if value else "0"
         elif isinstance(value, str | int | float) and str(value).strip():
@@ -89,9 +100,11 @@ def _check_same_labels(ck: Checker, agents: dict[str, Agent]) -> None:
     for a in agents.values():
         for name, first in names.items():
             if name not in a.labels:
-                ck.error(("agents", a.label, "labels"),
-                         f"agent '{a.label}' has no label '{name}' (agent '{first}' has it)"
-                         f"{suggest(name, list(a.labels))}; give every agent the same labels")
+                ck.error(
+                    ("agents", a.label, "labels"),
+                    f"agent '{a.label}' has no label '{name}' (agent '{first}' has it)"
+                    f"{suggest(name, list(a.labels))}; give every agent the same labels",
+                )
 
 
 def implicit_agents(ck: Checker, blocks: Any, base: Path, seen: dict) -> dict[str, Agent]:
@@ -136,8 +149,11 @@ def read_blocks(ck: Checker, value: Any, agents: dict[str, Agent], explicit: boo
 def _read_block(s: Section, name: str, agents: dict[str, Agent], explicit: bool) -> Block | None:
     has_trials, has_profiles = s.has("trials"), s.has("profiles")
     if has_trials == has_profiles:
-        s.error(None, "expected exactly one of 'trials' (a list of agents) or 'profiles' "
-                      f"(profiles x repetitions), found {'both' if has_trials else 'neither'}")
+        s.error(
+            None,
+            "expected exactly one of 'trials' (a list of agents) or 'profiles' "
+            f"(profiles x repetitions), found {'both' if has_trials else 'neither'}",
+        )
         return None
     if has_trials:
         labels = _trial_labels(s, agents, explicit)
@@ -146,9 +162,11 @@ def _read_block(s: Section, name: str, agents: dict[str, Agent], explicit: bool)
     order = s.choice("order", "fixed", ORDERS)
     c = s.sub("constraints", optional=CONSTRAINT_KEYS)
     block = Block(
-        name=name, agents=tuple(labels or ()),
+        name=name,
+        agents=tuple(labels or ()),
         repetitions=s.integer("repetitions", 1, low=1, high=1000),
-        order=order, practice=s.boolean("practice", False),
+        order=order,
+        practice=s.boolean("practice", False),
         constraints=Constraints(no_immediate_repeat=c.boolean("no_immediate_repeat", False)),
     )
     if labels:
@@ -167,16 +185,27 @@ def _trial_labels(s: Section, agents: dict[str, Agent], explicit: bool) -> list[
         if explicit and isinstance(label, int) and not isinstance(label, bool):
             label = str(label)  # agents labelled 1, 2, 3 (YAML keys read as numbers)
         if not isinstance(label, str) or not label.strip():
-            s.ck.error(path, f"expected an {what} {'label' if explicit else 'name'}, "
-                             f"found {describe(label)}")
+            s.ck.error(
+                path,
+                f"expected an {what} {'label' if explicit else 'name'}, found {describe(label)}",
+            )
         elif label in agents:
             out.append(label)
         elif explicit:
             shown_by = [a.label for a in agents.values() if a.profile == label]
-            hint = (f"; '{label}' is the profile of {', '.join(shown_by)}: list agent labels "
-                    "under trials, or profile names under profiles") if shown_by else ""
-            s.ck.error(path, f"no agent '{label}'{suggest(label, agents)}; "
-                             f"agents: {', '.join(agents) or 'none'}{hint}")
+            hint = (
+                (
+                    f"; '{label}' is the profile of {', '.join(shown_by)}: list agent labels "
+                    "under trials, or profile names under profiles"
+                )
+                if shown_by
+                else ""
+            )
+            s.ck.error(
+                path,
+                f"no agent '{label}'{suggest(label, agents)}; "
+                f"agents: {', '.join(agents) or 'none'}{hint}",
+            )
     return out if len(out) == len(items) else None
 
 
@@ -203,12 +232,16 @@ def _profile_labels(s: Section, agents: dict[str, Agent], explicit: bool) -> lis
         if len(labels) == 1:
             out.append(labels[0])
         elif len(labels) > 1:
-            s.ck.error(path, f"profile '{name}' is shown by several agents ({', '.join(labels)}); "
-                             "list the agents you mean under 'trials' instead")
+            s.ck.error(
+                path,
+                f"profile '{name}' is shown by several agents ({', '.join(labels)}); "
+                "list the agents you mean under 'trials' instead",
+            )
         elif explicit:
             given = ", ".join(f"{a.label} ({a.profile})" for a in agents.values())
-            s.ck.error(path, f"no agent shows profile '{name}'{suggest(name, by_profile)}; "
-                             f"agents: {given}")
+            s.ck.error(
+                path, f"no agent shows profile '{name}'{suggest(name, by_profile)}; agents: {given}"
+            )
     return out if len(out) == len(items) else None
 
 
@@ -218,8 +251,11 @@ def _check_order(s: Section, block: Block) -> None:
     if block.order in LATIN:
         twice = sorted(label for label, n in counts.items() if n > 1)
         if twice:
-            s.error(field, f"a {block.order} needs each agent once (use repetitions to repeat); "
-                           f"listed more than once: {', '.join(twice)}")
+            s.error(
+                field,
+                f"a {block.order} needs each agent once (use repetitions to repeat); "
+                f"listed more than once: {', '.join(twice)}",
+            )
             return
     if not block.constraints.no_immediate_repeat:
         return
@@ -229,9 +265,15 @@ def _check_order(s: Section, block: Block) -> None:
     if block.order == "fixed":
         bad = [k + 1 for k in range(total - 1) if sequence[k] == sequence[k + 1]]
         if bad:
-            s.error("constraints", f"the fixed order repeats an agent at trials {bad[0]} and "
-                                   f"{bad[0] + 1} of the block, against no_immediate_repeat")
+            s.error(
+                "constraints",
+                f"the fixed order repeats an agent at trials {bad[0]} and "
+                f"{bad[0] + 1} of the block, against no_immediate_repeat",
+            )
     elif most > (total + 1) // 2:
-        s.error("constraints", f"no_immediate_repeat is impossible: one agent has {most} of "
-                               f"the {total} trials; without immediate repetition it could have "
-                               f"at most {(total + 1) // 2}")
+        s.error(
+            "constraints",
+            f"no_immediate_repeat is impossible: one agent has {most} of "
+            f"the {total} trials; without immediate repetition it could have "
+            f"at most {(total + 1) // 2}",
+        )

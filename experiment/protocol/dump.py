@@ -22,10 +22,13 @@ from experiment.protocol.triggers import triggers_to_yaml
 
 
 def protocol_to_yaml(p: Protocol) -> str:
-    header = (f"# Resolved protocol '{p.name}' (version {p.version}), as run by PADlab.\n"
-              f"# Source: {p.source_path}  sha256: {p.sha256}\n")
-    return header + yaml.dump(protocol_to_data(p), Dumper=_Dumper, sort_keys=False,
-                              allow_unicode=True, width=100)
+    header = (
+        f"# Resolved protocol '{p.name}' (version {p.version}), as run by PADlab.\n"
+        f"# Source: {p.source_path}  sha256: {p.sha256}\n"
+    )
+    return header + yaml.dump(
+        protocol_to_data(p), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100
+    )
 
 
 class _Dumper(yaml.SafeDumper):
@@ -52,7 +55,10 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
     display["size"] = list(p.display.size)
     display["background"] = list(p.display.background)
     return {
-        "name": p.name, "version": p.version, "seed": p.seed, "description": p.description,
+        "name": p.name,
+        "version": p.version,
+        "seed": p.seed,
+        "description": p.description,
         "display": display,
         "input": _input(p),
         "agents": {label: _agent(a) for label, a in p.agents.items()},
@@ -66,9 +72,12 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
             "end": p.instructions.end,
         },
         "strings": {f.name: getattr(p.strings, f.name) for f in fields(p.strings)},
-        "streams": {"osc": asdict(p.streams.osc) if p.streams.osc else None,
-                    "lsl": p.streams.lsl, "external_face": p.streams.external_face,
-                    "include_participant": p.streams.include_participant},
+        "streams": {
+            "osc": asdict(p.streams.osc) if p.streams.osc else None,
+            "lsl": p.streams.lsl,
+            "external_face": p.streams.external_face,
+            "include_participant": p.streams.include_participant,
+        },
         "participant_info": [_info_field(f) for f in p.participant_info],
         "triggers": triggers_to_yaml(p.triggers),
         "life": p.life.to_dict(),  # agent life (issue #10)
@@ -77,9 +86,13 @@ def protocol_to_data(p: Protocol) -> dict[str, Any]:
 
 def _input(p: Protocol) -> dict[str, Any]:
     i = p.input
-    return {"source": i.source, "axis_map": i.axis_map.to_dict(),
-            "calibration": str(i.calibration) if i.calibration else None,
-            "end_button": i.end_button, "confirm_button": i.confirm_button}
+    return {
+        "source": i.source,
+        "axis_map": i.axis_map.to_dict(),
+        "calibration": str(i.calibration) if i.calibration else None,
+        "end_button": i.end_button,
+        "confirm_button": i.confirm_button,
+    }
 
 
 def _reference(name: str, path: Path | None, folder: Path) -> str:
@@ -90,25 +103,33 @@ def _reference(name: str, path: Path | None, folder: Path) -> str:
 
 
 def _agent(a: Agent) -> dict[str, Any]:
-    out: dict[str, Any] = {"profile": _reference(a.profile, a.profile_path, profiles_dir()),
-                           "face": _reference(a.face, a.face_path, faces_dir())}
+    out: dict[str, Any] = {
+        "profile": _reference(a.profile, a.profile_path, profiles_dir()),
+        "face": _reference(a.face, a.face_path, faces_dir()),
+    }
     if a.labels:
         out["labels"] = dict(a.labels)
     return out
 
 
 def _block(b: Block) -> dict[str, Any]:
-    return {"name": b.name, "practice": b.practice, "trials": list(b.agents),
-            "repetitions": b.repetitions, "order": b.order,
-            "constraints": {"no_immediate_repeat": b.constraints.no_immediate_repeat}}
+    return {
+        "name": b.name,
+        "practice": b.practice,
+        "trials": list(b.agents),
+        "repetitions": b.repetitions,
+        "order": b.order,
+        "constraints": {"no_immediate_repeat": b.constraints.no_immediate_repeat},
+    }
 
 
 def _trial(t: TrialSettings) -> dict[str, Any]:
     out: dict[str, Any] = {"end": t.end}
     if t.duration is not None:
         out["duration"] = t.duration
-    out.update(min_duration=t.min_duration, centre_gate=asdict(t.centre_gate),
-               countdown=t.countdown)
+    out.update(
+        min_duration=t.min_duration, centre_gate=asdict(t.centre_gate), countdown=t.countdown
+    )
     return out
 
 

@@ -25,8 +25,13 @@ class Section:
 
     @classmethod
     def of(
-        cls, ck: Checker, value: Any, path: Key, *,
-        required: Iterable[str] = (), optional: Iterable[str] | None = (),
+        cls,
+        ck: Checker,
+        value: Any,
+        path: Key,
+        *,
+        required: Iterable[str] = (),
+        optional: Iterable[str] | None = (),
     ) -> Section:
         """Check ``value`` is a mapping with only the allowed keys (null counts as empty).
 
@@ -50,8 +55,9 @@ class Section:
     def sub(
         self, key: str, *, required: Iterable[str] = (), optional: Iterable[str] | None = ()
     ) -> Section:
-        return Section.of(self.ck, self.data.get(key), self.at(key),
-                          required=required, optional=optional)
+        return Section.of(
+            self.ck, self.data.get(key), self.at(key), required=required, optional=optional
+        )
 
     @overload
     def number(self, key: str, default: float, **bounds: Any) -> float: ...
@@ -103,8 +109,9 @@ class Section:
         self.ck.error(path, message, key=key_pos)
 
 
-BOOLEAN_HINT = ("; YAML reads unquoted yes, no, on, off, true and false as booleans: "
-                "put the text in quotes")
+BOOLEAN_HINT = (
+    "; YAML reads unquoted yes, no, on, off, true and false as booleans: put the text in quotes"
+)
 
 
 def text(ck: Checker, value: Any, path: Key, *, nonempty: bool = True) -> str | None:

@@ -33,17 +33,43 @@ from experiment.protocol.settings import (
 from experiment.protocol.strings import Strings
 from experiment.protocol.triggers import read_triggers
 
-TOP_KEYS = ("name", "version", "seed", "description", "display", "input", "agents", "blocks",
-            "trial", "questions", "instructions", "strings", "streams", "participant_info",
-            "triggers", "life")  # life: agent life (issue #10)
+TOP_KEYS = (
+    "name",
+    "version",
+    "seed",
+    "description",
+    "display",
+    "input",
+    "agents",
+    "blocks",
+    "trial",
+    "questions",
+    "instructions",
+    "strings",
+    "streams",
+    "participant_info",
+    "triggers",
+    "life",
+)  # life: agent life (issue #10)
 INSTRUCTION_KEYS = ("start", "blocks", "break", "end")
 BREAK_KEYS = ("every", "text")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
 #: Keys only a protocol has: a file with one of them (but no ``blocks``) is a broken protocol.
-PROTOCOL_ONLY = ("blocks", "agents", "trial", "questions", "instructions", "display", "input",
-                 "streams", "strings", "participant_info", "triggers")
+PROTOCOL_ONLY = (
+    "blocks",
+    "agents",
+    "trial",
+    "questions",
+    "instructions",
+    "display",
+    "input",
+    "streams",
+    "strings",
+    "participant_info",
+    "triggers",
+)
 
 
 def looks_like(path: Path, data: Any) -> bool:
@@ -51,8 +77,9 @@ def looks_like(path: Path, data: Any) -> bool:
     if not isinstance(data, dict):
         return False
     keys = [str(k) for k in data]
-    return any(k in PROTOCOL_ONLY or difflib.get_close_matches(k, ["blocks"], cutoff=0.8)
-               for k in keys)
+    return any(
+        k in PROTOCOL_ONLY or difflib.get_close_matches(k, ["blocks"], cutoff=0.8) for k in keys
+    )
 
 
 def validate_file(path: Path) -> None:
@@ -74,8 +101,9 @@ def load_protocol(path: str | Path) -> Protocol:
 def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     """The protocol from parsed data (relative paths from ``base``); problems go to ``ck``."""
     required = ("name", "blocks")
-    top = Section.of(ck, data, (), required=required,
-                     optional=[k for k in TOP_KEYS if k not in required])
+    top = Section.of(
+        ck, data, (), required=required, optional=[k for k in TOP_KEYS if k not in required]
+    )
     if not top.data:
         return None
     seen: dict = {}
@@ -91,9 +119,12 @@ def build_protocol(ck: Checker, data: Any, base: Path) -> Protocol | None:
     questions = tuple(read_questions(ck, top.data.get("questions"), used))
     _check_label_columns(ck, agents, questions)
     return Protocol(
-        name=_name(top), version=_version(top), seed=top.integer("seed", 0, low=0),
+        name=_name(top),
+        version=_version(top),
+        seed=top.integer("seed", 0, low=0),
         description=top.text("description", "") or "",
-        blocks=tuple(blocks), agents=MappingProxyType(agents),
+        blocks=tuple(blocks),
+        agents=MappingProxyType(agents),
         display=read_display(ck, top.data.get("display")),
         input=read_input(ck, top.data.get("input"), base),
         trial=read_trial(ck, top.data.get("trial")),
@@ -113,16 +144,22 @@ def _check_label_columns(ck: Checker, agents: dict, questions: tuple) -> None:
     for a in agents.values():
         for name in a.labels:
             if name in ids:
-                ck.error(("agents", a.label, "labels", name),
-                         f"label '{name}' has the name of a question (both would be the "
-                         "trials.csv column); rename one of them", key=True)
+                ck.error(
+                    ("agents", a.label, "labels", name),
+                    f"label '{name}' has the name of a question (both would be the "
+                    "trials.csv column); rename one of them",
+                    key=True,
+                )
 
 
 def _name(top: Section) -> str:
     name = top.string("name", "protocol")
     if not _NAME.match(name):
-        top.error("name", "expected letters, digits, '_', '-' or '.' (it names the data "
-                          f"folder), found {describe(name)}")
+        top.error(
+            "name",
+            "expected letters, digits, '_', '-' or '.' (it names the data "
+            f"folder), found {describe(name)}",
+        )
     return name
 
 
@@ -144,8 +181,11 @@ def read_instructions(
     texts = {}
     for name in intro.data:
         if name not in names:
-            intro.error(name, f"no block '{name}'{suggest(str(name), names)}; "
-                              f"blocks: {', '.join(names)}", key_pos=True)
+            intro.error(
+                name,
+                f"no block '{name}'{suggest(str(name), names)}; blocks: {', '.join(names)}",
+                key_pos=True,
+            )
         else:
             texts[name] = intro.string(name, "")
     every, break_text = 0, strings.break_text
@@ -154,6 +194,9 @@ def read_instructions(
         every = b.integer("every", 0, low=0, high=10_000)
         break_text = b.string("text", strings.break_text)
     return Instructions(
-        start=s.string("start", strings.start), block_intro=MappingProxyType(texts),
-        break_every=every, break_text=break_text, end=s.string("end", strings.end),
+        start=s.string("start", strings.start),
+        block_intro=MappingProxyType(texts),
+        break_every=every,
+        break_text=break_text,
+        end=s.string("end", strings.end),
     )

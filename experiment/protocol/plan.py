@@ -119,10 +119,31 @@ def make_plan(protocol: Protocol, participant: str, session: int = 1) -> Plan:
         planned.append(PlannedBlock(block.name, k, block.order, len(order), row, n_rows))
         for j, (label, rep) in enumerate(order, start=1):
             agent = protocol.agents[label]
-            trials.append(PlannedTrial(len(trials) + 1, block.name, k, j, block.practice,
-                                       label, agent.profile, agent.face, rep))
-    return Plan(protocol.name, protocol.sha256, participant, session, seed, cell, n_cells,
-                tuple(planned), tuple(trials), protocol.instructions.break_every)
+            trials.append(
+                PlannedTrial(
+                    len(trials) + 1,
+                    block.name,
+                    k,
+                    j,
+                    block.practice,
+                    label,
+                    agent.profile,
+                    agent.face,
+                    rep,
+                )
+            )
+    return Plan(
+        protocol.name,
+        protocol.sha256,
+        participant,
+        session,
+        seed,
+        cell,
+        n_cells,
+        tuple(planned),
+        tuple(trials),
+        protocol.instructions.break_every,
+    )
 
 
 def _square(block: Block) -> tuple[tuple[int, ...], ...]:

@@ -21,10 +21,17 @@ RESERVED_IDS = trial_columns(())
 COMMON_KEYS = ("id", "type", "prompt", "response")
 #: Each kind's own keys (from the registry, :mod:`experiment.protocol.kinds`).
 TYPE_KEYS: Mapping[str, tuple[str, ...]] = MappingProxyType(
-    {name: k.keys for name, k in KINDS.items()})
+    {name: k.keys for name, k in KINDS.items()}
+)
 
-__all__ = ["COMMON_KEYS", "RESERVED_IDS", "SHORTHANDS", "TYPE_KEYS", "read_questions",
-           "shorthand_options"]
+__all__ = [
+    "COMMON_KEYS",
+    "RESERVED_IDS",
+    "SHORTHANDS",
+    "TYPE_KEYS",
+    "read_questions",
+    "shorthand_options",
+]
 
 
 def read_questions(ck: Checker, value: Any, used: list[Agent]) -> list[Question]:
@@ -43,8 +50,11 @@ def read_questions(ck: Checker, value: Any, used: list[Agent]) -> list[Question]
             first = next(j for j in range(len(out)) if out[j].id == q.id)
             ck.error(path, f"duplicate question id '{q.id}' (also questions[{first}])")
         elif clash:
-            ck.error(path, f"question id '{q.id}' clashes with questions[{columns[clash[0]]}]: "
-                           f"both would write the trials.csv column '{clash[0]}'")
+            ck.error(
+                path,
+                f"question id '{q.id}' clashes with questions[{columns[clash[0]]}]: "
+                f"both would write the trials.csv column '{clash[0]}'",
+            )
         for col in (q.id, f"{q.id}_rt"):
             columns.setdefault(col, len(out))
         out.append(q)
@@ -56,8 +66,7 @@ def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Ques
     extra = TYPE_KEYS.get(kind, ()) if isinstance(kind, str) else ()
     if isinstance(kind, str) and kind in TYPE_KEYS:
         item = _drop_other_type_keys(ck, item, path, kind)
-    s = Section.of(ck, item, path, required=("id", "type", "prompt"),
-                   optional=("response", *extra))
+    s = Section.of(ck, item, path, required=("id", "type", "prompt"), optional=("response", *extra))
     if not s.data or not all(k in s.data for k in ("id", "type", "prompt")):
         return None
     qid = _question_id(s)
@@ -66,8 +75,11 @@ def _read_question(ck: Checker, item: Any, path: Key, used: list[Agent]) -> Ques
     default = kind.default_response if kind is not None else "stick"
     response = s.choice("response", default, RESPONSE_DEVICES)
     if kind is not None and response not in kind.responses:
-        s.error("response", f"a {name} question is answered with the "
-                            f"{' or '.join(kind.responses)}, found '{response}'")
+        s.error(
+            "response",
+            f"a {name} question is answered with the "
+            f"{' or '.join(kind.responses)}, found '{response}'",
+        )
     base = Question(id=qid, type=name, prompt=s.string("prompt", ""), response=response)
     return None if kind is None else kind.read(s, base, used)
 
@@ -79,9 +91,13 @@ def _drop_other_type_keys(ck: Checker, item: dict, path: Key, kind: str) -> dict
     for key, value in item.items():
         owners = [t for t, keys in TYPE_KEYS.items() if key in keys and key not in own]
         if owners:
-            ck.error((*path, key), f"'{key}' is not a key of a {kind} question (it is for "
-                                   f"{' and '.join(owners)}); a {kind} question takes: "
-                                   f"{', '.join(TYPE_KEYS[kind])}", key=True)
+            ck.error(
+                (*path, key),
+                f"'{key}' is not a key of a {kind} question (it is for "
+                f"{' and '.join(owners)}); a {kind} question takes: "
+                f"{', '.join(TYPE_KEYS[kind])}",
+                key=True,
+            )
         else:
             out[key] = value
     return out
@@ -90,9 +106,13 @@ def _drop_other_type_keys(ck: Checker, item: dict, path: Key, kind: str) -> dict
 def _question_id(s: Section) -> str:
     qid = s.string("id", "")
     if qid and not _ID.match(qid):
-        s.error("id", f"expected a name of letters, digits and _ (it becomes a trials.csv "
-                      f"column), found {describe(qid)}")
+        s.error(
+            "id",
+            f"expected a name of letters, digits and _ (it becomes a trials.csv "
+            f"column), found {describe(qid)}",
+        )
     elif qid in RESERVED_IDS:
-        s.error("id", f"'{qid}' is a trials.csv column already; "
-                      f"reserved: {', '.join(RESERVED_IDS)}")
+        s.error(
+            "id", f"'{qid}' is a trials.csv column already; reserved: {', '.join(RESERVED_IDS)}"
+        )
     return qid

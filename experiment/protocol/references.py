@@ -51,9 +51,12 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
             return None
         resolved = candidate.resolve()
         if not _inside(resolved, allowed_roots(base)):
-            ck.error(path, f"the {what} file {candidate} is outside the protocol's folder and "
-                           f"the PADlab folder; copy it next to the protocol (or into "
-                           f"{folder}) and name it from there")
+            ck.error(
+                path,
+                f"the {what} file {candidate} is outside the protocol's folder and "
+                f"the PADlab folder; copy it next to the protocol (or into "
+                f"{folder}) and name it from there",
+            )
             return None
         return resolved
     try:
@@ -64,10 +67,12 @@ def _resolve(ck: Checker, name: str, path: Key, base: Path, folder: Path, what: 
 
 
 #: What a protocol can refer to by name: (folder, validating module, its loader).
-_KINDS = MappingProxyType({
-    "profile": (profiles_dir, "experiment.model.profiles", "load_profile"),
-    "face": (faces_dir, "experiment.face.params", "load_params"),
-})
+_KINDS = MappingProxyType(
+    {
+        "profile": (profiles_dir, "experiment.model.profiles", "load_profile"),
+        "face": (faces_dir, "experiment.face.params", "load_params"),
+    }
+)
 
 
 def check_reference(
@@ -128,8 +133,15 @@ def _problems(path: Path, module: str, loader: str, what: str = "") -> list:
         except InputError:
             data = None
         if not mod.looks_like(path, data):
-            return [Problem(str(path), 1, 1, f"not a {what or 'valid'} file (or not readable "
-                                             f"as one); see 'padlab validate {path}'")]
+            return [
+                Problem(
+                    str(path),
+                    1,
+                    1,
+                    f"not a {what or 'valid'} file (or not readable "
+                    f"as one); see 'padlab validate {path}'",
+                )
+            ]
     try:
         load(path)
     except InputError as exc:
@@ -147,6 +159,7 @@ def check_calibration(ck: Checker, value: Any, path: Key, base: Path) -> Path | 
     if not candidate.is_file():
         ck.error(path, f"the calibration file {candidate} does not exist")
         return candidate
-    report_once(ck, path, candidate, {}, "calibration", "experiment.devices.calibration",
-                 "load_calibration")
+    report_once(
+        ck, path, candidate, {}, "calibration", "experiment.devices.calibration", "load_calibration"
+    )
     return candidate

@@ -26,7 +26,6 @@ UNITS: tuple[str, ...] = ("height", "norm", "pix", "deg", "cm")
 AXIS_NAMES: tuple[str, ...] = ("x", "y", "z", "-x", "-y", "-z")
 
 
-
 def _frozen_map(items: Mapping | None = None) -> Mapping:
     return MappingProxyType(dict(items or {}))
 

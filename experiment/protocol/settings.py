@@ -46,8 +46,16 @@ MAX_WAIT_S = 60.0  # countdown and centre-gate hold, seconds
 MAX_BUTTON = 63
 
 #: The keys of each section (the loader's and the JSON Schema's, experiment/schemas/).
-DISPLAY_KEYS = ("fullscreen", "size", "screen", "background", "units", "monitor",
-                "face_resolution", "face_mesh")
+DISPLAY_KEYS = (
+    "fullscreen",
+    "size",
+    "screen",
+    "background",
+    "units",
+    "monitor",
+    "face_resolution",
+    "face_mesh",
+)
 MONITOR_KEYS = ("width_cm", "distance_cm")
 INPUT_KEYS = ("source", "axis_map", "calibration", "end_button", "confirm_button")
 AXIS_MAP_KEYS = ("pleasure", "arousal", "dominance")
@@ -55,8 +63,9 @@ TRIAL_KEYS = ("duration", "min_duration", "end", "centre_gate", "countdown")
 GATE_KEYS = ("enabled", "radius", "hold")
 STREAM_KEYS = ("osc", "lsl", "external_face", "include_participant")
 OSC_KEYS = ("host", "port")
-SOURCE_FORMS = ("hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, "
-                "simulated")
+SOURCE_FORMS = (
+    "hid, hid:VID:PID (hexadecimal), joystick, joystick:N, mouse, scripted:FILE, simulated"
+)
 
 
 def read_display(ck: Checker, value: Any) -> DisplaySettings:
@@ -64,8 +73,9 @@ def read_display(ck: Checker, value: Any) -> DisplaySettings:
     d = DisplaySettings()
     size = d.size
     if s.has("size"):
-        got = number_list(ck, s.data["size"], s.at("size"), length=2, low=16, high=MAX_WINDOW,
-                          integer=True)
+        got = number_list(
+            ck, s.data["size"], s.at("size"), length=2, low=16, high=MAX_WINDOW, integer=True
+        )
         size = (int(got[0]), int(got[1])) if got else size
     mon = s.sub("monitor", optional=MONITOR_KEYS)
     return DisplaySettings(
@@ -75,10 +85,10 @@ def read_display(ck: Checker, value: Any) -> DisplaySettings:
         background=_colour(ck, s, d.background),
         units=s.choice("units", d.units, UNITS),
         monitor=Monitor(
-            width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True,
-                                high=MAX_CM),
-            distance_cm=mon.number("distance_cm", d.monitor.distance_cm, low=0, low_open=True,
-                                   high=MAX_CM),
+            width_cm=mon.number("width_cm", d.monitor.width_cm, low=0, low_open=True, high=MAX_CM),
+            distance_cm=mon.number(
+                "distance_cm", d.monitor.distance_cm, low=0, low_open=True, high=MAX_CM
+            ),
         ),
         face_resolution=_auto_or_number(s, "face_resolution", FACE_RESOLUTION_RANGE, True),
         face_mesh=_auto_or_number(s, "face_mesh", FACE_MESH_RANGE, False),
@@ -91,8 +101,7 @@ FACE_MESH_RANGE = (0.8, 6.0)
 _AUTO_WORDS = ("auto", "full")
 
 
-def _auto_or_number(s: Section, key: str, bounds: tuple[float, float],
-                    integer: bool) -> Any:
+def _auto_or_number(s: Section, key: str, bounds: tuple[float, float], integer: bool) -> Any:
     """``'auto'``, ``'full'`` or a number in ``bounds`` (an integer when ``integer``)."""
     if not s.has(key):
         return "auto"
@@ -102,8 +111,11 @@ def _auto_or_number(s: Section, key: str, bounds: tuple[float, float],
     if isinstance(value, str):
         if value in _AUTO_WORDS:
             return value
-        s.error(key, f"expected 'auto', 'full' or {kind}, found {describe(value)}"
-                f"{suggest(value, _AUTO_WORDS)}")
+        s.error(
+            key,
+            f"expected 'auto', 'full' or {kind}, found {describe(value)}"
+            f"{suggest(value, _AUTO_WORDS)}",
+        )
         return "auto"
     got = s.ck.number(value, s.at(key), integer=integer, low=low, high=high)
     if got is None:
@@ -118,9 +130,10 @@ def _colour(ck: Checker, s: Section, default: tuple[float, float, float]):
     value = s.data["background"]
     if isinstance(value, str):
         if _HEX_COLOUR.match(value):
-            return tuple(round(int(value[i:i + 2], 16) / 255 * 2 - 1, 6) for i in (1, 3, 5))
-        s.error("background",
-                f"expected '#rrggbb' or [r, g, b] in [-1, 1], found {describe(value)}")
+            return tuple(round(int(value[i : i + 2], 16) / 255 * 2 - 1, 6) for i in (1, 3, 5))
+        s.error(
+            "background", f"expected '#rrggbb' or [r, g, b] in [-1, 1], found {describe(value)}"
+        )
         return default
     got = number_list(ck, value, s.at("background"), length=3, low=-1, high=1)
     return tuple(got) if got else default
@@ -159,11 +172,21 @@ def _source(ck: Checker, s: Section, base: Path, default: str) -> str:
         if not path.is_file():
             s.error("source", f"the scripted input file {path} does not exist")
         else:
-            report_once(ck, s.at("source"), path, {}, "scripted input",
-                        "experiment.devices.scripted", "load_trajectory")
+            report_once(
+                ck,
+                s.at("source"),
+                path,
+                {},
+                "scripted input",
+                "experiment.devices.scripted",
+                "load_trajectory",
+            )
         return f"scripted:{path}"
-    s.error("source", f"expected one of {SOURCE_FORMS}; found {describe(value)}"
-                      f"{suggest(kind, (*_SIMPLE_SOURCES, 'scripted'))}")
+    s.error(
+        "source",
+        f"expected one of {SOURCE_FORMS}; found {describe(value)}"
+        f"{suggest(kind, (*_SIMPLE_SOURCES, 'scripted'))}",
+    )
     return default
 
 
@@ -175,8 +198,11 @@ def _axis_map(ck: Checker, s: Section) -> AxisMap:
     for pad_axis, stick in out.items():
         bare = stick.lstrip("-")
         if bare in used:
-            m.error(pad_axis, f"stick axis {bare} already drives {used[bare]}; "
-                              "each of x, y, z must drive exactly one PAD axis")
+            m.error(
+                pad_axis,
+                f"stick axis {bare} already drives {used[bare]}; "
+                "each of x, y, z must drive exactly one PAD axis",
+            )
             return d
         used[bare] = pad_axis
     return AxisMap(**out)
@@ -190,21 +216,30 @@ def read_trial(ck: Checker, value: Any) -> TrialSettings:
     if end == "button":
         duration = None
         if s.has("duration"):
-            s.error("duration", "has no effect with end: button (no time limit); "
-                                "use end: either for a button with a time limit")
+            s.error(
+                "duration",
+                "has no effect with end: button (no time limit); "
+                "use end: either for a button with a time limit",
+            )
     else:
         duration = s.number("duration", d.duration, low=0, low_open=True, high=MAX_TRIAL_S)
     min_duration = s.number("min_duration", d.min_duration, low=0, high=MAX_TRIAL_S)
     if duration is not None and min_duration > duration:
-        s.error("min_duration", f"expected at most duration ({duration:g} s), "
-                                f"found {min_duration:g}")
+        s.error(
+            "min_duration", f"expected at most duration ({duration:g} s), found {min_duration:g}"
+        )
     if end == "time" and min_duration > 0:
-        s.error("min_duration", "has no effect with end: time (the button cannot end "
-                                "the trial); use end: either or end: button")
+        s.error(
+            "min_duration",
+            "has no effect with end: time (the button cannot end "
+            "the trial); use end: either or end: button",
+        )
     return TrialSettings(
-        duration=duration, min_duration=min_duration, end=end,
-        centre_gate=_centre_gate(ck, s), countdown=s.number("countdown", d.countdown, low=0,
-                                                            high=MAX_WAIT_S),
+        duration=duration,
+        min_duration=min_duration,
+        end=end,
+        centre_gate=_centre_gate(ck, s),
+        countdown=s.number("countdown", d.countdown, low=0, high=MAX_WAIT_S),
     )
 
 
@@ -227,13 +262,18 @@ def read_streams(ck: Checker, value: Any) -> StreamSettings:
     if s.data.get("osc") not in (None, False):
         o = s.sub("osc", optional=OSC_KEYS)
         d = OscSettings()
-        osc = OscSettings(host=o.string("host", d.host),
-                          port=o.integer("port", d.port, low=1, high=65535))
+        osc = OscSettings(
+            host=o.string("host", d.host), port=o.integer("port", d.port, low=1, high=65535)
+        )
     external = s.boolean("external_face", False)
     if external and osc is None:
         s.error("external_face", "needs streams.osc (the external face is driven over OSC)")
-    return StreamSettings(osc=osc, lsl=s.boolean("lsl", False), external_face=external,
-                          include_participant=s.boolean("include_participant", False))
+    return StreamSettings(
+        osc=osc,
+        lsl=s.boolean("lsl", False),
+        external_face=external,
+        include_participant=s.boolean("include_participant", False),
+    )
 
 
 def read_strings(ck: Checker, value: Any) -> Strings:
@@ -245,8 +285,10 @@ def read_strings(ck: Checker, value: Any) -> Strings:
             out[key] = check_placeholders(ck, s.data[key], s.at(key), PLACEHOLDERS.get(key))
     for key in KEY_STRINGS:
         if out.get(key) is not None and not _KEY_NAME.match(str(out[key])):
-            s.error(key, f"expected a key name like y, o or return (lower case), found "
-                         f"{describe(out[key])}")
+            s.error(
+                key,
+                f"expected a key name like y, o or return (lower case), found {describe(out[key])}",
+            )
             out[key] = None
     strings = Strings(**{k: v for k, v in out.items() if v is not None})
     if strings.escape_yes == strings.escape_no:
@@ -266,8 +308,10 @@ def check_placeholders(ck: Checker, value: Any, path: Key, allowed: frozenset | 
         ck.error(path, f"malformed placeholder ({exc}); write {{{{ and }}}} for literal braces")
         return None
     for name in sorted(used - allowed):
-        hint = f"allowed: {', '.join('{' + a + '}' for a in sorted(allowed))}" if allowed \
+        hint = (
+            f"allowed: {', '.join('{' + a + '}' for a in sorted(allowed))}"
+            if allowed
             else "this text takes no placeholders (write {{ and }} for literal braces)"
+        )
         ck.error(path, f"unknown placeholder {{{name}}}{suggest(name, allowed)}; {hint}")
     return text
-

@@ -53,13 +53,15 @@ class Strings:
 
 
 #: Placeholders each string may contain (strings not listed take none).
-PLACEHOLDERS: Mapping[str, frozenset[str]] = MappingProxyType({
-    "countdown": frozenset({"seconds"}),
-    "trial_title": frozenset({"trial", "total"}),
-    "agent_intro": frozenset({"agent"}),
-    "block_intro": frozenset({"block"}),
-    "escape_confirm": frozenset({"yes", "no"}),
-})
+PLACEHOLDERS: Mapping[str, frozenset[str]] = MappingProxyType(
+    {
+        "countdown": frozenset({"seconds"}),
+        "trial_title": frozenset({"trial", "total"}),
+        "agent_intro": frozenset({"agent"}),
+        "block_intro": frozenset({"block"}),
+        "escape_confirm": frozenset({"yes", "no"}),
+    }
+)
 
 #: Strings that name a key (lower-case PsychoPy key names), not texts.
 KEY_STRINGS: tuple[str, ...] = ("escape_yes", "escape_no")

@@ -18,8 +18,14 @@ DIM = (95, 97, 105)
 TRACK = (52, 54, 60)
 #: Bar colours in EMOTIONS order (negative valence warm/dark, positive light/cool).
 COLOURS = (
-    (148, 103, 189), (140, 86, 75), (214, 39, 40), (255, 127, 14),
-    (255, 210, 50), (23, 190, 207), (44, 160, 44), (31, 119, 180),
+    (148, 103, 189),
+    (140, 86, 75),
+    (214, 39, 40),
+    (255, 127, 14),
+    (255, 210, 50),
+    (23, 190, 207),
+    (44, 160, 44),
+    (31, 119, 180),
 )
 #: Screen directions of the P, A and D axes (oblique projection; y grows downwards).
 AXIS_DIRS = np.array([[1.0, 0.0], [0.0, -1.0], [0.45, -0.32]])
@@ -64,7 +70,7 @@ class Panel:
         draw.text((pad, 0.08 * self.h), subtitle, fill=DIM, font=self._small)
         corners = [np.array([p, a, d]) for p in (-1, 1) for a in (-1, 1) for d in (-1, 1)]
         for i, u in enumerate(corners):
-            for v in corners[i + 1:]:
+            for v in corners[i + 1 :]:
                 if np.abs(u - v).sum() == 2:  # an edge: the corners differ on one axis
                     draw.line([self.project(u), self.project(v)], fill=DIM, width=1)
         for axis, name in enumerate(("P", "A", "D")):
@@ -76,8 +82,13 @@ class Panel:
             y = self._bar_top + i * self._row
             draw.text((pad, y), emotion, fill=INK, font=self._small, anchor="lm")
             draw.rectangle(self._bar_box(y, 1.0), fill=TRACK)
-        draw.text((self._x1, self._bar_top + 8.1 * self._row), "bars: C    ticks: N", fill=DIM,
-                  font=self._small, anchor="rm")
+        draw.text(
+            (self._x1, self._bar_top + 8.1 * self._row),
+            "bars: C    ticks: N",
+            fill=DIM,
+            font=self._small,
+            anchor="rm",
+        )
         return img
 
     def _bar_box(self, y: float, value: float) -> tuple[float, float, float, float]:
@@ -118,5 +129,4 @@ class Panel:
         draw.rectangle((x0, y - 2, x1, y + 2), fill=TRACK)
         draw.rectangle((x0, y - 2, x0 + (x1 - x0) * frac, y + 2), fill=INK)
         text = f"{elapsed:6.2f} s / {self.duration:.2f} s"
-        draw.text((0.04 * self.w, y - 0.03 * self.h), text, fill=DIM, font=self._small,
-                  anchor="lm")
+        draw.text((0.04 * self.w, y - 0.03 * self.h), text, fill=DIM, font=self._small, anchor="lm")

@@ -44,8 +44,9 @@ class ReplayResult:
 def check_options(options: ReplayOptions) -> None:
     """UsageError for a size or rate out of range."""
     if not 16 <= options.size <= 4096 or options.size % 2:
-        raise UsageError(f"--size: expected an even number of pixels in 16..4096, "
-                         f"found {options.size}")
+        raise UsageError(
+            f"--size: expected an even number of pixels in 16..4096, found {options.size}"
+        )
     if options.fps is not None and not 0 < options.fps <= 240:
         raise UsageError(f"--fps: expected a rate in (0, 240], found {options.fps}")
 
@@ -66,8 +67,13 @@ def compose(face: np.ndarray, panel: Panel | None, trial: TrialFrames, i: int) -
     return np.concatenate([face, side], axis=1)
 
 
-def replay_trial(session_dir: str | Path, trial: int, out: str, make_renderer: RendererFactory,
-                 options: ReplayOptions = ReplayOptions()) -> ReplayResult:
+def replay_trial(
+    session_dir: str | Path,
+    trial: int,
+    out: str,
+    make_renderer: RendererFactory,
+    options: ReplayOptions = ReplayOptions(),
+) -> ReplayResult:
     """Re-render ``trial`` of a session folder into ``out`` (FILE.mp4, FILE.gif or DIR/)."""
     check_options(options)
     kind = check_output(out, options.overwrite)
@@ -78,8 +84,12 @@ def replay_trial(session_dir: str | Path, trial: int, out: str, make_renderer: R
     face = options.face or frames.face
     panel = None
     if options.panel:
-        panel = Panel(options.size, panel_title(frames), session_label(Path(session_dir)),
-                      frames.duration + interval)
+        panel = Panel(
+            options.size,
+            panel_title(frames),
+            session_label(Path(session_dir)),
+            frames.duration + interval,
+        )
     renderer = CachedRenderer(make_renderer(face, options.size))
     writer = open_writer(out, fps, options.overwrite)
     try:

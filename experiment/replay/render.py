@@ -20,8 +20,7 @@ class FrameRenderer(Protocol):
         """An (h, w, 3) uint8 image; ``life`` = (blink, gaze yaw, gaze pitch, head pitch)."""
         ...
 
-    def close(self) -> None:
-        ...
+    def close(self) -> None: ...
 
 
 class CachedRenderer:
@@ -37,8 +36,11 @@ class CachedRenderer:
     def render(self, c: np.ndarray, life: np.ndarray | None = None) -> np.ndarray:
         c = np.asarray(c, dtype=np.float64)
         lv = None if life is None or not np.any(life) else np.asarray(life, dtype=np.float64)
-        if (self._last_c is None or not np.array_equal(c, self._last_c)
-                or not _same(lv, self._last_life)):
+        if (
+            self._last_c is None
+            or not np.array_equal(c, self._last_c)
+            or not _same(lv, self._last_life)
+        ):
             self._last_image = self.inner.render(c) if lv is None else self.inner.render(c, lv)
             self._last_c = c.copy()
             self._last_life = None if lv is None else lv.copy()
@@ -51,8 +53,7 @@ class CachedRenderer:
 
 
 def _same(a: np.ndarray | None, b: np.ndarray | None) -> bool:
-    return (a is None and b is None) or (a is not None and b is not None
-                                         and np.array_equal(a, b))
+    return (a is None and b is None) or (a is not None and b is not None and np.array_equal(a, b))
 
 
 class FaceImageRenderer:
@@ -67,9 +68,12 @@ class FaceImageRenderer:
         """The face for C; ``life`` as logged (blink, gaze yaw, pitch, head pitch in deg)."""
         if life is None:
             return self._inner.render(c)
-        return self._inner.render(c, blink=float(life[0]),
-                                  gaze=(float(life[1]), float(life[2])),
-                                  pose=(math.radians(float(life[3])), 0.0, 0.0))
+        return self._inner.render(
+            c,
+            blink=float(life[0]),
+            gaze=(float(life[1]), float(life[2])),
+            pose=(math.radians(float(life[3])), 0.0, 0.0),
+        )
 
     def close(self) -> None:
         # Bind the default framebuffer first: moderngl would otherwise re-bind the
@@ -120,9 +124,12 @@ def software_gl(ctx: Any = None) -> bool:
     return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software rasterizer"))
 
 
-def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None,
-                          ctx: Any = None, render_px: int | None = None
-                          ) -> Callable[[str, int], FrameRenderer]:
+def face_renderer_factory(
+    samples: int = 4,
+    resolution_mm: float | None = None,
+    ctx: Any = None,
+    render_px: int | None = None,
+) -> Callable[[str, int], FrameRenderer]:
     """A ``(face name, size) -> renderer`` factory for replay.
 
     ``samples`` is the multisampling (4 = smooth edges, 0 = off and about twice as fast
@@ -138,7 +145,8 @@ def face_renderer_factory(samples: int = 4, resolution_mm: float | None = None,
         face = load_face(face_name, resolution_mm=resolution_mm)
         if render_px is None or render_px == size:
             return FaceImageRenderer(face, size, samples=samples, ctx=ctx)
-        return ScaledImageRenderer(FaceImageRenderer(face, render_px, samples=samples,
-                                                     ctx=ctx), size)
+        return ScaledImageRenderer(
+            FaceImageRenderer(face, render_px, samples=samples, ctx=ctx), size
+        )
 
     return make

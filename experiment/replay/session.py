@@ -58,15 +58,15 @@ def check_session_dir(folder: Path) -> None:
         inside = sorted(p.name for p in folder.iterdir() if (p / "session.json").is_file())
         hint = f"; session folders in it: {', '.join(inside)}" if inside else ""
         raise UsageError(
-            f"{folder} is not a PADlab session folder (no {' or '.join(missing)}){hint}")
+            f"{folder} is not a PADlab session folder (no {' or '.join(missing)}){hint}"
+        )
 
 
 def read_frames(folder: Path) -> pd.DataFrame:
     """frames.csv with the columns replay needs; torn or incomplete rows dropped."""
     path = folder / "frames.csv"
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False,
-                            encoding_errors="replace")
+        table = pd.read_csv(path, on_bad_lines="skip", low_memory=False, encoding_errors="replace")
     except pd.errors.EmptyDataError:
         raise UsageError(f"{path} is empty") from None
     missing = [c for c in NEEDED if c not in table.columns]
@@ -110,7 +110,7 @@ def last_attempt(rows: pd.DataFrame) -> pd.DataFrame:
     """The rows of a trial's last attempt (a new attempt starts at frame 0), in time order:
     a row whose time is not after every earlier row's is dropped."""
     starts = np.flatnonzero(rows["frame"].to_numpy() == 0)
-    rows = rows.iloc[starts[-1]:] if len(starts) else rows
+    rows = rows.iloc[starts[-1] :] if len(starts) else rows
     t = rows["time"].to_numpy(dtype=np.float64)
     earlier = np.maximum.accumulate(np.r_[-np.inf, t[:-1]])
     return rows[t > earlier]
@@ -122,8 +122,9 @@ def read_trials(folder: Path) -> dict[int, dict[str, Any]]:
     if not path.is_file():
         return {}
     try:
-        table = pd.read_csv(path, on_bad_lines="skip", dtype=str, keep_default_na=False,
-                            encoding_errors="replace")
+        table = pd.read_csv(
+            path, on_bad_lines="skip", dtype=str, keep_default_na=False, encoding_errors="replace"
+        )
     except pd.errors.EmptyDataError:
         return {}
     out: dict[int, dict[str, Any]] = {}
@@ -183,8 +184,10 @@ def trial_rows(folder: Path, trial: int) -> tuple[pd.DataFrame, str]:
         return last_attempt(frames[frames["trial"] == trial]), ""
     journal = read_journal_frames(folder)
     if (journal["trial"] == trial).any():
-        return (last_attempt(journal[journal["trial"] == trial]),
-                "frames read from frames.journal (session not recovered)")
+        return (
+            last_attempt(journal[journal["trial"] == trial]),
+            "frames read from frames.journal (session not recovered)",
+        )
     available = sorted({int(t) for t in frames["trial"]} | {int(t) for t in journal["trial"]})
     listed = ", ".join(map(str, available)) or "none"
     raise UsageError(f"{folder} has no frames for trial {trial}; trials with frames: {listed}")
@@ -211,7 +214,10 @@ def load_trial(folder: str | Path, trial: int) -> TrialFrames:
         n=rows[list(N_COLUMNS)].to_numpy(dtype=np.float64),
         c=rows[list(C_COLUMNS)].to_numpy(dtype=np.float64),
         life=_life(rows),
-        profile=str(row.get("profile", "")), agent=agent, face=face, note=note,
+        profile=str(row.get("profile", "")),
+        agent=agent,
+        face=face,
+        note=note,
     )
 
 

@@ -35,8 +35,9 @@ def check_output(out: str, overwrite: bool = False) -> str:
     if kind == "dir":
         old = list(path.glob("frame_*.png")) if path.is_dir() else []
         if old and not overwrite:
-            raise UsageError(f"{path} already holds {len(old)} frame PNGs "
-                             "(use --overwrite to replace them)")
+            raise UsageError(
+                f"{path} already holds {len(old)} frame PNGs (use --overwrite to replace them)"
+            )
     elif path.exists() and not overwrite:
         raise UsageError(f"{path} exists (use --overwrite to replace it)")
     if not path.absolute().parent.is_dir():
@@ -55,8 +56,15 @@ class FileWriter:
         self._tmp = path.with_name(f"{path.stem}.partial{path.suffix}")
         if path.suffix.lower() == ".mp4":
             self._writer = iio.get_writer(
-                self._tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", quality=8,
-                pixelformat="yuv420p", macro_block_size=2, ffmpeg_log_level="error",
+                self._tmp,
+                format="FFMPEG",
+                mode="I",
+                fps=fps,
+                codec="libx264",
+                quality=8,
+                pixelformat="yuv420p",
+                macro_block_size=2,
+                ffmpeg_log_level="error",
             )
         else:
             self._writer = iio.get_writer(self._tmp, mode="I", duration=1000.0 / fps, loop=0)

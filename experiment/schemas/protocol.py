@@ -59,12 +59,18 @@ def _display() -> dict[str, Any]:
     monitor = obj(
         _keys(
             MONITOR_KEYS,
-            {"width_cm": number(0, MAX_CM, low_open=True),
-             "distance_cm": number(0, MAX_CM, low_open=True)},
+            {
+                "width_cm": number(0, MAX_CM, low_open=True),
+                "distance_cm": number(0, MAX_CM, low_open=True),
+            },
         )
     )
-    size = {"type": "array", "items": number(16, MAX_WINDOW, integer=True),
-            "minItems": 2, "maxItems": 2}
+    size = {
+        "type": "array",
+        "items": number(16, MAX_WINDOW, integer=True),
+        "minItems": 2,
+        "maxItems": 2,
+    }
     return obj(
         _keys(
             DISPLAY_KEYS,
@@ -75,8 +81,9 @@ def _display() -> dict[str, Any]:
                 "background": colour,
                 "units": enum(UNITS),
                 "monitor": monitor,
-                "face_resolution": {"anyOf": [enum(("auto", "full")),
-                                              number(*FACE_RESOLUTION_RANGE, integer=True)]},
+                "face_resolution": {
+                    "anyOf": [enum(("auto", "full")), number(*FACE_RESOLUTION_RANGE, integer=True)]
+                },
                 "face_mesh": {"anyOf": [enum(("auto", "full")), number(*FACE_MESH_RANGE)]},
             },
         )
@@ -155,8 +162,11 @@ def _trial() -> dict[str, Any]:
             obj(
                 _keys(
                     GATE_KEYS,
-                    {"enabled": _bool(), "radius": number(0, 1, low_open=True),
-                     "hold": number(0, MAX_WAIT_S)},
+                    {
+                        "enabled": _bool(),
+                        "radius": number(0, 1, low_open=True),
+                        "hold": number(0, MAX_WAIT_S),
+                    },
                 )
             ),
         ]
@@ -298,15 +308,21 @@ def _life() -> dict[str, Any]:
         return numbers(2, *bounds[name])
 
     settings = {
-        "enabled": _bool(), "blink": _bool(), "gaze": _bool(), "breathing": _bool(),
-        "blink_interval": pair("blink_interval"), "fixation": pair("fixation"),
+        "enabled": _bool(),
+        "blink": _bool(),
+        "gaze": _bool(),
+        "breathing": _bool(),
+        "blink_interval": pair("blink_interval"),
+        "fixation": pair("fixation"),
         "blink_duration": number(*bounds["blink_duration"]),
         "gaze_amplitude": number(*bounds["gaze_amplitude"]),
         "breathing_rate": number(*bounds["breathing_rate"]),
         "breathing_amplitude": number(*bounds["breathing_amplitude"]),
     }
-    return {"anyOf": [_bool(), enum(("on", "off")), obj(_keys(LIFE_KEYS, settings))],
-            "description": "the agent's blinks, gaze shifts and breathing (docs/protocols.md)"}
+    return {
+        "anyOf": [_bool(), enum(("on", "off")), obj(_keys(LIFE_KEYS, settings))],
+        "description": "the agent's blinks, gaze shifts and breathing (docs/protocols.md)",
+    }
 
 
 def _participant_info() -> dict[str, Any]:

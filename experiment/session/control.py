@@ -46,8 +46,11 @@ class Controls:
         t0 = self.clock()
         self.events.emit("escape")
         while True:
-            keys = self._screen(self.strings.escape_confirm.format(
-                yes=self.keys.yes[0].upper(), no=self.keys.no[0].upper()))
+            keys = self._screen(
+                self.strings.escape_confirm.format(
+                    yes=self.keys.yes[0].upper(), no=self.keys.no[0].upper()
+                )
+            )
             if any(k in self.keys.yes for k in keys):
                 self.events.emit("abort", "confirmed by the experimenter")
                 raise SessionAborted("ended by the experimenter")

@@ -46,14 +46,20 @@ class WindowOptions:
     monitor_distance_cm: float = 60.0
 
     @classmethod
-    def from_protocol(cls, display: DisplaySettings, windowed: bool = False,
-                      size: tuple[int, int] | None = None) -> WindowOptions:
+    def from_protocol(
+        cls, display: DisplaySettings, windowed: bool = False, size: tuple[int, int] | None = None
+    ) -> WindowOptions:
         w, h = size or display.size
         r, g, b = display.background
-        return cls(size=(w, h), fullscreen=display.fullscreen and not windowed,
-                   screen=display.screen, background=(r, g, b),
-                   units=display.units, monitor_width_cm=display.monitor.width_cm,
-                   monitor_distance_cm=display.monitor.distance_cm)
+        return cls(
+            size=(w, h),
+            fullscreen=display.fullscreen and not windowed,
+            screen=display.screen,
+            background=(r, g, b),
+            units=display.units,
+            monitor_width_cm=display.monitor.width_cm,
+            monitor_distance_cm=display.monitor.distance_cm,
+        )
 
 
 @dataclass(frozen=True)
@@ -71,13 +77,20 @@ def open_window(opts: WindowOptions, wait_blanking: bool = True) -> Any:
     from psychopy import logging, monitors, visual
 
     logging.console.setLevel(logging.ERROR)
-    mon = monitors.Monitor("padlab", width=opts.monitor_width_cm,
-                           distance=opts.monitor_distance_cm)
+    mon = monitors.Monitor("padlab", width=opts.monitor_width_cm, distance=opts.monitor_distance_cm)
     mon.setSizePix(list(opts.size))
-    return visual.Window(size=list(opts.size), fullscr=opts.fullscreen, screen=opts.screen,
-                         color=list(opts.background), colorSpace="rgb", units=opts.units,
-                         monitor=mon, allowGUI=not opts.fullscreen, waitBlanking=wait_blanking,
-                         checkTiming=False)
+    return visual.Window(
+        size=list(opts.size),
+        fullscr=opts.fullscreen,
+        screen=opts.screen,
+        color=list(opts.background),
+        colorSpace="rgb",
+        units=opts.units,
+        monitor=mon,
+        allowGUI=not opts.fullscreen,
+        waitBlanking=wait_blanking,
+        checkTiming=False,
+    )
 
 
 #: OpenGL renderers that draw in software, without a display's vsync.
@@ -100,8 +113,10 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     renderer = gl_renderer()
     if any(name in renderer.lower() for name in SOFTWARE_GL):
         shown = "unmeasurable" if rate is None else f"{rate:.0f} Hz"
-        note = (f"software OpenGL ({renderer.split('(')[0].strip()}), {shown}: no vsync; "
-                f"pacing frames at {pace_hz:g} Hz in software")
+        note = (
+            f"software OpenGL ({renderer.split('(')[0].strip()}), {shown}: no vsync; "
+            f"pacing frames at {pace_hz:g} Hz in software"
+        )
         warnings.warn(note, SessionWarning, stacklevel=2)
         return Refresh(None if rate is None else float(rate), 1.0 / pace_hz, True, note)
     if rate is None:
@@ -109,8 +124,10 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
         warnings.warn(note, SessionWarning, stacklevel=2)
         return Refresh(None, 1.0 / pace_hz, True, note)
     if rate > MAX_PLAUSIBLE_HZ:
-        note = (f"measured {rate:.0f} Hz: no vsync (virtual display?); "
-                f"pacing frames at {pace_hz:g} Hz in software")
+        note = (
+            f"measured {rate:.0f} Hz: no vsync (virtual display?); "
+            f"pacing frames at {pace_hz:g} Hz in software"
+        )
         warnings.warn(note, SessionWarning, stacklevel=2)
         return Refresh(float(rate), 1.0 / pace_hz, True, note)
     return Refresh(float(rate), 1.0 / rate, False)
@@ -134,8 +151,7 @@ class WindowDisplay:
     are a grid of the measured period, anchored on the earliest flip returns.
     """
 
-    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh,
-                 lead: Lead | None = None):
+    def __init__(self, win: Any, clock: PacedClock, refresh: Refresh, lead: Lead | None = None):
         self.win = win
         self.clock = clock
         self.refresh = refresh

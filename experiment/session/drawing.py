@@ -80,17 +80,39 @@ class PsychoPyScreen:
         self._font = {"font": FAMILY, "fontFiles": [str(found)]} if found else {}
 
     # -- stimuli ----------------------------------------------------------------------
-    def _text(self, role: str, text: str, pos: tuple[float, float], height: float,
-              colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> None:
+    def _text(
+        self,
+        role: str,
+        text: str,
+        pos: tuple[float, float],
+        height: float,
+        colour: Colour = TEXT_COLOUR,
+        wrap: float | None = None,
+    ) -> None:
         self._text_stim(role, text, pos, height, colour, wrap).draw()
 
-    def _text_stim(self, role: str, text: str, pos: tuple[float, float], height: float,
-                   colour: Colour = TEXT_COLOUR, wrap: float | None = None) -> Any:
+    def _text_stim(
+        self,
+        role: str,
+        text: str,
+        pos: tuple[float, float],
+        height: float,
+        colour: Colour = TEXT_COLOUR,
+        wrap: float | None = None,
+    ) -> Any:
         stim = self._stims.get(role)
         if stim is None:
             stim = self._visual.TextStim(
-                self.win, text=text, pos=pos, height=height, units="height", color=colour,
-                wrapWidth=wrap or self.layout.aspect * 0.85, alignText="center", **self._font)
+                self.win,
+                text=text,
+                pos=pos,
+                height=height,
+                units="height",
+                color=colour,
+                wrapWidth=wrap or self.layout.aspect * 0.85,
+                alignText="center",
+                **self._font,
+            )
             self._stims[role] = stim
         else:
             if stim.text != text:
@@ -101,24 +123,43 @@ class PsychoPyScreen:
                 stim.color = colour
         return stim
 
-    def _rect(self, role: str, pos: XY, size: XY, fill: Colour,
-              line: Colour | None = None) -> None:
+    def _rect(self, role: str, pos: XY, size: XY, fill: Colour, line: Colour | None = None) -> None:
         stim = self._stims.get(role)
         if stim is None:
-            stim = self._visual.Rect(self.win, width=size[0], height=size[1], pos=pos,
-                                     units="height", fillColor=fill, lineColor=line or fill)
+            stim = self._visual.Rect(
+                self.win,
+                width=size[0],
+                height=size[1],
+                pos=pos,
+                units="height",
+                fillColor=fill,
+                lineColor=line or fill,
+            )
             self._stims[role] = stim
         else:
             stim.pos, stim.width, stim.height = pos, size[0], size[1]
             stim.fillColor, stim.lineColor = fill, line or fill
         stim.draw()
 
-    def _circle(self, role: str, pos: XY, radius: float, fill: Colour | None = None,
-                line: Colour = TEXT_COLOUR) -> None:
+    def _circle(
+        self,
+        role: str,
+        pos: XY,
+        radius: float,
+        fill: Colour | None = None,
+        line: Colour = TEXT_COLOUR,
+    ) -> None:
         stim = self._stims.get(role)
         if stim is None:
-            stim = self._visual.Circle(self.win, radius=radius, pos=pos, units="height",
-                                       fillColor=fill, lineColor=line, edges=48)
+            stim = self._visual.Circle(
+                self.win,
+                radius=radius,
+                pos=pos,
+                units="height",
+                fillColor=fill,
+                lineColor=line,
+                edges=48,
+            )
             self._stims[role] = stim
         else:
             stim.pos, stim.radius, stim.fillColor = pos, radius, fill
@@ -148,8 +189,9 @@ class PsychoPyScreen:
         self.win.clearBuffer()
         left, top = (fw - bw) // 2, (fh - bh) // 2 - cy  # image rows run top down
         box = frame.crop((left, top, left + bw, top + bh))
-        return self._visual.ImageStim(self.win, image=box, units="pix", pos=(0, cy),
-                                      size=(bw, bh), interpolate=False)
+        return self._visual.ImageStim(
+            self.win, image=box, units="pix", pos=(0, cy), size=(bw, bh), interpolate=False
+        )
 
     # -- screens ------------------------------------------------------------------------
     def message(self, text: str, hint: str | None = None) -> None:
@@ -158,8 +200,12 @@ class PsychoPyScreen:
 
     def gate(self, text: str, xy: tuple[float, float], radius: float, inside: bool) -> None:
         self._text("gate_text", text, (0.0, PROMPT_Y), 0.04)
-        self._circle("gate_zone", (0.0, 0.0), max(radius * GATE_SCALE, 0.01),
-                     fill=(-0.1, 0.3, -0.1) if inside else None)
+        self._circle(
+            "gate_zone",
+            (0.0, 0.0),
+            max(radius * GATE_SCALE, 0.01),
+            fill=(-0.1, 0.3, -0.1) if inside else None,
+        )
         self._circle("gate_frame", (0.0, 0.0), GATE_SCALE, line=DIM)
         dot = (xy[0] * GATE_SCALE, xy[1] * GATE_SCALE)
         self._circle("gate_dot", dot, 0.012, fill=TEXT_COLOUR)
@@ -193,8 +239,9 @@ class PsychoPyScreen:
     def option_list(self, state: AnswerState) -> None:
         opts = state.question.options
         size = self.layout.option_size(len(opts))
-        for i, (opt, pos) in enumerate(zip(opts, self.layout.option_positions(len(opts)),
-                                           strict=True)):
+        for i, (opt, pos) in enumerate(
+            zip(opts, self.layout.option_positions(len(opts)), strict=True)
+        ):
             if i == state.choice:
                 self._rect("option_box", pos, size, HIGHLIGHT)
             self._text(f"option{i}", opt.label, pos, min(0.035, size[1] * 0.6))
@@ -212,12 +259,14 @@ class PsychoPyScreen:
             n = len(s.labels)
             for k, label in enumerate(s.labels):
                 frac = 0.5 if n == 1 else k / (n - 1)
-                self._text(f"scale_label{k}", label, (lay.scale_x(frac), SCALE_Y - 0.06), 0.028,
-                           wrap=0.3)
+                self._text(
+                    f"scale_label{k}", label, (lay.scale_x(frac), SCALE_Y - 0.06), 0.028, wrap=0.3
+                )
         marker = state.fraction()
         if marker is not None:
-            self._circle("marker", (lay.scale_x(marker), SCALE_Y), 0.018, fill=HIGHLIGHT,
-                         line=HIGHLIGHT)
+            self._circle(
+                "marker", (lay.scale_x(marker), SCALE_Y), 0.018, fill=HIGHLIGHT, line=HIGHLIGHT
+            )
             if state.question.show_value and state.value is not None:
                 label = value_text(state.question, state.value)
                 self._text("marker_value", label, (lay.scale_x(marker), SCALE_Y + 0.05), 0.028)

@@ -45,9 +45,16 @@ def missed_refreshes(interval: float, period: float) -> int:
     return max(0, int(round(interval / period)) - 1)
 
 
-def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
-            axis_map: Callable[[StickSample], Any], progress: TrialProgress, model: Model,
-            renderer: Renderer, life: Life | None = None) -> None:
+def explore(
+    loop: ScreenLoop,
+    settings: TrialSettings,
+    hint: str,
+    axis_map: Callable[[StickSample], Any],
+    progress: TrialProgress,
+    model: Model,
+    renderer: Renderer,
+    life: Life | None = None,
+) -> None:
     """Run the exploration of ``progress.trial`` until its end condition; fills ``progress``.
 
     With a ``life``, each frame's life state is taken at the coming flip (0 for the
@@ -90,8 +97,9 @@ def explore(loop: ScreenLoop, settings: TrialSettings, hint: str,
         loop.events.notify("frame", record)  # fails, the row still counts this logged frame
         i = step.inputs
         inputs = Inputs(t, sample, i.pressed, i.keys, i.text, i.pointer)
-        reason = _end_reason(loop.participant, settings, t - progress.start_time - excluded,
-                             inputs, period)
+        reason = _end_reason(
+            loop.participant, settings, t - progress.start_time - excluded, inputs, period
+        )
         if reason:
             progress.end_reason = reason
             loop.events.emit("exploration_end", reason, time=t)
@@ -105,8 +113,13 @@ def _life_time(progress: TrialProgress, period: float) -> float:
     return progress.end_time + period - progress.start_time
 
 
-def _end_reason(participant: Participant, settings: TrialSettings, explored: float,
-                inputs: Inputs, period: float) -> str:
+def _end_reason(
+    participant: Participant,
+    settings: TrialSettings,
+    explored: float,
+    inputs: Inputs,
+    period: float,
+) -> str:
     """Why the exploration ends after the frame just shown ('' = it goes on).
 
     A timed trial shows the frames whose display interval starts before
@@ -114,8 +127,11 @@ def _end_reason(participant: Participant, settings: TrialSettings, explored: flo
     it, so a 20 s trial at 60 Hz shows exactly 1,200 frames (``explored`` is the
     time since the first frame's flip, pauses excluded).
     """
-    if settings.end in ("time", "either") and settings.duration is not None \
-            and explored + period >= settings.duration - 1e-9:
+    if (
+        settings.end in ("time", "either")
+        and settings.duration is not None
+        and explored + period >= settings.duration - 1e-9
+    ):
         return "time"
     if settings.end in ("button", "either") and explored >= settings.min_duration:
         if participant.end_trial(inputs, explored):

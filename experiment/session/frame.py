@@ -15,8 +15,9 @@ from experiment.session.interfaces import Clock, Display, Screen
 class Frame:
     """The window side of a screen: ``flip()``, ``message(text)``; ``keys()`` polls and logs."""
 
-    def __init__(self, display: Display, screen: Screen, reader: InputReader, events: EventLog,
-                 clock: Clock):
+    def __init__(
+        self, display: Display, screen: Screen, reader: InputReader, events: EventLog, clock: Clock
+    ):
         self.display = display
         self.screen = screen
         self.reader = reader

@@ -55,5 +55,7 @@ class Layout:
         return min(1.0, max(0.0, (pos[0] + w) / (2 * w)))
 
     def on_confirm(self, pos: tuple[float, float]) -> bool:
-        return (abs(pos[0] - CONFIRM_POS[0]) <= CONFIRM_SIZE[0] / 2
-                and abs(pos[1] - CONFIRM_POS[1]) <= CONFIRM_SIZE[1] / 2)
+        return (
+            abs(pos[0] - CONFIRM_POS[0]) <= CONFIRM_SIZE[0] / 2
+            and abs(pos[1] - CONFIRM_POS[1]) <= CONFIRM_SIZE[1] / 2
+        )

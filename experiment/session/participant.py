@@ -39,8 +39,7 @@ class Participant(Protocol):
 class HumanParticipant:
     """A person with the stick (``confirm_button``/``end_button``), keyboard and mouse."""
 
-    def __init__(self, end_button: int = 0, confirm_button: int = 0,
-                 layout: Layout | None = None):
+    def __init__(self, end_button: int = 0, confirm_button: int = 0, layout: Layout | None = None):
         self.layout = layout or Layout()
         self.end_button = end_button
         self.confirm_button = confirm_button
@@ -49,8 +48,11 @@ class HumanParticipant:
 
     def continue_screen(self, inputs: Inputs, elapsed: float) -> bool:
         clicked = inputs.pointer is not None and inputs.pointer.clicked
-        return (inputs.button(self.confirm_button) or clicked
-                or any(k in CONTINUE_KEYS for k in inputs.keys))
+        return (
+            inputs.button(self.confirm_button)
+            or clicked
+            or any(k in CONTINUE_KEYS for k in inputs.keys)
+        )
 
     def end_trial(self, inputs: Inputs, explored: float) -> bool:
         return inputs.button(self.end_button) or "space" in inputs.keys
@@ -70,8 +72,9 @@ class HumanParticipant:
             return any(k in CONFIRM_KEYS for k in inputs.keys)
         if not state.ready:
             return False
-        if (stick and inputs.button(self.confirm_button)) \
-                or any(k in CONFIRM_KEYS for k in inputs.keys):
+        if (stick and inputs.button(self.confirm_button)) or any(
+            k in CONFIRM_KEYS for k in inputs.keys
+        ):
             return True
         p = inputs.pointer
         return p is not None and p.clicked and self.layout.on_confirm(p.pos)
@@ -126,4 +129,3 @@ class HumanParticipant:
         for key in inputs.keys:
             if key == "backspace":
                 state.text = state.text[:-1]
-

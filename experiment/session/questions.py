@@ -18,8 +18,9 @@ def hint_for(question: Question, strings: Strings) -> str:
     return kind_of(question).hint(question, strings)
 
 
-def ask(loop: ScreenLoop, question: Question, hint: str,
-        progress: TrialProgress) -> tuple[Any, float]:
+def ask(
+    loop: ScreenLoop, question: Question, hint: str, progress: TrialProgress
+) -> tuple[Any, float]:
     """Show ``question`` until it is confirmed; returns (answer, reaction time in s).
 
     The reaction time runs from the question's first flip to the flip after

@@ -42,8 +42,9 @@ class Session:
         keys = spec.control_keys.answering(self.strings.escape_yes, self.strings.escape_no)
         controls = Controls(frame, io.source, self.strings, keys)
         self.loop = ScreenLoop(frame, controls, spec.participant)
-        self.columns = trial_columns([q.id for q in spec.protocol.questions],
-                                     spec.protocol.label_names)
+        self.columns = trial_columns(
+            [q.id for q in spec.protocol.questions], spec.protocol.label_names
+        )
         self.current: TrialProgress | None = None
 
     # -- the whole session --------------------------------------------------------------
@@ -72,14 +73,17 @@ class Session:
 
     def _run_trials(self) -> None:
         plan, proto = self.spec.plan, self.spec.protocol
-        trials = plan.trials[self.spec.first_trial:]
+        trials = plan.trials[self.spec.first_trial :]
         self._warm_up(trials)
         resumed = self.spec.resumed or self.spec.first_trial > 0
         mode = "resume" if resumed else "session_start"
         self.events.emit(mode, f"first trial {trials[0].index}" if trials else "no trials left")
         if not self.spec.first_trial:
-            show_instructions(self.loop, proto.instructions.start or self.strings.start,
-                              self.strings.continue_hint)
+            show_instructions(
+                self.loop,
+                proto.instructions.start or self.strings.start,
+                self.strings.continue_hint,
+            )
         previous_block = None if not self.spec.first_trial else trials[0].block
         for trial in trials:
             if trial.block != previous_block:
@@ -87,8 +91,9 @@ class Session:
                 previous_block = trial.block
             self.run_trial(trial)
             if plan.break_after(trial.index) and trial is not trials[-1]:
-                show_instructions(self.loop,
-                                  proto.instructions.break_text or self.strings.break_text)
+                show_instructions(
+                    self.loop, proto.instructions.break_text or self.strings.break_text
+                )
         show_instructions(self.loop, proto.instructions.end or self.strings.end)
 
     def _warm_up(self, trials: tuple[PlannedTrial, ...]) -> None:
@@ -119,9 +124,19 @@ class Session:
         model = self.spec.models(trial.profile)
         model.reset()
         renderer = self.io.renderers(trial.face)
-        self.events.emit("trial_start", json.dumps({
-            "block": trial.block, "practice": int(trial.practice), "agent": trial.agent,
-            "profile": trial.profile, "face": trial.face, **self._labels(trial.agent)}))
+        self.events.emit(
+            "trial_start",
+            json.dumps(
+                {
+                    "block": trial.block,
+                    "practice": int(trial.practice),
+                    "agent": trial.agent,
+                    "profile": trial.profile,
+                    "face": trial.face,
+                    **self._labels(trial.agent),
+                }
+            ),
+        )
         self._notify("trial_started", trial, trial.profile)
         hint = strings.end_trial_hint if settings.end != "time" else strings.explore_hint
         life = self.spec.life(trial.index) if self.spec.life is not None else None
@@ -135,11 +150,19 @@ class Session:
         t = p.trial
         start, end = p.start_time, p.end_time
         row: dict[str, Any] = {
-            "trial": t.index, "block": t.block, "practice": int(t.practice),
-            "profile": t.profile, "agent": t.agent, "face": t.face,
-            **self._labels(t.agent), "start_time": start, "end_time": end,
+            "trial": t.index,
+            "block": t.block,
+            "practice": int(t.practice),
+            "profile": t.profile,
+            "agent": t.agent,
+            "face": t.face,
+            **self._labels(t.agent),
+            "start_time": start,
+            "end_time": end,
             "duration": None if start is None or end is None else end - start,
-            "n_frames": p.n_frames, "dropped_frames": p.dropped, "end_reason": end_reason,
+            "n_frames": p.n_frames,
+            "dropped_frames": p.dropped,
+            "end_reason": end_reason,
         }
         for q in self.spec.protocol.questions:
             value, rt = p.answers.get(q.id, (None, None))

@@ -18,8 +18,7 @@ from experiment.record import FrameRecord, SessionObserver
 class Screenshot(SessionObserver):
     """Saves the first frame ``at_seconds`` into the trial at ``trial_position`` (0 = first)."""
 
-    def __init__(self, display: Any, path: Path, trial_position: int = 0,
-                 at_seconds: float = 2.0):
+    def __init__(self, display: Any, path: Path, trial_position: int = 0, at_seconds: float = 2.0):
         self.display = display
         self.path = Path(path)
         self.at_seconds = at_seconds

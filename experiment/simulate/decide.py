@@ -45,13 +45,17 @@ class Judgement:
     def describe(self) -> str:
         """A short free-text answer: the features that stand out."""
         mid = np.median(self.prototypes, axis=0)
-        words = (("not very expressive", "very expressive"), ("slow", "fast"),
-                 ("favours negative", "favours positive"))
+        words = (
+            ("not very expressive", "very expressive"),
+            ("slow", "fast"),
+            ("favours negative", "favours positive"),
+        )
         return ", ".join(w[int(self.seen[j] > mid[j])] for j, w in enumerate(words))
 
 
-def judge(obs: Observation, prototypes: dict[str, Observation], noise: float,
-          rng: np.random.Generator) -> Judgement:
+def judge(
+    obs: Observation, prototypes: dict[str, Observation], noise: float, rng: np.random.Generator
+) -> Judgement:
     """Add decision noise to ``obs`` and set it against the candidates' ``prototypes``."""
     names = tuple(prototypes)
     protos = np.array([prototypes[n].vector() for n in names]) if names else np.zeros((0, 3))

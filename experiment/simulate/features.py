@@ -56,8 +56,7 @@ def observe(n: np.ndarray, c: np.ndarray) -> Observation:
     return Observation(float(expressivity), float(speed), float(pos - neg))
 
 
-def replay(model: ExpressiveModel, m: np.ndarray,
-           dt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def replay(model: ExpressiveModel, m: np.ndarray, dt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """N and C that ``model`` (reset first) gives for the PAD points ``m`` and steps ``dt``."""
     model.reset()
     out = np.zeros((3, 8))

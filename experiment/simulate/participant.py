@@ -41,11 +41,21 @@ class SimulatedParticipant(SessionObserver):
     session displays with): they are used to replay the gesture.
     """
 
-    def __init__(self, protocol: Any, models: Callable[[str], Any], clock: Callable[[], float],
-                 seed: int = 0, noise: float | None = None, settings: SimSettings | None = None):
+    def __init__(
+        self,
+        protocol: Any,
+        models: Callable[[str], Any],
+        clock: Callable[[], float],
+        seed: int = 0,
+        noise: float | None = None,
+        settings: SimSettings | None = None,
+    ):
         s = settings or SimSettings()
-        self.settings = s if noise is None else SimSettings(
-            noise, s.read_time, s.think_time, s.think_spread, s.end_after)
+        self.settings = (
+            s
+            if noise is None
+            else SimSettings(noise, s.read_time, s.think_time, s.think_spread, s.end_after)
+        )
         self.protocol = protocol
         self.models = models
         self.clock = clock
@@ -153,9 +163,11 @@ class SimulatedParticipant(SessionObserver):
         mapped = [i for i, oid in enumerate(ids) if oid in to_profile]
         if not mapped or not j.names:
             return int(rng.integers(len(ids)))
-        sub = Judgement(j.seen, tuple(to_profile[ids[i]] for i in mapped),
-                        np.array([j.prototypes[j.names.index(to_profile[ids[i]])]
-                                  for i in mapped]))
+        sub = Judgement(
+            j.seen,
+            tuple(to_profile[ids[i]] for i in mapped),
+            np.array([j.prototypes[j.names.index(to_profile[ids[i]])] for i in mapped]),
+        )
         best = sub.closest()
         return next(i for i in mapped if to_profile[ids[i]] == best)
 
@@ -163,8 +175,12 @@ class SimulatedParticipant(SessionObserver):
 class SimulatedStick(ClockDrivenSource):
     """The simulated participant's stick as an AxisSource (evaluated at ``clock()``)."""
 
-    def __init__(self, participant: SimulatedParticipant, clock: Callable[[], float],
-                 outages: Outages | None = None):
+    def __init__(
+        self,
+        participant: SimulatedParticipant,
+        clock: Callable[[], float],
+        outages: Outages | None = None,
+    ):
         super().__init__(clock, outages=outages or Outages())
         self.participant = participant
 
@@ -172,8 +188,13 @@ class SimulatedStick(ClockDrivenSource):
         return self.participant.sample(t)
 
     def describe(self) -> dict[str, Any]:
-        return {"kind": "simulated", "name": "simulated participant", "vid_pid": None,
-                "seed": self.participant.seed, "calibration": None}
+        return {
+            "kind": "simulated",
+            "name": "simulated participant",
+            "vid_pid": None,
+            "seed": self.participant.seed,
+            "calibration": None,
+        }
 
 
 def hash_text(text: str) -> int:

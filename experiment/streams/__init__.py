@@ -35,8 +35,9 @@ def osc_target_for(protocol: Any, osc: str | None = None) -> OscTarget | None:
     return None
 
 
-def make_observers(protocol: Any, osc: str | None = None,
-                   lsl: bool = False) -> list[SessionObserver]:
+def make_observers(
+    protocol: Any, osc: str | None = None, lsl: bool = False
+) -> list[SessionObserver]:
     """The stream observers a session needs (possibly none).
 
     ``osc`` is ``HOST:PORT`` (or ``PORT``) from the command line, ``lsl`` the

@@ -27,8 +27,16 @@ FRAME_CHANNELS: tuple[str, ...] = (
 )
 #: session.json keys (after flattening nested keys with "_") copied into the metadata.
 IDENTITY_KEYS: tuple[str, ...] = (
-    "participant", "session", "protocol", "protocol_name", "protocol_version",
-    "protocol_sha256", "seed", "start", "counterbalancing_cell", "host",
+    "participant",
+    "session",
+    "protocol",
+    "protocol_name",
+    "protocol_version",
+    "protocol_sha256",
+    "seed",
+    "start",
+    "counterbalancing_cell",
+    "host",
 )
 #: Of those, the ones that identify a person, a machine or a moment: sent only when the
 #: protocol opts in (``streams.include_participant: true``).
@@ -36,8 +44,9 @@ PERSONAL_KEYS: frozenset[str] = frozenset({"participant", "seed", "start", "host
 FALLBACK_RATE = 60.0
 #: events.csv kinds that have their own observer hook (and a richer marker from it): the
 #: event only lends its time to the hook's marker.
-HOOKED_KINDS = frozenset({"session_start", "trial_start", "question_onset", "answer",
-                          "trial_end", "session_end"})
+HOOKED_KINDS = frozenset(
+    {"session_start", "trial_start", "question_onset", "answer", "trial_end", "session_end"}
+)
 
 
 def flatten(info: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -54,8 +63,7 @@ def flatten(info: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def session_identity(info: Mapping[str, Any], include_participant: bool = True
-                     ) -> dict[str, str]:
+def session_identity(info: Mapping[str, Any], include_participant: bool = True) -> dict[str, str]:
     """The identity fields of a session.json mapping, as strings (no personal ones unless
     ``include_participant``)."""
     flat = flatten(info)
@@ -112,8 +120,9 @@ def marker_info(identity: Mapping[str, str], name: str = "PADlab-markers") -> py
     return info
 
 
-def frame_info(identity: Mapping[str, str], rate: float,
-               name: str = "PADlab-frames") -> pylsl.StreamInfo:
+def frame_info(
+    identity: Mapping[str, str], rate: float, name: str = "PADlab-frames"
+) -> pylsl.StreamInfo:
     """StreamInfo of the frame stream: PAD point, N and C (19 float32 channels)."""
     info = pylsl.StreamInfo(
         name, "PAD", len(FRAME_CHANNELS), rate, pylsl.cf_float32, source_id(identity, "frames")
@@ -130,14 +139,15 @@ def frame_info(identity: Mapping[str, str], rate: float,
 
 def marker_text(marker: Mapping[str, Any]) -> str:
     """One marker as compact JSON (non-finite numbers become null, numpy scalars plain)."""
+
     def plain(value: Any) -> Any:
         if hasattr(value, "item"):
             value = value.item()
         if isinstance(value, float) and not math.isfinite(value):
             return None
         return value
-    return json.dumps({k: plain(v) for k, v in marker.items()}, default=str,
-                      separators=(",", ":"))
+
+    return json.dumps({k: plain(v) for k, v in marker.items()}, default=str, separators=(",", ":"))
 
 
 class ClockMap:
@@ -234,8 +244,11 @@ class LslStreams(SessionObserver):
         self.n_markers += 1
 
     def trial_started(self, trial: Any, profile_name: str) -> None:
-        marker = {"kind": "trial_start", "trial": int(getattr(trial, "index", trial)),
-                  "profile": str(profile_name)}
+        marker = {
+            "kind": "trial_start",
+            "trial": int(getattr(trial, "index", trial)),
+            "profile": str(profile_name),
+        }
         for key in ("agent", "face", "block", "practice"):
             if hasattr(trial, key):
                 marker[key] = getattr(trial, key)
@@ -244,8 +257,13 @@ class LslStreams(SessionObserver):
     def frame(self, record: FrameRecord) -> None:
         if self._frames is None:
             return
-        sample = [record.pleasure, record.arousal, record.dominance,
-                  *record.n.tolist(), *record.c.tolist()]
+        sample = [
+            record.pleasure,
+            record.arousal,
+            record.dominance,
+            *record.n.tolist(),
+            *record.c.tolist(),
+        ]
         self._frames.push_sample(sample, self._clock.observe(record.time))
         self.n_frames += 1
         if self._markers is not None and self.n_frames % HOLD_CHECK_FRAMES == 0:
@@ -259,12 +277,24 @@ class LslStreams(SessionObserver):
             self._mark({"kind": kind, "trial": int(trial), "detail": detail}, stamp)
 
     def question_onset(self, trial: Any, question_id: str) -> None:
-        self._mark({"kind": "question_onset", "trial": int(getattr(trial, "index", trial)),
-                    "question": question_id})
+        self._mark(
+            {
+                "kind": "question_onset",
+                "trial": int(getattr(trial, "index", trial)),
+                "question": question_id,
+            }
+        )
 
     def answer(self, trial: Any, question_id: str, value: Any, rt: float) -> None:
-        self._mark({"kind": "answer", "trial": int(getattr(trial, "index", trial)),
-                    "question": question_id, "value": value, "rt": rt})
+        self._mark(
+            {
+                "kind": "answer",
+                "trial": int(getattr(trial, "index", trial)),
+                "question": question_id,
+                "value": value,
+                "rt": rt,
+            }
+        )
 
     def trial_ended(self, row: dict[str, Any]) -> None:
         keep = ("trial", "profile", "agent", "duration", "n_frames", "end_reason")
@@ -276,7 +306,9 @@ class LslStreams(SessionObserver):
     def close(self) -> str | None:
         if self._markers is None:
             return "LSL: no session started, no outlets opened"
-        text = (f"LSL: {self.n_frames} frames on PADlab-frames, "
-                f"{self.n_markers} markers on PADlab-markers")
+        text = (
+            f"LSL: {self.n_frames} frames on PADlab-frames, "
+            f"{self.n_markers} markers on PADlab-markers"
+        )
         self._markers = self._frames = None  # pylsl destroys the outlets when collected
         return text

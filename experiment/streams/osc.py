@@ -47,9 +47,14 @@ _FRAME_ARGS = struct.Struct(">iid19f")
 def pack_frame(record: FrameRecord) -> bytes:
     """The ``/padlab/frame`` datagram for one frame record."""
     return _FRAME_HEAD + _FRAME_ARGS.pack(
-        record.trial, record.frame, record.time,
-        record.pleasure, record.arousal, record.dominance,
-        *record.n.tolist(), *record.c.tolist(),
+        record.trial,
+        record.frame,
+        record.time,
+        record.pleasure,
+        record.arousal,
+        record.dominance,
+        *record.n.tolist(),
+        *record.c.tolist(),
     )
 
 
@@ -167,11 +172,14 @@ class OscStream(SessionObserver):
         protocol = info.get("protocol", "")
         if isinstance(protocol, dict):
             protocol = protocol.get("name", "")
-        self._udp.send(osc_message(
-            "/padlab/session/start",
-            str(info.get("participant", "")) if self.include_participant else "",
-            str(info.get("session", "")), str(protocol),
-        ))
+        self._udp.send(
+            osc_message(
+                "/padlab/session/start",
+                str(info.get("participant", "")) if self.include_participant else "",
+                str(info.get("session", "")),
+                str(protocol),
+            )
+        )
 
     def trial_started(self, trial: Any, profile_name: str) -> None:
         index, agent, face = _trial_fields(trial)
@@ -186,9 +194,13 @@ class OscStream(SessionObserver):
         self._udp.send(osc_message("/padlab/event", float(time), int(trial), kind, str(detail)))
 
     def trial_ended(self, row: dict[str, Any]) -> None:
-        self._udp.send(osc_message(
-            "/padlab/trial/end", int(row.get("trial", 0)), str(row.get("end_reason", "")),
-        ))
+        self._udp.send(
+            osc_message(
+                "/padlab/trial/end",
+                int(row.get("trial", 0)),
+                str(row.get("end_reason", "")),
+            )
+        )
 
     def session_ended(self, status: str) -> None:
         self._udp.send(osc_message("/padlab/session/end", str(status)))

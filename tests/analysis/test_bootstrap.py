@@ -24,8 +24,9 @@ CHOICE = Choice("q", "profile", ("a", "b"), ("a", "b", "none"), "test")
 
 
 def _answers(per_participant: list[list[tuple[str, str]]]) -> pd.DataFrame:
-    rows = [(f"p{i:02d}", prof, ans) for i, trials in enumerate(per_participant)
-            for prof, ans in trials]
+    rows = [
+        (f"p{i:02d}", prof, ans) for i, trials in enumerate(per_participant) for prof, ans in trials
+    ]
     df = pd.DataFrame(rows, columns=["participant", "profile", "answer"])
     df["session"], df["trial"] = "1", np.arange(len(df))
     df["correct"] = df["profile"] == df["answer"]
@@ -55,9 +56,11 @@ def test_statistics_per_resample_match_the_pooled_functions():
         # Reference: statsmodels' cohens_kappa and analysis.unbiased_hit_rate on the table.
         assert kappas(tables, diag)[b] == pytest.approx(cohens_kappa(square).kappa, abs=1e-12)
         assert unbiased_hit_rates(tables, diag)[b] == pytest.approx(
-            unbiased_hit_rate(df)["hu"].to_numpy(), abs=1e-12)
+            unbiased_hit_rate(df)["hu"].to_numpy(), abs=1e-12
+        )
         assert hit_rates(tables, diag)[b] == pytest.approx(
-            np.diag(tables[b]) / tables[b].sum(axis=1), abs=1e-15)
+            np.diag(tables[b]) / tables[b].sum(axis=1), abs=1e-15
+        )
         assert accuracy(tables, diag)[b] == pytest.approx(np.trace(tables[b]) / tables[b].sum())
 
 
@@ -80,8 +83,12 @@ def test_clustered_answers_widen_the_interval_well_beyond_wilson():
     table, summary = cluster_intervals(_answers([right] * 5 + [wrong] * 5), CHOICE)
     assert table.loc[0, "ci_low_participants"] == pytest.approx(0.2, abs=0.001)
     assert table.loc[0, "ci_high_participants"] == pytest.approx(0.8, abs=0.001)
-    assert summary["settings"] == {"method": "percentile bootstrap over participants",
-                                   "resamples": 2000, "seed": 20260105, "participants": 10}
+    assert summary["settings"] == {
+        "method": "percentile bootstrap over participants",
+        "resamples": 2000,
+        "seed": 20260105,
+        "participants": 10,
+    }
 
 
 def test_seeded_and_fast():

@@ -15,8 +15,10 @@ from analysis.synthetic import Observer, StudySpec, write_study
 
 @pytest.fixture()
 def study(tmp_path):
-    write_study(tmp_path, StudySpec(participants=2, repeats=1, duration=0.5,
-                                    observer=Observer(0.5), seed=21))
+    write_study(
+        tmp_path,
+        StudySpec(participants=2, repeats=1, duration=0.5, observer=Observer(0.5), seed=21),
+    )
     return tmp_path
 
 
@@ -52,7 +54,7 @@ def test_a_changed_csv_is_parsed_again(study):
 
 def test_missing_columns_are_parsed(study, monkeypatch):
     analysis.load(study, frame_columns=ANALYSIS_COLUMNS)  # caches 23 columns
-    full = analysis.load(study)                             # needs all 36: parses again
+    full = analysis.load(study)  # needs all 36: parses again
     assert full.frames.shape[1] == 2 + 36
     _no_parsing(monkeypatch)
     assert analysis.load(study, frame_columns=ANALYSIS_COLUMNS).frames.shape[1] == 2 + 23

@@ -11,10 +11,23 @@ import pytest
 
 from experiment.cli import main
 
-TABLES = {"confusion", "confusion_percent", "recognition", "recognition_by_participant",
-          "binomial_by_participant", "hu_tests", "dimensions", "mixed_model", "ratings",
-          "rating_poles", "trial_metrics", "exploration_by_profile", "amplitude_accuracy",
-          "profile_fits", "sessions"}
+TABLES = {
+    "confusion",
+    "confusion_percent",
+    "recognition",
+    "recognition_by_participant",
+    "binomial_by_participant",
+    "hu_tests",
+    "dimensions",
+    "mixed_model",
+    "ratings",
+    "rating_poles",
+    "trial_metrics",
+    "exploration_by_profile",
+    "amplitude_accuracy",
+    "profile_fits",
+    "sessions",
+}
 FIGURES = {"confusion", "hit_rates", "hu", "ratings", "trajectory", "timecourse", "amplitude"}
 
 
@@ -28,8 +41,11 @@ def analysed(frames_study, tmp_path_factory):
 
 def test_writes_exactly_the_listed_files(analysed):
     names = {p.name for p in analysed.iterdir()}
-    expected = ({f"{t}.csv" for t in TABLES} | {f"{f}.png" for f in FIGURES}
-                | {"summary.json", "report.html"})
+    expected = (
+        {f"{t}.csv" for t in TABLES}
+        | {f"{f}.png" for f in FIGURES}
+        | {"summary.json", "report.html"}
+    )
     assert names == expected
 
 
@@ -37,12 +53,30 @@ def test_required_columns(analysed):
     def cols(name):
         return list(pd.read_csv(analysed / f"{name}.csv").columns)
 
-    assert cols("recognition") == ["profile", "n", "hits", "hit_rate", "ci_low", "ci_high",
-                                   "ci_low_participants", "ci_high_participants", "p_binom",
-                                   "hu", "hu_ci_low_participants", "hu_ci_high_participants",
-                                   "pc"]
-    assert cols("recognition_by_participant") == ["participant", "profile", "n", "hits",
-                                                  "hit_rate", "hu", "pc"]
+    assert cols("recognition") == [
+        "profile",
+        "n",
+        "hits",
+        "hit_rate",
+        "ci_low",
+        "ci_high",
+        "ci_low_participants",
+        "ci_high_participants",
+        "p_binom",
+        "hu",
+        "hu_ci_low_participants",
+        "hu_ci_high_participants",
+        "pc",
+    ]
+    assert cols("recognition_by_participant") == [
+        "participant",
+        "profile",
+        "n",
+        "hits",
+        "hit_rate",
+        "hu",
+        "pc",
+    ]
     assert cols("hu_tests") == ["profile", "mean_asin_hu", "mean_asin_pc", "t", "df", "p"]
     confusion = pd.read_csv(analysed / "confusion.csv")
     assert confusion.columns[0] == "profile"
@@ -59,8 +93,16 @@ def test_summary_json(analysed):
     assert summary["kappa"]["kappa"] <= 1
     assert any(n.startswith("mixed model") for n in summary["notes"])
     mixed = pd.read_csv(analysed / "mixed_model.csv")
-    assert list(mixed.columns) == ["term", "estimate", "se", "ci_low", "ci_high", "p", "method",
-                                   "probability"]
+    assert list(mixed.columns) == [
+        "term",
+        "estimate",
+        "se",
+        "ci_low",
+        "ci_high",
+        "p",
+        "method",
+        "probability",
+    ]
 
 
 def test_figures_are_nonempty_pngs(analysed):
@@ -83,8 +125,20 @@ def test_report_parses_and_embeds_every_figure(analysed):
 
 
 def test_prints_the_recognition_table(frames_study, tmp_path, capsys):
-    assert main(["analyse", str(frames_study), "--out", str(tmp_path), "--no-fit",
-                 "--question", "perceived"]) == 0
+    assert (
+        main(
+            [
+                "analyse",
+                str(frames_study),
+                "--out",
+                str(tmp_path),
+                "--no-fit",
+                "--question",
+                "perceived",
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert "Recognition: question 'perceived', 72 trials, 6 participant(s), k = 6" in out
     assert "high expressivity" in out and "Cohen's kappa" in out
@@ -94,14 +148,21 @@ def test_bad_input_exits_2_with_a_message(tmp_path, capsys, frames_study):
     assert main(["analyse", str(tmp_path / "missing"), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "found nothing at this path" in err and "Traceback" not in err
-    assert main(["analyse", str(frames_study), "--out", str(tmp_path / "o"),
-                 "--question", "intensity"]) == 2
-    assert "expected a choice question, found 'intensity' of type slider" in \
-        capsys.readouterr().err
-    assert main(["analyse", str(frames_study), "--out", str(tmp_path / "o"),
-                 "--question", "nope"]) == 2
-    assert "expected one of the questions (perceived, intensity, naturalness)" in \
-        capsys.readouterr().err
+    assert (
+        main(
+            ["analyse", str(frames_study), "--out", str(tmp_path / "o"), "--question", "intensity"]
+        )
+        == 2
+    )
+    assert "expected a choice question, found 'intensity' of type slider" in capsys.readouterr().err
+    assert (
+        main(["analyse", str(frames_study), "--out", str(tmp_path / "o"), "--question", "nope"])
+        == 2
+    )
+    assert (
+        "expected one of the questions (perceived, intensity, naturalness)"
+        in capsys.readouterr().err
+    )
 
 
 def test_recognition_report_for_one_session(frames_study):

@@ -36,8 +36,10 @@ def test_hit_rate_figure_with_all_correct_and_all_wrong_cells():
 
 def test_error_bars_never_negative():
     err = plots.error_bars([1.0, 0.5, 0.2], [0.6, np.nan, 0.2], [0.9999999999999999, 0.7, 0.3])
-    assert err.tolist() == [[pytest.approx(0.4), 0.0, 0.0], [0.0, pytest.approx(0.2),
-                                                             pytest.approx(0.1)]]
+    assert err.tolist() == [
+        [pytest.approx(0.4), 0.0, 0.0],
+        [0.0, pytest.approx(0.2), pytest.approx(0.1)],
+    ]
 
 
 def test_kappa_interval_under_perfect_agreement_is_one_one():
@@ -103,9 +105,15 @@ def test_perfect_recognition_writes_kappa_one_one(tmp_path):
     assert main(["analyse", str(root), "--out", str(tmp_path / "out")]) == 0
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     # Every participant resample is also perfect, so its kappa is 1 as well.
-    assert summary["kappa"] == {"kappa": 1.0, "ci_low": 1.0, "ci_high": 1.0, "se": 0.0,
-                                "ci_low_participants": 1.0, "ci_high_participants": 1.0,
-                                "se_participants": 0.0}
+    assert summary["kappa"] == {
+        "kappa": 1.0,
+        "ci_low": 1.0,
+        "ci_high": 1.0,
+        "se": 0.0,
+        "ci_low_participants": 1.0,
+        "ci_high_participants": 1.0,
+        "se_participants": 0.0,
+    }
 
 
 def test_rows_without_answers_are_left_out_with_a_note(tmp_path):
@@ -133,8 +141,10 @@ def test_rating_column_with_text_in_one_session_without_protocol(tmp_path):
     df.to_csv(path, index=False)
     assert main(["analyse", str(root), "--out", str(tmp_path / "out")]) == 0
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert ("question 'naturalness': numbers in some sessions, text in others (e.g. 'very'); "
-            "analysed as text, so no rating statistics") in summary["notes"]
+    assert (
+        "question 'naturalness': numbers in some sessions, text in others (e.g. 'very'); "
+        "analysed as text, so no rating statistics"
+    ) in summary["notes"]
     ratings = pd.read_csv(tmp_path / "out" / "ratings.csv")
     assert set(ratings["question"]) == {"intensity"}
 
@@ -144,10 +154,10 @@ def test_frame_rows_with_empty_or_nan_values_are_left_out(tmp_path):
     path = sorted(root.rglob("frames.csv"))[0]
     lines = path.read_text().splitlines()
     fields = lines[10].split(",")
-    fields[12] = "nan"                # n_fear
+    fields[12] = "nan"  # n_fear
     lines[10] = ",".join(fields)
     fields = lines[20].split(",")
-    fields[30] = ""                   # c_anger
+    fields[30] = ""  # c_anger
     lines[20] = ",".join(fields)
     path.write_text("\n".join(lines) + "\n")
     study = analysis.load(root, frame_columns=analysis.ANALYSIS_COLUMNS)

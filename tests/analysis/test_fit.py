@@ -12,12 +12,18 @@ from analysis.fit import fit_profile
 from analysis.segments import segment
 from analysis.synthetic import Dynamics, simulate_dynamics
 
-CURVES = (((0.0, 0.0), (0.6, 0.0), (0.8, 0.1), (1.0, 1.0)),   # late, like 'negative'
-          ((0.0, 0.0), (0.15, 0.9), (1.0, 1.0)),               # early, like 'high_expressivity'
-          ((0.0, 0.0), (0.5, 0.3), (1.0, 0.4)),                # capped, like 'low_expressivity'
-          ((0.0, 0.0), (1.0, 1.0)))                            # linear
-TRUE = Dynamics("test", inc=(0.05, 0.3, 0.2, 0.03, 0.1, 0.3, 0.08, 0.5),
-                dec=(0.3, 0.1, 0.05, 0.03, 0.2, 0.15, 0.4, 0.06), curves=CURVES * 2)
+CURVES = (
+    ((0.0, 0.0), (0.6, 0.0), (0.8, 0.1), (1.0, 1.0)),  # late, like 'negative'
+    ((0.0, 0.0), (0.15, 0.9), (1.0, 1.0)),  # early, like 'high_expressivity'
+    ((0.0, 0.0), (0.5, 0.3), (1.0, 0.4)),  # capped, like 'low_expressivity'
+    ((0.0, 0.0), (1.0, 1.0)),
+)  # linear
+TRUE = Dynamics(
+    "test",
+    inc=(0.05, 0.3, 0.2, 0.03, 0.1, 0.3, 0.08, 0.5),
+    dec=(0.3, 0.1, 0.05, 0.03, 0.2, 0.15, 0.4, 0.06),
+    curves=CURVES * 2,
+)
 
 
 def _sweeps(n_trials: int, n_frames: int, rng) -> np.ndarray:
@@ -36,10 +42,22 @@ def _sweeps(n_trials: int, n_frames: int, rng) -> np.ndarray:
 def _log(n: np.ndarray, dt: np.ndarray, dyn: Dynamics) -> pd.DataFrame:
     target, c = simulate_dynamics(dyn, n, dt)
     trials, frames = n.shape[:2]
-    cols = {"participant": "p", "session": "1", "trial": np.repeat(np.arange(trials), frames),
-            "frame": np.tile(np.arange(frames), trials), "time": np.cumsum(dt).ravel(),
-            "dt": dt.ravel(), "input_time": 0.0, "x": 0.0, "y": 0.0, "z": 0.0, "buttons": 0,
-            "pleasure": 0.0, "arousal": 0.0, "dominance": 0.0}
+    cols = {
+        "participant": "p",
+        "session": "1",
+        "trial": np.repeat(np.arange(trials), frames),
+        "frame": np.tile(np.arange(frames), trials),
+        "time": np.cumsum(dt).ravel(),
+        "dt": dt.ravel(),
+        "input_time": 0.0,
+        "x": 0.0,
+        "y": 0.0,
+        "z": 0.0,
+        "buttons": 0,
+        "pleasure": 0.0,
+        "arousal": 0.0,
+        "dominance": 0.0,
+    }
     for group, arr in (("n", n), ("target", target), ("c", c)):
         for i, e in enumerate(EMOTIONS):
             cols[f"{group}_{e}"] = np.round(arr[..., i].ravel(), 6)  # as written to the CSV
@@ -62,8 +80,9 @@ def test_fit_recovers_rates_and_curves(drop_rate):
     assert fit["inc_reached"].all() and fit["dec_reached"].all()
     grid = np.linspace(0, 1, 201)
     for i, e in enumerate(EMOTIONS):
-        pts = np.array([[float(v) for v in p.strip("()").split(",")]
-                        for p in fit.loc[e, "curve"].split(") (")])
+        pts = np.array(
+            [[float(v) for v in p.strip("()").split(",")] for p in fit.loc[e, "curve"].split(") (")]
+        )
         err = np.abs(bezier_eval(pts, grid) - bezier_eval(np.array(CURVES[i % 4]), grid))
         assert err.max() < 0.01, (e, err.max())
         assert fit.loc[e, "rmse_c"] < 1e-3
@@ -89,8 +108,19 @@ def test_fit_on_a_log_from_the_runtime_model():
     profile = load_profile("negative")
     model = model_mod.ExpressiveModel(profile)
     rng = np.random.default_rng(9)
-    corners = np.array([[-1, 1, -1], [-1, -1, -1], [-1, 1, 1], [-1, -1, 1],
-                        [1, 1, 1], [1, -1, 1], [1, -1, -1], [1, 1, -1]], float)
+    corners = np.array(
+        [
+            [-1, 1, -1],
+            [-1, -1, -1],
+            [-1, 1, 1],
+            [-1, -1, 1],
+            [1, 1, 1],
+            [1, -1, 1],
+            [1, -1, -1],
+            [1, 1, -1],
+        ],
+        float,
+    )
     rows = []
     for trial in range(4):
         model.reset()

@@ -78,8 +78,12 @@ def test_response_lag_of_a_delayed_copy():
 
 
 def test_amplitude_bins():
-    metrics = pd.DataFrame({"mean_distance": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8],
-                            "correct": [0, 0, 0, 1, 1, 1, 1, 1]})
+    metrics = pd.DataFrame(
+        {
+            "mean_distance": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8],
+            "correct": [0, 0, 0, 1, 1, 1, 1, 1],
+        }
+    )
     table = amplitude_vs_accuracy(metrics, bins=2)
     # Halves: {0.1..0.4} has 1 of 4 correct, {0.5..0.8} 4 of 4.
     assert table["n"].tolist() == [4, 4]

@@ -22,7 +22,7 @@ def _simulated(seed: int, people: int = 12, sd: float = 1.5):
     prof = np.tile(np.arange(6), people * 3)
     x = np.column_stack([np.ones(len(group))] + [(prof == k).astype(float) for k in range(1, 6)])
     beta = np.array([0.5, -0.5, 0.3, 0.8, -1.0, 0.0])
-    y = (rng.random(len(group)) < expit(x @ beta + sd * rng.normal(size=people)[group]))
+    y = rng.random(len(group)) < expit(x @ beta + sd * rng.normal(size=people)[group])
     return x, y.astype(float), group, prof
 
 
@@ -36,8 +36,9 @@ def test_adaptive_quadrature_matches_scipy_quad():
 
         def f(v, m=m, eta=eta):
             lin = eta + sd * v
-            return np.exp(np.sum(y[m] * np.log(expit(lin)) + (1 - y[m]) * np.log(expit(-lin)))
-                          ) * stats.norm.pdf(v)
+            return np.exp(
+                np.sum(y[m] * np.log(expit(lin)) + (1 - y[m]) * np.log(expit(-lin)))
+            ) * stats.norm.pdf(v)
 
         # Reference: the same integral by adaptive Gauss-Kronrod (scipy.integrate.quad).
         ref = np.log(integrate.quad(f, -12, 12, epsabs=0, epsrel=1e-12, limit=200)[0])
@@ -82,18 +83,39 @@ def test_standard_errors_are_the_inverse_hessian_of_quad():
 
 def _answers(x, y, group, prof) -> pd.DataFrame:
     names = ["low", "high", "slow", "fast", "neg", "pos"]
-    return pd.DataFrame({"participant": [f"p{g}" for g in group],
-                         "profile": [names[p] for p in prof], "correct": y.astype(bool)})
+    return pd.DataFrame(
+        {
+            "participant": [f"p{g}" for g in group],
+            "profile": [names[p] for p in prof],
+            "correct": y.astype(bool),
+        }
+    )
 
 
 def test_table_columns_and_rows():
     x, y, group, prof = _simulated(5)
-    table, note = mixed_model(_answers(x, y, group, prof),
-                              ("low", "high", "slow", "fast", "neg", "pos"))
-    assert list(table.columns) == ["term", "estimate", "se", "ci_low", "ci_high", "p",
-                                   "method", "probability"]
-    assert table["term"].tolist() == ["(intercept: low)", "high", "slow", "fast", "neg", "pos",
-                                      "participant SD"]
+    table, note = mixed_model(
+        _answers(x, y, group, prof), ("low", "high", "slow", "fast", "neg", "pos")
+    )
+    assert list(table.columns) == [
+        "term",
+        "estimate",
+        "se",
+        "ci_low",
+        "ci_high",
+        "p",
+        "method",
+        "probability",
+    ]
+    assert table["term"].tolist() == [
+        "(intercept: low)",
+        "high",
+        "slow",
+        "fast",
+        "neg",
+        "pos",
+        "participant SD",
+    ]
     assert set(table["method"]) == {"ML GLMM (adaptive Gauss-Hermite)"}
     fit = fit_glmm(x, y, group)
     # Same model, clusters in another order (labels "p10" < "p2"): the optimiser ends within
@@ -110,7 +132,8 @@ def test_separation_is_reported_not_estimated():
     table, note = mixed_model(answers, ("low", "high", "slow", "fast", "neg", "pos"))
     row = table.set_index("term").loc["fast"]
     assert np.isnan(row["estimate"]) and row["method"] == (
-        "separation (0/36 correct): not estimable")
+        "separation (0/36 correct): not estimable"
+    )
     assert "separation: fast 0/36 correct" in note
 
 
@@ -118,9 +141,13 @@ def test_identical_participants_put_the_sd_on_the_boundary():
     # Every participant answers alike (the same 2 of 3 right per profile), so the spread of
     # participant totals is below binomial and the ML participant SD is 0; the fixed effects
     # are then those of the ordinary logistic regression.
-    answers = pd.DataFrame({"participant": np.repeat([f"p{i}" for i in range(8)], 6),
-                            "profile": np.tile(["a", "a", "a", "b", "b", "b"], 8),
-                            "correct": np.tile([True, True, False, True, False, False], 8)})
+    answers = pd.DataFrame(
+        {
+            "participant": np.repeat([f"p{i}" for i in range(8)], 6),
+            "profile": np.tile(["a", "a", "a", "b", "b", "b"], 8),
+            "correct": np.tile([True, True, False, True, False, False], 8),
+        }
+    )
     table, note = mixed_model(answers, ("a", "b"))
     sd_row = table.set_index("term").loc["participant SD"]
     assert sd_row["estimate"] == 0.0 and np.isnan(sd_row["ci_high"])
@@ -142,10 +169,12 @@ def test_gee_fallback_when_the_fit_does_not_converge(monkeypatch):
     x, y, group, prof = _simulated(7)
     failed = GlmmFit(np.zeros(6), np.zeros(6), 1.0, 0.1, 0.0, False, "test: no convergence")
     monkeypatch.setattr(mixed, "fit_glmm", lambda *a, **k: failed)
-    table, note = mixed_model(_answers(x, y, group, prof),
-                              ("low", "high", "slow", "fast", "neg", "pos"))
-    ref = sm.GEE(y, x, groups=group, family=sm.families.Binomial(),
-                 cov_struct=sm.cov_struct.Exchangeable()).fit()
+    table, note = mixed_model(
+        _answers(x, y, group, prof), ("low", "high", "slow", "fast", "neg", "pos")
+    )
+    ref = sm.GEE(
+        y, x, groups=group, family=sm.families.Binomial(), cov_struct=sm.cov_struct.Exchangeable()
+    ).fit()
     assert table["estimate"].to_numpy() == pytest.approx(np.asarray(ref.params), abs=1e-8)
     assert table["se"].to_numpy() == pytest.approx(np.asarray(ref.bse), abs=1e-8)
     assert set(table["method"]) == {"GEE (exchangeable, robust SE)"}
@@ -165,8 +194,13 @@ def test_small_coverage_simulation():
 
 
 def test_skipped_below_five_participants():
-    answers = pd.DataFrame({"participant": ["1", "2", "3", "4"] * 4, "profile": ["a", "b"] * 8,
-                            "correct": [True, False, False, True] * 4})
+    answers = pd.DataFrame(
+        {
+            "participant": ["1", "2", "3", "4"] * 4,
+            "profile": ["a", "b"] * 8,
+            "correct": [True, False, False, True] * 4,
+        }
+    )
     table, note = mixed_model(answers, ("a", "b"))
     assert table is None
     assert note == "mixed model skipped: 4 participant(s), at least 5 needed"
@@ -181,4 +215,5 @@ def test_pipeline_writes_the_ml_table(random_study):
     # Random answering: no participant differences, so the typical-participant probability
     # is close to the pooled hit rate (within 0.03 for 200 trials per profile).
     assert table["probability"].iloc[:6].to_numpy() == pytest.approx(
-        rec["hit_rate"].to_numpy(), abs=0.03)
+        rec["hit_rate"].to_numpy(), abs=0.03
+    )

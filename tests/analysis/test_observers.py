@@ -50,8 +50,16 @@ def test_biased_observer_hu_exposes_what_hit_rates_hide(biased_study):
 def test_profiles_outside_the_paper_skip_the_dimension_analysis(tmp_path):
     from analysis.synthetic import Observer, StudySpec, write_study
 
-    write_study(tmp_path, StudySpec(participants=2, repeats=2, profiles=("calm", "tense"),
-                                    frames=False, observer=Observer(accuracy=1.0)))
+    write_study(
+        tmp_path,
+        StudySpec(
+            participants=2,
+            repeats=2,
+            profiles=("calm", "tense"),
+            frames=False,
+            observer=Observer(accuracy=1.0),
+        ),
+    )
     res = analysis.analyse(tmp_path, fit=False)
     assert res.tables["recognition"]["profile"].tolist() == ["calm", "tense"]
     assert res.tables["dimensions"].empty

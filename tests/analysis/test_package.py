@@ -9,13 +9,14 @@ from analysis import contract
 
 
 def test_import_analysis_loads_no_psychopy_moderngl_or_hid():
-    code = ("import sys, analysis, analysis.pipeline, analysis.plots, analysis.report, "
-            "analysis.cli, analysis.synthetic, analysis.fit\n"
-            "bad = sorted(m for m in sys.modules if m.split('.')[0] in "
-            "('psychopy', 'moderngl', 'hid', 'pyglet'))\n"
-            "print(','.join(bad))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True)
+    code = (
+        "import sys, analysis, analysis.pipeline, analysis.plots, analysis.report, "
+        "analysis.cli, analysis.synthetic, analysis.fit\n"
+        "bad = sorted(m for m in sys.modules if m.split('.')[0] in "
+        "('psychopy', 'moderngl', 'hid', 'pyglet'))\n"
+        "print(','.join(bad))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
 
 

@@ -13,8 +13,7 @@ from analysis.recognition import by_participant, confusion, hit_table, kappa
 CATS = ("a", "b", "c", "d")
 CHOICE = Choice("q", "profile", CATS, CATS, "test")
 
-trial = st.tuples(st.sampled_from(["p1", "p2", "p3"]), st.sampled_from(CATS),
-                  st.sampled_from(CATS))
+trial = st.tuples(st.sampled_from(["p1", "p2", "p3"]), st.sampled_from(CATS), st.sampled_from(CATS))
 
 
 def _frame(rows) -> pd.DataFrame:
@@ -44,6 +43,8 @@ def test_hu_at_most_hit_rate_kappa_at_most_one_wilson_contains(rows):
     table = hit_table(counts, 4).dropna(subset=["hit_rate"])
     # Hu = h * (n_ii / n_.i) with n_ii / n_.i <= 1.
     assert (table["hu"] <= table["hit_rate"] + 1e-12).all()
-    assert ((table["ci_low"] <= table["hit_rate"] + 1e-12)
-            & (table["hit_rate"] <= table["ci_high"] + 1e-12)).all()
+    assert (
+        (table["ci_low"] <= table["hit_rate"] + 1e-12)
+        & (table["hit_rate"] <= table["ci_high"] + 1e-12)
+    ).all()
     assert kappa(counts)["kappa"] <= 1.0 + 1e-12 or np.isnan(kappa(counts)["kappa"])

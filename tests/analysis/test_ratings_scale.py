@@ -19,8 +19,11 @@ from experiment.cli import main
 def test_likert_points_give_the_scale(tmp_path):
     # padlab run writes a Likert question as `points: 7` (experiment/protocol/dump.py).
     path = tmp_path / "protocol.yaml"
-    path.write_text(yaml.safe_dump({"questions": [
-        {"id": "nat", "type": "likert", "prompt": "How natural?", "points": 7}]}))
+    path.write_text(
+        yaml.safe_dump(
+            {"questions": [{"id": "nat", "type": "likert", "prompt": "How natural?", "points": 7}]}
+        )
+    )
     (q,) = read_questions(path)
     assert (q.low, q.high, q.prompt) == (1.0, 7.0, "How natural?")
 
@@ -28,8 +31,9 @@ def test_likert_points_give_the_scale(tmp_path):
 def test_interval_is_clipped_to_the_scale():
     # Participant means 100, 100, 40: mean 80, SD 34.64, t(2) half-width
     # 4.303 * 34.64 / sqrt(3) = 86.06, so the t interval [-6.06, 166.06] is clipped to [0, 100].
-    trials = pd.DataFrame({"participant": ["a", "b", "c"], "profile": ["fast"] * 3,
-                           "r": [100.0, 100.0, 40.0]})
+    trials = pd.DataFrame(
+        {"participant": ["a", "b", "c"], "profile": ["fast"] * 3, "r": [100.0, 100.0, 40.0]}
+    )
     row = rating_summary(trials, ["r"], ("fast",), {"r": (0.0, 100.0)}).iloc[0]
     assert row["mean"] == pytest.approx(80.0)
     assert (row["ci_low"], row["ci_high"]) == (0.0, 100.0)
@@ -38,11 +42,13 @@ def test_interval_is_clipped_to_the_scale():
 
 
 def test_axes_show_the_prompt_and_every_likert_point():
-    summary = pd.DataFrame({"question": ["nat"], "profile": ["fast"], "mean": [4.0],
-                            "ci_low": [3.0], "ci_high": [5.0]})
+    summary = pd.DataFrame(
+        {"question": ["nat"], "profile": ["fast"], "mean": [4.0], "ci_low": [3.0], "ci_high": [5.0]}
+    )
     means = {"nat": pd.DataFrame({"profile": ["fast"], "mean": [4.0]})}
-    fig = plots.ratings_plot(summary, means, {"nat": (1.0, 7.0)}, {"nat": "How natural?"},
-                             {"nat": "likert"})
+    fig = plots.ratings_plot(
+        summary, means, {"nat": (1.0, 7.0)}, {"nat": "How natural?"}, {"nat": "likert"}
+    )
     ax = fig.axes[0]
     assert ax.get_ylabel() == "How natural?"
     assert ax.get_yticks().tolist() == [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]
@@ -50,8 +56,9 @@ def test_axes_show_the_prompt_and_every_likert_point():
 
 def test_summary_json_has_the_scales(tmp_path):
     root = tmp_path / "study"
-    write_study(root, StudySpec(participants=5, repeats=1, frames=False,
-                                observer=Observer(0.5), seed=3))
+    write_study(
+        root, StudySpec(participants=5, repeats=1, frames=False, observer=Observer(0.5), seed=3)
+    )
     for path in root.rglob("protocol.yaml"):  # as padlab run writes a Likert question
         data = yaml.safe_load(path.read_text())
         q = data["questions"][2]

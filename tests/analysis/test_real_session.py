@@ -18,7 +18,8 @@ def test_loads_the_runners_output():
     assert study.sessions["status"].tolist() == ["aborted"]
     # session.json: input.description.kind "simulated", clock "fast-forward", no renderer key.
     assert study.sessions[["input_kind", "simulated", "clock", "renderer"]].values.tolist() == [
-        ["simulated", True, "fast-forward", "not recorded"]]
+        ["simulated", True, "fast-forward", "not recorded"]
+    ]
     assert study.sessions["flagged"].tolist() == [True]
     assert study.trials["trial"].tolist() == [1, 2, 3, 4]
     assert study.trials["end_reason"].tolist() == ["time", "time", "time", "aborted"]
@@ -32,8 +33,9 @@ def test_recognition_of_the_runners_output_by_hand(tmp_path):
     # Answered: 3 trials; rows low, high, slow. Column totals: low 2, high 1, slow 0.
     # Hu_low = 1^2/(1*2) = 0.5, pc_low = (1/3)(2/3); Hu_high = 1, pc_high = (1/3)(1/3);
     # Hu_slow = 0 (answer never given). Accuracy 2/3.
-    res = analysis.analyse(analysis.load(FOLDER, frame_columns=analysis.ANALYSIS_COLUMNS,
-                                         cache=False))
+    res = analysis.analyse(
+        analysis.load(FOLDER, frame_columns=analysis.ANALYSIS_COLUMNS, cache=False)
+    )
     rec = res.tables["recognition"].set_index("profile")
     assert list(rec.index) == ["low_expressivity", "high_expressivity", "slow"]
     assert rec["hu"].tolist() == pytest.approx([0.5, 1.0, 0.0])

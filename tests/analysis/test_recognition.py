@@ -32,8 +32,12 @@ CHOICE = Choice("q", "profile", ("a", "b", "c"), ("a", "b", "c"), "test")
 
 
 def _answers_from(counts: pd.DataFrame, participant: str = "p1") -> pd.DataFrame:
-    rows = [(participant, "1", i, r, c) for r in counts.index for c in counts.columns
-            for i in range(int(counts.loc[r, c]))]
+    rows = [
+        (participant, "1", i, r, c)
+        for r in counts.index
+        for c in counts.columns
+        for i in range(int(counts.loc[r, c]))
+    ]
     df = pd.DataFrame(rows, columns=["participant", "session", "trial", "profile", "answer"])
     df["trial"] = np.arange(len(df))
     df["correct"] = df["profile"] == df["answer"]
@@ -50,8 +54,7 @@ def test_unbiased_hit_rate_by_hand():
 
 def test_hu_is_zero_when_the_answer_is_never_given():
     # Column c is all zeros: n_.c = 0, so Hu_c = 0 (Wagner 1993), not NaN.
-    counts = pd.DataFrame([[5, 0, 0], [1, 4, 0], [3, 2, 0]], index=list("abc"),
-                          columns=list("abc"))
+    counts = pd.DataFrame([[5, 0, 0], [1, 4, 0], [3, 2, 0]], index=list("abc"), columns=list("abc"))
     hu = unbiased_hit_rate(counts)
     assert hu.loc["c", "hu"] == 0.0
     assert hu.loc["c", "answer_used"] == np.False_
@@ -95,8 +98,14 @@ def test_hu_tests_arcsine_paired_t_by_hand():
     # Hu = 0.25, 0.5, 1.0 and pc = 0.25 for three participants:
     # asin(sqrt(Hu)) = pi/6, pi/4, pi/2; asin(sqrt(pc)) = pi/6 each.
     # differences 0, pi/12, pi/3: mean 0.436332, sd 0.544979, t = mean / (sd/sqrt 3) = 1.386750.
-    per = pd.DataFrame({"participant": ["1", "2", "3"], "profile": "a",
-                        "hu": [0.25, 0.5, 1.0], "pc": [0.25, 0.25, 0.25]})
+    per = pd.DataFrame(
+        {
+            "participant": ["1", "2", "3"],
+            "profile": "a",
+            "hu": [0.25, 0.5, 1.0],
+            "pc": [0.25, 0.25, 0.25],
+        }
+    )
     row = hu_tests(per, ("a",)).iloc[0]
     assert row["mean_asin_hu"] == pytest.approx((math.pi / 6 + math.pi / 4 + math.pi / 2) / 3)
     assert row["mean_asin_pc"] == pytest.approx(math.pi / 6)
@@ -111,7 +120,8 @@ def test_per_participant_hu_uses_each_participants_own_matrix():
     p1 = _answers_from(pd.DataFrame([[2, 0], [0, 2]], index=list("ab"), columns=list("ab")), "p1")
     p2 = _answers_from(pd.DataFrame([[2, 0], [2, 0]], index=list("ab"), columns=list("ab")), "p2")
     per = by_participant(pd.concat([p1, p2], ignore_index=True), choice).set_index(
-        ["participant", "profile"])
+        ["participant", "profile"]
+    )
     assert per.loc[("p1", "a"), "hu"] == 1.0
     assert per.loc[("p2", "a"), "hu"] == 0.5
     assert per.loc[("p2", "b"), "hu"] == 0.0
@@ -131,8 +141,14 @@ def test_dimension_table_by_hand():
     # slow shown 10 times, answered slow 6, fast 2, other 2.
     # within = (7 + 1 + 6 + 2)/20 = 0.8; chance = 2/k with k = 3 options.
     # SDT on answered-within trials, fast = signal: hits 7 of 8, false alarms 2 of 8.
-    rows = ([("fast", "fast")] * 7 + [("fast", "slow")] + [("fast", "other")] * 2
-            + [("slow", "slow")] * 6 + [("slow", "fast")] * 2 + [("slow", "other")] * 2)
+    rows = (
+        [("fast", "fast")] * 7
+        + [("fast", "slow")]
+        + [("fast", "other")] * 2
+        + [("slow", "slow")] * 6
+        + [("slow", "fast")] * 2
+        + [("slow", "other")] * 2
+    )
     answers = pd.DataFrame(rows, columns=["profile", "answer"])
     answers["participant"] = "p1"
     row = dimension_table(answers, ("slow", "fast", "other")).iloc[0]
@@ -143,8 +159,15 @@ def test_dimension_table_by_hand():
 
 
 def test_answer_table_leaves_out_missing_answers_with_a_note():
-    trials = pd.DataFrame({"participant": ["1", "1"], "session": ["1", "1"], "trial": [1, 2],
-                           "profile": ["a", "b"], "q": pd.Series(["a", None], dtype="str")})
+    trials = pd.DataFrame(
+        {
+            "participant": ["1", "1"],
+            "session": ["1", "1"],
+            "trial": [1, 2],
+            "profile": ["a", "b"],
+            "q": pd.Series(["a", None], dtype="str"),
+        }
+    )
     answers, notes = answer_table(trials, CHOICE)
     assert len(answers) == 1
     assert notes == ["1 trial(s) without an answer to 'q' were left out"]

@@ -16,11 +16,21 @@ from experiment.datalog.csvfiles import (
 from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS
 
 
-@pytest.mark.parametrize("value, text", [
-    (None, ""), (float("nan"), ""), (True, "1"), (False, "0"), (3, "3"),
-    (np.int64(4), "4"), (0.1, "0.1"), (1 / 3, "0.3333333333"), (12345.678901234, "12345.6789"),
-    ("joy", "joy"),
-])
+@pytest.mark.parametrize(
+    "value, text",
+    [
+        (None, ""),
+        (float("nan"), ""),
+        (True, "1"),
+        (False, "0"),
+        (3, "3"),
+        (np.int64(4), "4"),
+        (0.1, "0.1"),
+        (1 / 3, "0.3333333333"),
+        (12345.678901234, "12345.6789"),
+        ("joy", "joy"),
+    ],
+)
 def test_format_value(value, text):
     assert format_value(value) == text
 

@@ -19,8 +19,23 @@ from experiment.record import FRAME_COLUMNS, FrameRecord
 
 def record(trial: int, frame: int, t: float) -> FrameRecord:
     base = np.arange(8) / 8
-    return FrameRecord(trial, frame, t, 1 / 60, t - 0.004, 0.1, -0.2, 0.3, 5,
-                       0.1, -0.2, 0.3, base + trial, base * 2, base * 3)
+    return FrameRecord(
+        trial,
+        frame,
+        t,
+        1 / 60,
+        t - 0.004,
+        0.1,
+        -0.2,
+        0.3,
+        5,
+        0.1,
+        -0.2,
+        0.3,
+        base + trial,
+        base * 2,
+        base * 3,
+    )
 
 
 def test_records_round_trip_exactly(tmp_path):

@@ -13,12 +13,23 @@ PUSH, POP = 0xA, 0xB
 USAGE, USAGE_MIN, USAGE_MAX = 0, 1, 2
 DATA_VAR, CONST, CONST_VAR, DATA_ARRAY, DATA_VAR_NULL = 0x02, 0x01, 0x03, 0x00, 0x42
 
-GD = {"x": 0x30, "y": 0x31, "z": 0x32, "rx": 0x33, "ry": 0x34, "rz": 0x35,
-      "slider": 0x36, "dial": 0x37, "wheel": 0x38, "hat": 0x39}
+GD = {
+    "x": 0x30,
+    "y": 0x31,
+    "z": 0x32,
+    "rx": 0x33,
+    "ry": 0x34,
+    "rz": 0x35,
+    "slider": 0x36,
+    "dial": 0x37,
+    "wheel": 0x38,
+    "hat": 0x39,
+}
 
 
-def item(kind: int, tag: int, value: int = 0, nbytes: int | None = None,
-         signed: bool = False) -> bytes:
+def item(
+    kind: int, tag: int, value: int = 0, nbytes: int | None = None, signed: bool = False
+) -> bytes:
     """One short item; ``nbytes`` defaults to the smallest size that holds ``value``."""
     if nbytes is None:
         nbytes = 0 if value == 0 and kind == MAIN and tag == END_COLLECTION else 1

@@ -16,15 +16,18 @@ from experiment.files.validate import validate_path
 AX = AxisCalibration("x", centre=600, minimum=0, maximum=1000, dead_zone=0.1)
 
 
-@pytest.mark.parametrize(("raw", "expected"), [
-    (600, 0.0),       # centre
-    (1000, 1.0),      # stop
-    (0, -1.0),        # other stop
-    (640, 0.0),       # u = 40/400 = 0.1: the dead-zone edge
-    (800, (0.5 - 0.1) / 0.9),  # u = 200/400 = 0.5 -> (0.5 - 0.1) / (1 - 0.1)
-    (300, -(0.5 - 0.1) / 0.9),  # u = -300/600 = -0.5
-    (1200, 1.0),      # beyond the calibrated range: clipped
-])
+@pytest.mark.parametrize(
+    ("raw", "expected"),
+    [
+        (600, 0.0),  # centre
+        (1000, 1.0),  # stop
+        (0, -1.0),  # other stop
+        (640, 0.0),  # u = 40/400 = 0.1: the dead-zone edge
+        (800, (0.5 - 0.1) / 0.9),  # u = 200/400 = 0.5 -> (0.5 - 0.1) / (1 - 0.1)
+        (300, -(0.5 - 0.1) / 0.9),  # u = -300/600 = -0.5
+        (1200, 1.0),  # beyond the calibrated range: clipped
+    ],
+)
 def test_axis_rescales_around_the_centre_with_a_rescaling_dead_zone(raw, expected):
     assert AX.apply(raw) == pytest.approx(expected, abs=1e-12)
 
@@ -51,8 +54,11 @@ def test_default_calibration_reads_x_y_rz_with_y_pushed_forward_positive():
 def test_default_twist_falls_back_when_the_device_has_no_rz():
     cal = Calibration().for_ranges({"x": (0, 255), "y": (0, 255), "z": (0, 255)})
     assert cal.z.usage == "z"
-    with pytest.raises(UsageError, match=r"reads 'rz' for z, but the device reports only "
-                                         r"these axes: x, y$"):
+    with pytest.raises(
+        UsageError,
+        match=r"reads 'rz' for z, but the device reports only "
+        r"these axes: x, y$",
+    ):
         Calibration().for_ranges({"x": (0, 255), "y": (0, 255)})
 
 
@@ -65,7 +71,9 @@ def test_save_and_load_round_trip(tmp_path):
     cal = Calibration(
         AxisCalibration("x", 8000.0, 100.0, 16000.0, 0.07, False),
         AxisCalibration("y", 8200.0, 0.0, 16383.0, 0.05, True),
-        AxisCalibration("rz", 130.0, 3.0, 250.0, 0.1, False), device="044F:B10A")
+        AxisCalibration("rz", 130.0, 3.0, 250.0, 0.1, False),
+        device="044F:B10A",
+    )
     path = save_calibration(cal, tmp_path / "stick.yaml")
     back = load_calibration(path)
     assert back == Calibration(cal.x, cal.y, cal.z, device="044F:B10A", explicit=True)
@@ -76,11 +84,17 @@ def test_save_and_load_round_trip(tmp_path):
 
 def test_partial_file_uses_the_logical_range(tmp_path):
     path = tmp_path / "c.yaml"
-    path.write_text("format: padlab-calibration\naxes:\n  x: {usage: x}\n  y: {usage: y}\n"
-                    "  z: {usage: slider, dead_zone: 0.2}\n")
+    path.write_text(
+        "format: padlab-calibration\naxes:\n  x: {usage: x}\n  y: {usage: y}\n"
+        "  z: {usage: slider, dead_zone: 0.2}\n"
+    )
     cal = load_calibration(path).for_ranges({"x": (0, 10), "y": (0, 10), "slider": (0, 255)})
-    assert (cal.y.invert, cal.z.usage, cal.z.centre, cal.z.dead_zone) == (True, "slider",
-                                                                        127.5, 0.2)
+    assert (cal.y.invert, cal.z.usage, cal.z.centre, cal.z.dead_zone) == (
+        True,
+        "slider",
+        127.5,
+        0.2,
+    )
 
 
 def test_bad_file_reports_every_problem_with_its_position(tmp_path):
@@ -90,7 +104,8 @@ def test_bad_file_reports_every_problem_with_its_position(tmp_path):
         "device: joystick\n"
         "axes:\n"
         "  x: {usage: xx, min: 10, max: 5}\n"
-        "  y: {usage: y, dead_zone: 1.5, invrt: true}\n")
+        "  y: {usage: y, dead_zone: 1.5, invrt: true}\n"
+    )
     with pytest.raises(InputError) as err:
         load_calibration(path)
     lines = [str(p) for p in err.value.problems]
@@ -119,11 +134,16 @@ def test_axis_map_rejects_reused_axes_in_code():
         AxisMap("x", "-x", "z")
 
 
-@given(lo=st.integers(-40000, 40000), span=st.integers(10, 80000),
-       centre_frac=st.floats(0.1, 0.9), dz=st.floats(0.0, 0.5),
-       raws=st.lists(st.floats(0.0, 1.0), min_size=2, max_size=20))
+@given(
+    lo=st.integers(-40000, 40000),
+    span=st.integers(10, 80000),
+    centre_frac=st.floats(0.1, 0.9),
+    dz=st.floats(0.0, 0.5),
+    raws=st.lists(st.floats(0.0, 1.0), min_size=2, max_size=20),
+)
 def test_calibrated_axis_is_monotonic_bounded_and_exact_at_centre_and_stops(
-        lo, span, centre_frac, dz, raws):
+    lo, span, centre_frac, dz, raws
+):
     hi = lo + span
     c = lo + centre_frac * span
     ax = AxisCalibration("x", c, lo, hi, dz)

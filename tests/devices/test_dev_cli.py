@@ -25,11 +25,18 @@ def decode_cli(capsys, *args):
 
 
 def test_hid_decode_t16000m(capsys):
-    code, out, _ = decode_cli(capsys, "--descriptor", T16000M.hex(" "),
-                              "--report", T16000M_REPORT.hex(" "))
+    code, out, _ = decode_cli(
+        capsys, "--descriptor", T16000M.hex(" "), "--report", T16000M_REPORT.hex(" ")
+    )
     assert code == 0
-    assert json.loads(out.splitlines()[-1]) == {"x": 8191, "y": 16383, "rz": 128,
-                                                "slider": 255, "hat": 2, "buttons": [1]}
+    assert json.loads(out.splitlines()[-1]) == {
+        "x": 8191,
+        "y": 16383,
+        "rz": 128,
+        "slider": 255,
+        "hat": 2,
+        "buttons": [1],
+    }
     assert "application collection: joystick; report IDs: none" in out
     assert "input report: 64 bytes" in out
 
@@ -39,8 +46,15 @@ def test_hid_decode_xbox_from_a_hex_text_file(tmp_path, capsys):
     path.write_text(XBOX.hex(" ") + "\n")
     code, out, _ = decode_cli(capsys, "--descriptor", str(path), "--report", XBOX_REPORT.hex())
     assert code == 0
-    assert json.loads(out.splitlines()[-1]) == {"x": 32768, "y": 0, "rx": 65535, "ry": 4660,
-                                                "z": 1024, "hat": 8, "buttons": [1, 2]}
+    assert json.loads(out.splitlines()[-1]) == {
+        "x": 32768,
+        "y": 0,
+        "rx": 65535,
+        "ry": 4660,
+        "z": 1024,
+        "hat": 8,
+        "buttons": [1, 2],
+    }
 
 
 def test_hid_decode_commented_c_array_file(tmp_path, capsys):
@@ -69,17 +83,26 @@ def test_hid_decode_centred_hat_is_null(capsys):
     assert json.loads(out.splitlines()[-1])["hat"] is None
 
 
-@pytest.mark.parametrize(("args", "message"), [
-    (["--descriptor", "05 01 zz"], "--descriptor: expected hexadecimal bytes like '05 01 09 04', "
-                                   "found 'zz'"),
-    (["--descriptor", "missing.bin"], "--descriptor: no such file 'missing.bin'"),
-    (["--descriptor", "05 01 26 ff"], "report descriptor truncated at byte 2"),
-    (["--descriptor", "85 01 09 30 75 08 95 01 81 02", "--report", "02 10"],
-     "--report: report ID 2 is not an input report of this descriptor (input report IDs: 1)"),
-    (["--descriptor", XBOX.hex(), "--report", "0g"], "--report: expected hexadecimal bytes"),
-    (["--descriptor", "06 00 ff 09 01 75 08 95 04 b1 02", "--report", "00"],
-     "--report: the descriptor declares no input report to decode"),
-])
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["--descriptor", "05 01 zz"],
+            "--descriptor: expected hexadecimal bytes like '05 01 09 04', found 'zz'",
+        ),
+        (["--descriptor", "missing.bin"], "--descriptor: no such file 'missing.bin'"),
+        (["--descriptor", "05 01 26 ff"], "report descriptor truncated at byte 2"),
+        (
+            ["--descriptor", "85 01 09 30 75 08 95 01 81 02", "--report", "02 10"],
+            "--report: report ID 2 is not an input report of this descriptor (input report IDs: 1)",
+        ),
+        (["--descriptor", XBOX.hex(), "--report", "0g"], "--report: expected hexadecimal bytes"),
+        (
+            ["--descriptor", "06 00 ff 09 01 75 08 95 04 b1 02", "--report", "00"],
+            "--report: the descriptor declares no input report to decode",
+        ),
+    ],
+)
 def test_hid_decode_bad_input_exits_2_with_a_message(capsys, args, message):
     code, out, err = decode_cli(capsys, *args)
     assert code == 2
@@ -102,15 +125,19 @@ def test_devices_lists_a_controller_with_its_axes(capsys, fake_transport):
     assert list_devices(fake_transport) == 0
     out = capsys.readouterr().out
     assert "  hid:044F:B10A  joystick   Thrustmaster T.16000M\n" in out
-    assert ("/dev/hidraw-fake0: hat 0..7, x 0..16383, y 0..16383, rz 0..255, slider 0..255; "
-            "16 button(s)") in out
+    assert (
+        "/dev/hidraw-fake0: hat 0..7, x 0..16383, y 0..16383, rz 0..255, slider 0..255; "
+        "16 button(s)"
+    ) in out
 
 
 def test_devices_lists_a_controller_it_may_not_open(capsys):
     stick = FakeStick(T16000M_INFO, T16000M, lambda n: b"", denied=True)
     list_devices(FakeTransport([stick]))
-    assert "cannot open it: permission denied (install the udev rule, see docs/devices.md)" \
+    assert (
+        "cannot open it: permission denied (install the udev rule, see docs/devices.md)"
         in capsys.readouterr().out
+    )
 
 
 def test_devices_watch_prints_calibrated_and_raw_values(capsys, fake_transport):
@@ -157,16 +184,21 @@ class StickHand:
 
 
 def _args(out, **kw):
-    return argparse.Namespace(device=kw.get("device"), out=str(out), force=kw.get("force", False),
-                              dead_zone=kw.get("dead_zone", 0.05))
+    return argparse.Namespace(
+        device=kw.get("device"),
+        out=str(out),
+        force=kw.get("force", False),
+        dead_zone=kw.get("dead_zone", 0.05),
+    )
 
 
 def test_calibrate_walks_through_the_steps_and_saves(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(calibrate_cli, "REST_S", 0.15)
     hand = StickHand()
     out = tmp_path / "stick.yaml"
-    code = calibrate_cli.run(_args(out, device="044f:b10a"),
-                             transport=FakeTransport([hand.stick]), ask=hand.ask)
+    code = calibrate_cli.run(
+        _args(out, device="044f:b10a"), transport=FakeTransport([hand.stick]), ask=hand.ask
+    )
     assert code == 0
     assert [p.split(" ")[0] for p in hand.prompts] == ["Let", "Move", "Twist", "Let"]
     cal = load_calibration(out)
@@ -185,6 +217,7 @@ def test_calibrate_refuses_an_axis_that_did_not_move(tmp_path, monkeypatch):
     hand = StickHand()
     hand.ask = lambda text: ""  # the experimenter never moves the stick
     with pytest.raises(UsageError, match=r"x \(x\) moved only over 7999\.\.8001 of 0\.\.16383"):
-        calibrate_cli.run(_args(tmp_path / "c.yaml"), transport=FakeTransport([hand.stick]),
-                          ask=hand.ask)
+        calibrate_cli.run(
+            _args(tmp_path / "c.yaml"), transport=FakeTransport([hand.stick]), ask=hand.ask
+        )
     assert not (tmp_path / "c.yaml").exists()

@@ -17,8 +17,14 @@ class FakeClock:
 def window(virtual_display):
     from psychopy import visual
 
-    win = visual.Window(size=(64, 48), units="pix", winType="pyglet", fullscr=False,
-                        allowGUI=False, checkTiming=False)
+    win = visual.Window(
+        size=(64, 48),
+        units="pix",
+        winType="pyglet",
+        fullscr=False,
+        allowGUI=False,
+        checkTiming=False,
+    )
     yield win
     win.close()
 

@@ -48,8 +48,13 @@ def axis_field(draw, name: str):
         as_signed = draw(st.booleans()) and hi < (1 << 31)
         items = g(LOGICAL_MIN, 0) + g(LOGICAL_MAX, hi, signed=as_signed)
     value = draw(st.integers(lo, hi))
-    desc = (loc(USAGE, GD[name]) + items + g(REPORT_SIZE, size) + g(REPORT_COUNT, 1)
-            + main(INPUT, DATA_VAR))
+    desc = (
+        loc(USAGE, GD[name])
+        + items
+        + g(REPORT_SIZE, size)
+        + g(REPORT_COUNT, 1)
+        + main(INPUT, DATA_VAR)
+    )
     return desc, size, value
 
 
@@ -68,21 +73,36 @@ def joystick(draw):
         fdesc, size, value = draw(axis_field(name))
         pad = draw(st.integers(0, 7))
         pad_desc = g(REPORT_SIZE, pad) + g(REPORT_COUNT, 1) + main(INPUT, CONST) if pad else b""
-        parts.append((rid, g(USAGE_PAGE, 1) + fdesc + pad_desc, [(size, value), (pad, 0)],
-                      {name: value}))
+        parts.append(
+            (rid, g(USAGE_PAGE, 1) + fdesc + pad_desc, [(size, value), (pad, 0)], {name: value})
+        )
     n_buttons = draw(st.integers(0, 24))
     if n_buttons:
         mask = draw(st.integers(0, (1 << n_buttons) - 1))
-        bdesc = (g(USAGE_PAGE, 9) + loc(USAGE_MIN, 1) + loc(USAGE_MAX, n_buttons)
-                 + g(LOGICAL_MIN, 0) + g(LOGICAL_MAX, 1) + g(REPORT_SIZE, 1)
-                 + g(REPORT_COUNT, n_buttons) + main(INPUT, DATA_VAR))
-        parts.append((1, bdesc, [(1, (mask >> i) & 1) for i in range(n_buttons)],
-                      {"buttons": mask}))
+        bdesc = (
+            g(USAGE_PAGE, 9)
+            + loc(USAGE_MIN, 1)
+            + loc(USAGE_MAX, n_buttons)
+            + g(LOGICAL_MIN, 0)
+            + g(LOGICAL_MAX, 1)
+            + g(REPORT_SIZE, 1)
+            + g(REPORT_COUNT, n_buttons)
+            + main(INPUT, DATA_VAR)
+        )
+        parts.append(
+            (1, bdesc, [(1, (mask >> i) & 1) for i in range(n_buttons)], {"buttons": mask})
+        )
     if draw(st.booleans()):
         hat = draw(st.integers(0, 15))  # 8..15: outside 0..7, the null state = centred
-        hdesc = (g(USAGE_PAGE, 1) + loc(USAGE, GD["hat"]) + g(LOGICAL_MIN, 0)
-                 + g(LOGICAL_MAX, 7) + g(REPORT_SIZE, 4) + g(REPORT_COUNT, 1)
-                 + main(INPUT, DATA_VAR_NULL))
+        hdesc = (
+            g(USAGE_PAGE, 1)
+            + loc(USAGE, GD["hat"])
+            + g(LOGICAL_MIN, 0)
+            + g(LOGICAL_MAX, 7)
+            + g(REPORT_SIZE, 4)
+            + g(REPORT_COUNT, 1)
+            + main(INPUT, DATA_VAR_NULL)
+        )
         parts.append((n_reports, hdesc, [(4, hat)], {"hat": hat if hat <= 7 else None}))
     for rid, part, values, exp in parts:
         desc += (g(REPORT_ID, rid) if numbered else b"") + part

@@ -92,8 +92,9 @@ def test_unplug_reports_disconnected_and_replug_resumes(loss):
         else:
             assert (lost.x, lost.y, lost.z, lost.buttons) == (0.0, 0.0, 0.0, 0)
         # re-plugged on another path, as Linux does: found again by VID:PID and serial
-        stick.info = DeviceInfo(b"/dev/hidraw-fake7", 0x044F, 0xB10A, "T.16000M",
-                                usage_page=1, usage=4, interface=0)
+        stick.info = DeviceInfo(
+            b"/dev/hidraw-fake7", 0x044F, 0xB10A, "T.16000M", usage_page=1, usage=4, interface=0
+        )
         stick.replug()
         assert wait_for(lambda: source.latest().connected and source.latest().x == before.x)
         assert source.latest().time > before.time
@@ -142,8 +143,11 @@ def test_real_transport_without_devices_gives_a_clear_error():
 def test_calibration_naming_an_axis_the_device_lacks(fake_transport):
     cal = Calibration(z=AxisCalibration("dial"), explicit=True)
     source = open_source("hid", clock=clock, calibration=cal, transport=fake_transport)
-    with pytest.raises(UsageError, match=r"reads 'dial' for z, but the device reports only "
-                                         r"these axes: hat, x, y, rz, slider"):
+    with pytest.raises(
+        UsageError,
+        match=r"reads 'dial' for z, but the device reports only "
+        r"these axes: hat, x, y, rz, slider",
+    ):
         source.start()
 
 
@@ -151,8 +155,14 @@ def test_describe_is_json_and_records_the_calibration_in_use(fake_transport):
     with open_source("hid", clock=clock, transport=fake_transport) as source:
         d = json.loads(json.dumps(source.describe()))
     assert (d["kind"], d["vid_pid"], d["name"]) == ("hid", "044F:B10A", "T.16000M")
-    assert d["calibration"]["axes"]["y"] == {"usage": "y", "centre": 8191.5, "min": 0,
-                                             "max": 16383, "dead_zone": 0.05, "invert": True}
+    assert d["calibration"]["axes"]["y"] == {
+        "usage": "y",
+        "centre": 8191.5,
+        "min": 0,
+        "max": 16383,
+        "dead_zone": 0.05,
+        "invert": True,
+    }
 
 
 def test_a_report_that_breaks_the_decoder_disconnects_and_recovers():
@@ -168,8 +178,9 @@ def test_a_report_that_breaks_the_decoder_disconnects_and_recovers():
     with open_source("hid", clock=clock, transport=FakeTransport([stick])) as source:
         assert wait_for(lambda: source.failure is not None)
         assert source.failure == "RuntimeError: garbled"
-        assert wait_for(lambda: stick.opens == 2 and source.latest().connected
-                        and source.latest().x > 0)
+        assert wait_for(
+            lambda: stick.opens == 2 and source.latest().connected and source.latest().x > 0
+        )
 
 
 def test_a_silent_unplug_is_noticed_by_the_presence_check():
@@ -177,10 +188,15 @@ def test_a_silent_unplug_is_noticed_by_the_presence_check():
     # the reader checks that the stick is still enumerated
     from experiment.devices.hid_reader import HidSource, ReaderSettings
 
-    stick = FakeStick(T16000M_INFO, T16000M, lambda n: t16000m_report(12000, 8191, 128),
-                      silent_unplug=True)
-    source = HidSource(FakeTransport([stick]), T16000M_INFO, clock=clock,
-                       settings=ReaderSettings(presence_check_s=0.1))
+    stick = FakeStick(
+        T16000M_INFO, T16000M, lambda n: t16000m_report(12000, 8191, 128), silent_unplug=True
+    )
+    source = HidSource(
+        FakeTransport([stick]),
+        T16000M_INFO,
+        clock=clock,
+        settings=ReaderSettings(presence_check_s=0.1),
+    )
     with source:
         assert wait_for(lambda: source.reports > 0)
         stick.unplug()
@@ -192,8 +208,11 @@ def test_a_silent_unplug_is_noticed_by_the_presence_check():
 def test_the_calibrations_device_is_preferred_over_the_first_stick(fake_stick):
     from experiment.devices.factory import find_controller
 
-    other = FakeStick(DeviceInfo(b"/dev/hidraw-fake1", 0x045E, 0x02FF, "Xbox", usage_page=1,
-                                 usage=5), b"", lambda n: b"")
+    other = FakeStick(
+        DeviceInfo(b"/dev/hidraw-fake1", 0x045E, 0x02FF, "Xbox", usage_page=1, usage=5),
+        b"",
+        lambda n: b"",
+    )
     transport = FakeTransport([other, fake_stick])
     assert find_controller("", transport).vid_pid == "045E:02FF"  # the first one
     cal = Calibration(device="044F:B10A")

@@ -44,8 +44,12 @@ def test_scripted_replay_interpolates_on_the_session_clock(csv_file):
     source = open_source(f"scripted:{csv_file}", clock=clock)
     source.start()  # file time 0 = session time 10
     expected = {  # linear between rows; buttons hold the previous row's value
-        10.0: (0.0, 0.0, 0.0, 0), 10.5: (0.5, -0.25, 0.125, 0), 11.0: (1.0, -0.5, 0.25, 1),
-        12.0: (0.0, 0.0, 0.125, 1), 13.0: (-1.0, 0.5, 0.0, 3), 20.0: (-1.0, 0.5, 0.0, 3),
+        10.0: (0.0, 0.0, 0.0, 0),
+        10.5: (0.5, -0.25, 0.125, 0),
+        11.0: (1.0, -0.5, 0.25, 1),
+        12.0: (0.0, 0.0, 0.125, 1),
+        13.0: (-1.0, 0.5, 0.0, 3),
+        20.0: (-1.0, 0.5, 0.0, 3),
     }
     for t, (x, y, z, b) in expected.items():
         clock.t = t
@@ -62,15 +66,20 @@ def test_scripted_without_buttons_column(tmp_path):
     assert tr.at(5.0)[1] == 0 and tr.xyz.tolist() == [[0.5, 0.0, 0.0]]
 
 
-@pytest.mark.parametrize(("text", "problem"), [
-    ("t,x,y,z\n0,0,0,0\n", ":1:1: expected columns time,x,y,z[,buttons]; missing time"),
-    ("time,x,y,z\n0,0,0,0\n1,2,0,0\n", ":3:3: x: expected a number in [-1, 1], found '2'"),
-    ("time,x,y,z\n0,0,0,0\n0,0,0,0\n", ":3:1: time: expected a time after 0.0, found 0.0"),
-    ("time,x,y,z,buttons\n0,0,0,0,-1\n", ":2:9: buttons: expected a non-negative integer, "
-                                          "found '-1'"),
-    ("time,x,y,z\n0,0,zz\n", ":2:5: y: expected a number in [-1, 1], found 'zz'"),
-    ("", ":1:1: the file is empty"),
-])
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [
+        ("t,x,y,z\n0,0,0,0\n", ":1:1: expected columns time,x,y,z[,buttons]; missing time"),
+        ("time,x,y,z\n0,0,0,0\n1,2,0,0\n", ":3:3: x: expected a number in [-1, 1], found '2'"),
+        ("time,x,y,z\n0,0,0,0\n0,0,0,0\n", ":3:1: time: expected a time after 0.0, found 0.0"),
+        (
+            "time,x,y,z,buttons\n0,0,0,0,-1\n",
+            ":2:9: buttons: expected a non-negative integer, found '-1'",
+        ),
+        ("time,x,y,z\n0,0,zz\n", ":2:5: y: expected a number in [-1, 1], found 'zz'"),
+        ("", ":1:1: the file is empty"),
+    ],
+)
 def test_scripted_file_problems(tmp_path, text, problem):
     path = tmp_path / "bad.csv"
     path.write_text(text)
@@ -82,8 +91,9 @@ def test_scripted_file_problems(tmp_path, text, problem):
 
 def test_outage_window_disconnects_and_holds_the_last_sample(csv_file):
     clock = FakeClock(0.0)
-    source = ScriptedSource(load_trajectory(csv_file), clock=clock,
-                            outages=Outages.between((1.0, 2.0)))
+    source = ScriptedSource(
+        load_trajectory(csv_file), clock=clock, outages=Outages.between((1.0, 2.0))
+    )
     source.start()
     clock.t = 0.5
     before = source.latest()
@@ -195,8 +205,13 @@ def test_pyglet_joystick_source_reads_cached_values():
         assert joy.opened == 1
     assert joy.opened == 0
     # dead zone 0.05 rescales: 0.5 -> (0.5 - 0.05) / 0.95; pyglet y -1 = pushed forward = +1
-    assert (s.time, s.x, s.y, s.z, s.buttons) == (2.0, pytest.approx(0.45 / 0.95), 1.0,
-                                                  pytest.approx(-0.45 / 0.95), 0b101)
+    assert (s.time, s.x, s.y, s.z, s.buttons) == (
+        2.0,
+        pytest.approx(0.45 / 0.95),
+        1.0,
+        pytest.approx(-0.45 / 0.95),
+        0b101,
+    )
     assert source.describe()["kind"] == "joystick"
 
 
@@ -211,13 +226,16 @@ def test_pyglet_enumeration_is_guarded():
         open_source("joystick", clock=FakeClock())
 
 
-@pytest.mark.parametrize(("spec", "message"), [
-    ("mous", r"unknown input 'mous' \(did you mean 'mouse'\?\); expected one of hid, "),
-    ("simulatd", r"did you mean 'simulated'"),
-    ("scripted", r"expected scripted:FILE.csv"),
-    ("mouse", r"the mouse source needs a PsychoPy window"),
-    ("joystick:x", r"expected joystick:N with N a number"),
-])
+@pytest.mark.parametrize(
+    ("spec", "message"),
+    [
+        ("mous", r"unknown input 'mous' \(did you mean 'mouse'\?\); expected one of hid, "),
+        ("simulatd", r"did you mean 'simulated'"),
+        ("scripted", r"expected scripted:FILE.csv"),
+        ("mouse", r"the mouse source needs a PsychoPy window"),
+        ("joystick:x", r"expected joystick:N with N a number"),
+    ],
+)
 def test_open_source_usage_errors(spec, message):
     with pytest.raises(UsageError, match=message):
         open_source(spec, clock=FakeClock())

@@ -96,8 +96,7 @@ def test_structure_errors(tmp_path):
     assert ":2:1: <expression>: emotion 'fear' does not match the file name 'joy.xml'" in text
     assert (
         ":3:3: <fap>: FAP 12 is 'raise_l_cornerlip', not 'raise_r_cornerlip' "
-        "('raise_r_cornerlip' is FAP 13)"
-        in text
+        "('raise_r_cornerlip' is FAP 13)" in text
     )
     assert ":4:3: <fap>: FAP 12 (raise_l_cornerlip) is given twice (first at line 3)" in text
     assert ":5:3: unknown element <fapp> (did you mean 'fap'?)" in text
@@ -176,8 +175,11 @@ def test_action_unit_errors(tmp_path):
 
 def test_summed_action_units_out_of_range_are_reported(tmp_path):
     au = '  <au id="26" intensity="E"/>\n'
-    p = _write(tmp_path, '<expression emotion="fear">\n' + au + '  <fap id="3" value="900"/>\n'
-               "</expression>\n", "fear.xml")
+    p = _write(
+        tmp_path,
+        '<expression emotion="fear">\n' + au + '  <fap id="3" value="900"/>\n</expression>\n',
+        "fear.xml",
+    )
     (prob,) = _problems(p)
     assert prob.endswith(
         ":2:1: <expression>: FAP 3 (open_jaw): the action units and <fap> values sum to "

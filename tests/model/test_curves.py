@@ -105,13 +105,16 @@ def test_array_evaluation():
     assert out[1, 1] == 0.5 and math.isclose(out[0, 1], curve(0.2))
 
 
-@pytest.mark.parametrize("points, message", [
-    (((0, 0),), "at least 2 control points"),
-    (((0.1, 0), (1, 1)), "first control point must have x = 0"),
-    (((0, 0), (0.9, 1)), "last control point must have x = 1"),
-    (((0, 0), (0.6, 0.2), (0.4, 0.8), (1, 1)), "x must not decrease"),
-    (((0, 0), (0.5, 1.2), (1, 1)), r"expected a point in \[0, 1\]\^2"),
-])
+@pytest.mark.parametrize(
+    "points, message",
+    [
+        (((0, 0),), "at least 2 control points"),
+        (((0.1, 0), (1, 1)), "first control point must have x = 0"),
+        (((0, 0), (0.9, 1)), "last control point must have x = 1"),
+        (((0, 0), (0.6, 0.2), (0.4, 0.8), (1, 1)), "x must not decrease"),
+        (((0, 0), (0.5, 1.2), (1, 1)), r"expected a point in \[0, 1\]\^2"),
+    ],
+)
 def test_rejects_invalid_control_points(points, message):
     with pytest.raises(ValueError, match=message):
         BezierCurve(points)

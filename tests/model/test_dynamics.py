@@ -18,8 +18,9 @@ rate = st.floats(0.001, 1.0)
 
 def make_profile(incs, decs, curve=None):
     curve = curve or BezierCurve()
-    emotions = {e: EmotionProfile(i, d, curve)
-                for e, i, d in zip(EMOTIONS, incs, decs, strict=True)}
+    emotions = {
+        e: EmotionProfile(i, d, curve) for e, i, d in zip(EMOTIONS, incs, decs, strict=True)
+    }
     return Profile("test", "test profile", emotions)
 
 
@@ -29,8 +30,11 @@ def paper_rule(c, target, inc, dec):
 
 
 @settings(max_examples=25, deadline=None)
-@given(st.lists(rate, min_size=8, max_size=8), st.lists(rate, min_size=8, max_size=8),
-       st.integers(0, 2**32 - 1))
+@given(
+    st.lists(rate, min_size=8, max_size=8),
+    st.lists(rate, min_size=8, max_size=8),
+    st.integers(0, 2**32 - 1),
+)
 def test_equals_per_frame_rule_at_60hz(incs, decs, seed):
     rng = np.random.default_rng(seed)
     model = ExpressiveModel(make_profile(incs, decs, BezierCurve(((0, 0), (0.3, 0.8), (1, 1)))))
@@ -92,8 +96,8 @@ def test_inc_half_rises_by_exactly_a_twentieth():
     joy = CORNERS.vectors[EMOTIONS.index("joy")]
     values = [model.step(joy, 1 / 60).c[EMOTIONS.index("joy")] for _ in range(30)]
     diffs = np.diff([0.0, *values])
-    assert np.allclose(diffs[:20], 0.05, rtol=0, atol=1e-15)   # 20 frames x 0.05 = 1
-    assert values[19] == 1.0 and values[29] == 1.0             # then holds the target
+    assert np.allclose(diffs[:20], 0.05, rtol=0, atol=1e-15)  # 20 frames x 0.05 = 1
+    assert values[19] == 1.0 and values[29] == 1.0  # then holds the target
 
 
 def run(profile, gesture, duration, hz):
@@ -118,8 +122,9 @@ ALL = ["neutral", "fast", "slow", "low_expressivity", "high_expressivity", "nega
 # the 60 Hz run can be off by up to one step (it turns only on its own frames); for
 # a profile that never catches up (slow), these offsets add up over many turns, so
 # the sweep is used for the profiles that track their target between turns.
-CASES = [(n, "hold") for n in ALL] + [(n, "sweep") for n in
-                                        ["neutral", "fast", "high_expressivity", "negative"]]
+CASES = [(n, "hold") for n in ALL] + [
+    (n, "sweep") for n in ["neutral", "fast", "high_expressivity", "negative"]
+]
 
 
 @pytest.mark.parametrize("name, gesture", CASES)

@@ -14,11 +14,27 @@ point = st.tuples(coord, coord, coord)
 
 
 def test_canonical_order_and_signs():
-    assert EMOTIONS == ("fear", "distress", "anger", "reproach", "joy", "relief",
-                        "satisfaction", "admiration")
+    assert EMOTIONS == (
+        "fear",
+        "distress",
+        "anger",
+        "reproach",
+        "joy",
+        "relief",
+        "satisfaction",
+        "admiration",
+    )
     # the corner table of docs/profiles.md ("The PAD corners"), row by row.
-    expected = [[-1, 1, -1], [-1, -1, -1], [-1, 1, 1], [-1, -1, 1],
-                [1, 1, 1], [1, -1, 1], [1, -1, -1], [1, 1, -1]]
+    expected = [
+        [-1, 1, -1],
+        [-1, -1, -1],
+        [-1, 1, 1],
+        [-1, -1, 1],
+        [1, 1, 1],
+        [1, -1, 1],
+        [1, -1, -1],
+        [1, 1, -1],
+    ]
     assert CORNERS.vectors.tolist() == expected
 
 

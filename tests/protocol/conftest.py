@@ -13,8 +13,15 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-PROFILES = ("fast", "high_expressivity", "low_expressivity", "negative", "neutral", "positive",
-            "slow")
+PROFILES = (
+    "fast",
+    "high_expressivity",
+    "low_expressivity",
+    "negative",
+    "neutral",
+    "positive",
+    "slow",
+)
 FACE = "face:\n  name: {name}\n"
 
 

@@ -18,8 +18,13 @@ def _example() -> str:
 def test_the_complete_example_loads(write):
     p = load_protocol(write(_example()))
     assert [b.name for b in p.blocks] == ["practice", "main"]
-    assert [q.id for q in p.questions] == ["profile_choice", "mood", "expressivity", "liking",
-                                           "comment"]
+    assert [q.id for q in p.questions] == [
+        "profile_choice",
+        "mood",
+        "expressivity",
+        "liking",
+        "comment",
+    ]
     assert p.question("comment").response == "keyboard"
     assert p.strings.confirm == "Valider"
     assert (p.strings.escape_yes, p.strings.escape_no) == ("o", "n")

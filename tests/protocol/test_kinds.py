@@ -22,32 +22,52 @@ def test_the_four_kinds_in_the_order_errors_list_them():
 
 
 def test_how_the_analysis_reads_each_answer_column():
-    assert dict(READING) == {"choice": "categorical", "slider": "numeric",
-                             "likert": "numeric", "text": "text"}
+    assert dict(READING) == {
+        "choice": "categorical",
+        "slider": "numeric",
+        "likert": "numeric",
+        "text": "text",
+    }
 
 
-@pytest.mark.parametrize(("question", "keys"), [
-    (CHOICE, {"options": [{"id": "a", "label": "A"}, {"id": "b", "label": "B"}]}),
-    (SLIDER, {"min": 0.0, "max": 10.0, "ticks": [0.0, 10.0], "labels": [], "start": None,
-              "granularity": 0.0, "show_value": False, "measures": None}),
-    (LIKERT, {"points": 5, "labels": [], "start": None, "show_value": False,
-              "measures": None}),
-    (TEXT, {"max_length": 5}),
-])
+@pytest.mark.parametrize(
+    ("question", "keys"),
+    [
+        (CHOICE, {"options": [{"id": "a", "label": "A"}, {"id": "b", "label": "B"}]}),
+        (
+            SLIDER,
+            {
+                "min": 0.0,
+                "max": 10.0,
+                "ticks": [0.0, 10.0],
+                "labels": [],
+                "start": None,
+                "granularity": 0.0,
+                "show_value": False,
+                "measures": None,
+            },
+        ),
+        (LIKERT, {"points": 5, "labels": [], "start": None, "show_value": False, "measures": None}),
+        (TEXT, {"max_length": 5}),
+    ],
+)
 def test_each_kind_writes_its_own_keys(question, keys):
     kind = kind_of(question)
     assert kind.to_yaml(question) == keys
     assert set(keys) <= set(kind.keys)
 
 
-@pytest.mark.parametrize(("question", "set_to", "ready", "logged"), [
-    (CHOICE, {"choice": 1}, True, "b"),
-    (CHOICE, {}, False, None),
-    (SLIDER, {"value": 2.5}, True, 2.5),
-    (LIKERT, {"value": 3.4}, True, 3),  # Likert logs the nearest point, an int
-    (LIKERT, {}, False, None),
-    (TEXT, {"text": "hi"}, True, "hi"),
-])
+@pytest.mark.parametrize(
+    ("question", "set_to", "ready", "logged"),
+    [
+        (CHOICE, {"choice": 1}, True, "b"),
+        (CHOICE, {}, False, None),
+        (SLIDER, {"value": 2.5}, True, 2.5),
+        (LIKERT, {"value": 3.4}, True, 3),  # Likert logs the nearest point, an int
+        (LIKERT, {}, False, None),
+        (TEXT, {"text": "hi"}, True, "hi"),
+    ],
+)
 def test_answer_rules(question, set_to, ready, logged):
     state = AnswerState(question)
     for name, value in set_to.items():
@@ -81,17 +101,22 @@ class Recorder:
         def record(*args):
             self.calls.append(name)
             return {"choose": 1, "rate": 0.25, "describe": "calm"}.get(name)
+
         return record
 
 
-@pytest.mark.parametrize(("question", "widget", "hand", "decision", "entered"), [
-    (CHOICE, "option_list", "pick_option", "choose", ("choice", 1)),
-    (SLIDER, "scale_bar", "move_marker", "rate", ("value", 2.5)),
-    (LIKERT, "scale_bar", "move_marker", "rate", ("value", 2.0)),
-    (TEXT, "text_field", "type_text", "describe", ("text", "calm")),
-])
+@pytest.mark.parametrize(
+    ("question", "widget", "hand", "decision", "entered"),
+    [
+        (CHOICE, "option_list", "pick_option", "choose", ("choice", 1)),
+        (SLIDER, "scale_bar", "move_marker", "rate", ("value", 2.5)),
+        (LIKERT, "scale_bar", "move_marker", "rate", ("value", 2.0)),
+        (TEXT, "text_field", "type_text", "describe", ("text", "calm")),
+    ],
+)
 def test_each_kind_picks_its_widget_hand_rule_and_simulated_decision(
-        question, widget, hand, decision, entered):
+    question, widget, hand, decision, entered
+):
     kind, r, state = kind_of(question), Recorder(), AnswerState(question)
     kind.draw(r, state)
     kind.edit(r, state, None, 0.0, True)

@@ -83,7 +83,10 @@ def test_minimal_protocol_gets_the_documented_defaults(write):
     assert (p.blocks[0].order, p.blocks[0].repetitions, p.blocks[0].practice) == ("fixed", 1, False)
     assert p.display.fullscreen is True and p.display.units == "height"
     assert p.input.source == "hid" and p.input.axis_map.to_dict() == {
-        "pleasure": "x", "arousal": "y", "dominance": "z"}
+        "pleasure": "x",
+        "arousal": "y",
+        "dominance": "z",
+    }
     assert (p.trial.duration, p.trial.min_duration, p.trial.end) == (30.0, 0.0, "time")
     assert p.trial.centre_gate.enabled and p.trial.countdown == 0.0
     assert p.questions == ()
@@ -129,24 +132,35 @@ def test_question_shorthands_and_scales(write):
     assert p.question("mood").options == (Option("happy", "happy"), Option("sad", "Not happy"))
     speed = p.question("speed").scale
     assert (speed.min, speed.max, speed.ticks, speed.start, speed.granularity) == (
-        -1.0, 1.0, (-1.0, 0.0, 1.0), 0.0, 0.5)
+        -1.0,
+        1.0,
+        (-1.0, 0.0, 1.0),
+        0.0,
+        0.5,
+    )
     like = p.question("like").scale
     assert (like.min, like.max, like.ticks, like.labels) == (
-        1.0, 5.0, (1.0, 2.0, 3.0, 4.0, 5.0), ("no", "yes"))
+        1.0,
+        5.0,
+        (1.0, 2.0, 3.0, 4.0, 5.0),
+        ("no", "yes"),
+    )
     assert p.question("note").response == "keyboard" and p.question("note").max_length == 50
 
 
 def test_profile_labels_use_spaces(write):
     question = "questions:\n  - {id: q, type: choice, prompt: P, options: profiles}\n"
-    p = load_protocol(write(MINIMAL.replace("[slow, fast]", "[low_expressivity, slow]")
-                            + question))
-    assert p.question("q").options == (Option("low_expressivity", "low expressivity"),
-                                       Option("slow", "slow"))
+    p = load_protocol(write(MINIMAL.replace("[slow, fast]", "[low_expressivity, slow]") + question))
+    assert p.question("q").options == (
+        Option("low_expressivity", "low expressivity"),
+        Option("slow", "slow"),
+    )
 
 
 def test_numeric_agent_labels(write):
-    p = load_protocol(write("name: n\nagents: {1: slow, 2: fast}\n"
-                            "blocks:\n  - {name: b, trials: [2, 1]}\n"))
+    p = load_protocol(
+        write("name: n\nagents: {1: slow, 2: fast}\nblocks:\n  - {name: b, trials: [2, 1]}\n")
+    )
     assert list(p.agents) == ["1", "2"] and p.blocks[0].agents == ("2", "1")
 
 
@@ -180,7 +194,8 @@ def test_to_yaml_loads_again_to_the_same_protocol(write, text):
     # shorthand options come back as explicit lists: only options_from differs
     questions = tuple(dataclasses.replace(q, options_from=None) for q in p.questions)
     assert dataclasses.replace(again, **strip) == dataclasses.replace(
-        p, questions=questions, **strip)
+        p, questions=questions, **strip
+    )
 
 
 @pytest.mark.parametrize("order", ["random", "balanced_latin_square"])

@@ -73,13 +73,19 @@ def test_plan_records_the_seed_and_inputs(write):
 
 def test_plan_does_not_depend_on_python_hash_randomisation(write):
     path = write(RANDOM)
-    code = ("import sys; from experiment.protocol import load_protocol, make_plan; "
-            f"p = make_plan(load_protocol({str(path)!r}), 'P3', 1); "
-            "print([t.agent for t in p.trials])")
+    code = (
+        "import sys; from experiment.protocol import load_protocol, make_plan; "
+        f"p = make_plan(load_protocol({str(path)!r}), 'P3', 1); "
+        "print([t.agent for t in p.trials])"
+    )
     outputs = {
-        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                       env={"PYTHONHASHSEED": seed, "PADLAB_HOME": str(path.parents[1] / "home"),
-                            "PATH": ""}).stdout
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={"PYTHONHASHSEED": seed, "PADLAB_HOME": str(path.parents[1] / "home"), "PATH": ""},
+        ).stdout
         for seed in ("1", "2")
     }
     assert len(outputs) == 1 and outputs.pop().startswith("['")
@@ -111,7 +117,12 @@ def test_practice_first_then_main(write):
     plan = make_plan(load_protocol(write(STUDY)), "1")
     first = plan.trials[0]
     assert (first.index, first.block, first.block_index, first.practice, first.profile) == (
-        1, "practice", 1, True, "neutral")
+        1,
+        "practice",
+        1,
+        True,
+        "neutral",
+    )
     assert [t.index for t in plan.trials] == list(range(1, 20))
     assert all(not t.practice and t.block_index == 2 for t in plan.trials[1:])
     assert [t.trial_in_block for t in plan.trials[1:]] == list(range(1, 19))
@@ -137,7 +148,8 @@ def test_balanced_square_across_a_complete_set_of_participants(write):
 
 def test_odd_balanced_square_needs_twice_as_many_participants(write):
     text = STUDY.replace(SIX, "[slow, fast, negative, positive, neutral]").replace(
-        "  - {name: practice, practice: true, trials: [neutral]}\n", "")
+        "  - {name: practice, practice: true, trials: [neutral]}\n", ""
+    )
     p = load_protocol(write(text))
     assert make_plan(p, "1").n_cells == 10
     rows = [_main_sequence(make_plan(p, str(k)))[:5] for k in range(1, 11)]
@@ -155,8 +167,10 @@ def test_participant_number_picks_the_row(write):
 
 
 def test_cells_cover_every_square_size(write):
-    text = STUDY + "  - {name: extra, profiles: [slow, fast, negative, positive], " \
-                   "order: latin_square}\n"
+    text = (
+        STUDY + "  - {name: extra, profiles: [slow, fast, negative, positive], "
+        "order: latin_square}\n"
+    )
     text = text.replace("instructions:\n  break: {every: 6}\n", "") + "instructions: {}\n"
     p = load_protocol(write(text))
     plan = make_plan(p, "9")
@@ -164,18 +178,14 @@ def test_cells_cover_every_square_size(write):
     assert [(b.row, b.n_rows) for b in plan.blocks] == [(None, None), (3, 6), (1, 4)]
 
 
-@pytest.mark.parametrize("participant, number", [("1", 1), ("007", 7), ("P12", 12),
-                                                 ("sub-03", 3)])
-
-
+@pytest.mark.parametrize("participant, number", [("1", 1), ("007", 7), ("P12", 12), ("sub-03", 3)])
 def test_participant_number(participant, number):
     assert participant_number(participant) == number
 
 
-@pytest.mark.parametrize("participant, message", [("abc", "has no digits"),
-                                                  ("2024-05", "has 2 groups of digits")])
-
-
+@pytest.mark.parametrize(
+    "participant, message", [("abc", "has no digits"), ("2024-05", "has 2 groups of digits")]
+)
 def test_participant_without_one_number_is_refused_for_latin_squares(write, participant, message):
     p = load_protocol(write(STUDY))
     with pytest.raises(UsageError, match=message):
@@ -201,7 +211,11 @@ def test_fixed_order_repeats_the_list(write):
     text = "name: f\nblocks:\n  - {name: b, trials: [slow, fast], repetitions: 2}\n"
     plan = make_plan(load_protocol(write(text)), "x")
     assert [(t.agent, t.repetition) for t in plan.trials] == [
-        ("slow", 1), ("fast", 1), ("slow", 2), ("fast", 2)]
+        ("slow", 1),
+        ("fast", 1),
+        ("slow", 2),
+        ("fast", 2),
+    ]
 
 
 @settings(max_examples=200, deadline=None)

@@ -28,12 +28,36 @@ instructions:
 """
 BASES = [yaml.safe_load(FULL), yaml.safe_load(IMPLICIT)]
 
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-3, 40), st.floats(-2, 40),
-                    st.sampled_from(["", "x", "slow", "all", "profiles", "time", "#00ff00",
-                                     "{trial}", "{", "hid:1:2", "-x", "random"]))
-values = st.recursive(scalars, lambda inner: st.one_of(
-    st.lists(inner, max_size=3), st.dictionaries(st.sampled_from(["id", "a", "name"]), inner,
-                                                 max_size=2)), max_leaves=4)
+scalars = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-3, 40),
+    st.floats(-2, 40),
+    st.sampled_from(
+        [
+            "",
+            "x",
+            "slow",
+            "all",
+            "profiles",
+            "time",
+            "#00ff00",
+            "{trial}",
+            "{",
+            "hid:1:2",
+            "-x",
+            "random",
+        ]
+    ),
+)
+values = st.recursive(
+    scalars,
+    lambda inner: st.one_of(
+        st.lists(inner, max_size=3),
+        st.dictionaries(st.sampled_from(["id", "a", "name"]), inner, max_size=2),
+    ),
+    max_leaves=4,
+)
 
 
 def _paths(data, prefix=()):
@@ -63,8 +87,11 @@ def _replace(data, path, value):
 
 
 # PADLAB_FUZZ=2000 for a longer search.
-@settings(max_examples=int(os.environ.get("PADLAB_FUZZ", "150")), deadline=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=int(os.environ.get("PADLAB_FUZZ", "150")),
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
 @given(case=st.sampled_from(CASES), value=st.one_of(values, st.just(DELETE)))
 def test_any_value_anywhere_is_reported_not_crashed(write, case, value):
     base, path = case
@@ -72,8 +99,9 @@ def test_any_value_anywhere_is_reported_not_crashed(write, case, value):
     try:
         protocol = load_protocol(path_file)
     except InputError as exc:
-        assert exc.problems and all(p.file == str(path_file) or p.file.endswith(".yaml")
-                                    for p in exc.problems)
+        assert exc.problems and all(
+            p.file == str(path_file) or p.file.endswith(".yaml") for p in exc.problems
+        )
         return
     # a protocol that loads can be planned and written out again
     plan = make_plan(protocol, "3")
@@ -81,8 +109,10 @@ def test_any_value_anywhere_is_reported_not_crashed(write, case, value):
     assert make_plan(again, "3").trials == plan.trials
 
 
-@pytest.mark.parametrize("text", ["[1, 2]\n", "just text\n", "name: x\nblocks: 3\n",
-                                  "name: x\nblocks: [3, [1], {}]\n", "\n"])
+@pytest.mark.parametrize(
+    "text",
+    ["[1, 2]\n", "just text\n", "name: x\nblocks: 3\n", "name: x\nblocks: [3, [1], {}]\n", "\n"],
+)
 def test_odd_documents_are_input_errors(write, text):
     with pytest.raises(InputError):
         load_protocol(write(text))

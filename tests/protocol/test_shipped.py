@@ -52,8 +52,11 @@ def test_courgeon2008_is_the_full_replication():
     assert {p.agents[a].profile for a in main_block.agents} == SIX
     assert (p.trial.duration, p.trial.end) == (30.0, "time")
     assert [(q.id, q.type) for q in p.questions] == [
-        ("profile_choice", "choice"), ("expressivity", "slider"), ("speed", "slider"),
-        ("valence", "slider")]
+        ("profile_choice", "choice"),
+        ("expressivity", "slider"),
+        ("speed", "slider"),
+        ("valence", "slider"),
+    ]
     assert {o.id for o in p.questions[0].options} == SIX
 
 

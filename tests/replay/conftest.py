@@ -31,26 +31,55 @@ def trial_frames(trial: int, count: int, t0: float, step: float = 1 / 60) -> lis
         if k:
             c[k % 8] = min(1.0, 0.05 * k)
         n = c.copy()
-        rows.append([trial, k, t0 + k * step, step, t0 + k * step - 0.004,
-                     0.1, 0.2, 0.3, 0, 0.1 * (k % 10), -0.2, 0.3, *n, *n, *c,
-                     0.0, 0.0, 0.0, 0.0])  # the agent-life columns: life off
+        rows.append(
+            [
+                trial,
+                k,
+                t0 + k * step,
+                step,
+                t0 + k * step - 0.004,
+                0.1,
+                0.2,
+                0.3,
+                0,
+                0.1 * (k % 10),
+                -0.2,
+                0.3,
+                *n,
+                *n,
+                *c,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ]
+        )  # the agent-life columns: life off
     return rows
 
 
-def write_session(folder: Path, frames: list[list], trials: list[dict],
-                  torn_tail: str = "") -> Path:
+def write_session(
+    folder: Path, frames: list[list], trials: list[dict], torn_tail: str = ""
+) -> Path:
     """Write session.json, protocol.yaml, trials.csv and frames.csv into ``folder``."""
     folder.mkdir(parents=True)
-    (folder / "session.json").write_text(json.dumps(
-        {"status": "complete", "participant": "p01", "session": "1",
-         "protocol": {"name": "tiny", "sha256": "00"}}))
+    (folder / "session.json").write_text(
+        json.dumps(
+            {
+                "status": "complete",
+                "participant": "p01",
+                "session": "1",
+                "protocol": {"name": "tiny", "sha256": "00"},
+            }
+        )
+    )
     (folder / "protocol.yaml").write_text(PROTOCOL_YAML)
     lines = [",".join(TRIAL_COLUMNS)]
     for t in trials:
         lines.append(",".join(str(t.get(c, "")) for c in TRIAL_COLUMNS))
     (folder / "trials.csv").write_text("\n".join(lines) + "\n")
-    body = "\n".join(",".join(f"{v:.10g}" if isinstance(v, float) else str(v) for v in r)
-                     for r in frames)
+    body = "\n".join(
+        ",".join(f"{v:.10g}" if isinstance(v, float) else str(v) for v in r) for r in frames
+    )
     (folder / "frames.csv").write_text(",".join(FRAME_COLUMNS) + "\n" + body + "\n" + torn_tail)
     return folder
 
@@ -59,8 +88,10 @@ def write_session(folder: Path, frames: list[list], trials: list[dict],
 def session(tmp_path) -> Path:
     """Trial 1 (agent A, 6 frames) and trial 2 (agent B, 12 frames), both complete."""
     frames = trial_frames(1, 6, 1.0) + trial_frames(2, 12, 5.0)
-    trials = [{"trial": 1, "profile": "fast", "agent": "A", "n_frames": 6},
-              {"trial": 2, "profile": "slow", "agent": "B", "n_frames": 12}]
+    trials = [
+        {"trial": 1, "profile": "fast", "agent": "A", "n_frames": 6},
+        {"trial": 2, "profile": "slow", "agent": "B", "n_frames": 12},
+    ]
     return write_session(tmp_path / "ses-1", frames, trials)
 
 

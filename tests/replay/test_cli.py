@@ -15,8 +15,10 @@ def _run(capsys, *argv) -> tuple[int, str]:
 def test_not_a_session_folder(tmp_path, capsys):
     code, err = _run(capsys, tmp_path, "--trial", 1, "--out", tmp_path / "x.mp4")
     assert code == 2
-    assert err == (f"padlab: error: {tmp_path} is not a PADlab session folder "
-                   "(no session.json or frames.csv)\n")
+    assert err == (
+        f"padlab: error: {tmp_path} is not a PADlab session folder "
+        "(no session.json or frames.csv)\n"
+    )
 
 
 def test_missing_folder(tmp_path, capsys):

@@ -36,8 +36,9 @@ def test_first_frame_matches_the_neutral_render(session, tmp_path, gl_ctx, coars
     assert np.abs(iio.imread(pngs[5]).astype(int) - neutral).max() > 0
 
 
-def test_reduced_replay_renders_small_and_scales_to_the_video_size(session, tmp_path, gl_ctx,
-                                                                   coarse_face):
+def test_reduced_replay_renders_small_and_scales_to_the_video_size(
+    session, tmp_path, gl_ctx, coarse_face
+):
     from PIL import Image
 
     from experiment.face import render_image

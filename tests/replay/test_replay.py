@@ -44,8 +44,9 @@ def test_first_frame_is_the_neutral_render(session, tmp_path, band_renderers):
 
 def test_mp4_has_the_right_frame_count(session, tmp_path, band_renderers):
     out = tmp_path / "trial2.mp4"
-    result = replay_trial(session, 2, str(out), band_renderers,
-                          ReplayOptions(size=32, fps=30, progress=False))
+    result = replay_trial(
+        session, 2, str(out), band_renderers, ReplayOptions(size=32, fps=30, progress=False)
+    )
     assert result.frames == 6  # 12 frames at 60 Hz = 0.2 s = 6 frames at 30 fps
     reader = iio2.get_reader(out)
     assert reader.count_frames() == 6
@@ -64,12 +65,14 @@ def test_gif_loops_at_25_fps(session, tmp_path, band_renderers):
 
 def test_panel_is_drawn_on_the_right(session, tmp_path, band_renderers):
     out = tmp_path / "frames"
-    replay_trial(session, 2, f"{out}/", band_renderers,
-                 ReplayOptions(size=64, panel=True, progress=False))
+    replay_trial(
+        session, 2, f"{out}/", band_renderers, ReplayOptions(size=64, panel=True, progress=False)
+    )
     images = [iio.imread(p) for p in _pngs(out)]
     assert images[0].shape == (64, 64 + 52, 3)  # panel width 2 * round(0.4 * 64)
-    np.testing.assert_array_equal(images[5][:, :64], band_renderers.made[0].render(
-        load_trial(session, 2).c[5]))
+    np.testing.assert_array_equal(
+        images[5][:, :64], band_renderers.made[0].render(load_trial(session, 2).c[5])
+    )
     assert not np.array_equal(images[0][:, 64:], images[5][:, 64:])  # bars and point move
 
 
@@ -78,8 +81,10 @@ def test_recovered_session(tmp_path, band_renderers, make_session, frames_for):
     # cut by a crash: no trials.csv row and a torn last frames.csv line.
     frames = frames_for(1, 6, 1.0) + frames_for(2, 4, 3.0) + frames_for(2, 9, 9.0)
     frames += frames_for(3, 7, 20.0)
-    trials = [{"trial": 1, "profile": "fast", "agent": "A"},
-              {"trial": 2, "profile": "slow", "agent": "B"}]
+    trials = [
+        {"trial": 1, "profile": "fast", "agent": "A"},
+        {"trial": 2, "profile": "slow", "agent": "B"},
+    ]
     folder = make_session(tmp_path / "ses-2", frames, trials, torn_tail="3,7,20.1166,0.0")
     assert load_trial(folder, 2).time[0] == 9.0
     out = tmp_path / "t3"
@@ -104,22 +109,26 @@ def test_bad_inputs_are_usage_errors(session, tmp_path, band_renderers):
         replay_trial(session, 1, str(tmp_path / "old.mp4"), band_renderers, QUIET)
 
 
-def test_killed_session_not_recovered_reads_the_journal(tmp_path, band_renderers,
-                                                        make_session, frames_for):
+def test_killed_session_not_recovered_reads_the_journal(
+    tmp_path, band_renderers, make_session, frames_for
+):
     from experiment.datalog.journal import FrameJournal
     from experiment.record import FrameRecord
 
     # Killed during trial 2: frames.csv has trial 1 only, the journal has both; the face
     # comes from trial 2's trial_start event (no trials.csv row).
-    folder = make_session(tmp_path / "ses-3", frames_for(1, 6, 1.0),
-                          [{"trial": 1, "profile": "fast", "agent": "A"}])
+    folder = make_session(
+        tmp_path / "ses-3", frames_for(1, 6, 1.0), [{"trial": 1, "profile": "fast", "agent": "A"}]
+    )
     journal = FrameJournal(folder / "frames.journal")
     for row in frames_for(1, 6, 1.0) + frames_for(2, 10, 4.0):
-        journal.append(FrameRecord(*row[:12], np.array(row[12:20]), np.array(row[20:28]),
-                                   np.array(row[28:36])))
+        journal.append(
+            FrameRecord(*row[:12], np.array(row[12:20]), np.array(row[20:28]), np.array(row[28:36]))
+        )
     journal.close()
     (folder / "events.csv").write_text(
-        'time,trial,kind,detail\n4.0,2,trial_start,"{""agent"": ""Z"", ""face"": ""other""}"\n')
+        'time,trial,kind,detail\n4.0,2,trial_start,"{""agent"": ""Z"", ""face"": ""other""}"\n'
+    )
     result = replay_trial(folder, 2, f"{tmp_path / 'out'}/", band_renderers, QUIET)
     assert (result.frames, result.face) == (10, "other")
     assert result.note == "frames read from frames.journal (session not recovered)"

@@ -37,18 +37,32 @@ def tiny_protocol(duration: float = 1.0, profiles=PROFILES[:3], **trial) -> Prot
     """Three short trials, a choice and a slider question, no face."""
     agents = {p: Agent(p, p, "default", resolve_profile_path(p)) for p in profiles}
     questions = (
-        Question("profile_choice", "choice", "Which profile?",
-                 options=tuple(Option(p, p.replace("_", " ")) for p in profiles),
-                 options_from="profiles"),
-        Question("expressivity", "slider", "How expressive?",
-                 scale=Scale(0.0, 1.0, (0.0, 0.5, 1.0), ("low", "high"))),
+        Question(
+            "profile_choice",
+            "choice",
+            "Which profile?",
+            options=tuple(Option(p, p.replace("_", " ")) for p in profiles),
+            options_from="profiles",
+        ),
+        Question(
+            "expressivity",
+            "slider",
+            "How expressive?",
+            scale=Scale(0.0, 1.0, (0.0, 0.5, 1.0), ("low", "high")),
+        ),
     )
     settings = TrialSettings(duration=duration, centre_gate=CentreGate(True, 0.15, 0.2))
     settings = replace(settings, **trial)
-    return Protocol(name="tiny", version="1", seed=7,
-                    blocks=(Block("main", tuple(profiles), order="random"),),
-                    agents=MappingProxyType(agents), trial=settings, questions=questions,
-                    sha256="0" * 64)
+    return Protocol(
+        name="tiny",
+        version="1",
+        seed=7,
+        blocks=(Block("main", tuple(profiles), order="random"),),
+        agents=MappingProxyType(agents),
+        trial=settings,
+        questions=questions,
+        sha256="0" * 64,
+    )
 
 
 class Models:
@@ -65,9 +79,19 @@ def axis_map(sample):
     return (sample.x, sample.y, sample.z)
 
 
-def headless_session(tmp_path: Path, protocol=None, keys=(), outages=None,
-                     first_trial=0, extra_observers=(), participant_id="1", create=True,
-                     start=0.0, noise=0.0, resumed=False):
+def headless_session(
+    tmp_path: Path,
+    protocol=None,
+    keys=(),
+    outages=None,
+    first_trial=0,
+    extra_observers=(),
+    participant_id="1",
+    create=True,
+    start=0.0,
+    noise=0.0,
+    resumed=False,
+):
     """A whole headless session (fake clock, no window) writing into ``tmp_path``."""
     protocol = protocol or tiny_protocol()
     plan = make_plan(protocol, participant_id, 1)
@@ -83,11 +107,25 @@ def headless_session(tmp_path: Path, protocol=None, keys=(), outages=None,
     source = SimulatedStick(sim, clock, outages)
     source.start()
     log = DataLog(paths, qids, protocol.label_names)
-    io = SessionIO(display=HeadlessDisplay(clock), screen=RecordingScreen(),
-                   renderers=lambda face: NullRenderer(), source=source,
-                   keys=ScriptedKeys(keys, clock), pointer=NoPointer(), clock=clock)
+    io = SessionIO(
+        display=HeadlessDisplay(clock),
+        screen=RecordingScreen(),
+        renderers=lambda face: NullRenderer(),
+        source=source,
+        keys=ScriptedKeys(keys, clock),
+        pointer=NoPointer(),
+        clock=clock,
+    )
     info = {"participant": participant_id, "session": 1, "seed": plan.seed}
-    spec = SessionSpec(protocol=protocol, plan=plan, participant=sim, models=models,
-                       axis_map=axis_map, observers=(log, sim, *extra_observers), info=info,
-                       first_trial=first_trial, resumed=resumed)
+    spec = SessionSpec(
+        protocol=protocol,
+        plan=plan,
+        participant=sim,
+        models=models,
+        axis_map=axis_map,
+        observers=(log, sim, *extra_observers),
+        info=info,
+        first_trial=first_trial,
+        resumed=resumed,
+    )
     return spec, io, paths, log

@@ -35,14 +35,19 @@ def test_participant_label_must_fit_a_folder_name(tmp_path, capsys):
 
 
 def test_resume_needs_an_existing_folder(tmp_path, capsys):
-    code, err = run_cli(capsys, "run", TINY, "--participant", "1", "--data", str(tmp_path),
-                        "--resume")
+    code, err = run_cli(
+        capsys, "run", TINY, "--participant", "1", "--data", str(tmp_path), "--resume"
+    )
     assert code == 2 and "--resume: no session folder" in err
 
 
-@pytest.mark.parametrize("size, message", [
-    ("10x10", "window size too small"), ("big", "expected WIDTHxHEIGHT like 800x600"),
-])
+@pytest.mark.parametrize(
+    "size, message",
+    [
+        ("10x10", "window size too small"),
+        ("big", "expected WIDTHxHEIGHT like 800x600"),
+    ],
+)
 def test_bad_window_size(capsys, size, message):
     with pytest.raises(SystemExit, match="2"):
         main(["run", TINY, "--participant", "1", "--size", size])
@@ -68,8 +73,11 @@ def test_recover_leaves_a_complete_session_alone(tmp_path, capsys):
     from experiment.record import EVENT_COLUMNS, FRAME_COLUMNS, TRIAL_COLUMNS
 
     (tmp_path / "session.json").write_text(json.dumps({"status": "complete"}))
-    for name, columns in (("trials", TRIAL_COLUMNS), ("frames", FRAME_COLUMNS),
-                          ("events", EVENT_COLUMNS)):
+    for name, columns in (
+        ("trials", TRIAL_COLUMNS),
+        ("frames", FRAME_COLUMNS),
+        ("events", EVENT_COLUMNS),
+    ):
         create_csv(tmp_path / f"{name}.csv", columns)
     assert main(["recover", str(tmp_path)]) == 0
     assert "status complete, nothing to recover" in capsys.readouterr().out

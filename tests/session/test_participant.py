@@ -13,14 +13,17 @@ from experiment.session.participant import HumanParticipant
 
 CHOICE = Question("q", "choice", "Which?", options=tuple(Option(k, k.upper()) for k in "abcd"))
 SLIDER = Question("s", "slider", "How much?", scale=Scale(0.0, 10.0, (0, 5, 10), ("lo", "hi")))
-LIKERT = Question("l", "likert", "Agree?",
-                  scale=Scale(1.0, 7.0, tuple(range(1, 8)), ("no", "yes"), granularity=1.0))
+LIKERT = Question(
+    "l",
+    "likert",
+    "Agree?",
+    scale=Scale(1.0, 7.0, tuple(range(1, 8)), ("no", "yes"), granularity=1.0),
+)
 TEXT = Question("t", "text", "Describe it", max_length=5)
 
 
 def inputs(keys=(), x=0.0, y=0.0, pressed=0, text="", pointer=None, now=0.0):
-    return Inputs(now, Sample(now, x, y, 0.0, pressed, True), pressed, tuple(keys), text,
-                  pointer)
+    return Inputs(now, Sample(now, x, y, 0.0, pressed, True), pressed, tuple(keys), text, pointer)
 
 
 def test_choice_with_arrow_keys_and_enter():
@@ -133,9 +136,18 @@ def test_instruction_text_is_reflowed_into_paragraphs():
     assert reflow(text) == "Welcome.\n\nMove the stick and watch. Steps:\n- tilt\n2) press"
 
 
-@pytest.mark.parametrize("symbol, name", [("ESCAPE", "escape"), ("_1", "1"), ("ENTER", "return"),
-                                          ("RETURN", "return"), ("NUM_ENTER", "num_enter"),
-                                          ("P", "p"), ("UP", "up")])
+@pytest.mark.parametrize(
+    "symbol, name",
+    [
+        ("ESCAPE", "escape"),
+        ("_1", "1"),
+        ("ENTER", "return"),
+        ("RETURN", "return"),
+        ("NUM_ENTER", "num_enter"),
+        ("P", "p"),
+        ("UP", "up"),
+    ],
+)
 def test_key_names_follow_psychopy(symbol, name):
     from experiment.session.keys import key_name
 

@@ -46,8 +46,7 @@ def test_complete_session_writes_every_trial_and_frame(tmp_path):
     assert status == "complete"
     rows = trial_rows(paths)
     assert [r["profile"] for r in rows] == [t.profile for t in spec.plan.trials]
-    assert read_rows(paths.trials_csv)[0] == list(trial_columns(["profile_choice",
-                                                                 "expressivity"]))
+    assert read_rows(paths.trials_csv)[0] == list(trial_columns(["profile_choice", "expressivity"]))
     f = frames(paths)
     # 1 s of exploration at 60 Hz: frames shown at 0, 1/60, ..., 59/60 s, each for one
     # period (the last one's ends at 1 s) -> 60 frames per trial (docs/session.md)
@@ -59,8 +58,15 @@ def test_complete_session_writes_every_trial_and_frame(tmp_path):
     assert all(r["end_reason"] == "time" and r["practice"] == "0" for r in rows)
     info = read_session(paths.session_json)
     assert (info["status"], info["trials_completed"], info["dropped_frames"]) == ("complete", 3, 0)
-    assert kinds(paths, 1) == ["trial_start", "exploration_end", "question_onset", "answer",
-                               "question_onset", "answer", "trial_end"]
+    assert kinds(paths, 1) == [
+        "trial_start",
+        "exploration_end",
+        "question_onset",
+        "answer",
+        "question_onset",
+        "answer",
+        "trial_end",
+    ]
 
 
 def test_same_inputs_give_the_same_session(tmp_path):
@@ -195,14 +201,15 @@ def test_dropped_frames_are_counted_per_trial(tmp_path):
 
 def test_resume_continues_at_the_first_unfinished_trial_with_the_same_plan(tmp_path):
     t = start_of(tmp_path, 2) + 0.51
-    spec, io, paths, log = headless_session(tmp_path / "s", keys=[(t, "escape"), (t + .2, "y")])
+    spec, io, paths, log = headless_session(tmp_path / "s", keys=[(t, "escape"), (t + 0.2, "y")])
     assert run_session(spec, io) == "aborted"
     log.close()
     point = prepare_resume(paths.root, spec.protocol, spec.plan)
     assert (point.first_trial, point.restarted) == (1, (2,))
     assert [r["trial"] for r in trial_rows(paths)] == ["1"]  # the partial attempt is set aside
-    spec2, io2, _, log2 = headless_session(tmp_path / "s", create=False, first_trial=1,
-                                           start=point.last_time + 1)
+    spec2, io2, _, log2 = headless_session(
+        tmp_path / "s", create=False, first_trial=1, start=point.last_time + 1
+    )
     spec2 = type(spec2)(**{**spec2.__dict__, "info": point.info})
     assert run_session(spec2, io2) == "complete"
     log2.close()
@@ -232,7 +239,7 @@ def test_resume_refuses_another_plan(tmp_path):
     from experiment.protocol import make_plan
 
     t = start_of(tmp_path, 2) + 0.5
-    spec, io, paths, log = headless_session(tmp_path / "s", keys=[(t, "escape"), (t + .2, "y")])
+    spec, io, paths, log = headless_session(tmp_path / "s", keys=[(t, "escape"), (t + 0.2, "y")])
     run_session(spec, io)
     log.close()
     other = make_plan(spec.protocol, "2", 1)
@@ -243,14 +250,31 @@ def test_resume_refuses_another_plan(tmp_path):
 def test_trial_start_events_carry_the_trial_metadata(tmp_path):
     _, spec, paths = run(tmp_path, protocol=tiny_protocol(profiles=("fast",)))
     ev = [e for e in read_rows(paths.events_csv)[1] if e["kind"] == "trial_start"]
-    assert json.loads(ev[0]["detail"]) == {"block": "main", "practice": 0, "agent": "fast",
-                                           "profile": "fast", "face": "default"}
+    assert json.loads(ev[0]["detail"]) == {
+        "block": "main",
+        "practice": 0,
+        "agent": "fast",
+        "profile": "fast",
+        "face": "default",
+    }
 
 
 def test_a_noiseless_simulated_participant_recognises_every_profile(tmp_path):
-    _, _, paths = run(tmp_path, protocol=tiny_protocol(profiles=(
-        "low_expressivity", "high_expressivity", "slow", "fast", "negative", "positive"),
-        duration=4.0), noise=0.0)
+    _, _, paths = run(
+        tmp_path,
+        protocol=tiny_protocol(
+            profiles=(
+                "low_expressivity",
+                "high_expressivity",
+                "slow",
+                "fast",
+                "negative",
+                "positive",
+            ),
+            duration=4.0,
+        ),
+        noise=0.0,
+    )
     rows = trial_rows(paths)
     assert [r["profile_choice"] for r in rows] == [r["profile"] for r in rows]
 
@@ -291,9 +315,16 @@ def test_breaks_block_intros_and_countdown_are_shown(tmp_path):
 
     from experiment.protocol import Instructions
 
-    proto = replace(tiny_protocol(countdown=2.0), instructions=Instructions(
-        start="Hello", block_intro={"main": "Three trials."}, break_every=1,
-        break_text="Break!", end="Bye"))
+    proto = replace(
+        tiny_protocol(countdown=2.0),
+        instructions=Instructions(
+            start="Hello",
+            block_intro={"main": "Three trials."},
+            break_every=1,
+            break_text="Break!",
+            end="Bye",
+        ),
+    )
     spec, io, paths, log = headless_session(tmp_path, protocol=proto)
     assert run_session(spec, io) == "complete"
     log.close()
@@ -325,8 +356,9 @@ def test_a_stick_lost_during_the_countdown_pauses_the_countdown(tmp_path):
     proto = tiny_protocol(countdown=2.0)
     start = start_of_protocol(tmp_path / "probe", proto, trial=1)
     t = start - 1.0  # one second into the two-second countdown of trial 1
-    spec, io, paths, log = headless_session(tmp_path / "s", protocol=proto,
-                                            outages=Outages(((t, t + 1.5),)))
+    spec, io, paths, log = headless_session(
+        tmp_path / "s", protocol=proto, outages=Outages(((t, t + 1.5),))
+    )
     assert run_session(spec, io) == "complete"
     log.close()
     rows = read_rows(paths.events_csv)[1]

@@ -67,8 +67,9 @@ def test_noise_makes_mistakes_at_a_rate_that_grows_with_it():
     rng = np.random.default_rng(1)
 
     def errors(noise):
-        return sum(judge(protos[t], protos, noise, rng).closest() != t
-                   for t in PROFILES for _ in range(40))
+        return sum(
+            judge(protos[t], protos, noise, rng).closest() != t for t in PROFILES for _ in range(40)
+        )
 
     low, high = errors(0.2), errors(2.0)
     assert low < high

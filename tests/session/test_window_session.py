@@ -46,8 +46,14 @@ def finished(virtual_display, tmp_path_factory):
 
 def test_folder_holds_exactly_the_contract_files(finished):
     assert sorted(p.name for p in finished.iterdir()) == [
-        "events.csv", "frames.csv", "frames.journal", "profiles", "protocol.yaml",
-        "session.json", "trials.csv"]
+        "events.csv",
+        "frames.csv",
+        "frames.journal",
+        "profiles",
+        "protocol.yaml",
+        "session.json",
+        "trials.csv",
+    ]
     names = sorted(p.name for p in (finished / "profiles").iterdir())
     assert names == ["fast.yaml", "low_expressivity.yaml", "positive.yaml"]
     for name in names:
@@ -108,8 +114,11 @@ def test_frames_csv_columns_rows_and_types(finished):
     assert len(df) == trials["n_frames"].sum()
     for col in ("trial", "frame", "buttons"):
         assert df[col].dtype == np.int64, col
-    assert all(df[c].dtype == np.float64 for c in FRAME_COLUMNS if c not in
-               ("trial", "frame", "buttons", *LIFE_COLUMNS))
+    assert all(
+        df[c].dtype == np.float64
+        for c in FRAME_COLUMNS
+        if c not in ("trial", "frame", "buttons", *LIFE_COLUMNS)
+    )
     assert (df[list(LIFE_COLUMNS)] == 0).all().all()  # no life: key, so the static face
     assert df[["x", "y", "z"]].abs().max().max() <= 1.0
     groups = [c for c in FRAME_COLUMNS if c[:2] in ("n_", "ta", "c_")]
@@ -158,10 +167,14 @@ def _wait_for(path: Path, text: str, timeout: float = 40.0) -> None:
 def test_sigkill_mid_trial_then_recover_then_resume(virtual_display, tmp_path, capsys):
     root = session_root(tmp_path)
     log = open(tmp_path / "run.log", "w")
-    proc = subprocess.Popen([sys.executable, "-m", "experiment", *RUN, "--data", str(tmp_path)],
-                            stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "experiment", *RUN, "--data", str(tmp_path)],
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        env=dict(os.environ),
+    )
     try:
-        _wait_for(root / "events.csv", '2,trial_start,')
+        _wait_for(root / "events.csv", "2,trial_start,")
         time.sleep(0.7)  # well inside trial 2's 1.5 s exploration
         finished_row = (root / "trials.csv").read_text().splitlines()[1]
         killed_at = time.time()
@@ -219,8 +232,9 @@ class KeyPresser:
         return lambda *a: None
 
 
-def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_path, capsys,
-                                                          monkeypatch):
+def test_escape_pressed_in_the_window_then_y_ends_aborted(
+    virtual_display, tmp_path, capsys, monkeypatch
+):
     from experiment.app.options import RunOptions
     from experiment.app.run import run_command
 
@@ -236,8 +250,14 @@ def test_escape_pressed_in_the_window_then_y_ends_aborted(virtual_display, tmp_p
         def __getattr__(self, name):
             return lambda *a: None
 
-    opts = RunOptions(protocol=TINY, participant="1", data=tmp_path, fast_forward=True,
-                      renderer="shape", extra_observers=(presser, Confirm()))
+    opts = RunOptions(
+        protocol=TINY,
+        participant="1",
+        data=tmp_path,
+        fast_forward=True,
+        renderer="shape",
+        extra_observers=(presser, Confirm()),
+    )
     import experiment.app.wiring as wiring
 
     real_build = wiring.build
@@ -283,8 +303,24 @@ def test_text_drawn_over_the_face_still_shows(virtual_display, tmp_path):
     path = tmp_path / "faceone.yaml"
     path.write_text(FACE_PROTOCOL)
     shot = tmp_path / "shot.png"
-    assert main(["run", str(path), "--participant", "1", "--data", str(tmp_path / "d"),
-                 "--fast-forward", "--renderer", "face", "--screenshot", str(shot)]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(path),
+                "--participant",
+                "1",
+                "--data",
+                str(tmp_path / "d"),
+                "--fast-forward",
+                "--renderer",
+                "face",
+                "--screenshot",
+                str(shot),
+            ]
+        )
+        == 0
+    )
     img = iio.imread(shot)[..., :3].astype(int)
     assert img.shape == (300, 400, 3)
     background = img[5, 5]

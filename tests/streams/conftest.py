@@ -14,10 +14,21 @@ def _make_record(trial: int, frame: int, time: float) -> FrameRecord:
     n = np.arange(8) / 10.0 + frame / 1000.0
     c = np.arange(8) / 20.0 + frame / 1000.0
     return FrameRecord(
-        trial=trial, frame=frame, time=time, dt=1 / 60, input_time=time - 0.002,
-        x=0.1, y=0.2, z=0.3, buttons=0,
-        pleasure=0.25, arousal=-0.5, dominance=0.75,
-        n=n, target=n.copy(), c=c,
+        trial=trial,
+        frame=frame,
+        time=time,
+        dt=1 / 60,
+        input_time=time - 0.002,
+        x=0.1,
+        y=0.2,
+        z=0.3,
+        buttons=0,
+        pleasure=0.25,
+        arousal=-0.5,
+        dominance=0.75,
+        n=n,
+        target=n.copy(),
+        c=c,
     )
 
 

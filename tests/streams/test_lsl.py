@@ -27,13 +27,25 @@ def test_pylsl_loads_its_bundled_liblsl():
 
 def test_identity_and_rate_from_session_json():
     # The shape session.json has at start (experiment/app/wiring.py).
-    info = {"status": "running", "participant": "p01", "session": 2, "seed": 7,
-            "protocol": {"name": "demo", "version": "1", "sha256": "abc", "file": "x.yaml"},
-            "counterbalancing": {"cell": 3, "n_cells": 6}, "start": None,
-            "screen": [1280, 1024], "refresh_rate": 120.0, "frame_interval": 1 / 120}
+    info = {
+        "status": "running",
+        "participant": "p01",
+        "session": 2,
+        "seed": 7,
+        "protocol": {"name": "demo", "version": "1", "sha256": "abc", "file": "x.yaml"},
+        "counterbalancing": {"cell": 3, "n_cells": 6},
+        "start": None,
+        "screen": [1280, 1024],
+        "refresh_rate": 120.0,
+        "frame_interval": 1 / 120,
+    }
     assert session_identity(info) == {
-        "participant": "p01", "session": "2", "protocol_name": "demo",
-        "protocol_version": "1", "protocol_sha256": "abc", "seed": "7",
+        "participant": "p01",
+        "session": "2",
+        "protocol_name": "demo",
+        "protocol_version": "1",
+        "protocol_sha256": "abc",
+        "seed": "7",
         "counterbalancing_cell": "3",
     }
     assert display_rate(info) == 120.0
@@ -69,8 +81,12 @@ def _pull(inlet: pylsl.StreamInlet, count: int) -> tuple[list, list]:
 
 def test_streams_resolve_and_read(make_record):
     participant = f"lsltest{os.getpid()}"
-    info = {"participant": participant, "session": "1",
-            "protocol": {"name": "demo", "sha256": "f00d"}, "refresh_rate": 60.0}
+    info = {
+        "participant": participant,
+        "session": "1",
+        "protocol": {"name": "demo", "sha256": "f00d"},
+        "refresh_rate": 60.0,
+    }
     streams = LslStreams(include_participant=True)  # the protocol opted in
     streams.session_started(info)
     prefix = f"padlab:demo:{participant}:1"
@@ -81,7 +97,11 @@ def test_streams_resolve_and_read(make_record):
 
     meta = frame_in.info(timeout=5.0)
     assert (meta.name(), meta.type(), meta.channel_count(), meta.nominal_srate()) == (
-        "PADlab-frames", "PAD", 19, 60.0)
+        "PADlab-frames",
+        "PAD",
+        19,
+        60.0,
+    )
     session = meta.desc().child("session")
     assert session.child_value("participant") == participant
     assert session.child_value("protocol_sha256") == "f00d"
@@ -112,8 +132,9 @@ def test_streams_resolve_and_read(make_record):
 
     samples, stamps = _pull(frame_in, 20)
     assert len(samples) == 20
-    np.testing.assert_allclose(samples[5], np.r_[0.25, -0.5, 0.75, records[5].n, records[5].c],
-                               atol=1e-7)
+    np.testing.assert_allclose(
+        samples[5], np.r_[0.25, -0.5, 0.75, records[5].n, records[5].c], atol=1e-7
+    )
     # Timestamps are the session times moved onto the LSL clock (offset ~ t0).
     np.testing.assert_allclose(np.array(stamps) - [r.time for r in records], t0, atol=2e-3)
 
@@ -121,14 +142,32 @@ def test_streams_resolve_and_read(make_record):
     parsed = [json.loads(m[0]) for m in markers]
     # session_start was held until the inlet connected, then sent first
     assert [m["kind"] for m in parsed] == [
-        "session_start", "trial_start", "pause", "question_onset", "answer", "trial_end",
-        "session_end"]
+        "session_start",
+        "trial_start",
+        "pause",
+        "question_onset",
+        "answer",
+        "trial_end",
+        "session_end",
+    ]
     assert parsed[0]["participant"] == participant
     assert marker_stamps[0] < t0  # stamped when the session started, not when it was sent
-    assert parsed[1] == {"kind": "trial_start", "trial": 1, "profile": "slow", "agent": "A",
-                         "face": "default", "block": "main", "practice": False}
-    assert parsed[4] == {"kind": "answer", "trial": 1, "question": "emotion", "value": "joy",
-                         "rt": 1.25}
+    assert parsed[1] == {
+        "kind": "trial_start",
+        "trial": 1,
+        "profile": "slow",
+        "agent": "A",
+        "face": "default",
+        "block": "main",
+        "practice": False,
+    }
+    assert parsed[4] == {
+        "kind": "answer",
+        "trial": 1,
+        "question": "emotion",
+        "value": "joy",
+        "rt": 1.25,
+    }
     # The answer marker carries its event's time; the pause marker too.
     assert abs(marker_stamps[4] - (answer_time + t0)) < 2e-3
     assert abs(marker_stamps[2] - (records[-1].time + t0)) < 2e-3
@@ -147,11 +186,20 @@ def test_frames_before_session_start_are_ignored(make_record):
 
 def test_no_personal_metadata_without_opt_in():
     """Issue #13 item 8: participant, seed, host and start stay home unless opted in."""
-    info = {"participant": "p-secret", "session": "2", "seed": 123, "host": "lab-pc",
-            "start": "2026-01-01T00:00:00Z",
-            "protocol": {"name": "demo", "sha256": "f00d"}, "refresh_rate": 60.0}
+    info = {
+        "participant": "p-secret",
+        "session": "2",
+        "seed": 123,
+        "host": "lab-pc",
+        "start": "2026-01-01T00:00:00Z",
+        "protocol": {"name": "demo", "sha256": "f00d"},
+        "refresh_rate": 60.0,
+    }
     assert session_identity(info, include_participant=False) == {
-        "session": "2", "protocol_name": "demo", "protocol_sha256": "f00d"}
+        "session": "2",
+        "protocol_name": "demo",
+        "protocol_sha256": "f00d",
+    }
     streams = LslStreams()
     streams.session_started(info)
     found = pylsl.resolve_byprop("source_id", "padlab:demo:-:2:frames", timeout=5.0)

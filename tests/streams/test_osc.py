@@ -31,17 +31,21 @@ def test_pack_frame_is_byte_identical_to_python_osc(make_record):
     assert pack_frame(rec) == builder.build().dgram
 
 
-@pytest.mark.parametrize("text, host, port", [
-    ("9000", "127.0.0.1", 9000),
-    (":9001", "127.0.0.1", 9001),
-    ("192.168.1.20:7000", "192.168.1.20", 7000),
-    ("engine.local:57120", "engine.local", 57120),
-    ("[::1]:9000", "::1", 9000),
-])
+@pytest.mark.parametrize(
+    "text, host, port",
+    [
+        ("9000", "127.0.0.1", 9000),
+        (":9001", "127.0.0.1", 9001),
+        ("192.168.1.20:7000", "192.168.1.20", 7000),
+        ("engine.local:57120", "engine.local", 57120),
+        ("[::1]:9000", "::1", 9000),
+    ],
+)
 def test_parse_target(text, host, port):
     assert parse_target(text) == OscTarget(host, port)
-    assert str(parse_target(text)) == (text if ":" in text and text[0] != ":"
-                                       else f"127.0.0.1:{port}")
+    assert str(parse_target(text)) == (
+        text if ":" in text and text[0] != ":" else f"127.0.0.1:{port}"
+    )
 
 
 @pytest.mark.parametrize("text", ["abc", "host:", "127.0.0.1:0", "x:70000", "x:9o00"])
@@ -58,8 +62,9 @@ def test_session_messages_arrive_with_documented_layout(listener, make_record):
     port = listener.getsockname()[1]
     stream = OscStream(OscTarget("127.0.0.1", port), include_participant=True)
     trial = SimpleNamespace(index=2, agent="A", face="default", profile="fast")
-    stream.session_started({"participant": "p01", "session": "1",
-                            "protocol": {"name": "demo", "sha256": "ab"}})
+    stream.session_started(
+        {"participant": "p01", "session": "1", "protocol": {"name": "demo", "sha256": "ab"}}
+    )
     stream.event(9.9, 2, "trial_start", "{}")  # not sent: /padlab/trial/start says it
     stream.trial_started(trial, "fast")
     records = [make_record(2, i, 10.0 + i / 60) for i in range(5)]
@@ -72,7 +77,8 @@ def test_session_messages_arrive_with_documented_layout(listener, make_record):
 
     msgs = _receive(listener, 10)
     assert [m.address for m in msgs] == (
-        ["/padlab/session/start", "/padlab/trial/start"] + ["/padlab/frame"] * 5
+        ["/padlab/session/start", "/padlab/trial/start"]
+        + ["/padlab/frame"] * 5
         + ["/padlab/event", "/padlab/trial/end", "/padlab/session/end"]
     )
     assert msgs[0].params == ["p01", "1", "demo"]
@@ -115,7 +121,8 @@ def test_unresolvable_host_is_a_usage_error():
 def test_session_start_carries_no_participant_without_opt_in(listener):
     """Issue #13 item 8: the participant ID goes to the --osc host only when opted in."""
     stream = OscStream(OscTarget("127.0.0.1", listener.getsockname()[1]))
-    stream.session_started({"participant": "p-secret", "session": "1",
-                            "protocol": {"name": "demo"}})
+    stream.session_started(
+        {"participant": "p-secret", "session": "1", "protocol": {"name": "demo"}}
+    )
     stream.close()
     assert _receive(listener, 1)[0].params == ["", "1", "demo"]

@@ -15,7 +15,9 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "osc_receiver.py"
 def test_example_receiver_prints_the_stream(free_port, make_record):
     proc = subprocess.Popen(
         [sys.executable, str(EXAMPLE), "--port", str(free_port), "--count", "4", "--idle", "10"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
     )
     try:
         assert proc.stderr.readline().strip() == f"listening on 127.0.0.1:{free_port}"

@@ -32,10 +32,15 @@ PROFILES = ("slow", "fast")
 
 def _protocol() -> Protocol:
     agents = {p: Agent(p, p, "default", resolve_profile_path(p)) for p in PROFILES}
-    return Protocol(name="tiny", version="1", seed=3,
-                    blocks=(Block("main", PROFILES, order="random"),),
-                    agents=MappingProxyType(agents),
-                    trial=replace(TrialSettings(), duration=0.5), sha256="0" * 64)
+    return Protocol(
+        name="tiny",
+        version="1",
+        seed=3,
+        blocks=(Block("main", PROFILES, order="random"),),
+        agents=MappingProxyType(agents),
+        trial=replace(TrialSettings(), duration=0.5),
+        sha256="0" * 64,
+    )
 
 
 def _run(tmp_path, observers) -> pd.DataFrame:
@@ -48,13 +53,24 @@ def _run(tmp_path, observers) -> pd.DataFrame:
     sim = SimulatedParticipant(protocol, models.get, clock, seed=plan.seed, noise=0.0)
     source = SimulatedStick(sim, clock, None)
     source.start()
-    io = SessionIO(display=HeadlessDisplay(clock), screen=RecordingScreen(),
-                   renderers=lambda face: NullRenderer(), source=source,
-                   keys=ScriptedKeys((), clock), pointer=NoPointer(), clock=clock)
-    spec = SessionSpec(protocol=protocol, plan=plan, participant=sim, models=models.get,
-                       axis_map=lambda s: (s.x, s.y, s.z),
-                       observers=(DataLog(paths, []), sim, *observers),
-                       info={"participant": "p1", "session": 1, "protocol": "tiny"})
+    io = SessionIO(
+        display=HeadlessDisplay(clock),
+        screen=RecordingScreen(),
+        renderers=lambda face: NullRenderer(),
+        source=source,
+        keys=ScriptedKeys((), clock),
+        pointer=NoPointer(),
+        clock=clock,
+    )
+    spec = SessionSpec(
+        protocol=protocol,
+        plan=plan,
+        participant=sim,
+        models=models.get,
+        axis_map=lambda s: (s.x, s.y, s.z),
+        observers=(DataLog(paths, []), sim, *observers),
+        info={"participant": "p1", "session": 1, "protocol": "tiny"},
+    )
     assert run_session(spec, io) == "complete"
     return pd.read_csv(paths.frames_csv)
 
@@ -79,8 +95,9 @@ def test_every_displayed_frame_is_sent(tmp_path):
     assert [p[:2] for p in sent_frames] == frames[["trial", "frame"]].values.tolist()
     # frames.csv keeps 10 significant digits; OSC sends the double
     np.testing.assert_allclose([p[2] for p in sent_frames], frames["time"], rtol=1e-9)
-    np.testing.assert_allclose([p[-8:] for p in sent_frames],
-                               frames[[f"c_{e}" for e in EMOTIONS]], atol=1e-7)
+    np.testing.assert_allclose(
+        [p[-8:] for p in sent_frames], frames[[f"c_{e}" for e in EMOTIONS]], atol=1e-7
+    )
     starts = [m.params for m in messages if m.address == "/padlab/trial/start"]
     assert [s[0] for s in starts] == [1, 2]
     assert messages[0].address == "/padlab/session/start"
@@ -103,8 +120,13 @@ def test_the_session_folder_replays(tmp_path):
 
     frames = _run(tmp_path, [])
     out = tmp_path / "replay"
-    result = replay_trial(tmp_path / "ses-1", 2, f"{out}/", lambda face, size: _Flat(),
-                          ReplayOptions(size=16, progress=False))
+    result = replay_trial(
+        tmp_path / "ses-1",
+        2,
+        f"{out}/",
+        lambda face, size: _Flat(),
+        ReplayOptions(size=16, progress=False),
+    )
     trial2 = frames[frames["trial"] == 2]
     # The headless display flips exactly every 1/60 s: one video frame per recorded frame.
     assert (result.frames, result.fps, result.face) == (len(trial2), 60.0, "default")

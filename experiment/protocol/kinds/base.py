@@ -119,8 +119,9 @@ class QuestionKind:
         """Apply this frame's inputs to the answer."""
         raise NotImplementedError
 
-    def simulate(self, responder: Responder, q: Question, judgement: Any,
-                 rng: np.random.Generator) -> Any:
+    def simulate(
+        self, responder: Responder, q: Question, judgement: Any, rng: np.random.Generator
+    ) -> Any:
         """What the simulated participant will answer."""
         raise NotImplementedError
 

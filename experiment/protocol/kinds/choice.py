@@ -41,8 +41,11 @@ class ChoiceKind(QuestionKind):
             for j, o in enumerate(found):
                 key = getattr(o, attr)
                 if key in seen:
-                    s.error("options", f"duplicate option {attr} '{key}' (options[{seen[key]}] "
-                                       f"and options[{j}]); each option needs its own {attr}")
+                    s.error(
+                        "options",
+                        f"duplicate option {attr} '{key}' (options[{seen[key]}] "
+                        f"and options[{j}]); each option needs its own {attr}",
+                    )
                 seen.setdefault(key, j)
         return replace(base, options=tuple(found))
 
@@ -64,8 +67,9 @@ class ChoiceKind(QuestionKind):
     def edit(self, hands: Hands, state: Answer, inputs: Any, dt: float, stick: bool) -> None:
         hands.pick_option(state, inputs, stick)
 
-    def simulate(self, responder: Responder, q: Question, judgement: Any,
-                 rng: np.random.Generator) -> int:
+    def simulate(
+        self, responder: Responder, q: Question, judgement: Any, rng: np.random.Generator
+    ) -> int:
         return responder.choose(q, judgement, rng)
 
     def enter(self, state: Answer, planned: Any) -> None:
@@ -74,21 +78,28 @@ class ChoiceKind(QuestionKind):
     def scripted(self, q: Question, text: str) -> int:
         ids = [o.id for o in q.options]
         if text not in ids:
-            raise ValueError(f"expected an option id of '{q.id}' ({', '.join(ids)}), "
-                             f"found {text!r}")
+            raise ValueError(
+                f"expected an option id of '{q.id}' ({', '.join(ids)}), found {text!r}"
+            )
         return ids.index(text)
 
 
 def _shorthand(s: Section, base: Question, value: str, used: list[Agent]) -> Question:
     if value not in SHORTHANDS:
-        s.error("options", f"expected a list of options or one of {', '.join(SHORTHANDS)}, "
-                           f"found {describe(value)}{suggest(value, SHORTHANDS)}")
+        s.error(
+            "options",
+            f"expected a list of options or one of {', '.join(SHORTHANDS)}, "
+            f"found {describe(value)}{suggest(value, SHORTHANDS)}",
+        )
         return base
     options = shorthand_options(value, used)
     if used and len(options) < 2:
-        s.error("options", f"'options: {value}' gives {len(options)} option(s) (the main "
-                           f"blocks use {len(options)} {value[:-1]}); a choice needs at "
-                           "least 2: list the options")
+        s.error(
+            "options",
+            f"'options: {value}' gives {len(options)} option(s) (the main "
+            f"blocks use {len(options)} {value[:-1]}); a choice needs at "
+            "least 2: list the options",
+        )
     return replace(base, options=options, options_from=value)
 
 

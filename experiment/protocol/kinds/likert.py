@@ -34,16 +34,17 @@ class LikertKind(ScaleKind):
         s = q.scale
         if s is None:
             return {}
-        return {"points": int(s.max), "labels": list(s.labels), "start": s.start,
-                **shared_yaml(q)}
+        return {"points": int(s.max), "labels": list(s.labels), "start": s.start, **shared_yaml(q)}
 
     def result(self, state: Answer) -> int | None:
         return None if state.value is None else int(round(state.value))
 
     def scripted(self, q: Question, text: str) -> float:
         if not text.strip().lstrip("-").isdigit():
-            raise ValueError(f"expected a whole number from 1 to {q.scale.max if q.scale else 0:g}"
-                             f" for '{q.id}', found {text!r}")
+            raise ValueError(
+                f"expected a whole number from 1 to {q.scale.max if q.scale else 0:g}"
+                f" for '{q.id}', found {text!r}"
+            )
         return super().scripted(q, text)
 
 

@@ -57,8 +57,9 @@ class ScaleKind(QuestionKind):
     def edit(self, hands: Hands, state: Answer, inputs: Any, dt: float, stick: bool) -> None:
         hands.move_marker(state, inputs, dt, stick)
 
-    def simulate(self, responder: Responder, q: Question, judgement: Any,
-                 rng: np.random.Generator) -> float:
+    def simulate(
+        self, responder: Responder, q: Question, judgement: Any, rng: np.random.Generator
+    ) -> float:
         return responder.rate(q, judgement, rng)
 
     def enter(self, state: Answer, planned: Any) -> None:
@@ -73,8 +74,9 @@ class ScaleKind(QuestionKind):
         except ValueError:
             value = float("nan")
         if not s.min <= value <= s.max:
-            raise ValueError(f"expected a number in [{s.min:g}, {s.max:g}] for '{q.id}', "
-                             f"found {text!r}")
+            raise ValueError(
+                f"expected a number in [{s.min:g}, {s.max:g}] for '{q.id}', found {text!r}"
+            )
         return (value - s.min) / ((s.max - s.min) or 1.0)
 
 

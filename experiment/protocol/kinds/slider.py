@@ -34,8 +34,10 @@ class SliderKind(ScaleKind):
         if s.has("ticks"):
             got = number_list(s.ck, s.data["ticks"], s.at("ticks"), low=low, high=high)
             if got is not None and (len(got) < 2 or got != sorted(set(got))):
-                s.error("ticks", f"expected at least 2 increasing values in "
-                                 f"[{low:g}, {high:g}], found {got}")
+                s.error(
+                    "ticks",
+                    f"expected at least 2 increasing values in [{low:g}, {high:g}], found {got}",
+                )
             elif got is not None:
                 ticks = tuple(got)
         granularity = s.number("granularity", 0.0, low=0, high=high - low)
@@ -46,8 +48,15 @@ class SliderKind(ScaleKind):
         s = q.scale
         if s is None:
             return {}
-        return {"min": s.min, "max": s.max, "ticks": list(s.ticks), "labels": list(s.labels),
-                "start": s.start, "granularity": s.granularity, **shared_yaml(q)}
+        return {
+            "min": s.min,
+            "max": s.max,
+            "ticks": list(s.ticks),
+            "labels": list(s.labels),
+            "start": s.start,
+            "granularity": s.granularity,
+            **shared_yaml(q),
+        }
 
     def result(self, state: Answer) -> float | None:
         return state.value

@@ -44,8 +44,9 @@ class TextKind(QuestionKind):
     def edit(self, hands: Hands, state: Answer, inputs: Any, dt: float, stick: bool) -> None:
         hands.type_text(state, inputs)
 
-    def simulate(self, responder: Responder, q: Question, judgement: Any,
-                 rng: np.random.Generator) -> str:
+    def simulate(
+        self, responder: Responder, q: Question, judgement: Any, rng: np.random.Generator
+    ) -> str:
         return responder.describe(q, judgement)
 
     def enter(self, state: Answer, planned: Any) -> None:
@@ -53,8 +54,9 @@ class TextKind(QuestionKind):
 
     def scripted(self, q: Question, text: str) -> str:
         if len(text) > q.max_length:
-            raise ValueError(f"expected at most {q.max_length} characters for '{q.id}', "
-                             f"found {len(text)}")
+            raise ValueError(
+                f"expected at most {q.max_length} characters for '{q.id}', found {len(text)}"
+            )
         return text
 
 
