@@ -16,19 +16,13 @@ from dataclasses import dataclass
 from typing import Any
 
 from experiment.protocol.schema import DisplaySettings
-from experiment.session.display import SOFTWARE_GL
+from experiment.session.display import is_software
 
 #: Side of the offscreen square on a software renderer (pixels): 11-20 ms a frame
 #: with the coarse mesh on the 2-core benchmark machine (benchmarks/RESULTS.md, Session).
 SOFTWARE_RENDER_PX = 128
 #: Mesh spacing on a software renderer (mm): 11.6k vertices instead of 32.7k.
 SOFTWARE_MESH_MM = 6.0
-
-
-def is_software(renderer: str) -> bool:
-    """Whether the OpenGL renderer string names a software rasteriser."""
-    low = renderer.lower()
-    return any(name in low for name in SOFTWARE_GL)
 
 
 @dataclass(frozen=True)

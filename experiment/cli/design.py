@@ -50,14 +50,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=int,
         default=256,
         metavar="PX",
-        help="face size in pixels (default 256: >= 30 frames/s in software OpenGL)",
+        help="face size in pixels (default 256)",
     )
     p.add_argument(
         "--mesh-mm",
         type=float,
         default=None,
         metavar="MM",
-        help="face mesh spacing in mm (default: the face file's)",
+        help="face mesh spacing in mm (default: the face file's on a GPU, 6 on software "
+        "OpenGL, where the face's own mesh draws at about 20 frames/s)",
     )
     p.add_argument(
         "--frames",

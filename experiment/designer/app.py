@@ -78,6 +78,33 @@ def open_input(
     return open_source(spec, clock=clock, calibration=cal), None
 
 
+#: The face's mesh spacing when OpenGL renders in software and ``--mesh-mm`` is not given:
+#: the session's reduced mesh (measured at 256 px on the 2-core box: 21 frames/s with the
+#: face's own 3 mm mesh, 37 frames/s with 6 mm).
+SOFTWARE_MESH_MM = 6.0
+
+
+def mesh_mm(asked: float | None) -> float | None:
+    """``asked`` if given; else the coarse mesh on software OpenGL, the face's own on a GPU.
+
+    The renderer is asked in a child process: an EGL context made in this one would
+    leave Qt's GLX context unable to become current.
+    """
+    if asked is not None:
+        return asked
+    import subprocess
+    import sys
+
+    probe = "from experiment.replay.render import software_gl; print(int(software_gl()))"
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", probe], capture_output=True, text=True, timeout=30, check=False
+        )
+    except (OSError, subprocess.TimeoutExpired):
+        return SOFTWARE_MESH_MM  # cannot tell: the mesh that holds the frame rate anywhere
+    return SOFTWARE_MESH_MM if done.stdout.strip() != "0" else None
+
+
 def build_window(opts: AppOptions) -> DesignerWindow:
     """The designer, its window and the started source, ready to show."""
     from experiment.designer.qt.window import DesignerWindow
@@ -89,7 +116,7 @@ def build_window(opts: AppOptions) -> DesignerWindow:
     designer = Designer.open(opts.profile, opts.expressions, fps=round(fps, 2))
     if opts.compare:
         designer.compare(opts.compare)
-    face = load_face(opts.face, resolution_mm=opts.mesh_mm, expressions=opts.expressions)
+    face = load_face(opts.face, resolution_mm=mesh_mm(opts.mesh_mm), expressions=opts.expressions)
     t0 = time.perf_counter()
     source, pointer = open_input(opts.input, lambda: time.perf_counter() - t0, opts.calibration)
     source.start()

@@ -113,15 +113,16 @@ SOFTWARE_MESH_MM = 6.0
 def software_gl(ctx: Any = None) -> bool:
     """Whether the headless context (a new one when None) renders in software."""
     from experiment.face.headless import standalone_context
+    from experiment.session.display import is_software
 
     own = ctx is None
     ctx = ctx if ctx is not None else standalone_context()
     try:
-        name = str(ctx.info.get("GL_RENDERER", "")).lower()
+        name = str(ctx.info.get("GL_RENDERER", ""))
     finally:
         if own:
             ctx.release()
-    return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software rasterizer"))
+    return is_software(name)
 
 
 def face_renderer_factory(

@@ -97,6 +97,12 @@ def open_window(opts: WindowOptions, wait_blanking: bool = True) -> Any:
 SOFTWARE_GL = ("llvmpipe", "softpipe", "swrast", "software rasterizer")
 
 
+def is_software(renderer: str) -> bool:
+    """Whether an OpenGL renderer string names a software rasteriser."""
+    low = renderer.lower()
+    return any(name in low for name in SOFTWARE_GL)
+
+
 def gl_renderer() -> str:
     """The OpenGL renderer string of the current context ('' if unknown)."""
     try:
@@ -111,7 +117,7 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     """Measure the refresh rate; fall back to software pacing (with a warning) if unusable."""
     rate = win.getActualFrameRate(nIdentical=20, nMaxFrames=120, nWarmUpFrames=10, threshold=1)
     renderer = gl_renderer()
-    if any(name in renderer.lower() for name in SOFTWARE_GL):
+    if is_software(renderer):
         shown = "unmeasurable" if rate is None else f"{rate:.0f} Hz"
         note = (
             f"software OpenGL ({renderer.split('(')[0].strip()}), {shown}: no vsync; "
