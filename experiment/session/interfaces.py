@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
+from experiment.record import StickReading
+
 if TYPE_CHECKING:
     from experiment.session.answers import AnswerState
 
@@ -113,19 +115,12 @@ class Life(Protocol):
         ...
 
 
-class StickSample(Protocol):
-    """One stick reading (``experiment.devices.sample.Sample`` is one)."""
+class StickSample(StickReading, Protocol):
+    """One stick reading (``experiment.devices.sample.Sample`` is one): the axes and
+    buttons a frame record keeps, with the sample's time and whether the stick is there."""
 
     @property
     def time(self) -> float: ...
-    @property
-    def x(self) -> float: ...
-    @property
-    def y(self) -> float: ...
-    @property
-    def z(self) -> float: ...
-    @property
-    def buttons(self) -> int: ...
     @property
     def connected(self) -> bool: ...
 
