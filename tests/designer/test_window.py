@@ -3,6 +3,8 @@ the live C; the pointer drives the model; the FAP sliders edit the table. Tiny G
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,14 @@ from experiment.model.pad import EMOTIONS
 from experiment.model.profiles import load_profile
 
 pytest.importorskip("PyQt6.QtWidgets")
+
+#: These tests run in a process of their own (test_window_process.py starts it): Qt's GLX
+#: context can crash (SIGSEGV) when it shares a process with the suite's EGL and pyglet
+#: contexts, and a crash would take the whole suite down with it.
+CHILD = "PADLAB_QT_WINDOW_TESTS"
+pytestmark = pytest.mark.skipif(
+    os.environ.get(CHILD) != "1", reason="run in their own process by test_window_process.py"
+)
 
 JOY = EMOTIONS.index("joy")
 
