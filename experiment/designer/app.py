@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -84,14 +85,11 @@ def open_input(
 SOFTWARE_MESH_MM = 6.0
 
 
-def mesh_mm(asked: float | None) -> float | None:
-    """``asked`` if given; else the coarse mesh on software OpenGL, the face's own on a GPU.
-
-    The renderer is asked in a child process: an EGL context made in this one would
-    leave Qt's GLX context unable to become current.
+def software_gl_elsewhere() -> bool:
+    """Whether OpenGL renders in software here, asked of a headless context in a child
+    process (an EGL context made in this one would leave Qt's GLX context unable to
+    become current). True when it cannot tell: the mesh that holds the frame rate anywhere.
     """
-    if asked is not None:
-        return asked
     import subprocess
     import sys
 
@@ -101,8 +99,17 @@ def mesh_mm(asked: float | None) -> float | None:
             [sys.executable, "-c", probe], capture_output=True, text=True, timeout=30, check=False
         )
     except (OSError, subprocess.TimeoutExpired):
-        return SOFTWARE_MESH_MM  # cannot tell: the mesh that holds the frame rate anywhere
-    return SOFTWARE_MESH_MM if done.stdout.strip() != "0" else None
+        return True
+    return done.stdout.strip() != "0"
+
+
+def mesh_mm(
+    asked: float | None, software: Callable[[], bool] = software_gl_elsewhere
+) -> float | None:
+    """``asked`` if given; else the coarse mesh on software OpenGL, the face's own on a GPU."""
+    if asked is not None:
+        return asked
+    return SOFTWARE_MESH_MM if software() else None
 
 
 def build_window(opts: AppOptions) -> DesignerWindow:
