@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import copy
 import io
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -22,7 +20,7 @@ from typing import Any
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
-from experiment.files.errors import InputError, Problem
+from experiment.designer.saving import save_validated
 from experiment.files.validate import validate_path
 from experiment.model.curves import BezierCurve
 from experiment.model.pad import EMOTIONS
@@ -213,19 +211,6 @@ class ProfileDocument:
             raise ValueError("no file to save to: give a path")
         self.data["name"] = target.stem
         text = self.text()
-        with tempfile.TemporaryDirectory() as tmp:
-            trial = Path(tmp) / target.name
-            trial.write_text(text, encoding="utf-8")
-            try:
-                validate_path(trial, "profile")
-            except InputError as exc:
-                raise InputError(
-                    [Problem(str(target), p.line, p.col, p.message) for p in exc.problems]
-                ) from None
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, partial = tempfile.mkstemp(dir=target.parent, suffix=".partial")
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(partial, target)
+        save_validated(text, target, "profile")
         self.path = target
         return target

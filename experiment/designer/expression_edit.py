@@ -12,7 +12,6 @@ and validates it with ``padlab validate``'s checks before replacing the file.
 from __future__ import annotations
 
 import dataclasses
-import os
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -20,12 +19,11 @@ from types import MappingProxyType
 
 import numpy as np
 
+from experiment.designer.saving import save_validated
 from experiment.face import faps
 from experiment.face.bake import Baked, bake
 from experiment.face.expressions import ExpressionTable, write_table
 from experiment.face.model import FaceModel
-from experiment.files.errors import InputError, Problem
-from experiment.files.validate import validate_path
 from experiment.model.pad import EMOTIONS
 
 #: The FAP definitions by id and by name (read-only views of the face package's tables).
@@ -89,20 +87,7 @@ class ExpressionEditor:
         path = Path(path)
         table = self.tables[emotion]
         text = _header(table.source) + _table_text(table)
-        with tempfile.TemporaryDirectory() as tmp:
-            trial = Path(tmp) / path.name
-            trial.write_text(text, encoding="utf-8")
-            try:
-                validate_path(trial, "expression")
-            except InputError as exc:
-                raise InputError(
-                    [Problem(str(path), p.line, p.col, p.message) for p in exc.problems]
-                ) from None
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, partial = tempfile.mkstemp(dir=path.parent, suffix=".partial")
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(partial, path)
+        save_validated(text, path, "expression")
         self.tables[emotion] = dataclasses.replace(table, source=str(path))
         return path
 
