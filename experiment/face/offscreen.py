@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from experiment.face.model import FaceModel, check_c
-from experiment.face.psychopy_stim import FaceStim, GLState, window_rect
+from experiment.face.psychopy_stim import GLState, fade_band, window_rect
 
 #: Sides of the offscreen square accepted (pixels).
 RENDER_PX_RANGE = (16, 4096)
@@ -88,7 +88,9 @@ class ScaledFaceStim:
         finally:
             self._state.restore(saved)
         self._clear = background_rgb(win)
-        self._fade = FaceStim._make_fade(self, fade) if fade > 0 else None  # type: ignore[arg-type]
+        self._drawn: tuple[Any, ...] | None = None  # the arguments the square now shows
+        self.renders = 0  # offscreen renders so far (a repeated draw only copies the square)
+        self._fade = fade_band(win, self.rect, fade) if fade > 0 else None
 
     def draw(
         self,
@@ -100,20 +102,28 @@ class ScaledFaceStim:
         gaze: tuple[float, float] = (0.0, 0.0),
     ) -> None:
         """Draw the face now, in the window's current frame (the arguments as
-        :meth:`FaceStim.draw`'s)."""
+        :meth:`FaceStim.draw`'s).
+
+        The offscreen square is rendered again only when an argument differs from
+        the last draw's (C, pose, view, blink, gaze: everything the image depends
+        on); otherwise the square kept from that draw is copied again, pixel for
+        pixel the same image. :attr:`renders` counts the renders.
+        """
         c = check_c(c)
+        key = (
+            c.tobytes(),
+            None if pose is None else tuple(float(a) for a in pose),
+            view,
+            float(blink),
+            tuple(float(a) for a in gaze),
+        )
         gl = self._state.gl
         saved = self._state.save()
         try:
             w, h = self.render_size
-            self.fbo.use()
-            self.ctx.viewport = (0, 0, w, h)
-            gl.glDisable(gl.GL_SCISSOR_TEST)
-            gl.glDisable(gl.GL_BLEND)
-            gl.glDepthMask(gl.GL_TRUE)
-            gl.glDepthFunc(gl.GL_LESS)
-            self.ctx.clear(*self._clear, 1.0, depth=1.0)
-            self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
+            if key != self._drawn:
+                self._render(c, pose, view, blink, gaze)
+                self._drawn = key
             x, y, sw, sh = self.rect
             gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo.glo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved["draw_fbo"])
@@ -124,6 +134,27 @@ class ScaledFaceStim:
             self._state.restore(saved)
         if self._fade is not None:
             self._fade.draw()
+
+    def _render(
+        self,
+        c: np.ndarray,
+        pose: tuple[float, float, float] | None,
+        view: str,
+        blink: float,
+        gaze: tuple[float, float],
+    ) -> None:
+        """The face into the offscreen square (the window's state is saved by the caller)."""
+        gl = self._state.gl
+        w, h = self.render_size
+        self.fbo.use()
+        self.ctx.viewport = (0, 0, w, h)
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        gl.glDisable(gl.GL_BLEND)
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glDepthFunc(gl.GL_LESS)
+        self.ctx.clear(*self._clear, 1.0, depth=1.0)
+        self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
+        self.renders += 1
 
     def release(self) -> None:
         saved = self._state.save()

@@ -119,6 +119,35 @@ def window_rect(
     return int(round(cx - side_px / 2)), int(round(cy - side_px / 2)), side_px, side_px
 
 
+def fade_band(win: Any, rect: tuple[int, int, int, int], fraction: float) -> Any:
+    """A band over the bottom of ``rect`` (x, y, w, h in framebuffer pixels), from
+    transparent to the window's background, ``fraction`` of its height (at least 2 px).
+
+    Drawn by PsychoPy in the window's own colour and colour space (a plain
+    texture whose mask ramps the opacity), so it matches the background exactly.
+    Used by :class:`FaceStim` and :class:`~experiment.face.offscreen.ScaledFaceStim`.
+    """
+    from psychopy import visual
+
+    x, y, w, h = rect
+    band = max(int(round(h * fraction)), 2)
+    s = np.linspace(0.0, 1.0, 64)  # texture rows (a power of two) run bottom -> top
+    opacity = 1.0 - s * s * (3.0 - 2.0 * s)  # smoothstep: 1 at the edge, 0 at the top
+    mask = np.repeat((opacity * 2.0 - 1.0)[:, None], 64, axis=1)  # PsychoPy masks: [-1, 1]
+    fw, fh = (int(v) for v in win.size)
+    return visual.ImageStim(
+        win,
+        image=np.ones((64, 64)),
+        mask=mask,
+        units="pix",
+        size=(w, band),
+        pos=(x + w / 2 - fw / 2, y + band / 2 - fh / 2),
+        color=win.color,
+        colorSpace=win.colorSpace,
+        interpolate=False,
+    )
+
+
 class FaceStim:
     """A PsychoPy stimulus drawing ``face`` for activations C (and an optional head pose).
 
@@ -162,7 +191,7 @@ class FaceStim:
             self.reason = reason
             self._open_offscreen()
         self.mode = "direct" if self._offscreen is None else "offscreen"
-        self._fade = self._make_fade(fade) if fade > 0 else None
+        self._fade = fade_band(win, self.rect, fade) if fade > 0 else None
 
     # -- setup -------------------------------------------------------------
     def _try_direct(self) -> str:
@@ -229,32 +258,6 @@ class FaceStim:
             units="pix",
             size=(w, h),
             pos=(x + w / 2 - fw / 2, y + h / 2 - fh / 2),
-            interpolate=False,
-        )
-
-    def _make_fade(self, fraction: float) -> Any:
-        """A band over the bottom of the square, from transparent to the background.
-
-        Drawn by PsychoPy in the window's own colour and colour space (a plain
-        texture whose mask ramps the opacity), so it matches the background exactly.
-        """
-        from psychopy import visual
-
-        x, y, w, h = self.rect
-        band = max(int(round(h * fraction)), 2)
-        s = np.linspace(0.0, 1.0, 64)  # texture rows (a power of two) run bottom -> top
-        opacity = 1.0 - s * s * (3.0 - 2.0 * s)  # smoothstep: 1 at the edge, 0 at the top
-        mask = np.repeat((opacity * 2.0 - 1.0)[:, None], 64, axis=1)  # PsychoPy masks: [-1, 1]
-        fw, fh = (int(v) for v in self.win.size)
-        return visual.ImageStim(
-            self.win,
-            image=np.ones((64, 64)),
-            mask=mask,
-            units="pix",
-            size=(w, band),
-            pos=(x + w / 2 - fw / 2, y + band / 2 - fh / 2),
-            color=self.win.color,
-            colorSpace=self.win.colorSpace,
             interpolate=False,
         )
 

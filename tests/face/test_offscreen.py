@@ -96,3 +96,43 @@ def test_blink_gaze_and_pose_reach_the_scaled_face(window, coarse_face):  # noqa
     assert (np.abs(direct - scaled).max(axis=2) > 2).sum() <= 0.02 * 90 * 90
     # and the blink, gaze and breathing pose change the face (measured: hundreds of pixels)
     assert (np.abs(scaled - still).max(axis=2) > 10).sum() > 100
+
+
+def test_an_unchanged_face_is_copied_again_not_rendered_again(window, coarse_face):  # noqa: F811
+    """Issue #11: the same C, pose, blink and gaze as the last draw render nothing new."""
+    from experiment.face.offscreen import ScaledFaceStim
+
+    stim = ScaledFaceStim(window, coarse_face, 32, size=90, pos=(0, 0))
+    life = {"blink": 0.5, "gaze": (4.0, 0.0), "pose": (0.05, 0.0, 0.0)}
+    try:
+        first = _draw_with(window, stim, c_of(joy=0.6), **life)
+        again = _draw_with(window, stim, c_of(joy=0.6), **life)
+        assert stim.renders == 1
+        assert np.array_equal(first, again)  # the kept square, pixel for pixel
+        changed = {
+            "c": (c_of(joy=0.7), life),
+            "blink": (c_of(joy=0.7), {**life, "blink": 0.0}),
+            "gaze": (c_of(joy=0.7), {**life, "blink": 0.0, "gaze": (0.0, 0.0)}),
+            "pose": (c_of(joy=0.7), {"blink": 0.0, "gaze": (0.0, 0.0), "pose": None}),
+        }
+        for n, (what, (c, args)) in enumerate(changed.items(), start=2):
+            _draw_with(window, stim, c, **args)
+            assert stim.renders == n, what
+    finally:
+        stim.release()
+
+
+def test_the_scaled_face_s_neck_fades_into_the_background(window, coarse_face):  # noqa: F811
+    from experiment.face.offscreen import ScaledFaceStim
+
+    # as test_psychopy's fade test: the 90 px square spans image rows 35..124
+    bottom = 124
+    rows = {}
+    for fade in (0.0, 0.15):
+        stim = ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0), fade=fade)
+        try:
+            rows[fade] = _draw_with(window, stim, c_of())[bottom, 70:90]
+        finally:
+            stim.release()
+    assert rows[0.0].max() > 60  # the neck reaches the square's edge
+    assert rows[0.15].max() <= 3  # the window's background (black)
