@@ -139,8 +139,13 @@ def measure_refresh(win: Any, pace_hz: float = 60.0) -> Refresh:
     return Refresh(float(rate), 1.0 / rate, False)
 
 
-#: Under vsync, how far a flip returning after the predicted refresh moves the grid.
+#: Under vsync, how far a flip returning after the predicted refresh moves the grid ...
 GRID_TRACKING = 0.05
+#: ... but by at most this much per frame (s): enough to follow a display up to 0.3 %
+#: slower than measured (60 Hz measured, 59.94 Hz real: 16.7 us a frame), while a
+#: return that is late because the thread was woken late (milliseconds) cannot move
+#: the next frame's predicted refresh past the real one by more than this.
+GRID_STEP = 0.00005
 
 
 class WindowDisplay:
@@ -151,10 +156,11 @@ class WindowDisplay:
     of ``period`` with software pacing (a frame that misses its slot waits for
     the next one, as under vsync). The lead is an
     :class:`~experiment.session.lead.AdaptiveLead` unless another is given: the
-    recent 95th percentile of a frame's cost plus a millisecond; the cost is
-    read, step and draw up to the flip's call (under vsync, a frame that missed
-    its refresh counts up to the flip's return). Under vsync the predicted flips
-    are a grid of the measured period, anchored on the earliest flip returns.
+    recent 95th percentile of a frame's cost plus a margin (0.25 ms); the cost is
+    read, step and draw up to the flip's call; under vsync a frame that called
+    its flip in time and still missed the refresh raises the lead's allowance
+    (:mod:`experiment.session.lead`). Under vsync the predicted flips are a
+    grid of the measured period, anchored on the earliest flip returns.
     """
 
     def __init__(self, win: Any, clock: PacedClock, refresh: Refresh, lead: Lead | None = None):
@@ -187,7 +193,7 @@ class WindowDisplay:
             self.win.flip()
         now = self.clock()
         if self._started is not None:
-            self.lead.add(self._cost(called, now))
+            self.lead.add(max(0.0, called - self._started), self._hidden_miss(called, now))
             self._started = None
         if self.refresh.paced:
             self._due += self.period
@@ -205,24 +211,21 @@ class WindowDisplay:
         little after its refresh, later when the thread is woken late); a flip that
         returns before the grid point moves the grid there, so the grid follows the
         earliest returns, the closest to the refresh itself. A later return moves
-        it by :data:`GRID_TRACKING` of the difference, so a display whose refresh
-        is a little slower than measured is followed too.
+        it by :data:`GRID_TRACKING` of the difference (at most :data:`GRID_STEP`),
+        so a display whose refresh is a little slower than measured is followed too.
         """
         if self._next is None:
             return now
         k = round((now - self._next) / self.period)
         grid = self._next + k * self.period
-        return now if now < grid else grid + GRID_TRACKING * (now - grid)
+        return now if now < grid else grid + min(GRID_TRACKING * (now - grid), GRID_STEP)
 
-    def _cost(self, called: float, now: float) -> float:
-        """This frame's cost: up to the flip's call; under vsync, when the flip missed
-        the predicted refresh, up to its return less the wait for that refresh."""
-        assert self._started is not None
+    def _hidden_miss(self, called: float, now: float) -> bool:
+        """Vsync: the flip was called before the predicted refresh and still missed it
+        (work after the call, hidden from the CPU: the lead's allowance covers it)."""
         if self.refresh.paced or self._next is None:
-            return max(0.0, called - self._started)
-        if now < self._next + self.period / 2:  # shown at the predicted refresh
-            return max(0.0, called - self._started)
-        return max(0.0, now - self._started - max(0.0, self._next - called))  # missed it
+            return False
+        return called < self._next and now >= self._next + self.period / 2
 
     def close(self) -> None:
         self.win.close()

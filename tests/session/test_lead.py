@@ -8,7 +8,7 @@ import pytest
 
 from experiment.session.clock import FakeClock
 from experiment.session.display import Refresh, WindowDisplay
-from experiment.session.lead import MARGIN, AdaptiveLead, FixedLead
+from experiment.session.lead import ALLOWANCE_STEP, MARGIN, AdaptiveLead, FixedLead
 
 PERIOD = 1 / 60
 
@@ -160,3 +160,33 @@ def test_the_predicted_refresh_follows_a_display_slower_than_measured():
     assert set(gaps) == {1}  # no refresh missed
     # the grid lags the slower refresh by at most its drift per frame / tracking (~0.3 ms)
     assert max(latencies[-200:]) <= 0.003 + win.swap + MARGIN + 0.0005
+
+
+class SlowSwapVsyncWindow(VsyncWindow):
+    """As VsyncWindow, but every 10th flip needs 0.5 ms more before the refresh (the
+    driver's own work, hidden under vsync: the lead sees it only as a missed refresh)."""
+
+    def __init__(self, clock: FakeClock):
+        super().__init__(clock)
+        self.n = 0
+
+    def flip(self) -> None:
+        self.n += 1
+        self.swap = 0.0007 if self.n % 10 == 0 else 0.0002
+        super().flip()
+
+
+def test_near_misses_raise_the_lead_s_allowance_not_the_lead_to_a_whole_period():
+    clock = FakeClock()
+    win = SlowSwapVsyncWindow(clock)
+    display = WindowDisplay(win, clock, Refresh(60.0, PERIOD, False))
+    latencies, flips = run_frames(display, clock, draw=0.003, n=1200)
+    missed = sum(round((b - a) / PERIOD) - 1 for a, b in zip(flips, flips[1:], strict=False))
+    # each near miss (the flip called in time, the refresh missed) raises the lead's
+    # allowance by ALLOWANCE_STEP: two lift it above the slow swaps' 0.5 ms; it then
+    # decays (half-life 693 frames) and further misses lift it again: 4 misses in
+    # 1,180 frames, allowance 0.59 ms at the end (fake clock, exact; measured). Before, a near miss counted a whole refresh
+    # as the frame's cost (55 misses and a full refresh of input -> flip at the median
+    # with a 0.25 ms margin).
+    assert missed == 4
+    assert sorted(latencies)[len(latencies) // 2] <= 0.003 + MARGIN + 3 * ALLOWANCE_STEP + 1e-9
