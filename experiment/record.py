@@ -15,7 +15,9 @@ Rules for observers:
 
 - ``frame`` is called once per displayed frame, right after the flip, inside
   the frame loop: it must return in microseconds (no blocking I/O, no
-  allocation-heavy work). Queue and send elsewhere if needed.
+  allocation-heavy work). Queue and send elsewhere if needed. An observer that
+  keeps nothing of the record after ``frame`` returns says so
+  (``keeps_frames = False``, :func:`keeps_frames`).
 - ``trial`` arguments are the plan's ``PlannedTrial`` (fields ``index``,
   ``block``, ``block_index``, ``practice``, ``agent``, ``profile``, ``face``).
 - Times are seconds on the session clock (the same clock as ``frames.csv``).
@@ -42,6 +44,7 @@ __all__ = [
     "TRIAL_COLUMNS",
     "FrameRecord",
     "SessionObserver",
+    "keeps_frames",
     "pack_frame",
     "trial_columns",
 ]
@@ -153,13 +156,16 @@ def pack_frame(
     m: np.ndarray,
     ntc: np.ndarray,
     life: np.ndarray = _NO_LIFE,
+    out: np.ndarray | None = None,
 ) -> FrameRecord:
     """A :class:`FrameRecord` built on one packed array (the frame loop's fast path).
 
     ``sample`` has ``x, y, z, buttons``; ``m`` is the PAD point (3,), ``ntc``
     the (3, 8) rows N, T, C and ``life`` the (4,) :data:`LIFE_COLUMNS` values shown.
+    ``out``: a (40,) float64 row to pack into instead of a new array (the frame
+    journal's next row, :meth:`experiment.session.events.EventLog.frame_row`).
     """
-    packed = np.empty(len(FRAME_COLUMNS))
+    packed = np.empty(len(FRAME_COLUMNS)) if out is None else out
     packed[:12] = (
         trial,
         frame,
@@ -258,10 +264,26 @@ class FrameRecord:
         )
 
 
+def keeps_frames(observer: object) -> bool:
+    """Whether ``observer`` may keep a frame record (or its arrays) after ``frame`` returns.
+
+    An observer says so with a ``keeps_frames`` attribute; one without it keeps
+    them if it has a ``frame`` hook of its own (the base class's keeps nothing).
+    When no observer keeps them, the frame loop packs each record straight into
+    the frame journal's next row, whose arrays are reused a few frames later.
+    """
+    declared = getattr(observer, "keeps_frames", None)
+    if declared is not None:
+        return bool(declared)
+    return getattr(type(observer), "frame", None) is not SessionObserver.frame
+
+
 class SessionObserver:
     """Base class of everyone who listens to a session: every hook is a no-op.
 
     Subclass and override what you need (the rules are in the module's docstring).
+    An observer whose ``frame`` hook keeps nothing of the record once it returns
+    sets ``keeps_frames = False`` (:func:`keeps_frames`).
     """
 
     def session_started(self, info: dict[str, Any]) -> None:

@@ -83,6 +83,8 @@ class ExperimenterConsole(SessionObserver):
             self._trial_started_at = self._last_time
             self._frames = 0
 
+    keeps_frames = False  # numbers only (experiment.record.keeps_frames)
+
     def frame(self, record: Any) -> None:
         self._frames += 1  # read by the thread; an int store needs no lock
         self._last_time = record.time

@@ -71,17 +71,31 @@ class FrameJournal:
         self._first = 0.0
         self._first_wall = 0.0  # time.monotonic() when the oldest waiting record came
         self._mutex = threading.Lock()  # append/flush from the frame loop and the flusher
+        self._rows = list(self._pending)  # a view of each row, made once (row())
+        self.in_place = 0  # records appended without a copy (packed into row())
 
     def append(self, r: FrameRecord) -> None:
         """Add one frame; written when the batch is full or ``MAX_DELAY`` has passed."""
         with self._mutex:
             self._append(r)
 
+    def row(self) -> np.ndarray:
+        """The next record's row of the waiting batch, to pack a frame straight into.
+
+        A record built on it (``pack_frame(..., out=row)``) is appended without a
+        copy, unless the batch was written in between (the flusher thread: then it
+        is copied). The row is reused once the batch is written: only for records
+        that no observer keeps (:func:`experiment.record.keeps_frames`).
+        """
+        return self._rows[self._n]
+
     def _append(self, r: FrameRecord) -> None:
-        row = self._pending[self._n]
-        if r.packed is not None:
-            row[:] = r.packed
+        if r.packed is self._rows[self._n]:
+            self.in_place += 1  # packed in place: nothing to copy
+        elif r.packed is not None:
+            self._pending[self._n] = r.packed
         else:
+            row = self._pending[self._n]
             row[:_SCALARS] = (
                 r.trial,
                 r.frame,

@@ -67,6 +67,13 @@ class DataLog(SessionObserver):
     def frame(self, record: FrameRecord) -> None:
         self.journal.append(record)
 
+    #: the record goes to the journal's buffer at once: nothing of it is kept
+    keeps_frames = False
+
+    def frame_row(self) -> np.ndarray:
+        """The journal's next row: the frame loop packs the record into it (no copy)."""
+        return self.journal.row()
+
     def event(self, time: float, trial: int, kind: str, detail: str) -> None:
         self.journal.flush()  # before a pause, a question, a lost stick: frames on disk first
         self.events.write(time, trial, kind, detail)

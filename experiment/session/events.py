@@ -6,8 +6,11 @@ The kinds are :data:`experiment.record.EVENT_KINDS`.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from typing import Any
 
-from experiment.record import SessionObserver
+import numpy as np
+
+from experiment.record import SessionObserver, keeps_frames
 
 
 class EventLog:
@@ -24,6 +27,15 @@ class EventLog:
         self.trial = 0  # 0 outside trials
         self.tolerant = False
         self.errors: list[BaseException] = []
+        # who lends the next frame's row (the data log's journal), when no observer
+        # keeps frame records: then the loop packs each record straight into it
+        lenders = [o for o in self.observers if callable(getattr(o, "frame_row", None))]
+        keep = any(keeps_frames(o) for o in self.observers)
+        self._lender: Any = lenders[0] if lenders and not keep else None
+
+    def frame_row(self) -> np.ndarray | None:
+        """The row to pack the next frame record into, or None (pack a new array)."""
+        return None if self._lender is None else self._lender.frame_row()
 
     def emit(self, kind: str, detail: str = "", time: float | None = None) -> None:
         t = self.clock() if time is None else time

@@ -85,7 +85,8 @@ def explore(
             renderer.draw(ntc[2], lv)
         loop.screen.exploration(hint)
         t = loop.flip()
-        record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc, lv)
+        row = loop.events.frame_row()  # the journal's next row when no observer keeps records
+        record = pack_frame(trial_no, frame, t, step_dt, sample.time, sample, m, ntc, lv, row)
         if prev_flip is not None:
             step_dt = t - prev_flip
             progress.dropped += missed_refreshes(step_dt, period)

@@ -60,6 +60,8 @@ class Screenshot(SessionObserver):
         self._trials += 1
         self._start = None
 
+    keeps_frames = False  # numbers only (experiment.record.keeps_frames)
+
     def frame(self, record: FrameRecord) -> None:
         if record.frame == 0:
             self._start = record.time

@@ -150,3 +150,43 @@ def test_a_journal_without_the_life_fields_is_read_with_life_zero(tmp_path):
     got = read_journal(path)
     assert got.shape == (2, N_FIELDS)
     assert np.array_equal(got[:, :LEGACY_FIELDS], rows) and not got[:, LEGACY_FIELDS:].any()
+
+
+def _packed(j: FrameJournal | None, frame: int):
+    from types import SimpleNamespace
+
+    from experiment.record import pack_frame
+
+    ntc = np.arange(24, dtype=float).reshape(3, 8) / 24 + frame
+    sample = SimpleNamespace(x=0.5, y=-0.5, z=0.25, buttons=3)
+    out = None if j is None else j.row()
+    m = np.array([0.5, -0.5, 0.25])
+    return pack_frame(4, frame, frame / 60, 1 / 60, frame / 60 - 0.004, sample, m, ntc, out=out)
+
+
+def test_records_packed_into_the_journal_s_row_are_written_as_if_copied(tmp_path):
+    """Issue #11: pack_frame(out=journal.row()) writes the same file, with no copy."""
+    from experiment.datalog.journal import BATCH
+
+    direct, copied = FrameJournal(tmp_path / "direct"), FrameJournal(tmp_path / "copied")
+    for k in range(2 * BATCH + 3):
+        r = _packed(direct, k)
+        assert r.packed is not None and np.shares_memory(r.packed, direct._pending)
+        direct.append(r)
+        copied.append(_packed(None, k))
+    direct.close()
+    copied.close()
+    assert (tmp_path / "direct").read_bytes() == (tmp_path / "copied").read_bytes()
+
+
+def test_a_row_whose_batch_was_written_meanwhile_is_copied(tmp_path):
+    """The flusher thread may write the batch between row() and append(): copied then."""
+    j = FrameJournal(tmp_path / "j")
+    j.append(_packed(j, 0))
+    r = _packed(j, 1)  # packed into row 1 ...
+    j.flush()  # ... the waiting batch (row 0) is written: the next record goes to row 0
+    j.append(r)
+    j.close()
+    rows = read_journal(tmp_path / "j")
+    assert rows[:, 1].tolist() == [0.0, 1.0]
+    assert rows[1].tolist() == [float(v) for v in _packed(None, 1).as_row()]

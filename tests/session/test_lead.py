@@ -185,8 +185,8 @@ def test_near_misses_raise_the_lead_s_allowance_not_the_lead_to_a_whole_period()
     # each near miss (the flip called in time, the refresh missed) raises the lead's
     # allowance by ALLOWANCE_STEP: two lift it above the slow swaps' 0.5 ms; it then
     # decays (half-life 693 frames) and further misses lift it again: 4 misses in
-    # 1,180 frames, allowance 0.59 ms at the end (fake clock, exact; measured). Before, a near miss counted a whole refresh
-    # as the frame's cost (55 misses and a full refresh of input -> flip at the median
-    # with a 0.25 ms margin).
+    # 1,180 frames, allowance 0.59 ms at the end (fake clock, exact; measured).
+    # Before, a near miss counted a whole refresh as the frame's cost (55 misses and
+    # a full refresh of input -> flip at the median with a 0.25 ms margin).
     assert missed == 4
     assert sorted(latencies)[len(latencies) // 2] <= 0.003 + MARGIN + 3 * ALLOWANCE_STEP + 1e-9
