@@ -27,7 +27,11 @@ and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
 file, and an empty Python call, so the logging figure can be read as a ratio.
 
+``--input scripted:FILE.csv`` replaces the simulated gesture by a scripted
+stick (a held position: the face stops changing once the model settles).
+
 Usage: .venv/bin/python benchmarks/bench_session.py [--seconds S] [--size WxH]
+       [--renderer auto|face|shape|none] [--input SOURCE]
 """
 
 from __future__ import annotations
@@ -177,7 +181,7 @@ def baselines(n: int = 20000) -> dict[str, np.ndarray]:
     return {"os.write(288 B)": times, "empty call": empty}
 
 
-def build(seconds: float, size, data: Path, renderer: str):
+def build(seconds: float, size, data: Path, renderer: str, source: str = "simulated"):
     from experiment.app import wiring
     from experiment.app.options import Prepared, RunOptions
     from experiment.files.paths import protocols_dir
@@ -195,10 +199,15 @@ def build(seconds: float, size, data: Path, renderer: str):
         trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)),
     )
     plan = make_plan(proto, "bench", 1)
+    answers = None  # the simulated participant (it continues the screens)
+    if source != "simulated":  # scripted answers: no questions, screens go on after 0.3 s
+        answers = str(data / "answers.csv")
+        Path(answers).write_text("trial,question,value,rt\n")
     opts = RunOptions(
+        answers=answers,
         protocol=Path("demo.yaml"),
         participant="bench",
-        input="simulated",
+        input=source,
         data=data,
         windowed=True,
         size=size,
@@ -210,6 +219,8 @@ def build(seconds: float, size, data: Path, renderer: str):
 
 class Gate:
     """An observer that switches frame timing on during the exploration only."""
+
+    keeps_frames = False
 
     def __init__(self, timer):
         self.timer = timer
@@ -225,7 +236,7 @@ class Gate:
         return lambda *a: None
 
 
-def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
+def run(seconds: float, size, renderer: str, source: str = "simulated") -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
     sinks = {
@@ -244,7 +255,7 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
         )
     }
     with tempfile.TemporaryDirectory() as tmp:
-        built, _ = build(seconds, size, Path(tmp), renderer)
+        built, _ = build(seconds, size, Path(tmp), renderer, source)
         spec, io = built.spec, built.io
         log = spec.observers[0]
         timer = FrameTimer(
@@ -302,6 +313,7 @@ def run(seconds: float, size, renderer: str) -> dict[str, np.ndarray]:
         out["thread CPU per frame"][-n:] - out["flip thread CPU"][-n:] - out["draw thread CPU"][-n:]
     )
     out["input-to-flip latency"] = latency
+    out["_in_place"] = getattr(log.journal, "in_place", None)
     out.update(hot)
     gaps = np.diff(frames["time"].to_numpy())
     out["_meta"] = (
@@ -329,6 +341,12 @@ def main() -> int:
         help="the agent drawing (default: the stand-in disc; the face in "
         "software OpenGL costs far more than a frame)",
     )
+    ap.add_argument(
+        "--input",
+        default="simulated",
+        help="the stick (default: the simulated participant's gesture); e.g. "
+        "scripted:FILE.csv with a held position, where the face stops changing",
+    )
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     try:
@@ -338,14 +356,15 @@ def main() -> int:
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
-        results = run(args.seconds, size, args.renderer)
+        results = run(args.seconds, size, args.renderer, args.input)
     base = baselines()
     kind, n_frames, span, refresh, rate = results.pop("_meta")
+    in_place = results.pop("_in_place")
     load = os.getloadavg()
     print(
         f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
         f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-        f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}"
+        f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}, input {args.input}"
     )
     print(
         f"  {n_frames} frames in {span:.1f} s, median {rate:.1f} frames/s "
@@ -361,6 +380,8 @@ def main() -> int:
         f"{np.median(log) / np.median(base['os.write(288 B)']):.2f}x"
     )
     print(f"  thread CPU per frame / frame period (median): {np.median(cpu) / refresh.period:.3f}")
+    if in_place is not None:
+        print(f"  frame records packed straight into the journal's row: {in_place}")
     ok = np.median(cpu) <= 0.5e-3 and np.percentile(cpu, 99) <= 1.5e-3 and np.median(log) <= 20e-6
     print(
         f"  targets (thread CPU median <= 500 us, p99 <= 1500 us, log median <= 20 us): "
