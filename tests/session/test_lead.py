@@ -43,6 +43,22 @@ def test_warm_up_covers_the_worst_cost_then_the_slowest_5_percent_may_run_late()
     assert lead.lead() == pytest.approx(PERIOD - 0.0005, abs=1e-12)
 
 
+def test_a_hidden_miss_adds_a_decaying_allowance_to_the_lead():
+    from experiment.session.lead import ALLOWANCE_DECAY
+
+    lead = AdaptiveLead(PERIOD)
+    for _ in range(120):
+        lead.add(0.003)
+    assert lead.lead() == pytest.approx(0.003 + MARGIN, abs=1e-12)
+    lead.add(0.003, hidden_miss=True)
+    lead.add(0.003, hidden_miss=True)
+    assert lead.lead() == pytest.approx(0.003 + MARGIN + 2 * ALLOWANCE_STEP, abs=1e-12)
+    for _ in range(693):  # the allowance's half-life: 0.999 ** 693 = 0.5000
+        lead.add(0.003)
+    assert lead.allowance == pytest.approx(2 * ALLOWANCE_STEP * ALLOWANCE_DECAY**693)
+    assert lead.allowance == pytest.approx(ALLOWANCE_STEP, rel=1e-3)
+
+
 def test_lead_rejects_a_bad_period():
     with pytest.raises(ValueError, match="period must be positive"):
         AdaptiveLead(0.0)
