@@ -220,7 +220,10 @@ def _neck(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
     """Neck: elliptical in section, set back under the jaw and leaning forward at the top."""
     D, NW = g.depth, g.neck_width
     q = p * np.array([1.0, 1.0, 0.92], dtype=p.dtype)
-    neck = S.capsule(q, (0, -7.0, -2.2 * D), (0, -22.0, -2.6 * D), 4.35 * NW, 5.1 * NW)
+    # narrowest under the jaw, widening only low down towards the shoulders
+    neck = S.capsule(q, (0, -6.5, -2.3 * D), (0, -15.0, -2.5 * D), 3.95 * NW, 4.15 * NW)
+    base = S.capsule(q, (0, -15.0, -2.5 * D), (0, -22.0, -2.7 * D), 4.15 * NW, 5.6 * NW)
+    neck = S.smin(neck, base, 1.0)
     throat = S.capsule(p, (0, -11.2, 1.0 * D), (0, -20.0, 1.4 * D), 2.5 * NW)
     neck = S.smin(neck, throat, 1.5)
     # sternocleidomastoids: from behind the ear down and forward to the sternum
@@ -232,12 +235,18 @@ def _neck(p: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
 def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     """Signed height above the hairline (cm): positive where the scalp carries hair."""
     hl = g.hairline
-    cut = p[:, 1] - (1.9 + 0.5 * p[:, 2] * hl + 0.9 * (hl - 1.0) * 4)
-    # temples: the hairline recedes at the front corners (less so under long hair);
-    # at the sides it comes down in front of the ear
-    temple = S.smoothstep(3.5, 6.0, np.abs(p[:, 0])) * S.smoothstep(2.0, 7.0, p[:, 2])
-    side = S.smoothstep(5.0, 6.8, np.abs(p[:, 0])) * S.smoothstep(4.5, 1.0, p[:, 2])
-    return cut - 1.2 * (1.0 - 0.6 * g.hair_length) * temple + 1.2 * g.hair_length * side
+    x, y, z = np.abs(p[:, 0]), p[:, 1], p[:, 2]
+    # the front: a soft arc over the forehead, a little lower in the middle
+    front = 1.9 + 0.5 * z * hl + 0.9 * (hl - 1.0) * 4 - 0.25 * S.smoothstep(3.0, 0.0, x)
+    cut = y - front
+    # temples: the hairline recedes at the front corners (less so under long hair)
+    temple = S.smoothstep(3.5, 6.0, x) * S.smoothstep(2.0, 7.0, z)
+    cut = cut - 1.0 * (1.0 - 0.6 * g.hair_length) * temple
+    # at the side it runs down and back from the temple to a sideburn in front of the
+    # ear: one slanted line, no step at the temple
+    burn = y - (-0.8 - 1.2 * g.hair_length + 0.9 * np.clip(z - 0.5, 0.0, None))
+    side = S.smoothstep(4.8, 6.4, x) * S.smoothstep(-1.2, 0.4, z)
+    return S.smax(cut, burn - 6.0 * (1.0 - side), 0.6)
 
 
 def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np.ndarray] | None:
@@ -249,11 +258,14 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         return None
     t = g.hair_volume
     above = hairline(p, g)
-    grow = S.smoothstep(-0.3, 4.5, above)
-    # volume: most on the crown, less at the sides and the nape; soft clumps
+    grow = S.smoothstep(-0.3, 5.5, above)
+    # volume: most on the crown, less at the sides and the nape; soft clumps and broad
+    # locks running down from the crown, so the outline is not a smooth shell
     crown = S.smoothstep(-2.0, 9.0, p[:, 1])
     clumps = 0.08 * np.sin(1.3 * p[:, 0] + 0.5 * p[:, 2]) * np.sin(1.1 * p[:, 2] - 0.7 * p[:, 1])
-    thk = t * (0.45 + 0.85 * crown) * grow * (1.0 + clumps)
+    az = np.arctan2(p[:, 0], p[:, 2] + 2.0)
+    locks = 0.1 * np.sin(7.0 * az + 0.35 * p[:, 1]) + 0.06 * np.sin(13.0 * az - 0.5 * p[:, 1])
+    thk = t * (0.45 + 0.85 * crown) * grow * (1.0 + clumps + locks * grow)
     hair = scalp - thk
     hair = np.maximum(hair, -above - 0.6)
     cover = S.smoothstep(-0.35, 0.45, above)
@@ -264,7 +276,7 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
             p, (0, -1.5 - 4.0 * L, -2.4 * D), (8.5 * W + 0.3 * t, 9.5 + 4.5 * L, 8.9 * D)
         )
         # the drape's front edge: behind the jaw low down, forward to the temples above
-        front = 0.6 + 0.4 * np.clip(p[:, 1] + 1.0, 0.0, 6.0)
+        front = 1.0 + 0.8 * np.clip(p[:, 1] + 0.6 + 1.2 * L, 0.0, 7.0)
         # everything the drape's volume reaches is hair, up to just past its front edge
         near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
         drape = S.smax(drape, p[:, 2] - front, 0.8)
