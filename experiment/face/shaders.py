@@ -319,7 +319,9 @@ float ggx(float ndh, float a) {
 }
 
 // -- lips: the vermilion between the two borders (same formula as head.lip_contours)
-float lip_mask(vec3 p) {
+// Returns the mask (a soft border, not a decal edge) and, in `across`, where the point
+// lies between the mouth line (0) and the lip's border (1).
+float lip_mask(vec3 p, out float across) {
     float my = u_mouth.x, mw = u_mouth.y;
     float ax = abs(p.x);
     float s = clamp(ax / mw, 0.0, 1.0);
@@ -328,8 +330,9 @@ float lip_mask(vec3 p) {
                                  - 0.12 * exp(-pow(ax / 0.2, 2.0)));
     float lo = my - u_lips.y * base * (1.0 - 0.1 * s * s);
     float front = smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.1, p.z);
-    float e = 0.045;
-    return smoothstep(e, -e, p.y - up) * smoothstep(-e, e, p.y - lo) * front;
+    across = p.y > my ? (p.y - my) / max(up - my, 0.05) : (my - p.y) / max(my - lo, 0.05);
+    // the upper border is a defined edge, the lower one fades into the skin
+    return smoothstep(0.1, -0.1, p.y - up) * smoothstep(-0.22, 0.16, p.y - lo) * front;
 }
 
 // A pattern of k periods per cm fades to its mean where it would alias: 1 while a
@@ -441,8 +444,8 @@ float wrinkle_height(vec3 p) {
         float a = atan(d.y, d.x);
         float cmask = smoothstep(0.1, 0.4, r) * (1.0 - smoothstep(0.9, 1.6, r))
                       * smoothstep(-1.3, -0.8, a) * (1.0 - smoothstep(0.8, 1.3, a));
-        float w = 0.5 + 0.5 * sin(a * 9.0 + 1.5 * noise(p * 1.5));
-        float crease = pow(w, 6.0);
+        float w = 0.5 + 0.5 * sin(a * 7.0 + 1.5 * noise(p * 1.5));
+        float crease = w * w * w;
         float ridge = 0.5 - 0.5 * cos(6.2832 * w);
         h -= cw * cmask * (1.3 * crease - 0.25 * ridge);
     }
@@ -540,7 +543,7 @@ void main() {
     vec3 p = v_rest;
 
     vec3 albedo;
-    float spec_w = 0.22;
+    float spec_w = 0.17;
     float rough = u_rough;
     float wrap_w = 0.42;
     vec3 sss = vec3(0.0);
@@ -554,6 +557,7 @@ void main() {
     float pallor = v_skin.y * u_gains.y;
     float hair = 0.0;
     float lip = 0.0;
+    float lip_t = 0.0;
     float slit = 0.0;
     vec3 flow = vec3(0.0, -1.0, 0.0);
 #if MATERIAL == 0
@@ -561,7 +565,7 @@ void main() {
     float strands = 0.5;
     if (v_mask.x > 0.02) strands = hair_strands(p, flow);
     hair = smoothstep(0.3, 0.8, v_mask.x + 0.45 * (strands - 0.5) * (1.0 - v_mask.x));
-    lip = lip_mask(p) * (1.0 - hair);
+    lip = lip_mask(p, lip_t) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
            * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z);
@@ -580,10 +584,20 @@ void main() {
     // lips: blood-coloured vermilion, a little darker towards the border and the slit
     float hb_lip = HB0 * (1.0 - 0.55 * clamp(pallor, 0.0, 1.0)) + 0.15 * blush;
     vec3 lipc = u_lip * dermis(hb_lip) / DERMIS0;
-    lipc *= 0.9 + 0.1 * smoothstep(0.2, 0.9, lip_mask(p));
+    // volume in the colour: deeper red towards the mouth line and the corners, the
+    // fullest part of each lip lighter; fine vertical lines break up the surface
+    float lip_c = clamp(abs(p.x) / u_mouth.y, 0.0, 1.0);
+    float lines = 0.0;
+    if (lip > 0.0) lines = (noise(vec3(p.x * 26.0, p.y * 2.5, 3.0)) - 0.5) * aa(26.0);
+    lipc *= (0.8 + 0.2 * smoothstep(0.0, 0.45, lip_t)) * (1.0 - 0.22 * smoothstep(0.45, 1.0, lip_c))
+            * (1.0 + 0.08 * (1.0 - abs(2.0 * lip_t - 1.1))) * (1.0 + 0.18 * lines);
     albedo = mix(albedo, lipc, lip);
-    spec_w = mix(spec_w, 0.32, lip);
-    rough = mix(rough, 0.34, lip);
+    // the vermilion border: a faint lighter roll of skin just outside it, no hard line
+    float roll = smoothstep(0.95, 1.1, lip_t) * (1.0 - smoothstep(1.1, 1.35, lip_t))
+                 * (1.0 - lip_c) * step(u_mouth.x, p.y);
+    albedo *= 1.0 + 0.07 * roll;
+    spec_w = mix(spec_w, 0.42 * (0.6 + 0.8 * smoothstep(0.3, 0.8, lip_t) * (1.0 - lip_c)), lip);
+    rough = mix(rough, 0.3, lip);
     // the closed slit is a shadowed crease, never a lit line
     albedo = mix(albedo, albedo * 0.25, slit);
     spec_w *= 1.0 - slit;
@@ -599,8 +613,9 @@ void main() {
     albedo = mix(albedo, hc, hair);
     spec_w = mix(spec_w, 0.0, hair);
     wrap_w = mix(wrap_w, 0.3, hair);
-    // oilier T-zone
-    spec_w *= 1.0 + 0.5 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair);
+    // oilier T-zone; elsewhere the sheen varies patch by patch (skin is not plastic)
+    spec_w *= (1.0 + 0.6 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair))
+              * (0.55 + 0.9 * noise(p * 3.1 + 7.0));
     // mouth interior and the inner sides of the lips
     albedo = mix(albedo, vec3(0.09, 0.02, 0.025), smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
@@ -628,12 +643,13 @@ void main() {
     float h = 0.0;
     if (u_gains.z > 0.0 && dot(v_wr0 + v_wr1, vec4(1.0)) > 0.0) {
         h = wrinkle_height(p) * u_gains.z;
-        albedo *= 1.0 - 0.4 * clamp(-h, 0.0, 1.0);
-        ao *= 1.0 - 0.25 * clamp(-h, 0.0, 1.0);
+        // a fold is shaded by its normal; only a little cavity darkening
+        albedo *= 1.0 - 0.15 * clamp(-h, 0.0, 1.0);
+        ao *= 1.0 - 0.3 * clamp(-h, 0.0, 1.0);
     }
     float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair) * aa(14.0);
     float hs = (strands - 0.5) * hair * 0.02;
-    n = bump(n, 0.07 * h + 0.006 * fine + hs, 1.0);
+    n = bump(n, 0.11 * h + 0.006 * fine + 0.004 * lines * lip + hs, 1.0);
     vec3 tangent = normalize(mat3(u_view) * flow);
     tangent = normalize(tangent - n * dot(tangent, n));
 #endif
@@ -699,7 +715,7 @@ void main() {
         float ndl = dot(n, l);
         float dw = wrap(ndl, wrap_w);
         float term = max(dw - max(ndl, 0.0), 0.0);
-        lit += cols[i] * (dw + sss * term * 1.4);
+        lit += cols[i] * (dw + sss * term * 2.0);
         vec3 hv = normalize(l + v);
         float ndh = max(dot(n, hv), 0.0);
         vec3 F = fresnel(max(dot(hv, v), 0.0), f0);
