@@ -237,7 +237,7 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     hl = g.hairline
     x, y, z = np.abs(p[:, 0]), p[:, 1], p[:, 2]
     # the front: a soft arc over the forehead, a little lower in the middle
-    front = 1.9 + 0.5 * z * hl + 0.9 * (hl - 1.0) * 4 - 0.25 * S.smoothstep(3.0, 0.0, x)
+    front = 1.9 + 0.5 * z * hl + 0.9 * (hl - 1.0) * 4 - 0.45 * S.smoothstep(4.0, 0.0, x) ** 2
     cut = y - front
     # temples: the hairline recedes at the front corners (less so under long hair)
     temple = S.smoothstep(3.5, 6.0, x) * S.smoothstep(2.0, 7.0, z)
@@ -265,10 +265,12 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
     clumps = 0.08 * np.sin(1.3 * p[:, 0] + 0.5 * p[:, 2]) * np.sin(1.1 * p[:, 2] - 0.7 * p[:, 1])
     az = np.arctan2(p[:, 0], p[:, 2] + 2.0)
     locks = 0.1 * np.sin(7.0 * az + 0.35 * p[:, 1]) + 0.06 * np.sin(13.0 * az - 0.5 * p[:, 1])
-    thk = t * (0.45 + 0.85 * crown) * grow * (1.0 + clumps + locks * grow)
+    # over the forehead the hair is combed back: it lies flatter there (no shelf)
+    swept = 1.0 - 0.45 * S.smoothstep(2.0, 8.0, p[:, 2]) * S.smoothstep(4.0, 0.0, np.abs(p[:, 0]))
+    thk = t * (0.45 + 0.85 * crown) * grow * swept * (1.0 + clumps + locks * grow)
     hair = scalp - thk
     hair = np.maximum(hair, -above - 0.6)
-    cover = S.smoothstep(-0.35, 0.45, above)
+    cover = S.smoothstep(-0.5, 1.0, above)  # a soft hairline, about a centimetre wide
     if g.hair_length > 0:
         L = g.hair_length
         W, D = g.width, g.depth

@@ -332,7 +332,7 @@ float lip_mask(vec3 p, out float across) {
     float front = smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.1, p.z);
     across = p.y > my ? (p.y - my) / max(up - my, 0.05) : (my - p.y) / max(my - lo, 0.05);
     // the upper border is a defined edge, the lower one fades into the skin
-    return smoothstep(0.1, -0.1, p.y - up) * smoothstep(-0.22, 0.16, p.y - lo) * front;
+    return smoothstep(0.12, -0.12, p.y - up) * smoothstep(-0.24, 0.18, p.y - lo) * front;
 }
 
 // A pattern of k periods per cm fades to its mean where it would alias: 1 while a
@@ -552,6 +552,9 @@ void main() {
 #if MATERIAL == 0 || MATERIAL == 2
     // ---- skin (head and eyelids)
     float mott = 0.65 * noise(p * 2.2) + 0.35 * noise(p * 4.6) - 0.5;
+    // fine variation (about 1 mm): in the colour and the relief; fixed to the rest
+    // position, so it moves with the skin, and filtered before it can alias
+    float fine = (noise(p * 14.0) - 0.5) * aa(14.0);
     float bm = blush_mask(p);
     float blush = v_skin.x * u_gains.x;
     float pallor = v_skin.y * u_gains.y;
@@ -564,7 +567,8 @@ void main() {
     // a soft, uneven hairline: the hair mask broken up by the strands themselves
     float strands = 0.5;
     if (v_mask.x > 0.02) strands = hair_strands(p, flow);
-    hair = smoothstep(0.3, 0.8, v_mask.x + 0.45 * (strands - 0.5) * (1.0 - v_mask.x));
+    // (hair thins out over the last centimetre: single strands with skin between them)
+    hair = smoothstep(0.15, 0.85, v_mask.x + 0.8 * (strands - 0.5) * (1.0 - v_mask.x));
     lip = lip_mask(p, lip_t) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
@@ -572,9 +576,9 @@ void main() {
 #endif
     // blood: resting redness where it shows, plus blush, minus pallor
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
-    float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott) + 0.4 * blush * bm * (1.0 - hair)
+    float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott + 0.12 * fine) + 0.4 * blush * bm * (1.0 - hair)
              - HB0 * 0.45 * clamp(pallor * pmask, 0.0, 1.0);
-    albedo = layered_skin(u_skin * (1.0 + 0.1 * mott), max(hb, 0.0));
+    albedo = layered_skin(u_skin * (1.0 + 0.1 * mott + 0.08 * fine), max(hb, 0.0));
     // pallor is ashen as well as bloodless: a touch of desaturation
     float ash = 0.12 * clamp(pallor * pmask, 0.0, 1.0);
     albedo = mix(albedo, vec3(dot(albedo, vec3(0.3, 0.59, 0.11))), ash);
@@ -609,7 +613,7 @@ void main() {
     // cropped hair lets the scalp show between the hairs
     float crop = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
     hc = mix(hc, albedo * 0.6, crop * 0.3 * smoothstep(0.45, 0.8, strands));
-    albedo = mix(albedo, mix(albedo, u_hair, 0.35), smoothstep(0.05, 0.3, v_mask.x) * (1.0 - hair));
+    albedo = mix(albedo, mix(albedo, u_hair, 0.25), smoothstep(0.0, 0.3, v_mask.x) * (1.0 - hair));
     albedo = mix(albedo, hc, hair);
     spec_w = mix(spec_w, 0.0, hair);
     wrap_w = mix(wrap_w, 0.3, hair);
@@ -647,9 +651,8 @@ void main() {
         albedo *= 1.0 - 0.15 * clamp(-h, 0.0, 1.0);
         ao *= 1.0 - 0.3 * clamp(-h, 0.0, 1.0);
     }
-    float fine = (noise(p * 14.0) - 0.5) * (1.0 - hair) * aa(14.0);
     float hs = (strands - 0.5) * hair * 0.02;
-    n = bump(n, 0.11 * h + 0.006 * fine + 0.004 * lines * lip + hs, 1.0);
+    n = bump(n, 0.11 * h + 0.01 * fine * (1.0 - hair) + 0.004 * lines * lip + hs, 1.0);
     vec3 tangent = normalize(mat3(u_view) * flow);
     tangent = normalize(tangent - n * dot(tangent, n));
 #endif
