@@ -244,7 +244,7 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     cut = cut - 1.0 * (1.0 - 0.6 * g.hair_length) * temple
     # at the side it runs down and back from the temple to a sideburn in front of the
     # ear: one slanted line, no step at the temple
-    burn = y - (-0.8 - 1.2 * g.hair_length + 0.9 * np.clip(z - 0.5, 0.0, None))
+    burn = y - (-1.5 - 1.2 * g.hair_length + 0.85 * np.clip(z - 0.8, 0.0, None))
     side = S.smoothstep(4.8, 6.4, x) * S.smoothstep(-1.2, 0.4, z)
     return S.smax(cut, burn - 6.0 * (1.0 - side), 0.6)
 
@@ -282,6 +282,9 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         # everything the drape's volume reaches is hair, up to just past its front edge
         near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
         drape = S.smax(drape, p[:, 2] - front, 0.8)
+        # locks: broad soft ridges running down the drape, so it reads as hair
+        az = np.arctan2(p[:, 0], p[:, 2] + 2.4 * D)
+        drape = drape - L * (0.1 * np.sin(11.0 * az + 0.25 * p[:, 1]) + 0.06 * np.sin(23.0 * az))
         hair = S.smin(hair, drape, 1.2)
         cover = np.maximum(cover, np.maximum(S.smoothstep(0.4, 0.0, drape - hair), near))
     return hair, cover

@@ -619,7 +619,7 @@ void main() {
     wrap_w = mix(wrap_w, 0.3, hair);
     // oilier T-zone; elsewhere the sheen varies patch by patch (skin is not plastic)
     spec_w *= (1.0 + 0.6 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair))
-              * (0.55 + 0.9 * noise(p * 3.1 + 7.0));
+              * (1.0 + 0.9 * mott);
     // mouth interior and the inner sides of the lips
     albedo = mix(albedo, vec3(0.09, 0.02, 0.025), smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));

@@ -23,7 +23,7 @@ face:
     spacing_mm: 3.0
   skin:
     tone: [0.86, 0.68, 0.59]
-    lip_tone: [0.72, 0.37, 0.40]
+    lip_tone: [0.70, 0.41, 0.41]
     roughness: 0.5
   eyes:
     iris: [0.30, 0.46, 0.30]

@@ -18,7 +18,7 @@ face:
     spacing_mm: 3.0
   skin:
     tone: [0.80, 0.60, 0.49]
-    lip_tone: [0.66, 0.36, 0.36]
+    lip_tone: [0.65, 0.39, 0.37]
   eyes:
     iris: [0.30, 0.42, 0.55]
   brows:
