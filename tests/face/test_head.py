@@ -109,9 +109,37 @@ def test_the_jaw_overhangs_the_neck(faces, name):
     mesh = faces[name].mesh
     jaw = _half_width(mesh, -8.6)
     neck = _half_width(mesh, -13.5)
-    # measured at 4 mm: ben 0.29-0.6 cm, dara 0.29 cm; the old cylinder neck was wider
-    # than the jaw (negative)
-    assert jaw - neck > 0.25, f"jaw {jaw:.2f} cm vs neck {neck:.2f} cm: a jaw line, not a cylinder"
+    # measured at 4 mm (2026-12-18): ben 0.94 cm, dara 0.73 cm with the tapering neck;
+    # 0.47 and 0.34 cm with the capsule neck before it, and the first cylinder neck was
+    # wider than the jaw (negative)
+    assert jaw - neck > 0.6, f"jaw {jaw:.2f} cm vs neck {neck:.2f} cm: a jaw line, not a cylinder"
+    # narrowest under the jaw, widening towards the shoulders (measured: ben +0.3, dara +0.3)
+    assert _half_width(mesh, -17.0) - neck > 0.15, "the neck widens towards the shoulders"
+
+
+@pytest.mark.parametrize("name", ("default", "chloe"))
+def test_hair_covers_the_temples(faces, name):
+    """A bob or long hair covers the side of the head above the cheekbone: no skin gap there."""
+    m = faces[name].mesh
+    sl = m.part("head")
+    p, h = m.positions[sl], m.masks[sl, 0]
+    temple = (np.abs(p[:, 0]) > 5.0) & (p[:, 1] > 1.0) & (p[:, 1] < 4.0)
+    temple &= (p[:, 2] > 0.0) & (p[:, 2] < 3.0)
+    assert temple.sum() > 50
+    # the head before the slanted side hairline left skin there (minimum 0.0 on both)
+    assert float(h[temple].min()) > 0.5, "skin shows at the temple"
+
+
+@pytest.mark.parametrize("name", ("ben", "dara"))
+def test_short_hair_has_sideburns(faces, name):
+    m = faces[name].mesh
+    sl = m.part("head")
+    p, h = m.positions[sl], m.masks[sl, 0]
+    burn = (np.abs(p[:, 0]) > 5.5) & (np.abs(p[:, 1] + 0.3) < 0.4)
+    burn &= (p[:, 2] > 1.2) & (p[:, 2] < 2.0)  # in front of the ear, at the tragus
+    assert burn.sum() >= 4
+    # measured at 4 mm: ben 0.82, dara 0.6 (0.0 before the sideburn)
+    assert float(np.median(h[burn])) > 0.4, "hair comes down in front of the ear"
 
 
 def test_hair_styles(faces):
