@@ -238,6 +238,7 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     x, y, z = np.abs(p[:, 0]), p[:, 1], p[:, 2]
     # the front: a soft arc over the forehead, a little lower in the middle
     front = 1.9 + 0.5 * z * hl + 0.9 * (hl - 1.0) * 4 - 0.45 * S.smoothstep(4.0, 0.0, x) ** 2
+    front = front + 0.18 * np.sin(1.7 * p[:, 0] + 0.6)  # not a ruled line: a slight waver
     cut = y - front
     # temples: the hairline recedes at the front corners (less so under long hair)
     temple = S.smoothstep(3.5, 6.0, x) * S.smoothstep(2.0, 7.0, z)
@@ -281,7 +282,8 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         front = 1.0 + 0.8 * np.clip(p[:, 1] + 0.6 + 1.2 * L, 0.0, 7.0)
         # everything the drape's volume reaches is hair, up to just past its front edge
         near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
-        drape = S.smax(drape, p[:, 2] - front, 0.8)
+        # thinner towards its front edge, so it meets the temple and cheek without a step
+        drape = S.smax(drape + 0.9 * S.smoothstep(-2.5, 0.0, p[:, 2] - front), p[:, 2] - front, 0.8)
         # locks: broad soft ridges running down the drape, so it reads as hair
         az = np.arctan2(p[:, 0], p[:, 2] + 2.4 * D)
         drape = drape - L * (0.1 * np.sin(11.0 * az + 0.25 * p[:, 1]) + 0.06 * np.sin(23.0 * az))
