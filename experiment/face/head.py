@@ -283,7 +283,7 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         # everything the drape's volume reaches is hair, up to just past its front edge
         near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
         # thinner towards its front edge, so it meets the temple and cheek without a step
-        drape = S.smax(drape + 0.9 * S.smoothstep(-2.5, 0.0, p[:, 2] - front), p[:, 2] - front, 0.8)
+        drape = S.smax(drape + 0.5 * S.smoothstep(-2.5, 0.0, p[:, 2] - front), p[:, 2] - front, 0.8)
         # locks: broad soft ridges running down the drape, so it reads as hair
         az = np.arctan2(p[:, 0], p[:, 2] + 2.4 * D)
         drape = drape - L * (0.1 * np.sin(11.0 * az + 0.25 * p[:, 1]) + 0.06 * np.sin(23.0 * az))
