@@ -737,7 +737,9 @@ void main() {
 #endif
     }
     vec3 amb = mix(GROUND, SKY, 0.5 + 0.5 * n.y);
-    vec3 colour = albedo * (lit * mix(0.55, 1.0, ao) + amb * ao) + spec * mix(0.3, 1.0, ao);
+    // light that scatters in the skin keeps occluded skin warm (red), not grey
+    vec3 occl = mix(vec3(0.55) + 0.3 * sss, vec3(1.0), ao);
+    vec3 colour = albedo * (lit * occl + amb * ao) + spec * mix(0.3, 1.0, ao);
 #if MATERIAL == 1
     // a soft catchlight from a window behind the camera, upper left
     vec3 r = reflect(-v, n);
