@@ -29,7 +29,7 @@ REFERENCE = Path(__file__).parent / "reference"
 TOLERANCE = 4.0
 #: Vertex budget of a shipped face at its 3 mm spacing: software OpenGL runs the vertex
 #: shader for every vertex (33k before the hair and teeth were rebuilt, 31.9-36.6k after,
-#: counted 2026-12-15).
+#: counted 2026-12-15; 31.8-37.3k with the hairline, drape and neck of issue #10, 2026-12-18).
 BUDGET_3MM = 40_000
 
 
