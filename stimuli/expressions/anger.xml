@@ -1,14 +1,20 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Anger: the EMFACS anger prototype AU4 + AU5 + AU7 + AU23 (Ekman, Friesen & Hager
-     2002): brows lowered and drawn together, a visible upper-lid raise (the glare)
-     with tensed lower lids, lips tightened and pressed (AU24 C) into a squared line. -->
+     2002) in its squared-mouth form (4 + 5 + 7 + 10 + 23 + 25; here with AU20 C, which
+     draws the opening into a rectangle): brows lowered and drawn together, a visible
+     upper-lid raise (the glare) with tensed lower lids, the lips tightened (AU23) and
+     parted with the upper lip raised (AU10) over clenched teeth (no jaw drop), the
+     nostrils a little flared (AU38, FAPs 61/62; more folds the skin beside the wing). -->
 <expression emotion="anger" version="1">
-  <description>Glare with pressed lips: AU4 E + AU5 E + AU7 C + AU23 D + AU24 C + AU17 B</description>
+  <description>Glare, squared mouth over clenched teeth: AU4 E + AU5 E + AU7 D + AU10 D + AU20 C + AU23 B + AU25 D</description>
   <au id="4" intensity="E"/>   <!-- brow lowerer -->
   <au id="5" intensity="E"/>   <!-- upper lid raiser -->
-  <au id="7" intensity="C"/>   <!-- lid tightener -->
-  <au id="23" intensity="D"/>  <!-- lip tightener -->
-  <au id="24" intensity="C"/>  <!-- lip presser -->
-  <au id="17" intensity="B"/>  <!-- chin raiser: the squared, pushed-up lower lip -->
+  <au id="7" intensity="D"/>   <!-- lid tightener -->
+  <au id="10" intensity="D"/>  <!-- upper lip raiser: the teeth bared -->
+  <au id="23" intensity="B"/>  <!-- lip tightener: the squared lips -->
+  <au id="20" intensity="C"/>  <!-- lip stretcher: the mouth drawn into a rectangle -->
+  <au id="25" intensity="D"/>  <!-- lips part -->
+  <fap id="61" name="stretch_l_nose" value="30"/>  <!-- flared nostrils -->
+  <fap id="62" name="stretch_r_nose" value="30"/>
   <skin blush="1"/>
 </expression>

@@ -4,7 +4,7 @@ at lower intensity, and no expression, pair or profile corner folds, tears or pu
 into an eyeball.
 
 The minimum amounts are about two thirds of what the shipped tables give on the coarse
-test face (measured 2026-12-15 on this head): a table that loses a defining unit, or
+test face (measured 2026-12-18 on this head): a table that loses a defining unit, or
 halves it, fails.
 """
 
@@ -43,24 +43,35 @@ def _gap(moved, emotion: str) -> float:
 X, Y = 0, 1
 
 
-def test_joy_is_a_duchenne_smile_with_parted_lips(moved):
+# The thresholds below are about two thirds of what the tables give on the coarse test
+# face; the measured values (default face at 4 mm, 2026-12-18, the tables of this commit)
+# are in each test's comment.
+
+
+def test_joy_is_a_broad_duchenne_smile_with_the_upper_teeth(moved):
+    # measured: corners +513/+483 MNS, cheek +149 ENS, lower lid +238 IRISD, lips parted
+    # 785 MNS, inner upper lip +420 MNS, jaw -175 MNS
     for corner in ("8.3", "8.4"):
-        assert moved("joy", corner, Y, "MNS") > 300, "AU12 raises the lip corners"
-    assert moved("joy", "5.3", Y, "ENS") > 90, "AU6 lifts the cheeks"
-    assert moved("joy", "3.3", Y, "IRISD") > 100, "AU6 pushes the lower lids up"
-    assert _gap(moved, "joy") > 300, "AU25/26 part the lips"
-    assert moved("joy", "2.2", Y, "MNS") > 80, "AU10 lifts the upper lip off the teeth"
+        assert moved("joy", corner, Y, "MNS") > 340, "AU12 E raises the lip corners"
+    assert moved("joy", "5.3", Y, "ENS") > 100, "AU6 lifts the cheeks"
+    assert moved("joy", "3.3", Y, "IRISD") > 160, "AU6 pushes the lower lids up"
+    assert _gap(moved, "joy") > 500, "AU25/26 part the lips"
+    assert moved("joy", "2.2", Y, "MNS") > 280, "AU10 lifts the upper lip off the teeth"
 
 
-def test_anger_lowers_and_draws_the_brows_and_raises_the_upper_lids(moved):
+def test_anger_glares_with_lowered_brows_and_a_squared_mouth(moved):
+    # measured: inner brows -100 ENS and 55 ES together, upper lids +272 IRISD, lower lids
+    # +300, inner upper lip +296 MNS, lips parted 501 MNS, jaw 0, nostril wing +30 ENS
     for inner, towards in (("4.1", -1), ("4.2", +1)):
         assert moved("anger", inner, Y, "ENS") < -70, "AU4 lowers the inner brows"
         assert towards * moved("anger", inner, X, "ES") > 35, "AU4 draws them together"
     for lid in ("3.1", "3.2"):
-        assert moved("anger", lid, Y, "IRISD") > 190, "AU5 raises the upper lids"
-    assert moved("anger", "3.3", Y, "IRISD") > 100, "AU7 tenses the lower lids"
-    assert moved("anger", "8.3", X, "MW") < -70, "AU23 narrows the mouth"
-    assert moved("anger", "8.2", Y, "MNS") > 150, "AU24 presses the lower lip up"
+        assert moved("anger", lid, Y, "IRISD") > 180, "AU5 raises the upper lids"
+    assert moved("anger", "3.3", Y, "IRISD") > 200, "AU7 tenses the lower lids"
+    assert moved("anger", "2.2", Y, "MNS") > 200, "AU10 bares the upper teeth"
+    assert _gap(moved, "anger") > 330, "AU25: the squared opening"
+    assert moved("anger", "2.1", Y, "MNS") > -10, "clenched: no jaw drop (fear has one)"
+    assert moved("anger", "9.1", X, "ENS") > 20, "the nostrils flare"
 
 
 def test_fear_raises_the_brows_widens_the_eyes_and_opens_the_jaw(moved):
@@ -76,62 +87,91 @@ def test_fear_raises_the_brows_widens_the_eyes_and_opens_the_jaw(moved):
 
 
 def test_distress_raises_the_inner_brows_and_lowers_the_lip_corners(moved):
+    # measured: inner brows +165 ENS, outer -76, corners -429/-432 MNS, lower lip +79 MNS,
+    # upper lids -113 IRISD
     for inner in ("4.1", "4.2"):
         assert moved("distress", inner, Y, "ENS") > 110, "AU1 raises the inner brows"
     for outer in ("4.5", "4.6"):
         assert moved("distress", outer, Y, "ENS") < -40, "the outer brows sink: oblique brows"
     for corner in ("8.3", "8.4"):
-        assert moved("distress", corner, Y, "MNS") < -230, "AU15 lowers the lip corners"
+        assert moved("distress", corner, Y, "MNS") < -280, "AU15 E lowers the lip corners"
     assert moved("distress", "8.2", Y, "MNS") > 40, "AU17 pushes the lower lip up"
+    assert moved("distress", "3.1", Y, "IRISD") < -70, "heavy upper lids"
 
 
 def test_reproach_is_one_sided_disapproval(moved):
-    # measured on the coarse face (2026-12-15, AU4 B + AU7 C + AU14 E left + AU12 B left
-    # + AU15 C right + AU17 B): left corner +181 MNS, right -238, lower lid +166 IRISD,
-    # inner brow -35 ENS, upper lid -31 IRISD, lower lip +80 MNS, corners in 52 / -28
+    # measured (AU4 B + AU7 B + AU14 E left + AU12 B left + AU15 B right + AU17 C, lids
+    # lowered): left corner +181 MNS, right -151, lower lid +128 IRISD, inner brow -35 ENS,
+    # upper lid -124 IRISD, lower lip +126 MNS, cheek +7 ENS, corners in 52 / -18 MNS
     left_up, right_up = moved("reproach", "8.3", Y, "MNS"), moved("reproach", "8.4", Y, "MNS")
-    assert left_up - right_up > 280, "the contempt display: one corner up, the other down"
-    assert right_up < -160, "AU15 on the right: the corner turns down"
-    assert moved("reproach", "3.3", Y, "IRISD") > 110, "AU7 narrows the eyes"
+    assert left_up - right_up > 220, "the contempt display: one corner up, the other down"
+    assert right_up < -100, "AU15 on the right: the corner turns down"
+    assert moved("reproach", "3.3", Y, "IRISD") > 85, "AU7 narrows the eyes"
+    assert moved("reproach", "3.1", Y, "IRISD") < -80, "lowered lids: looking down on"
     assert moved("reproach", "4.1", Y, "ENS") < -20, "AU4 lowers the brows a little"
     assert moved("reproach", "4.1", Y, "ENS") > -60, "not anger's full brow lowering"
-    assert moved("reproach", "3.1", Y, "IRISD") < 0, "no upper-lid raise (anger has one)"
-    assert moved("reproach", "8.2", Y, "MNS") < 120, "no pressed lips (anger's AU24)"
+    assert moved("reproach", "8.2", Y, "MNS") > 80, "AU17 pushes the lower lip up"
+    assert abs(_gap(moved, "reproach")) < 100, "closed lips (anger bares the teeth)"
+    assert moved("reproach", "5.3", Y, "ENS") < 30, "no cheek raise: not amusement"
     left_in = -moved("reproach", "8.3", X, "MNS")
     right_in = moved("reproach", "8.4", X, "MNS")
-    assert left_in - right_in > 50, "AU14 on the left only: one-sided"
+    assert left_in - right_in > 45, "AU14 on the left only: one-sided"
 
 
 def test_relief_is_a_release_not_drowsiness(moved):
-    # measured on the coarse face (2026-12-15, AU1 C + AU2 B + AU6 A + AU12 0.65 + AU25 B
-    # + AU26 A, AU6's upper-lid share cancelled): upper lids 0 IRISD, inner brows +121 ENS,
-    # corner +262 MNS, cheek +26 ENS, lips parted 213 MNS
-    for lid in ("3.1", "3.2"):
-        assert abs(moved("relief", lid, Y, "IRISD")) < 5, "the lids stay open"
+    # measured (AU1 C + AU12 C + AU25 B + AU26 C, corners in): upper lids 0 IRISD, lower
+    # lids 0, inner brows +121 ENS, outer -25, corners +217 MNS, lips parted 462 MNS,
+    # jaw -275 MNS, corners in 60 MNS
+    for lid in ("3.1", "3.2", "3.3"):
+        assert abs(moved("relief", lid, Y, "IRISD")) < 5, "the lids stay open and relaxed"
     for inner in ("4.1", "4.2"):
-        assert moved("relief", inner, Y, "ENS") > 80, "brows a little raised"
-    assert moved("relief", "8.3", Y, "MNS") > 170, "a soft smile"
-    assert moved("relief", "5.3", Y, "ENS") > 15, "a trace of AU6: light crow's feet"
-    assert _gap(moved, "relief") > 140, "lips parted: the exhale"
+        assert moved("relief", inner, Y, "ENS") > 80, "inner brows a little raised"
+    assert moved("relief", "4.5", Y, "ENS") < 20, "outer brows not raised (admiration)"
+    assert moved("relief", "8.3", Y, "MNS") > 140, "a soft smile"
+    assert _gap(moved, "relief") > 300, "lips parted: the exhale"
+    assert moved("relief", "2.1", Y, "MNS") < -180, "the jaw let down"
+    assert moved("relief", "8.3", X, "MNS") < -40, "corners a little in: a rounded opening"
 
 
 def test_satisfaction_is_a_closed_lip_smile(moved):
+    # measured: corners +426/+429 MNS, cheek +140 ENS, lower lid +238 IRISD, gap -17 MNS
     for corner in ("8.3", "8.4"):
-        assert moved("satisfaction", corner, Y, "MNS") > 220, "AU12: a clear smile"
-    assert moved("satisfaction", "5.3", Y, "ENS") > 60, "AU6: the cheeks lift a little"
+        assert moved("satisfaction", corner, Y, "MNS") > 280, "AU12 E: a clear smile"
+    assert moved("satisfaction", "5.3", Y, "ENS") > 90, "AU6: the cheeks lift"
+    assert moved("satisfaction", "3.3", Y, "IRISD") > 150, "AU6 raises the lower lids"
     assert abs(_gap(moved, "satisfaction")) < 40, "the lips stay closed"
 
 
 def test_admiration_raises_the_brows_widens_the_eyes_and_smiles_lightly(moved):
-    # measured on the coarse face (2026-12-15, AU1 D + AU2 D + AU5 C + AU12 C + AU25 A):
-    # brows +152..176 ENS, upper lid +177 IRISD, corner +217 MNS, lips parted 53 MNS,
-    # jaw 0
+    # measured (AU1 D + AU2 D + AU5 C + AU12 C + AU25 C + AU26 A): brows +146..176 ENS,
+    # upper lid +177 IRISD, corner +217 MNS, lips parted 283 MNS, jaw -75 MNS
     for brow in ("4.1", "4.3", "4.5"):
-        assert moved("admiration", brow, Y, "ENS") > 120, "AU1 + AU2 raise the brows"
+        assert moved("admiration", brow, Y, "ENS") > 95, "AU1 + AU2 raise the brows"
     assert moved("admiration", "3.1", Y, "IRISD") > 110, "AU5 widens the eyes"
     assert moved("admiration", "8.3", Y, "MNS") > 140, "AU12: a light smile"
-    assert _gap(moved, "admiration") > 35, "lips just parted"
-    assert moved("admiration", "2.1", Y, "MNS") > -10, "no jaw drop: impressed, not surprised"
+    assert _gap(moved, "admiration") > 180, "lips parted: awe"
+    assert moved("admiration", "2.1", Y, "MNS") > -120, "a trace of jaw drop, not a gape"
+
+
+def _shape(moved, emotion: str) -> tuple[bool, ...]:
+    """What a viewer sees first: mouth open, upper teeth bared, brows raised, eyes widened,
+    eyes narrowed from below (thresholds: a third of the unit's apex, in FAP units)."""
+    return (
+        _gap(moved, emotion) > 150,
+        moved(emotion, "2.2", Y, "MNS") > 250,
+        moved(emotion, "4.1", Y, "ENS") > 80,
+        moved(emotion, "3.1", Y, "IRISD") > 100,
+        moved(emotion, "3.3", Y, "IRISD") > 100,
+    )
+
+
+def test_each_group_of_four_differs_in_shape_not_only_in_intensity(moved):
+    # joy: open, teeth, narrowed; satisfaction: closed, narrowed; relief: open, brows up;
+    # admiration: open, brows up, wide. fear: open, brows up, wide; distress: brows up;
+    # anger: open, teeth, wide, narrowed below; reproach: narrowed below
+    for group in (EMOTIONS[4:], EMOTIONS[:4]):
+        shapes = {e: _shape(moved, e) for e in group}
+        assert len(set(shapes.values())) == 4, shapes
 
 
 def test_the_pleasant_emotions_differ_from_each_other(coarse_face):

@@ -195,18 +195,29 @@ def test_every_shipped_table_is_built_from_action_units():
 @pytest.mark.parametrize(
     "emotion, required",
     [
-        ("joy", {6, 12, 25}),
+        ("joy", {6, 10, 12, 25}),
         ("anger", {4, 5, 7, 23}),
         ("fear", {1, 2, 4, 5, 20, 26}),
         ("distress", {1, 4, 15, 17}),
-        ("satisfaction", {6, 12}),
-        ("admiration", {1, 2, 5, 12}),
+        ("reproach", {4, 7, 14, 17}),
+        ("relief", {1, 12, 25, 26}),
+        ("satisfaction", {6, 12, 24}),
+        ("admiration", {1, 2, 5, 12, 25}),
     ],
 )
 def test_the_brief_s_prototypes_are_in_the_tables(emotion, required):
-    # the compositions issue #10 requires (EMFACS prototypes for the basic emotions)
+    # the compositions issue #10 requires (EMFACS prototypes for the basic emotions, the
+    # composites of docs/face.md for the others)
     units = {au for au, _, _ in load_tables()[emotion].aus}
     assert required <= units
+
+
+def test_reproach_and_relief_leave_out_what_would_make_them_anger_or_joy():
+    # reproach: no upper-lid raise (AU5) and no cheek raise (AU6, amusement); relief: no
+    # AU6 (the crow's feet of joy and satisfaction)
+    t = load_tables()
+    assert not {5, 6, 10} & {au for au, _, _ in t["reproach"].aus}
+    assert 6 not in {au for au, _, _ in t["relief"].aus}
 
 
 def test_satisfaction_keeps_the_lips_closed_and_relief_does_not_droop():
