@@ -61,6 +61,9 @@ _LIP_OUT = (1.4, 1.1, 1.1, 1.5)
 _CORNER = (2.8, 2.0, 1.8, 2.0)
 _BROW = (2.3, 3.4, 1.8, 2.2)
 _SQUEEZE = (2.2, 1.8, 1.2, 2.2)
+# the cheek lift reaches 1.8 cm up (1.4 before issue #10's AU6 E): over a shorter reach
+# the full cheek raise squeezed the skin under the outer eye corner into a fold
+_CHEEK_LIFT = (2.0, 1.8, 2.2, 2.2)
 
 FAPS: tuple[FapDef, ...] = (
     FapDef(3, "open_jaw", "2.1", "MNS", True, "jaw", DOWN, "jaw", low=0.0, high=1300.0),
@@ -185,8 +188,8 @@ FAPS: tuple[FapDef, ...] = (
     _t(38, "squeeze_r_eyebrow", "4.2", "ES", LEFT, "brow_r", _SQUEEZE, -400.0, 400.0),
     _t(39, "puff_l_cheek", "5.1", "ES", LEFT, "cheek_l", (1.8, 1.8, 1.8, 2.0), -500.0, 500.0),
     _t(40, "puff_r_cheek", "5.2", "ES", RIGHT, "cheek_r", (1.8, 1.8, 1.8, 2.0), -500.0, 500.0),
-    _t(41, "lift_l_cheek", "5.3", "ENS", UP, "cheek_l", (2.0, 1.4, 2.2, 2.2), 0.0, 800.0, uni=True),
-    _t(42, "lift_r_cheek", "5.4", "ENS", UP, "cheek_r", (2.0, 1.4, 2.2, 2.2), 0.0, 800.0, uni=True),
+    _t(41, "lift_l_cheek", "5.3", "ENS", UP, "cheek_l", _CHEEK_LIFT, 0.0, 800.0, uni=True),
+    _t(42, "lift_r_cheek", "5.4", "ENS", UP, "cheek_r", _CHEEK_LIFT, 0.0, 800.0, uni=True),
     _t(51, "lower_t_midlip_o", "8.1", "MNS", DOWN, "upper_lip", _LIP_OUT),
     _t(52, "raise_b_midlip_o", "8.2", "MNS", UP, "lower_lip", _LIP_OUT, -1200.0),
     _t(53, "stretch_l_cornerlip_o", "8.3", "MW", LEFT, "lips", _CORNER),

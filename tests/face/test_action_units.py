@@ -49,12 +49,12 @@ X, Y = 0, 1
 
 
 def test_joy_is_a_broad_duchenne_smile_with_the_upper_teeth(moved):
-    # measured: corners +513/+483 MNS, cheek +149 ENS, lower lid +238 IRISD, lips parted
-    # 785 MNS, inner upper lip +420 MNS, jaw -175 MNS
+    # measured: corners +521/+491 MNS, cheek +179 ENS, lower lid +300 IRISD, lips parted
+    # 785 MNS, inner upper lip +422 MNS, jaw -175 MNS
     for corner in ("8.3", "8.4"):
         assert moved("joy", corner, Y, "MNS") > 340, "AU12 E raises the lip corners"
-    assert moved("joy", "5.3", Y, "ENS") > 100, "AU6 lifts the cheeks"
-    assert moved("joy", "3.3", Y, "IRISD") > 160, "AU6 pushes the lower lids up"
+    assert moved("joy", "5.3", Y, "ENS") > 120, "AU6 E lifts the cheeks"
+    assert moved("joy", "3.3", Y, "IRISD") > 200, "AU6 E pushes the lower lids up"
     assert _gap(moved, "joy") > 500, "AU25/26 part the lips"
     assert moved("joy", "2.2", Y, "MNS") > 280, "AU10 lifts the upper lip off the teeth"
 
