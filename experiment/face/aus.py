@@ -71,6 +71,10 @@ AUS: MappingProxyType = MappingProxyType(
         ),
         14: ("dimpler", _au(_pair(53, -40), _pair(6, -30), _pair(12, 30), _pair(59, 20))),
         15: ("lip corner depressor", _au(_pair(59, -300), _pair(12, -170), _pair(53, 20))),
+        16: (
+            "lower lip depressor",
+            _au((5, -175), (52, -175), _pair(57, -140), _pair(10, -140)),
+        ),
         17: (
             "chin raiser",
             _au((52, 150), _pair(57, 150), (16, 70), (18, 60), (5, 40)),
@@ -89,6 +93,7 @@ AUS: MappingProxyType = MappingProxyType(
         ),
         25: ("lips part", _au((5, -220), (52, -130), _pair(57, -90), (4, -80), (51, -50))),
         26: ("jaw drop", _au((3, 500))),
+        38: ("nostril dilator", _au(_pair(61, 55))),
     }
 )
 

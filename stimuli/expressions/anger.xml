@@ -4,9 +4,9 @@
      draws the opening into a rectangle): brows lowered and drawn together, a visible
      upper-lid raise (the glare) with tensed lower lids, the lips tightened (AU23) and
      parted with the upper lip raised (AU10) over clenched teeth (no jaw drop), the
-     nostrils a little flared (AU38, FAPs 61/62; more folds the skin beside the wing). -->
+     nostrils a little flared (AU38 C; more folds the skin beside the nose wing). -->
 <expression emotion="anger" version="1">
-  <description>Glare, squared mouth over clenched teeth: AU4 E + AU5 E + AU7 D + AU10 D + AU20 C + AU23 B + AU25 D</description>
+  <description>Glare, squared mouth over clenched teeth: AU4 E + AU5 E + AU7 D + AU10 D + AU20 C + AU23 B + AU25 D + AU38 C</description>
   <au id="4" intensity="E"/>   <!-- brow lowerer -->
   <au id="5" intensity="E"/>   <!-- upper lid raiser -->
   <au id="7" intensity="D"/>   <!-- lid tightener -->
@@ -14,7 +14,6 @@
   <au id="23" intensity="B"/>  <!-- lip tightener: the squared lips -->
   <au id="20" intensity="C"/>  <!-- lip stretcher: the mouth drawn into a rectangle -->
   <au id="25" intensity="D"/>  <!-- lips part -->
-  <fap id="61" name="stretch_l_nose" value="30"/>  <!-- flared nostrils -->
-  <fap id="62" name="stretch_r_nose" value="30"/>
+  <au id="38" intensity="C"/>  <!-- nostril dilator -->
   <skin blush="1"/>
 </expression>

@@ -3,11 +3,11 @@
      & Hager 2002): brows raised and drawn together (the flattened, straightened brow of
      1 + 2 + 4), upper lids raised showing white above the iris, lips stretched
      sideways, jaw dropped with the lips parted; the lower lip drawn down off the lower
-     teeth (the lower-lip depressor, AU16, which often accompanies 20 + 25 in fear, here
-     as `<fap>` adjustments: PADlab models no AU16) and the upper lip a little up, so the
-     open mouth shows both tooth rows instead of a dark hole. -->
+     teeth (the lower-lip depressor AU16 D, which often accompanies 20 + 25 in fear) and
+     the upper lip a little up (FAPs 4, 8/9), so the open mouth shows both tooth rows
+     instead of a dark hole. -->
 <expression emotion="fear" version="1">
-  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D, lower lip drawn down</description>
+  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D + AU16 D</description>
   <au id="1" intensity="E"/>   <!-- inner brow raiser -->
   <au id="2" intensity="D"/>   <!-- outer brow raiser -->
   <au id="4" intensity="C"/>   <!-- brow lowerer: draws the raised brows together -->
@@ -15,12 +15,7 @@
   <au id="20" intensity="D"/>  <!-- lip stretcher -->
   <au id="25" intensity="C"/>  <!-- lips part -->
   <au id="26" intensity="D"/>  <!-- jaw drop -->
-  <fap id="5" name="raise_b_midlip" value="-140"/>   <!-- AU16: lower lip down -->
-  <fap id="52" name="raise_b_midlip_o" value="-140"/>
-  <fap id="57" name="raise_b_lip_lm_o" value="-110"/>
-  <fap id="58" name="raise_b_lip_rm_o" value="-110"/>
-  <fap id="10" name="raise_b_lip_lm" value="-110"/>
-  <fap id="11" name="raise_b_lip_rm" value="-110"/>
+  <au id="16" intensity="D"/>  <!-- lower lip depressor: the lower lip off the teeth -->
   <fap id="4" name="lower_t_midlip" value="-60"/>    <!-- the upper lip a little up -->
   <fap id="8" name="lower_t_lip_lm" value="-60"/>
   <fap id="9" name="lower_t_lip_rm" value="-60"/>

@@ -243,3 +243,12 @@ def test_docs_list_each_table_s_action_units():
     text = (Path(__file__).resolve().parents[2] / "docs" / "face.md").read_text()
     for emotion, t in load_tables().items():
         assert f"| {emotion} | {describe(t.aus)} |" in text, emotion
+
+
+def test_docs_list_every_modelled_action_unit():
+    from experiment.face.aus import AUS
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "face.md").read_text()
+    for au, (name, _) in AUS.items():
+        assert f"| {au} | {name} |" in text, au
+    assert ", ".join(str(a) for a in AUS) in " ".join(text.split()), "the <au> id list"
