@@ -55,15 +55,15 @@ AUS: MappingProxyType = MappingProxyType(
             "brow lowerer",
             _au(_pair(31, -100), _pair(33, -80), _pair(35, -30), _pair(37, 55)),
         ),
-        5: ("upper lid raiser", _au(_pair(19, -360))),
+        5: ("upper lid raiser", _au(_pair(19, -560))),
         6: (
             "cheek raiser",
-            _au(_pair(41, 150), _pair(21, 320), _pair(19, 70), _pair(59, 40)),
+            _au(_pair(41, 150), _pair(21, 430), _pair(19, 70), _pair(59, 40)),
         ),
-        7: ("lid tightener", _au(_pair(21, 400), _pair(19, 60))),
+        7: ("lid tightener", _au(_pair(21, 520), _pair(19, 60))),
         10: (
             "upper lip raiser",
-            _au((51, -190), _pair(55, -210), (4, -170), _pair(8, -190), _pair(41, 40)),
+            _au((51, -190), _pair(55, -210), (4, -225), _pair(8, -240), _pair(41, 15)),
         ),
         12: (
             "lip corner puller",

@@ -143,16 +143,34 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
         target: npt.ArrayLike,
         scale: npt.ArrayLike = (1.0, 1.0, 1.0),
     ) -> None:
+        # the side whose vertex lies nearer its target anchors the pair, the other side is
+        # the vertex nearest its mirror image: a mesh that is not exactly mirrored (the
+        # mouth slit's end) must not shift one side's point and make every symmetric
+        # expression lopsided (issue #10: the right lip corner sat 1.6 cm out on the cheek)
         t = np.asarray(target, dtype=float)
-        out[code_l] = _nearest(p, mask & (p[:, 0] > 0), t, scale)
-        out[code_r] = _nearest(p, mask & (p[:, 0] < 0), t * (-1, 1, 1), scale)
+        mirror = np.array([-1.0, 1.0, 1.0])
+        sides = (mask & (p[:, 0] > 0), mask & (p[:, 0] < 0))
+        found = (_nearest(p, sides[0], t, scale), _nearest(p, sides[1], t * mirror, scale))
+        cost = [
+            float(np.sum(((p[i] - tt) * np.asarray(scale)) ** 2))
+            for i, tt in zip(found, (t, t * mirror), strict=True)
+        ]
+        k = int(np.argmin(cost))
+        other = _nearest(p, sides[1 - k], p[found[k]] * mirror)
+        out[code_l], out[code_r] = (found[0], other) if k == 0 else (other, found[1])
 
     # -- group 2: inner lips on the slit faces, chin and jaw on the skin
     slit_up = head & (p[:, 1] > my) & (p[:, 1] < my + 0.2) & (n[:, 1] < -0.3)
     slit_lo = head & (p[:, 1] < my) & (p[:, 1] > my - 0.2) & (n[:, 1] > 0.3)
     out["2.2"] = _nearest(p, slit_up, (0, my, lz + 2.0), (1.0, 1.0, 0.05))
     out["2.3"] = _nearest(p, slit_lo, (0, my, lz + 2.0), (1.0, 1.0, 0.05))
-    side_pairs("2.4", "2.5", slit_up | slit_lo, (mw + 1.0, my, lz - 0.9), (1.0, 2.0, 0.5))
+    # the corners: where the slit meets the skin, not its end deep in the cheek (z: the
+    # corner sits 0.3-0.7 cm behind the lips' front on the shipped faces, the slit's end
+    # 1.8-2.6 cm)
+    near_front = p[:, 2] > lz - 1.3
+    side_pairs(
+        "2.4", "2.5", (slit_up | slit_lo) & near_front, (mw + 1.0, my, lz - 0.9), (1.0, 2.0, 0.5)
+    )
     side_pairs("2.6", "2.7", slit_up, (0.5 * mw, my, lz + 2.0), (1.0, 1.0, 0.05))
     side_pairs("2.8", "2.9", slit_lo, (0.5 * mw, my, lz + 2.0), (1.0, 1.0, 0.05))
     out["2.1"] = _nearest(p, head & (n[:, 1] < -0.3), lm.chin, (1.0, 1.0, 1.0))
@@ -220,14 +238,18 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
     out["8.1"] = extreme(up_l & (np.abs(x) < 0.35), y)
     out["8.2"] = extreme(lo_l & (np.abs(x) < 0.35), -y)
     corner = front & (lip > 0.3) & (np.abs(y - my) < 0.4)
-    out["8.3"] = extreme(corner & (x > 0), x)
-    out["8.4"] = extreme(corner & (x < 0), -x)
-    out["8.5"] = extreme(up_l & (np.abs(x - 0.5 * mw) < 0.3), y)
-    out["8.6"] = extreme(up_l & (np.abs(x + 0.5 * mw) < 0.3), y)
-    out["8.7"] = extreme(lo_l & (np.abs(x - 0.5 * mw) < 0.3), -y)
-    out["8.8"] = extreme(lo_l & (np.abs(x + 0.5 * mw) < 0.3), -y)
-    out["8.10"] = extreme(up_l & (np.abs(x - 0.45) < 0.25), y)
-    out["8.9"] = extreme(up_l & (np.abs(x + 0.45) < 0.25), y)
+    # the face's left point is found on the lip border, the right one is the vertex of
+    # the right side nearest its mirror image, so symmetric FAPs move the two alike
+    mirror = np.array([-1.0, 1.0, 1.0])
+    for left, right, mask, key in (
+        ("8.3", "8.4", corner & (x > 0), x),
+        ("8.5", "8.6", up_l & (np.abs(x - 0.5 * mw) < 0.3), y),
+        ("8.7", "8.8", lo_l & (np.abs(x - 0.5 * mw) < 0.3), -y),
+        ("8.10", "8.9", up_l & (np.abs(x - 0.45) < 0.25), y),
+    ):
+        out[left] = extreme(mask, key)
+        rmask = (up_l if left in ("8.5", "8.10") else lo_l if left == "8.7" else corner) & (x < 0)
+        out[right] = _nearest(p, rmask, p[out[left]] * mirror)
 
     # -- group 9: nose
     tip = lm.nose_tip

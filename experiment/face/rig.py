@@ -26,6 +26,10 @@ from experiment.face.features import FAPU, locate
 from experiment.face.mesh import FaceMesh
 from experiment.face.sdf import smoothstep
 
+#: Where the skin follows a raised upper lid (cm past the lid's outer radius): fully to
+#: the first value, not at all from the second (see ``Rig._lid_skin``).
+SKIN_FOLLOW = (0.2, 1.4)
+
 REGIONS = (
     "upper_lip",
     "lower_lip",
@@ -148,6 +152,46 @@ class Rig:
         )
         out = np.zeros_like(mesh.positions, dtype=np.float64)
         out[sl] = q - p
+        if upper and amount < 0.0:
+            out += self._lid_skin(centre, lat, -deg)
+        return out
+
+    def _lid_skin(self, centre: np.ndarray, lat: float, deg: float) -> np.ndarray:
+        """The skin over a raised upper lid (AU5) slides up with it, ``deg`` at the margin.
+
+        Without it the lid only slides under the skin's fixed opening and the eye hardly
+        widens. The skin turns about the eye centre like the lid, fully where it wraps the
+        lid (up to ``SKIN_FOLLOW`` cm past the lid's outer radius), fading out towards the
+        brow (AU1/AU2 move the brow) and towards the eye corners (where the lid stays).
+        """
+        mesh = self.mesh
+        sl = mesh.part("head")
+        p = mesh.positions[sl].astype(np.float64) - centre
+        r = np.linalg.norm(p, axis=1)
+        el = np.degrees(np.arcsin(np.clip(p[:, 1] / np.maximum(r, 1e-9), -1, 1)))
+        az = np.degrees(np.arctan2(lat * p[:, 0], p[:, 2]))
+        shape = mesh.lid_shape
+        opening = shape.upper(az) - shape.lower(az)
+        centre_opening = float(shape.upper(np.array(0.0)) - shape.lower(np.array(0.0)))
+        r_out = mesh.landmarks.lid_outer
+        w = (
+            (1.0 - smoothstep(r_out + SKIN_FOLLOW[0], r_out + SKIN_FOLLOW[1], r))
+            * smoothstep(shape.upper(az) - 14.0, shape.upper(az) + 4.0, el)
+            * (1.0 - smoothstep(45.0, 75.0, el))
+            * np.clip(opening / centre_opening, 0.0, 1.0) ** 1.5
+            * smoothstep(0.0, 0.6, p[:, 2])
+        )
+        new_el = np.radians(el + deg * w)
+        a = np.radians(az)
+        q = (
+            np.stack(
+                [lat * np.cos(new_el) * np.sin(a), np.sin(new_el), np.cos(new_el) * np.cos(a)],
+                -1,
+            )
+            * r[:, None]
+        )
+        out = np.zeros_like(mesh.positions, dtype=np.float64)
+        out[sl] = np.where((w > 0.0)[:, None], q - p, 0.0)
         return out
 
     def _eye(self, fap: FapDef, angle: float) -> np.ndarray:

@@ -7,7 +7,7 @@
      the upper lip a little up (FAPs 4, 8/9), so the open mouth shows both tooth rows
      instead of a dark hole. -->
 <expression emotion="fear" version="1">
-  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D + AU16 D</description>
+  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D + AU16 D + AU10 C</description>
   <au id="1" intensity="E"/>   <!-- inner brow raiser -->
   <au id="2" intensity="D"/>   <!-- outer brow raiser -->
   <au id="4" intensity="C"/>   <!-- brow lowerer: draws the raised brows together -->
@@ -16,8 +16,6 @@
   <au id="25" intensity="C"/>  <!-- lips part -->
   <au id="26" intensity="D"/>  <!-- jaw drop -->
   <au id="16" intensity="D"/>  <!-- lower lip depressor: the lower lip off the teeth -->
-  <fap id="4" name="lower_t_midlip" value="-60"/>    <!-- the upper lip a little up -->
-  <fap id="8" name="lower_t_lip_lm" value="-60"/>
-  <fap id="9" name="lower_t_lip_rm" value="-60"/>
+  <au id="10" intensity="C"/>  <!-- upper lip raiser: the upper teeth show -->
   <skin pallor="1"/>
 </expression>

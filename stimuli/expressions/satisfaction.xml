@@ -1,12 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Satisfaction: contentment with one's own or a desired outcome (OCC "satisfaction";
      Shiota, Keltner & John 2006 on contentment). Composite: a clearly visible
-     closed-lip smile (AU12 E with the lips kept together by AU24 B) and a cheek raise
-     (AU6 D) that lifts the lower lids: a contented, closed-mouth Duchenne smile, not a
-     laugh (joy shows the teeth). -->
+     closed-lip smile (AU12 D) with the lips pressed together (AU24 C) and the corners
+     tucked in a little (AU14 B): the "pleased", self-satisfied press; a light cheek
+     raise (AU6 B, joy's is E) and relaxed upper lids a little lowered (FAPs 19/20
+     +90 IRISD), so the eyes look content rather than laughing. Joy shows the teeth
+     and raises the cheeks fully. -->
 <expression emotion="satisfaction" version="1">
-  <description>Contented closed-lip smile: AU12 E + AU6 D + AU24 B</description>
-  <au id="12" intensity="E"/>  <!-- lip corner puller -->
-  <au id="6" intensity="D"/>   <!-- cheek raiser -->
-  <au id="24" intensity="B"/>  <!-- lip presser: the lips stay closed -->
+  <description>Contented, pleased closed-lip smile: AU12 D + AU6 B + AU24 C + AU14 B, lids relaxed</description>
+  <au id="12" intensity="D"/>  <!-- lip corner puller -->
+  <au id="6" intensity="B"/>   <!-- cheek raiser: light -->
+  <au id="24" intensity="C"/>  <!-- lip presser: the lips stay closed -->
+  <au id="14" intensity="B"/>  <!-- dimpler: the pleased press -->
+  <fap id="19" name="close_t_l_eyelid" value="90"/>  <!-- relaxed lids -->
+  <fap id="20" name="close_t_r_eyelid" value="90"/>
 </expression>

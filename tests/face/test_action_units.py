@@ -49,37 +49,40 @@ X, Y = 0, 1
 
 
 def test_joy_is_a_broad_duchenne_smile_with_the_upper_teeth(moved):
-    # measured: corners +521/+491 MNS, cheek +179 ENS, lower lid +300 IRISD, lips parted
-    # 785 MNS, inner upper lip +422 MNS, jaw -175 MNS
+    # measured: corners +549/+509 MNS, cheek +179 ENS, lower lid +408 IRISD, lips parted
+    # 869 MNS, inner upper lip +505 MNS, jaw -175 MNS
     for corner in ("8.3", "8.4"):
         assert moved("joy", corner, Y, "MNS") > 340, "AU12 E raises the lip corners"
     assert moved("joy", "5.3", Y, "ENS") > 120, "AU6 E lifts the cheeks"
-    assert moved("joy", "3.3", Y, "IRISD") > 200, "AU6 E pushes the lower lids up"
+    assert moved("joy", "3.3", Y, "IRISD") > 270, "AU6 E pushes the lower lids up"
     assert _gap(moved, "joy") > 500, "AU25/26 part the lips"
-    assert moved("joy", "2.2", Y, "MNS") > 280, "AU10 lifts the upper lip off the teeth"
+    assert moved("joy", "2.2", Y, "MNS") > 330, "AU10 lifts the upper lip off the teeth"
 
 
 def test_anger_glares_with_lowered_brows_and_a_squared_mouth(moved):
-    # measured: inner brows -100 ENS and 55 ES together, upper lids +272 IRISD, lower lids
-    # +300, inner upper lip +296 MNS, lips parted 501 MNS, jaw 0, nostril wing +30 ENS
+    # measured: inner brows -100 ENS and 55 ES together, upper lids +424 IRISD, lower lids
+    # +394, inner upper lip +380 MNS, lips parted 584 MNS, jaw 0, nostril wing +30 ENS
     for inner, towards in (("4.1", -1), ("4.2", +1)):
         assert moved("anger", inner, Y, "ENS") < -70, "AU4 lowers the inner brows"
         assert towards * moved("anger", inner, X, "ES") > 35, "AU4 draws them together"
     for lid in ("3.1", "3.2"):
-        assert moved("anger", lid, Y, "IRISD") > 180, "AU5 raises the upper lids"
-    assert moved("anger", "3.3", Y, "IRISD") > 200, "AU7 tenses the lower lids"
-    assert moved("anger", "2.2", Y, "MNS") > 200, "AU10 bares the upper teeth"
-    assert _gap(moved, "anger") > 330, "AU25: the squared opening"
+        assert moved("anger", lid, Y, "IRISD") > 280, "AU5 raises the upper lids"
+    assert moved("anger", "3.3", Y, "IRISD") > 260, "AU7 tenses the lower lids"
+    assert moved("anger", "2.2", Y, "MNS") > 250, "AU10 bares the upper teeth"
+    assert _gap(moved, "anger") > 390, "AU25: the squared opening"
     assert moved("anger", "2.1", Y, "MNS") > -10, "clenched: no jaw drop (fear has one)"
     assert moved("anger", "9.1", X, "ENS") > 20, "the nostrils flare"
 
 
 def test_fear_raises_the_brows_widens_the_eyes_and_opens_the_jaw(moved):
+    # measured: brows +98..165 ENS, upper lids +457 IRISD, jaw -400 MNS, corners out
+    # 374/-376 MW, inner upper lip +252 MNS (AU10 C: the upper teeth show)
     for brow in ("4.1", "4.2", "4.3", "4.5", "4.6"):
         # 90 ENS: the outer brow points sit at the edge of the brow region on the rebuilt head
         assert moved("fear", brow, Y, "ENS") > 90, f"AU1 + AU2 raise the brow {brow}"
     assert moved("fear", "4.1", X, "ES") < -20, "AU4 draws the raised brows together"
-    assert moved("fear", "3.1", Y, "IRISD") > 200, "AU5 raises the upper lids"
+    assert moved("fear", "3.1", Y, "IRISD") > 300, "AU5 raises the upper lids"
+    assert moved("fear", "2.2", Y, "MNS") > 160, "AU10 lifts the upper lip off the teeth"
     assert moved("fear", "2.1", Y, "MNS") < -260, "AU26 drops the jaw"
     assert moved("fear", "8.3", X, "MW") > 100 and moved("fear", "8.4", X, "MW") < -100, (
         "AU20 stretches the lips sideways"
@@ -100,16 +103,17 @@ def test_distress_raises_the_inner_brows_and_lowers_the_lip_corners(moved):
 
 
 def test_reproach_is_one_sided_disapproval(moved):
-    # measured (AU4 B + AU7 B + AU14 E left + AU12 B left + AU15 B right + AU17 C, lids
-    # lowered): left corner +181 MNS, right -151, lower lid +128 IRISD, inner brow -35 ENS,
-    # upper lid -124 IRISD, lower lip +126 MNS, cheek +7 ENS, corners in 52 / -18 MNS
+    # measured (AU4 A + AU14 E left + AU12 B left + AU15 B right + AU17 C, lids lowered):
+    # left corner +181 MNS, right -151, upper lids -220 IRISD, lower lids 0, inner brow
+    # -15 ENS, lower lip +126 MNS, cheek +7 ENS, corners in 52 / -18 MNS
     left_up, right_up = moved("reproach", "8.3", Y, "MNS"), moved("reproach", "8.4", Y, "MNS")
     assert left_up - right_up > 220, "the contempt display: one corner up, the other down"
     assert right_up < -100, "AU15 on the right: the corner turns down"
-    assert moved("reproach", "3.3", Y, "IRISD") > 85, "AU7 narrows the eyes"
-    assert moved("reproach", "3.1", Y, "IRISD") < -80, "lowered lids: looking down on"
-    assert moved("reproach", "4.1", Y, "ENS") < -20, "AU4 lowers the brows a little"
-    assert moved("reproach", "4.1", Y, "ENS") > -60, "not anger's full brow lowering"
+    for lid in ("3.1", "3.2"):
+        assert moved("reproach", lid, Y, "IRISD") < -145, "lowered lids: looking down on"
+    assert abs(moved("reproach", "3.3", Y, "IRISD")) < 5, "no AU7: anger tenses the lower lids"
+    assert moved("reproach", "4.1", Y, "ENS") < -8, "AU4 draws the brows a little"
+    assert moved("reproach", "4.1", Y, "ENS") > -40, "not anger's full brow lowering"
     assert moved("reproach", "8.2", Y, "MNS") > 80, "AU17 pushes the lower lip up"
     assert abs(_gap(moved, "reproach")) < 100, "closed lips (anger bares the teeth)"
     assert moved("reproach", "5.3", Y, "ENS") < 30, "no cheek raise: not amusement"
@@ -119,59 +123,76 @@ def test_reproach_is_one_sided_disapproval(moved):
 
 
 def test_relief_is_a_release_not_drowsiness(moved):
-    # measured (AU1 C + AU12 C + AU25 B + AU26 C, corners in): upper lids 0 IRISD, lower
-    # lids 0, inner brows +121 ENS, outer -25, corners +217 MNS, lips parted 462 MNS,
-    # jaw -275 MNS, corners in 60 MNS
-    for lid in ("3.1", "3.2", "3.3"):
-        assert abs(moved("relief", lid, Y, "IRISD")) < 5, "the lids stay open and relaxed"
+    # measured (AU1 B + AU12 C + AU25 B + AU26 A, upper lids +130 IRISD): upper lids -123
+    # IRISD, lower lids 0, inner brows +77 ENS, outer -6, corners +217 MNS, lips parted
+    # 213 MNS, jaw -75 MNS
+    for lid in ("3.1", "3.2"):
+        upper = moved("relief", lid, Y, "IRISD")
+        assert -170 < upper < -80, "the upper lids relaxed, a little lowered, not drooping"
+    assert abs(moved("relief", "3.3", Y, "IRISD")) < 5, "the lower lids stay: no cheek raise"
     for inner in ("4.1", "4.2"):
-        assert moved("relief", inner, Y, "ENS") > 80, "inner brows a little raised"
+        assert 40 < moved("relief", inner, Y, "ENS") < 100, "inner brows only a little up"
     assert moved("relief", "4.5", Y, "ENS") < 20, "outer brows not raised (admiration)"
     assert moved("relief", "8.3", Y, "MNS") > 140, "a soft smile"
-    assert _gap(moved, "relief") > 300, "lips parted: the exhale"
-    assert moved("relief", "2.1", Y, "MNS") < -180, "the jaw let down"
-    assert moved("relief", "8.3", X, "MNS") < -40, "corners a little in: a rounded opening"
+    assert 140 < _gap(moved, "relief") < 330, "lips parted softly: the exhale"
+    assert moved("relief", "2.1", Y, "MNS") > -120, "the jaw barely let down"
 
 
 def test_satisfaction_is_a_closed_lip_smile(moved):
-    # measured: corners +426/+429 MNS, cheek +140 ENS, lower lid +238 IRISD, gap -17 MNS
+    # measured (AU12 D + AU6 B + AU24 C + AU14 B, upper lids +90 IRISD): corners +344/+347
+    # MNS, cheek +69 ENS, lower lid +137 IRISD, upper lid -108, gap -27 MNS
     for corner in ("8.3", "8.4"):
-        assert moved("satisfaction", corner, Y, "MNS") > 280, "AU12 E: a clear smile"
-    assert moved("satisfaction", "5.3", Y, "ENS") > 90, "AU6: the cheeks lift"
-    assert moved("satisfaction", "3.3", Y, "IRISD") > 150, "AU6 raises the lower lids"
+        assert moved("satisfaction", corner, Y, "MNS") > 230, "AU12 D: a clear smile"
+    assert 30 < moved("satisfaction", "5.3", Y, "ENS") < 120, "AU6 B: the cheeks lift lightly"
+    assert moved("satisfaction", "3.3", Y, "IRISD") > 90, "AU6 raises the lower lids"
+    assert moved("satisfaction", "3.1", Y, "IRISD") < -70, "relaxed upper lids"
     assert abs(_gap(moved, "satisfaction")) < 40, "the lips stay closed"
 
 
 def test_admiration_raises_the_brows_widens_the_eyes_and_smiles_lightly(moved):
-    # measured (AU1 D + AU2 D + AU5 C + AU12 C + AU25 C + AU26 A): brows +146..176 ENS,
-    # upper lid +177 IRISD, corner +217 MNS, lips parted 283 MNS, jaw -75 MNS
+    # measured (AU1 E + AU2 E + AU5 D + AU12 C + AU25 C + AU26 B): brows +175..220 ENS,
+    # upper lid +377 IRISD, corner +217 MNS, lips parted 406 MNS, jaw -175 MNS
     for brow in ("4.1", "4.3", "4.5"):
-        assert moved("admiration", brow, Y, "ENS") > 95, "AU1 + AU2 raise the brows"
-    assert moved("admiration", "3.1", Y, "IRISD") > 110, "AU5 widens the eyes"
+        assert moved("admiration", brow, Y, "ENS") > 115, "AU1 + AU2 raise the brows"
+    assert moved("admiration", "3.1", Y, "IRISD") > 250, "AU5 widens the eyes"
     assert moved("admiration", "8.3", Y, "MNS") > 140, "AU12: a light smile"
-    assert _gap(moved, "admiration") > 180, "lips parted: awe"
-    assert moved("admiration", "2.1", Y, "MNS") > -120, "a trace of jaw drop, not a gape"
+    assert _gap(moved, "admiration") > 270, "lips parted: awe"
+    assert -260 < moved("admiration", "2.1", Y, "MNS") < -110, "the jaw a little dropped"
 
 
 def _shape(moved, emotion: str) -> tuple[bool, ...]:
     """What a viewer sees first: mouth open, upper teeth bared, brows raised, eyes widened,
-    eyes narrowed from below (thresholds: a third of the unit's apex, in FAP units)."""
+    eyes narrowed from below, upper lids lowered (thresholds: about a third of the unit's
+    apex, in FAP units; lids lowered: 100 IRISD, the top of the iris covered)."""
     return (
         _gap(moved, emotion) > 150,
         moved(emotion, "2.2", Y, "MNS") > 250,
         moved(emotion, "4.1", Y, "ENS") > 80,
-        moved(emotion, "3.1", Y, "IRISD") > 100,
+        moved(emotion, "3.1", Y, "IRISD") > 150,
         moved(emotion, "3.3", Y, "IRISD") > 100,
+        moved(emotion, "3.1", Y, "IRISD") < -100,
     )
 
 
 def test_each_group_of_four_differs_in_shape_not_only_in_intensity(moved):
-    # joy: open, teeth, narrowed; satisfaction: closed, narrowed; relief: open, brows up;
-    # admiration: open, brows up, wide. fear: open, brows up, wide; distress: brows up;
-    # anger: open, teeth, wide, narrowed below; reproach: narrowed below
+    # joy: open, teeth, narrowed; satisfaction: closed, narrowed, lids lowered; relief:
+    # open, lids lowered; admiration: open, brows up, wide. fear: open, teeth, brows up,
+    # wide; distress: brows up, lids lowered; anger: open, teeth, wide, narrowed below;
+    # reproach: lids lowered
     for group in (EMOTIONS[4:], EMOTIONS[:4]):
         shapes = {e: _shape(moved, e) for e in group}
         assert len(set(shapes.values())) == 4, shapes
+
+
+@pytest.mark.parametrize(
+    "a, b", [("relief", "admiration"), ("satisfaction", "joy"), ("reproach", "anger")]
+)
+def test_the_pairs_a_judge_confused_differ_in_three_shape_features(moved, a, b):
+    # issue #10, round 2: a naive judge told these apart only by intensity or one cue;
+    # measured: relief/admiration differ in brows, eye width and lids (3), satisfaction/joy
+    # in mouth, teeth and lids (3), reproach/anger in all but the brows (5)
+    differ = sum(x != y for x, y in zip(_shape(moved, a), _shape(moved, b), strict=True))
+    assert differ >= 3, (a, b, _shape(moved, a), _shape(moved, b))
 
 
 def test_the_pleasant_emotions_differ_from_each_other(coarse_face):
@@ -259,3 +280,48 @@ def test_the_fold_check_finds_a_fold(coarse_face):
     rig = coarse_face.rig
     p = rig.deform({31: -600.0, 32: -600.0, 33: -600.0, 34: -600.0})
     assert len(folded(coarse_face.mesh, p)) > 0
+
+
+def _elevation(face, p: np.ndarray, code: str) -> float:
+    """Elevation (degrees) of a lid feature point seen from its eye's centre."""
+    lm = face.mesh.landmarks
+    centre = lm.eye_left if code in ("3.1", "3.3") else lm.eye_right
+    q = p[face.rig.fp_index[code]] - centre
+    return float(np.degrees(np.arcsin(q[1] / np.linalg.norm(q))))
+
+
+@pytest.mark.parametrize("name", ["default", "ben", "chloe", "dara"])
+def test_the_eye_aperture_reads(coarse_face, name):
+    # issue #10 round 2: AU5 must show white above the iris, AU6/AU7 must narrow the eye
+    # from below. The iris's edge sits at asin(0.49 x iris_size) from the eye's axis (the
+    # eyeball shader's iris_r, shaders.py); measured on the default face (iris 29.3 deg):
+    # upper margin fear 47.5, anger 45.3, admiration 42.3 (neutral 21.6); lower margin joy
+    # -7.5, anger -8.1 (neutral -27.3)
+    from face_helpers import COARSE_MM
+
+    from experiment.face import load_face
+
+    face = coarse_face if name == "default" else load_face(name, resolution_mm=COARSE_MM)
+    iris = float(np.degrees(np.arcsin(0.49 * face.params.eyes.iris_size)))
+    for emotion in ("fear", "anger", "admiration"):
+        p = face.blend_positions(c_of(**{emotion: 1.0}))
+        for code in ("3.1", "3.2"):
+            assert _elevation(face, p, code) > iris + 9.0, f"{name}, {emotion}: white above"
+    for emotion in ("joy", "anger"):
+        p = face.blend_positions(c_of(**{emotion: 1.0}))
+        for code in ("3.3", "3.4"):
+            assert _elevation(face, p, code) > -iris + 14.0, f"{name}, {emotion}: narrowed"
+
+
+@pytest.mark.parametrize("emotion", [e for e in EMOTIONS if e != "reproach"])
+def test_the_symmetric_tables_move_the_mouth_symmetrically(moved, emotion):
+    # an open mouth that looks lopsided in three-quarter view must be the view, not the
+    # table: every table but reproach (AU14/AU12 left, AU15 right) moves the left and
+    # right mouth points as mirror images, up to the coarse mesh's own asymmetry (its
+    # vertices are not mirrored: measured at most 67 MNS = 0.11 cm, fear's 8.7/8.8; a
+    # one-sided unit at B, e.g. AU12 B, gives 150+)
+    pairs = (("2.4", "2.5"), ("8.3", "8.4"), ("2.6", "2.7"), ("2.8", "2.9"), ("8.5", "8.6"))
+    for left, right in pairs + (("8.7", "8.8"),):
+        for axis, sign in ((X, -1.0), (Y, 1.0)):
+            a, b = moved(emotion, left, axis, "MNS"), moved(emotion, right, axis, "MNS")
+            assert abs(a - sign * b) < 80.0, (left, axis, a, b)

@@ -25,7 +25,8 @@ def test_one_valid_table_per_emotion():
     assert list(tables) == list(EMOTIONS)
     for emotion, t in tables.items():
         assert t.emotion == emotion and t.values, emotion
-    assert tables["anger"].blush > 0 and tables["reproach"].blush > 0
+    # anger flushes; reproach, the cool disapproval of contempt, does not (issue #10 round 2)
+    assert tables["anger"].blush > 0 and tables["reproach"].blush == 0
     assert tables["fear"].pallor > 0 and tables["distress"].pallor > 0
 
 
@@ -199,7 +200,7 @@ def test_every_shipped_table_is_built_from_action_units():
         ("anger", {4, 5, 7, 23}),
         ("fear", {1, 2, 4, 5, 20, 26}),
         ("distress", {1, 4, 15, 17}),
-        ("reproach", {4, 7, 14, 17}),
+        ("reproach", {4, 14, 17}),
         ("relief", {1, 12, 25, 26}),
         ("satisfaction", {6, 12, 24}),
         ("admiration", {1, 2, 5, 12, 25}),
@@ -213,17 +214,22 @@ def test_the_brief_s_prototypes_are_in_the_tables(emotion, required):
 
 
 def test_reproach_and_relief_leave_out_what_would_make_them_anger_or_joy():
-    # reproach: no upper-lid raise (AU5) and no cheek raise (AU6, amusement); relief: no
-    # AU6 (the crow's feet of joy and satisfaction)
+    # reproach: no upper-lid raise (AU5), no lower-lid tension (AU7), no bared teeth (AU10)
+    # and no flush (anger has all four), no cheek raise (AU6, amusement); relief: no AU6
+    # (the crow's feet of joy and satisfaction), no AU5 (admiration's widened eyes)
     t = load_tables()
-    assert not {5, 6, 10} & {au for au, _, _ in t["reproach"].aus}
-    assert 6 not in {au for au, _, _ in t["relief"].aus}
+    assert not {5, 6, 7, 10} & {au for au, _, _ in t["reproach"].aus}
+    assert t["reproach"].blush == 0.0
+    assert not {5, 6} & {au for au, _, _ in t["relief"].aus}
 
 
-def test_satisfaction_keeps_the_lips_closed_and_relief_does_not_droop():
+def test_satisfaction_keeps_the_lips_closed_and_relief_relaxes_the_lids():
     t = load_tables()
     assert 3 not in t["satisfaction"].values and 5 not in t["satisfaction"].values
-    assert t["relief"].values.get(19, 0.0) == 0.0 and t["relief"].values.get(20, 0.0) == 0.0
+    # relief's upper lids a little lowered (relaxed), far from a droop: distress's heavy
+    # lids are +120 IRISD, reproach's "looking down" +230; relief stays at most 150
+    for lid in (19, 20):
+        assert 0.0 < t["relief"].values[lid] <= 150.0
 
 
 def test_write_then_read_keeps_the_action_units(tmp_path):

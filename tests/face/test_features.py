@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from experiment.face.features import FEATURE_POINTS, GROUPS
 
@@ -48,6 +49,23 @@ def test_paired_points_mirror_each_other(coarse_rig):
         a, b = fp[left], fp[right]
         assert a[0] > 0 > b[0], f"{left} is on the face's left (+x), {right} on its right"
         np.testing.assert_allclose(a * (-1, 1, 1), b, atol=0.45, err_msg=f"{left}/{right}")
+
+
+@pytest.mark.parametrize("name", ["default", "ben", "chloe", "dara"])
+def test_the_mouth_points_mirror_each_other_on_every_shipped_face(name):
+    # issue #10 round 2: at the shipped resolution the right lip corner 2.5 snapped to the
+    # mouth slit's end inside the cheek (1.6-2.1 cm off the mirror of 2.4 on default,
+    # chloe, dara), so every symmetric table pulled the two corners differently and the
+    # open mouths looked lopsided. Measured after the fix: at most 0.28 cm (default, 2.4)
+    from experiment.face import load_face
+
+    fp = load_face(name).rig.feature_points
+    pairs = [("2.4", "2.5"), ("2.6", "2.7"), ("2.8", "2.9")]
+    pairs += [("8.3", "8.4"), ("8.5", "8.6"), ("8.7", "8.8"), ("8.10", "8.9")]
+    for left, right in pairs:
+        a, b = fp[left], fp[right]
+        assert a[0] > 0 > b[0], f"{name}: {left} on the face's left (+x), {right} on its right"
+        np.testing.assert_allclose(a * (-1, 1, 1), b, atol=0.35, err_msg=f"{name} {left}/{right}")
 
 
 def test_anatomical_order(coarse_rig):

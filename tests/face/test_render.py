@@ -109,7 +109,8 @@ def test_blush_raises_the_red_green_ratio_on_the_cheeks(gl_ctx, coarse_face):
     reproach = _cheek_pixels(
         coarse_face, _render(gl_ctx, coarse_face, c_of(reproach=1.0), size=size), size
     )
-    assert rg(reproach) > rg(neutral) + 0.02
+    # reproach is cool contempt, not anger's heat: no flush (reproach.xml, issue #10 round 2)
+    assert abs(rg(reproach) - rg(neutral)) < 0.02
 
 
 def test_pallor_lowers_the_saturation(gl_ctx, coarse_face):

@@ -92,3 +92,30 @@ def test_a_table_is_the_sum_of_its_faps(coarse_rig):
     total = coarse_rig.deform(values) - coarse_rig.mesh.positions
     parts = sum(coarse_rig.displacement(k, v) for k, v in values.items())
     np.testing.assert_allclose(total, parts, atol=1e-12)
+
+
+def test_the_skin_over_a_raised_upper_lid_follows_it(coarse_rig):
+    # issue #10 round 2: with the skin's eye opening fixed, AU5 slid the lid under the skin
+    # and the eye hardly widened; the skin that wraps the lid now turns up with it
+    mesh = coarse_rig.mesh
+    fp = coarse_rig.fp_index
+    head = np.zeros(len(mesh.positions), bool)
+    head[mesh.part("head")] = True
+    p = mesh.positions.astype(np.float64)
+    lid = p[fp["3.1"]]
+    # the skin just above the middle of the upper lid: within 0.6 cm of 3.1, above it
+    near = head & (np.linalg.norm(p - lid, axis=1) < 0.6) & (p[:, 1] > lid[1] + 0.1)
+    assert near.sum() > 0
+    d = coarse_rig.displacement(19, -500.0)  # raise the upper left lid
+    # the margin turns over the sphere: its chord is the arc of 500 IRISD (within 2 %)
+    assert np.isclose(np.linalg.norm(d[fp["3.1"]]), 500.0 * coarse_rig.fapu.IRISD, rtol=0.02)
+    rise = d[fp["3.1"]][1]
+    # the skin next to the margin rides with the lid (measured: 0.91-1.11 of the margin's
+    # rise on the coarse default face, 11 vertices 0.15-0.35 cm above the margin)
+    assert d[near][:, 1].min() > 0.75 * rise and d[near][:, 1].max() < 1.25 * rise
+    # the brow (AU1/AU2 move it), the other eye and the lower face stay
+    for code in ("4.1", "4.3", "4.5", "3.2", "8.3"):
+        assert np.abs(d[fp[code]]).max() < 1e-9, code
+    assert np.abs(d[mesh.part("lid_upper_r")]).max() == 0.0
+    # closing the lid (a blink, a droop) moves no skin: the lid slides under it
+    assert np.abs(coarse_rig.displacement(19, 500.0)[head]).max() == 0.0
