@@ -4,10 +4,10 @@
      1 + 2 + 4), upper lids raised showing white above the iris, lips stretched
      sideways, jaw dropped with the lips parted; the lower lip drawn down off the lower
      teeth (the lower-lip depressor AU16 D, which often accompanies 20 + 25 in fear) and
-     the upper lip a little up (FAPs 4, 8/9), so the open mouth shows both tooth rows
+     the upper lip raised (AU10 D), so the open mouth shows both tooth rows
      instead of a dark hole. -->
 <expression emotion="fear" version="1">
-  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D + AU16 D + AU10 C</description>
+  <description>AU1 E + AU2 D + AU4 C + AU5 E + AU20 D + AU25 C + AU26 D + AU16 D + AU10 D</description>
   <au id="1" intensity="E"/>   <!-- inner brow raiser -->
   <au id="2" intensity="D"/>   <!-- outer brow raiser -->
   <au id="4" intensity="C"/>   <!-- brow lowerer: draws the raised brows together -->
@@ -16,6 +16,6 @@
   <au id="25" intensity="C"/>  <!-- lips part -->
   <au id="26" intensity="D"/>  <!-- jaw drop -->
   <au id="16" intensity="D"/>  <!-- lower lip depressor: the lower lip off the teeth -->
-  <au id="10" intensity="C"/>  <!-- upper lip raiser: the upper teeth show -->
+  <au id="10" intensity="D"/>  <!-- upper lip raiser: the upper teeth show -->
   <skin pallor="1"/>
 </expression>

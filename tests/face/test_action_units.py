@@ -76,13 +76,13 @@ def test_anger_glares_with_lowered_brows_and_a_squared_mouth(moved):
 
 def test_fear_raises_the_brows_widens_the_eyes_and_opens_the_jaw(moved):
     # measured: brows +98..165 ENS, upper lids +457 IRISD, jaw -400 MNS, corners out
-    # 374/-376 MW, inner upper lip +252 MNS (AU10 C: the upper teeth show)
+    # 374/-376 MW, inner upper lip +309 MNS (AU10 D: the upper teeth show)
     for brow in ("4.1", "4.2", "4.3", "4.5", "4.6"):
         # 90 ENS: the outer brow points sit at the edge of the brow region on the rebuilt head
         assert moved("fear", brow, Y, "ENS") > 90, f"AU1 + AU2 raise the brow {brow}"
     assert moved("fear", "4.1", X, "ES") < -20, "AU4 draws the raised brows together"
     assert moved("fear", "3.1", Y, "IRISD") > 300, "AU5 raises the upper lids"
-    assert moved("fear", "2.2", Y, "MNS") > 160, "AU10 lifts the upper lip off the teeth"
+    assert moved("fear", "2.2", Y, "MNS") > 200, "AU10 lifts the upper lip off the teeth"
     assert moved("fear", "2.1", Y, "MNS") < -260, "AU26 drops the jaw"
     assert moved("fear", "8.3", X, "MW") > 100 and moved("fear", "8.4", X, "MW") < -100, (
         "AU20 stretches the lips sideways"
