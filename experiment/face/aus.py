@@ -55,15 +55,15 @@ AUS: MappingProxyType = MappingProxyType(
             "brow lowerer",
             _au(_pair(31, -100), _pair(33, -80), _pair(35, -30), _pair(37, 55)),
         ),
-        5: ("upper lid raiser", _au(_pair(19, -360))),
+        5: ("upper lid raiser", _au(_pair(19, -560))),
         6: (
             "cheek raiser",
-            _au(_pair(41, 150), _pair(21, 320), _pair(19, 70), _pair(59, 40)),
+            _au(_pair(41, 150), _pair(21, 430), _pair(19, 70), _pair(59, 40)),
         ),
-        7: ("lid tightener", _au(_pair(21, 400), _pair(19, 60))),
+        7: ("lid tightener", _au(_pair(21, 520), _pair(19, 60))),
         10: (
             "upper lip raiser",
-            _au((51, -190), _pair(55, -210), (4, -170), _pair(8, -190), _pair(41, 40)),
+            _au((51, -190), _pair(55, -210), (4, -225), _pair(8, -240), _pair(41, 15)),
         ),
         12: (
             "lip corner puller",
@@ -71,6 +71,10 @@ AUS: MappingProxyType = MappingProxyType(
         ),
         14: ("dimpler", _au(_pair(53, -40), _pair(6, -30), _pair(12, 30), _pair(59, 20))),
         15: ("lip corner depressor", _au(_pair(59, -300), _pair(12, -170), _pair(53, 20))),
+        16: (
+            "lower lip depressor",
+            _au((5, -175), (52, -175), _pair(57, -140), _pair(10, -140)),
+        ),
         17: (
             "chin raiser",
             _au((52, 150), _pair(57, 150), (16, 70), (18, 60), (5, 40)),
@@ -89,6 +93,7 @@ AUS: MappingProxyType = MappingProxyType(
         ),
         25: ("lips part", _au((5, -220), (52, -130), _pair(57, -90), (4, -80), (51, -50))),
         26: ("jaw drop", _au((3, 500))),
+        38: ("nostril dilator", _au(_pair(61, 55))),
     }
 )
 
