@@ -45,6 +45,7 @@ _BINS = 64
 _MAX_SAMPLES = 50_000
 _CHECK_TRIALS = 40
 MIN_N_RANGE = 0.2  # below this largest N the curve is not reported
+BAND_SDS = 5.0  # noisy logs: curve samples lie this many rate-noise SDs inside the bounds
 _T = np.linspace(0.0, 1.0, 513)
 
 
@@ -62,6 +63,7 @@ class EmotionFit:
     n_curve_frames: int
     rmse_curve: float
     noise_c: float = 0.0
+    curve_note: str = ""  # why there is no curve when it is not the explored range
 
 
 def _bernstein(t: np.ndarray, degree: int) -> np.ndarray:
@@ -182,22 +184,47 @@ def noise_sd(c: np.ndarray, first: np.ndarray) -> float:
     return float(1.4826 * np.median(values) / np.sqrt(6.0))
 
 
-def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarray]:
-    """The rate limit and the mask of the frames that sit on it.
+def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarray, np.ndarray]:
+    """The rate limit, the mask of the frames that sit on it, and the mask of the frames
+    too close to it to be curve samples.
 
-    Clean logs: the largest rate, frames within 1e-3 relative + 5e-5 of it. When the
-    noise on the rate (``rate_noise``, its SD) is larger than a third of that, the
+    Clean logs: the largest rate, frames within 1e-3 relative + 5e-5 of it (both masks).
+    When the noise on the rate (``rate_noise``, its SD) is larger than a third of that, the
     largest rate is an extreme of the noise: frames within 4 noise SDs of it sit on the
-    bound, and the limit is their median.
+    bound, the limit is their median, and a frame is a curve sample only when its rate lies
+    more than :data:`BAND_SDS` noise SDs below that limit (see :func:`band_threshold`).
     """
     if not np.any(r > 0):
-        return np.nan, np.zeros(len(r), dtype=bool)
+        none = np.zeros(len(r), dtype=bool)
+        return np.nan, none, none
     top = float(r.max())
-    clean = 1e-3 * top + 5e-5
-    if 3.0 * rate_noise <= clean:
-        return top, r >= top - clean
+    if not noisy(top, rate_noise):
+        on = r >= top - (1e-3 * top + 5e-5)
+        return top, on, on
     on = r >= top - 4.0 * rate_noise
-    return float(np.median(r[on])), on
+    rate = float(np.median(r[on]))
+    return rate, on, r >= band_threshold(rate, top, rate_noise)
+
+
+def band_threshold(rate: float, top: float, rate_noise: float) -> float:
+    """The rate at or above which a step is not taken as a sample of the curve.
+
+    On a noisy log the frames on a bound scatter symmetrically around it (SD
+    ``rate_noise``), so those that fall below the "on the bound" threshold (4 SDs under
+    the largest rate, i.e. about the bound itself) are still lagging the curve. Steps
+    within :data:`BAND_SDS` SDs of the bound are therefore left out of the curve samples:
+    a rate-limited step falls below that with probability 3e-7. Clean logs: the threshold
+    of the frames on the bound.
+    """
+    if not noisy(top, rate_noise):
+        return top - (1e-3 * top + 5e-5)
+    return rate - BAND_SDS * rate_noise
+
+
+def noisy(top: float, rate_noise: float) -> bool:
+    """Whether the noise on the rate (SD ``rate_noise``) exceeds a third of the clean
+    tolerance around the largest rate ``top`` (1e-3 relative + 5e-5)."""
+    return 3.0 * rate_noise > 1e-3 * top + 5e-5
 
 
 def fit_emotion(
@@ -239,22 +266,29 @@ def fit_emotion(
     step = 6.0 * float(np.median(dt[valid])) if valid.any() else 0.1
     rate_noise = noise * np.sqrt(2.0) / step
     r = np.where(valid, np.diff(c, prepend=0.0) / np.where(dt > 0, 6.0 * dt, 1.0), -np.inf)
-    inc, up = _rate_bound(r, rate_noise)
-    dec, down = _rate_bound(np.where(valid, -r, -np.inf), rate_noise)
-    free = valid & ~up & ~down
+    inc, up, up_band = _rate_bound(r, rate_noise)
+    dec, down, down_band = _rate_bound(np.where(valid, -r, -np.inf), rate_noise)
+    free = valid & ~up_band & ~down_band
     n_max = float(n[valid].max()) if valid.any() else float(n.max())
     if free.sum() < 2:
-        return EmotionFit(emotion, inc, False, dec, False, (), n_max, 0, np.nan, noise)
+        tops = (float(r.max()), float(np.max(np.where(valid, -r, -np.inf))))
+        note = too_noisy(noise) if any(noisy(t, rate_noise) for t in tops) else ""
+        return EmotionFit(emotion, inc, False, dec, False, (), n_max, 0, np.nan, noise, note)
     pts, rmse = fit_curve(n[free], c[free], degree)
     fitted = curve_on(pts, n, _basis(degree))
     lag = max(5e-4, 3.0 * noise)
     inc_ok = int((up & (fitted - c > lag)).sum()) >= 3
     dec_ok = int((down & (c - fitted > lag)).sum()) >= 3
     if not (inc_ok and dec_ok):
-        free = valid & ~(up & inc_ok) & ~(down & dec_ok)
+        free = valid & ~(up_band & inc_ok) & ~(down_band & dec_ok)
         pts, rmse = fit_curve(n[free], c[free], degree)
     curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
     return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, n_max, int(free.sum()), rmse, noise)
+
+
+def too_noisy(noise: float) -> str:
+    """The curve flag of an emotion whose every step lies within the bounds' noise bands."""
+    return f"not identified: the noise on C (SD {noise:.2g}) hides which steps were rate-limited"
 
 
 def curve_flag(n_max: float) -> str:
@@ -341,7 +375,7 @@ def fit_table(
             if sim is not None and logged is not None
             else np.nan
         )
-        flag = curve_flag(f.n_max)
+        flag = f.curve_note or curve_flag(f.n_max)
         shown = "" if f.n_max < MIN_N_RANGE else " ".join(f"({x:g}, {y:g})" for x, y in f.curve)
         rows.append(
             (

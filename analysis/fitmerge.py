@@ -25,13 +25,24 @@ import pandas as pd
 from analysis.aggregate import Extremes, ProfilePart
 from analysis.contract import EMOTIONS
 from analysis.dynamics import padded
-from analysis.fit import EmotionFit, _basis, curve_on, fit_curve, fit_table, simulate_c
+from analysis.fit import (
+    EmotionFit,
+    _basis,
+    band_threshold,
+    curve_on,
+    fit_curve,
+    fit_table,
+    noisy,
+    simulate_c,
+    too_noisy,
+)
 from analysis.segments import Segments
 from analysis.sketch import RowSample, TopSet
 
 SAMPLE_LIMIT = 65_536
 TOP_LIMIT = 4_096
 CHECK_TRIALS = 40
+FIT_VERSION = 2  # bump when the fit changes: cached profile fits are then computed again
 
 
 @dataclass
@@ -59,11 +70,14 @@ class CheckTrials:
 @dataclass(frozen=True)
 class Bound:
     """A rate bound: its estimate, the threshold above which a step sits on it, and how
-    many steps do."""
+    many steps do; the threshold above which a step is no curve sample (``band``, lower on
+    a noisy log: :func:`analysis.fit.band_threshold`), and how many steps are."""
 
     rate: float
     threshold: float
     count: int
+    band: float
+    band_count: int
 
 
 def _noise(d2: np.ndarray) -> float:
@@ -75,18 +89,27 @@ def _bound(top: TopSet, r: np.ndarray, w: np.ndarray, rate_noise: float) -> Boun
     """:func:`analysis.fit._rate_bound` on the extremes ``top`` and the sampled rates ``r``."""
     peak = top.top
     if not peak > 0:
-        return Bound(np.nan, np.inf, 0)
-    clean = 1e-3 * peak + 5e-5
-    noisy = 3.0 * rate_noise > clean
-    threshold = peak - 4.0 * rate_noise if noisy else peak - clean
+        return Bound(np.nan, np.inf, 0, np.inf, 0)
+    is_noisy = noisy(peak, rate_noise)
+    threshold = peak - 4.0 * rate_noise if is_noisy else peak - (1e-3 * peak + 5e-5)
     if top.complete_above(threshold):
         on = top.value[top.value >= threshold]
-        return Bound(float(np.median(on)) if noisy else peak, threshold, len(on))
-    on_s = r >= threshold
-    rate = peak
-    if noisy:
-        rate = float(np.median(r[on_s] if on_s.any() else top.value[top.value >= threshold]))
-    return Bound(rate, threshold, int(round(w[on_s].sum())))
+        rate = float(np.median(on)) if is_noisy else peak
+    else:
+        on_s = r >= threshold
+        rate = peak
+        if is_noisy:
+            rate = float(np.median(r[on_s] if on_s.any() else top.value[top.value >= threshold]))
+    band = band_threshold(rate, peak, rate_noise)
+    return Bound(rate, threshold, _count(top, r, w, threshold), band, _count(top, r, w, band))
+
+
+def _count(top: TopSet, r: np.ndarray, w: np.ndarray, threshold: float) -> int:
+    """How many steps have a rate at or above ``threshold``: exact from the extremes when
+    they are complete there, else from the weighted sample."""
+    if top.complete_above(threshold):
+        return int((top.value >= threshold).sum())
+    return int(round(w[r >= threshold].sum()))
 
 
 def _lagging(
@@ -144,10 +167,15 @@ class ProfileAccumulator:
         up = _bound(self.up[i], r, w, rate_noise)
         down = _bound(self.down[i], -r, w, rate_noise)
         on_up, on_down = r >= up.threshold, -r >= down.threshold
-        free = ~on_up & ~on_down
+        band_up, band_down = r >= up.band, -r >= down.band
+        free = ~band_up & ~band_down
         n_max = float(self.n_max[i])
-        if self.count - up.count - down.count < 2 or free.sum() < 2:
-            return EmotionFit(name, up.rate, False, down.rate, False, (), n_max, 0, np.nan, noise)
+        if self.count - up.band_count - down.band_count < 2 or free.sum() < 2:
+            tops = (self.up[i].top, self.down[i].top)
+            note = too_noisy(noise) if any(noisy(t, rate_noise) for t in tops) else ""
+            return EmotionFit(
+                name, up.rate, False, down.rate, False, (), n_max, 0, np.nan, noise, note
+            )
         pts, rmse = fit_curve(n[free], c[free], degree)
         lag = max(5e-4, 3.0 * noise)
         basis = _basis(degree)
@@ -168,10 +196,10 @@ class ProfileAccumulator:
             c - curve_on(pts, n, basis) > lag,
             w,
         )
-        n_free = self.count - up.count - down.count
+        n_free = self.count - up.band_count - down.band_count
         if not (inc_ok and dec_ok):
-            free = ~(on_up & inc_ok) & ~(on_down & dec_ok)
-            n_free = self.count - up.count * inc_ok - down.count * dec_ok
+            free = ~(band_up & inc_ok) & ~(band_down & dec_ok)
+            n_free = self.count - up.band_count * inc_ok - down.band_count * dec_ok
             pts, rmse = fit_curve(n[free], c[free], degree)
         curve = tuple((round(float(x), 4), round(float(y), 4)) for x, y in pts)
         return EmotionFit(

@@ -28,7 +28,7 @@ from tqdm import tqdm
 
 from analysis.aggregate import VERSION, SessionAggregate, fit_parts, load_aggregate, save
 from analysis.cache import FOLDER
-from analysis.fitmerge import ProfileAccumulator
+from analysis.fitmerge import FIT_VERSION, ProfileAccumulator
 from analysis.load import Study, finished_trials, frames_frame, session_frames
 from analysis.segments import segment
 from analysis.trialmetrics import frame_arrays, raw_metrics, trial_profiles
@@ -111,7 +111,7 @@ def fits_cache_path(study: Study) -> Path | None:
     a hash of every session's aggregate key in order (None unless all are cached)."""
     if study.stream is None or not study.stream.cache or not len(study.sessions):
         return None
-    keys = [f"v{VERSION}"]
+    keys = [f"v{VERSION}", f"fit{FIT_VERSION}"]
     for row, trials in _session_trials(study):
         path = aggregate_path(Path(row["path"]), _wanted(trials), study.stream.columns)
         if path is None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -159,6 +161,63 @@ def test_fit_with_noise_on_c_keeps_the_bounds():
     assert fit["inc"].to_numpy() == pytest.approx(TRUE.inc, rel=0.03)
     assert fit["dec"].to_numpy() == pytest.approx(TRUE.dec, rel=0.03)
     assert fit["inc_reached"].all() and fit["dec_reached"].all()
+
+
+def _curve_errors(fit: pd.DataFrame) -> np.ndarray:
+    """Per emotion, the largest |fitted - true curve| over the explored range [0, n_max]."""
+    out = []
+    for i, e in enumerate(EMOTIONS):
+        pts = np.array(
+            [[float(v) for v in p.strip("()").split(",")] for p in fit.loc[e, "curve"].split(") (")]
+        )
+        grid = np.linspace(0, fit.loc[e, "n_max"], 201)
+        out.append(
+            np.abs(bezier_eval(pts, grid) - bezier_eval(np.array(CURVES[i % 4]), grid)).max()
+        )
+    return np.array(out)
+
+
+def test_fit_with_noise_on_c_recovers_the_curves():
+    # Issue #12: with noise of SD 1e-4 on C the rates were right but the curves of five
+    # emotions missed the truth by 0.12 to 0.54: the rate-limited steps whose noise put
+    # them below the "on the bound" threshold were taken as samples of the curve. Each bin
+    # median of the curve samples has an SE of 1.25 sd / sqrt(count) (sd for a bin of one
+    # frame) and the control points are written with 4 decimals (at most 2.5e-4 on the
+    # steepest curve, slope 4.5), so the curves must lie within 10 sd + 2.5e-4 of the
+    # truth (measured after the fix: 1e-5 to 8e-4 on this log, 8e-4 for fear).
+    sd = 1e-4
+    rng = np.random.default_rng(5)
+    n = _sweeps(6, 1800, rng)
+    df = _log(n, np.full(n.shape[:2], 1 / 60), TRUE)
+    for e in EMOTIONS:
+        df[f"c_{e}"] = df[f"c_{e}"] + rng.normal(0, sd, len(df))
+    frames, seg = segment(df)
+    fit = fit_profile(frames, seg).set_index("emotion")
+    assert fit["curve_flag"].tolist() == [""] * 8
+    errors = _curve_errors(fit)
+    assert np.all(errors < 10 * sd + 2.5e-4), dict(zip(EMOTIONS, errors.round(5), strict=True))
+
+
+def test_a_curve_hidden_by_the_noise_is_not_reported():
+    # Noise of SD 1e-2 on C: the rate noise (1e-2 * sqrt(2) / 0.1 = 0.14) is larger than
+    # every bound, so no step is clearly off the bounds: no curve, and the flag says why.
+    rng = np.random.default_rng(5)
+    n = _sweeps(2, 1800, rng)
+    df = _log(n, np.full(n.shape[:2], 1 / 60), TRUE)
+    for e in EMOTIONS:
+        df[f"c_{e}"] = df[f"c_{e}"] + rng.normal(0, 1e-2, len(df))
+    frames, seg = segment(df)
+    fit = fit_profile(frames, seg)
+    assert fit["curve"].tolist() == [""] * 8
+    # the estimated SD is printed with 2 digits: 0.0097 to 0.01 on this log
+    assert all(
+        re.fullmatch(
+            r"not identified: the noise on C \(SD 0\.0(1|09\d)\) hides which steps "
+            r"were rate-limited",
+            f,
+        )
+        for f in fit["curve_flag"]
+    ), fit["curve_flag"].tolist()
 
 
 def test_curve_is_not_reported_beyond_the_explored_range():

@@ -122,10 +122,10 @@ def test_merged_fit_with_thinning_matches_the_in_memory_fit(monkeypatch, sd):
         memory["noise_c"].to_numpy(), rel=0.1, abs=1e-7
     )
     assert streamed["n_max"].tolist() == memory["n_max"].tolist()
-    if sd:
-        return  # with noise, neither fit's curve is close to the truth (see the report)
-    # Clean log: the curves agree within 0.001 over the range of N explored (both are
-    # within 1e-4 of the truth, measured), the counts of curve frames within 1 %.
+    # The curves agree within 0.001 over the range of N explored (both are within 3e-4 of
+    # the truth, measured, clean or with noise since the noise bands of issue #12), the
+    # counts of curve frames within 1 % (clean; measured 0.8 %) or 2 % (noise: the steps
+    # within the bounds' noise bands are counted from the sample; measured 1.2 %).
     for a, b, top in zip(memory["curve"], streamed["curve"], memory["n_max"], strict=True):
         pa_, pb = (
             np.array([[float(v) for v in p.strip("()").split(",")] for p in s.split(") (")])
@@ -134,7 +134,7 @@ def test_merged_fit_with_thinning_matches_the_in_memory_fit(monkeypatch, sd):
         grid = np.linspace(0, top, 201)
         assert np.abs(bezier_eval(pa_, grid) - bezier_eval(pb, grid)).max() < 1e-3
     assert streamed["n_curve_frames"].to_numpy() == pytest.approx(
-        memory["n_curve_frames"].to_numpy(), rel=0.01
+        memory["n_curve_frames"].to_numpy(), rel=0.02 if sd else 0.01
     )
 
 
