@@ -27,7 +27,6 @@ import numpy as np
 import pandas as pd
 
 from analysis.segments import Segments, take_rows
-from analysis.sketch import top_of
 
 SAMPLE_ROWS = 1024
 TOP_ROWS = 128
@@ -68,44 +67,60 @@ class SessionAggregate:
     notes: tuple[str, ...]
 
 
-def step_arrays(
-    c: np.ndarray, dt: np.ndarray, first: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Usable steps (not a trial's first frame, dt > 0), the rate per frame and emotion
-    (-inf where unusable) and |second difference of C| (NaN where it spans trials)."""
+def step_rates(c: np.ndarray, dt: np.ndarray, first: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Usable steps (not a trial's first frame, dt > 0) and the rate per frame and emotion
+    (-inf where unusable)."""
     valid = ~first & (dt > 0)
-    c64 = c.astype(np.float64)
-    step = np.diff(c64, axis=0, prepend=0.0)
+    step = np.diff(c.astype(np.float64), axis=0, prepend=0.0)
     r = np.where(valid[:, None], step / np.where(dt > 0, 6.0 * dt, 1.0)[:, None], -np.inf)
-    d2 = np.full(c.shape, np.nan, dtype=np.float32)
-    inside = np.zeros(len(c), dtype=bool)
-    inside[2:] = ~first[1:-1] & ~first[2:]
-    d2[2:] = np.abs(c64[2:] - 2.0 * c64[1:-1] + c64[:-2])
-    d2[~inside] = np.nan
-    return valid, r, d2
+    return valid, r
 
 
-def _extremes(value: np.ndarray, n: np.ndarray, c: np.ndarray) -> Extremes:
-    cols = [
-        top_of(value[:, i], {"n": n[:, i], "c": c[:, i]}, TOP_ROWS) for i in range(value.shape[1])
-    ]
+def second_differences(c: np.ndarray, first: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """|second difference of C| at ``rows`` (float32; NaN where it spans trials)."""
+    inside = rows >= 2
+    prev = np.maximum(rows - 1, 0)
+    inside &= ~first[prev] & ~first[rows]
+    c0, c1, c2 = (c[np.maximum(rows - k, 0)].astype(np.float64) for k in (0, 1, 2))
+    return np.where(inside[:, None], np.abs(c0 - 2.0 * c1 + c2), np.nan).astype(np.float32)
+
+
+def _extremes(value: np.ndarray, n: np.ndarray, c: np.ndarray, valid: np.ndarray) -> Extremes:
+    """Per column, the :data:`TOP_ROWS` largest ``value`` of the ``valid`` rows (in row
+    order) with their N and C, and the floor above which they are complete (the largest
+    value left out; :func:`analysis.sketch.top_of`, all columns at once)."""
+    usable = int(valid.sum())
+    if usable <= TOP_ROWS:
+        rows = np.flatnonzero(valid)
+        return Extremes(value[rows], n[rows], c[rows], np.full(value.shape[1], -np.inf))
+    neg = np.where(valid, -value.T, np.inf)  # (columns, rows), contiguous: fast to partition
+    part = np.argpartition(neg, TOP_ROWS, axis=1)
+    cols = np.arange(value.shape[1])[:, None]
+    floor = -neg[cols[:, 0], part[:, TOP_ROWS]]
+    keep = np.sort(part[:, :TOP_ROWS], axis=1)
     return Extremes(
-        np.column_stack([v for v, _, _ in cols]),
-        np.column_stack([r["n"] for _, r, _ in cols]),
-        np.column_stack([r["c"] for _, r, _ in cols]),
-        np.array([f for _, _, f in cols]),
+        value.T[cols, keep].T.copy(),
+        n.T[cols, keep].T.copy(),
+        c.T[cols, keep].T.copy(),
+        floor.astype(np.float64),
     )
 
 
 def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) -> ProfilePart:
     """The fit part of the trials in ``seg`` (rows of one profile in one session)."""
-    valid, r, d2 = step_arrays(c, dt, seg.first)
+    valid, r = step_rates(c, dt, seg.first)
+    return _profile_part(n, c, dt, seg, valid, r)
+
+
+def _profile_part(
+    n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, valid: np.ndarray, r: np.ndarray
+) -> ProfilePart:
     idx = np.flatnonzero(valid)
     stride = max(1, -(-len(idx) // SAMPLE_ROWS))
     pick = idx[::stride]
-    sample = {"n": n[pick], "c": c[pick], "r": r[pick], "d2": d2[pick], "dt": dt[pick]}
+    d2 = second_differences(c, seg.first, pick)
+    sample = {"n": n[pick], "c": c[pick], "r": r[pick], "d2": d2, "dt": dt[pick]}
     n_max = n[valid].max(axis=0) if len(idx) else n.max(axis=0)
-    nv, cv, rv = n[valid], c[valid], r[valid]
     first_trial = slice(int(seg.starts[0]), int(seg.starts[0] + seg.lengths[0]))
     check = {"n": n[first_trial], "c": c[first_trial], "dt": dt[first_trial]}
     return ProfilePart(
@@ -113,8 +128,8 @@ def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) ->
         stride,
         len(idx),
         n_max.astype(np.float64),
-        _extremes(rv, nv, cv),
-        _extremes(-rv, nv, cv),
+        _extremes(r, n, c, valid),
+        _extremes(-r, n, c, valid),
         check,
     )
 
@@ -122,11 +137,13 @@ def profile_part(n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments) ->
 def fit_parts(
     n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments, profile: np.ndarray
 ) -> dict[str, ProfilePart]:
-    """One :class:`ProfilePart` per profile of the trials in ``seg``."""
+    """One :class:`ProfilePart` per profile of the trials in ``seg`` (the rates computed
+    once for all: a trial's steps do not depend on the other trials)."""
+    valid, r = step_rates(c, dt, seg.first)
     parts = {}
     for name in pd.unique(profile):
         rows, sub = take_rows(seg, profile == name)
-        parts[str(name)] = profile_part(n[rows], c[rows], dt[rows], sub)
+        parts[str(name)] = _profile_part(n[rows], c[rows], dt[rows], sub, valid[rows], r[rows])
     return parts
 
 

@@ -37,16 +37,18 @@ def padded(
 ) -> np.ndarray:
     """(trials, max length, k) copy of the rows of each trial, zero-padded."""
     out = np.zeros((len(starts), int(lengths.max()), values.shape[1]), dtype=dtype)
-    rows = np.repeat(np.arange(len(starts)), lengths)
-    cols = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
-    out[rows, cols] = values[np.repeat(starts, lengths) + cols]
+    for i, (start, length) in enumerate(zip(starts.tolist(), lengths.tolist(), strict=True)):
+        out[i, :length] = values[start : start + length]  # one block copy per trial
     return out
 
 
 def _centred(mat: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    mask = np.arange(mat.shape[1])[None, :] < lengths[:, None]
+    """``mat`` (padded, modified in place) minus each trial's mean, zero past its end."""
     mean = (mat.sum(axis=1) / lengths[:, None]).astype(mat.dtype)
-    return np.where(mask[..., None], mat - mean[:, None, :], mat.dtype.type(0))
+    mat -= mean[:, None, :]
+    for i, length in enumerate(lengths.tolist()):
+        mat[i, length:] = 0
+    return mat
 
 
 def response_lags(
@@ -64,7 +66,9 @@ def response_lags(
         a = _centred(padded(n, starts, lengths, np.float32), lengths)
         b = _centred(padded(c, starts, lengths, np.float32), lengths)
         size = next_fast_len(a.shape[1] + int(max_lag.max()) + 1, real=True)  # no wrap-around
-        spec = np.conj(rfft(a, size, axis=1, workers=-1)) * rfft(b, size, axis=1, workers=-1)
+        spec = rfft(a, size, axis=1, workers=-1)
+        np.conjugate(spec, out=spec)
+        spec *= rfft(b, size, axis=1, workers=-1)
         xc = irfft(spec, size, axis=1, workers=-1)[:, : int(max_lag.max()) + 1]
         usable = np.arange(xc.shape[1])[None, :] <= max_lag[:, None]
         xc = np.where(usable[..., None], xc, -np.inf)

@@ -28,16 +28,28 @@ def _octant_index() -> np.ndarray:
     return table
 
 
+def _sum_of_squares(v: np.ndarray) -> np.ndarray:
+    """Row sums of ``v ** 2`` for (rows, 3): ``(x² + y²) + z²``, which is what
+    ``(v ** 2).sum(axis=1)`` computes, without its slow per-row reduction loop."""
+    return v[:, 0] ** 2 + v[:, 1] ** 2 + v[:, 2] ** 2
+
+
 def gesture_metrics(
     frames: pd.DataFrame, seg: Segments, centre_radius: float = CENTRE_RADIUS
 ) -> pd.DataFrame:
     """Path length, distances and time per octant, one row per trial of ``seg``."""
     m = frames[list(AXES)].to_numpy(np.float64)
-    dt = frames["dt"].to_numpy(np.float64)
-    step = np.sqrt((np.diff(m, axis=0) ** 2).sum(axis=1))
-    step = np.concatenate([[0.0], step])
+    return gesture_from_arrays(m, frames["dt"].to_numpy(np.float64), seg, centre_radius)
+
+
+def gesture_from_arrays(
+    m: np.ndarray, dt: np.ndarray, seg: Segments, centre_radius: float = CENTRE_RADIUS
+) -> pd.DataFrame:
+    """:func:`gesture_metrics` on arrays: the PAD point ``m`` (rows, 3) and ``dt`` (rows,)."""
+    step = np.zeros(len(m))
+    step[1:] = np.sqrt(_sum_of_squares(np.diff(m, axis=0)))
     step[seg.starts] = 0.0
-    dist = np.sqrt((m**2).sum(axis=1))
+    dist = np.sqrt(_sum_of_squares(m))
     out = seg.keys.copy()
     out["n_frames"] = seg.lengths
     out["duration"] = np.add.reduceat(dt, seg.starts)

@@ -56,21 +56,9 @@ def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
         | (_codes(frames, "session") << 20)
         | frames["trial"].to_numpy().astype(np.int64)
     )
-    frame_no = frames["frame"].to_numpy()
-    change = np.flatnonzero(key[1:] != key[:-1]) + 1
-    boundary = np.zeros(max(len(key) - 1, 0), dtype=bool)
-    boundary[change - 1] = True
-    heads = key[np.concatenate([[0], change])] if len(key) else key
-    ordered = len(np.unique(heads)) == len(heads) and bool(
-        np.all((np.diff(frame_no) > 0) | boundary)
-    )
-    if not ordered:
-        order = np.lexsort((frame_no, key))
+    order, starts, lengths = _runs(key, frames["frame"].to_numpy())
+    if order is not None:
         frames = frames.iloc[order].reset_index(drop=True)
-        key = key[order]
-        change = np.flatnonzero(key[1:] != key[:-1]) + 1
-    starts = np.concatenate([[0], change]).astype(np.int64)
-    lengths = np.diff(np.concatenate([starts, [len(frames)]])).astype(np.int64)
     keys = pd.DataFrame(
         {
             "participant": frames["participant"].to_numpy()[starts].astype(str),
@@ -79,6 +67,47 @@ def segment(frames: pd.DataFrame) -> tuple[pd.DataFrame, Segments]:
         }
     )
     return frames, Segments(starts, lengths, keys)
+
+
+def session_segments(
+    participant: str, session: str, trial: np.ndarray, frame: np.ndarray
+) -> tuple[np.ndarray | None, Segments]:
+    """:func:`segment` for the frames of one session given as arrays: the order that sorts
+    the rows by trial and frame (None when they already are) and the segments of the rows
+    so ordered."""
+    trial = trial.astype(np.int64)
+    order, starts, lengths = _runs(trial, frame)
+    ordered = trial if order is None else trial[order]
+    labels = np.empty(len(starts), dtype=object)
+    keys = {}
+    for name, value in (("participant", participant), ("session", session)):
+        labels[:] = value
+        keys[name] = labels.astype(str)
+    keys["trial"] = ordered[starts]
+    return order, Segments(starts, lengths, pd.DataFrame(keys))
+
+
+def _runs(
+    key: np.ndarray, frame_no: np.ndarray
+) -> tuple[np.ndarray | None, np.ndarray, np.ndarray]:
+    """The order that sorts the rows by ``key`` then ``frame_no`` (None when each key's rows
+    are contiguous with increasing frames already), and the start and length of each key's
+    run of rows in that order."""
+    change = np.flatnonzero(key[1:] != key[:-1]) + 1
+    boundary = np.zeros(max(len(key) - 1, 0), dtype=bool)
+    boundary[change - 1] = True
+    heads = key[np.concatenate([[0], change])] if len(key) else key
+    ordered = len(np.unique(heads)) == len(heads) and bool(
+        np.all((np.diff(frame_no) > 0) | boundary)
+    )
+    order = None
+    if not ordered:
+        order = np.lexsort((frame_no, key))
+        key = key[order]
+        change = np.flatnonzero(key[1:] != key[:-1]) + 1
+    starts = np.concatenate([[0], change]).astype(np.int64)
+    lengths = np.diff(np.concatenate([starts, [len(key)]])).astype(np.int64)
+    return order, starts, lengths
 
 
 def take_rows(seg: Segments, which: np.ndarray) -> tuple[np.ndarray, Segments]:

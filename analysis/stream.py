@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TypeVar
 
+import numpy as np
 import pandas as pd
 import pyarrow as pa
 import pyarrow.feather as feather
@@ -28,11 +29,14 @@ from tqdm import tqdm
 
 from analysis.aggregate import VERSION, SessionAggregate, fit_parts, load_aggregate, save
 from analysis.cache import FOLDER
+from analysis.contract import AXES, EMOTIONS
 from analysis.fitmerge import FIT_VERSION, ProfileAccumulator
 from analysis.load import Study, finished_trials, frames_frame, session_frames
-from analysis.segments import segment
-from analysis.trialmetrics import frame_arrays, raw_metrics, trial_profiles
+from analysis.segments import session_segments
+from analysis.trialmetrics import metrics_from_arrays, trial_profiles
 
+_N = tuple(f"n_{e}" for e in EMOTIONS)
+_C = tuple(f"c_{e}" for e in EMOTIONS)
 T = TypeVar("T")
 R = TypeVar("R")
 #: Sessions aggregated at once (threads: the CSV parse, the FFTs and most of numpy release
@@ -63,12 +67,26 @@ def _compute(
     )
     if table is None or not table.num_rows:
         return SessionAggregate(pd.DataFrame(), {}, tuple(notes)) if table is not None else None
-    frames, seg = segment(frames_frame([table], [key]))
+    order, seg = session_segments(*key, _column(table, "trial"), _column(table, "frame"))
+    m, n, c = (_block(table, names, order) for names in (AXES, _N, _C))
+    dt = _column(table, "dt", order).astype(np.float64)
     del table
-    n, c, dt = frame_arrays(frames)
-    metrics = raw_metrics(frames, seg)
+    metrics = metrics_from_arrays(m.astype(np.float64), n, c, dt, seg)
     parts = fit_parts(n, c, dt, seg, trial_profiles(seg.keys, trials))
     return SessionAggregate(metrics, parts, tuple(notes))
+
+
+def _column(table: pa.Table, name: str, order: np.ndarray | None = None) -> np.ndarray:
+    values = table.column(name).to_numpy()
+    return values if order is None else values[order]
+
+
+def _block(table: pa.Table, names: tuple[str, ...], order: np.ndarray | None) -> np.ndarray:
+    """The columns ``names`` as one (rows, k) float32 array, rows in ``order``."""
+    out = np.empty((table.num_rows, len(names)), dtype=np.float32)
+    for i, name in enumerate(names):
+        out[:, i] = table.column(name).to_numpy()
+    return out if order is None else out[order]
 
 
 def _wanted(trials: pd.DataFrame) -> list[int]:

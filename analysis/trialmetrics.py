@@ -12,9 +12,9 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from analysis.contract import EMOTIONS
+from analysis.contract import AXES, EMOTIONS
 from analysis.dynamics import dynamics_from_arrays
-from analysis.exploration import gesture_metrics
+from analysis.exploration import gesture_from_arrays
 from analysis.segments import Segments
 
 KEYS = ["participant", "session", "trial"]
@@ -30,7 +30,18 @@ def frame_arrays(frames: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, np.ndarr
 def raw_metrics(frames: pd.DataFrame, seg: Segments) -> pd.DataFrame:
     """Gesture and dynamics metrics, one row per trial of ``seg`` (keys first)."""
     n, c, dt = frame_arrays(frames)
-    return gesture_metrics(frames, seg).merge(dynamics_from_arrays(n, c, dt, seg), on=KEYS)
+    return metrics_from_arrays(frames[list(AXES)].to_numpy(np.float64), n, c, dt, seg)
+
+
+def metrics_from_arrays(
+    m: np.ndarray, n: np.ndarray, c: np.ndarray, dt: np.ndarray, seg: Segments
+) -> pd.DataFrame:
+    """:func:`raw_metrics` on arrays: the PAD point ``m`` (rows, 3, float64), N and C
+    (rows, 8) and ``dt``. Both halves have one row per trial of ``seg`` in its order, so
+    they are put side by side."""
+    gesture = gesture_from_arrays(m, dt, seg)
+    dynamics = dynamics_from_arrays(n, c, dt, seg).drop(columns=KEYS)
+    return pd.concat([gesture, dynamics], axis=1)
 
 
 def _per_emotion(metrics: pd.DataFrame, prefix: str) -> np.ndarray:
