@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 import analysis
-from analysis import aggregate, fitmerge, readers
+from analysis import aggregate, fitmerge, readers, stream
 from analysis.aggregate import fit_parts
 from analysis.bezier import bezier_eval
 from analysis.contract import EMOTIONS
@@ -63,6 +63,29 @@ def test_rerun_reads_the_aggregates_and_parses_nothing(frames_study, monkeypatch
     _same_tables(first, again)
     fits = list(frames_study.rglob("profile-fits-*.arrow"))
     assert len(fits) == 1
+
+
+def test_the_cached_fits_are_keyed_by_the_fit_version(frames_study, monkeypatch):
+    # A changed fit (issue #12's noise bands) must not be served the old fits from the cache.
+    analysis.analyse(frames_study)  # every aggregate cached
+    study = analysis.load(frames_study, frames="stream")
+    path = stream.fits_cache_path(study)
+    monkeypatch.setattr(stream, "FIT_VERSION", stream.FIT_VERSION + 1)
+    other = stream.fits_cache_path(study)
+    assert path is not None and other is not None
+    assert path.parent == other.parent and path.name != other.name
+
+
+def test_frames_out_of_order_give_the_in_memory_tables(tmp_path):
+    # The streamed path orders each session's rows itself (segments.session_segments); the
+    # in-memory path sorts all frames (segments.segment): the same tables either way.
+    spec = StudySpec(participants=6, repeats=2, duration=3.0, observer=Observer(0.7), seed=11)
+    write_study(tmp_path, spec)  # the frames_study fixture's spec, written afresh
+    csv = sorted(tmp_path.rglob("frames.csv"))[1]
+    header, *rows = csv.read_text().splitlines(keepends=True)
+    np.random.default_rng(1).shuffle(rows)
+    csv.write_text(header + "".join(rows))
+    _same_tables(_in_memory(tmp_path), analysis.analyse(tmp_path))
 
 
 def test_a_changed_session_is_aggregated_again(tmp_path):
