@@ -50,20 +50,20 @@ def gesture_from_arrays(
     step[1:] = np.sqrt(_sum_of_squares(np.diff(m, axis=0)))
     step[seg.starts] = 0.0
     dist = np.sqrt(_sum_of_squares(m))
-    out = seg.keys.copy()
-    out["n_frames"] = seg.lengths
-    out["duration"] = np.add.reduceat(dt, seg.starts)
-    out["path_length"] = np.add.reduceat(step, seg.starts)
-    out["mean_distance"] = np.add.reduceat(dist, seg.starts) / seg.lengths
-    out["max_distance"] = np.maximum.reduceat(dist, seg.starts)
     code = 4 * (m[:, 0] > 0) + 2 * (m[:, 1] > 0) + (m[:, 2] > 0)
     octant = np.where(dist < centre_radius, 8, _octant_index()[code])
     idx = seg.row_ids() * 9 + octant
     time = np.bincount(idx, weights=dt, minlength=9 * len(seg.starts)).reshape(-1, 9)
-    out["time_centre"] = time[:, 8]
-    for i, e in enumerate(EMOTIONS):
-        out[f"time_{e}"] = time[:, i]
-    return out
+    cols = {
+        "n_frames": seg.lengths,
+        "duration": np.add.reduceat(dt, seg.starts),
+        "path_length": np.add.reduceat(step, seg.starts),
+        "mean_distance": np.add.reduceat(dist, seg.starts) / seg.lengths,
+        "max_distance": np.maximum.reduceat(dist, seg.starts),
+        "time_centre": time[:, 8],
+        **{f"time_{e}": time[:, i] for i, e in enumerate(EMOTIONS)},
+    }
+    return pd.concat([seg.keys, pd.DataFrame(cols, index=seg.keys.index)], axis=1)
 
 
 def summary_by_profile(metrics: pd.DataFrame, columns: list[str]) -> pd.DataFrame:

@@ -32,8 +32,8 @@ from analysis.cache import FOLDER
 from analysis.contract import AXES, EMOTIONS
 from analysis.fitmerge import FIT_VERSION, ProfileAccumulator
 from analysis.load import Study, finished_trials, frames_frame, session_frames
-from analysis.segments import session_segments
-from analysis.trialmetrics import metrics_from_arrays, trial_profiles
+from analysis.segments import Segments, session_segments
+from analysis.trialmetrics import metrics_from_arrays
 
 _N = tuple(f"n_{e}" for e in EMOTIONS)
 _C = tuple(f"c_{e}" for e in EMOTIONS)
@@ -72,8 +72,15 @@ def _compute(
     dt = _column(table, "dt", order).astype(np.float64)
     del table
     metrics = metrics_from_arrays(m.astype(np.float64), n, c, dt, seg)
-    parts = fit_parts(n, c, dt, seg, trial_profiles(seg.keys, trials))
+    parts = fit_parts(n, c, dt, seg, _profiles(seg, trials))
     return SessionAggregate(metrics, parts, tuple(notes))
+
+
+def _profiles(seg: Segments, trials: pd.DataFrame) -> np.ndarray:
+    """:func:`analysis.trialmetrics.trial_profiles` within one session, whose frames hold
+    only the trials of ``trials`` (one row per trial number): a lookup by trial number."""
+    by_trial = dict(zip(trials["trial"].tolist(), trials["profile"].tolist(), strict=True))
+    return np.array([by_trial[t] for t in seg.keys["trial"].tolist()], dtype=object)
 
 
 def _column(table: pa.Table, name: str, order: np.ndarray | None = None) -> np.ndarray:
