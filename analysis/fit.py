@@ -21,8 +21,11 @@ clamp(B(N_k) - C_{k-1}, -dec * s_k, +inc * s_k)`` with ``s_k = dt_k * 6``
 Logs with noise on C (a real renderer's readback, a log written with fewer
 decimals) are handled by estimating the noise SD from the data
 (:func:`noise_sd`): the bound and the "reached" decision use tolerances of a
-few noise SDs instead of the exact-arithmetic ones. A curve is reported only
-when N reached 0.2, and flagged when N stayed below 0.95 (``curve_flag``).
+few noise SDs instead of the exact-arithmetic ones, and only frames whose rate lies
+:data:`BAND_SDS` rate-noise SDs inside both bounds are curve samples (the frames on
+a bound scatter to both sides of it; :func:`band_threshold`). A curve is reported only
+when N reached 0.2, and flagged when N stayed below 0.95 (``curve_flag``) or when the
+noise hides which steps were rate-limited (:func:`too_noisy`).
 
 The first frame of each trial is never used as a step (C before it is unknown).
 """
