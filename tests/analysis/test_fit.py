@@ -184,7 +184,7 @@ def test_fit_with_noise_on_c_recovers_the_curves():
     # median of the curve samples has an SE of 1.25 sd / sqrt(count) (sd for a bin of one
     # frame) and the control points are written with 4 decimals (at most 2.5e-4 on the
     # steepest curve, slope 4.5), so the curves must lie within 10 sd + 2.5e-4 of the
-    # truth (measured after the fix: 1e-5 to 8e-4 on this log, 8e-4 for fear).
+    # truth (measured after the fix: 9e-5 to 8e-4 on this log, 8e-4 for fear).
     sd = 1e-4
     rng = np.random.default_rng(5)
     n = _sweeps(6, 1800, rng)
