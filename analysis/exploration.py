@@ -28,30 +28,42 @@ def _octant_index() -> np.ndarray:
     return table
 
 
+def _sum_of_squares(v: np.ndarray) -> np.ndarray:
+    """Row sums of ``v ** 2`` for (rows, 3): ``(x² + y²) + z²``, which is what
+    ``(v ** 2).sum(axis=1)`` computes, without its slow per-row reduction loop."""
+    return v[:, 0] ** 2 + v[:, 1] ** 2 + v[:, 2] ** 2
+
+
 def gesture_metrics(
     frames: pd.DataFrame, seg: Segments, centre_radius: float = CENTRE_RADIUS
 ) -> pd.DataFrame:
     """Path length, distances and time per octant, one row per trial of ``seg``."""
     m = frames[list(AXES)].to_numpy(np.float64)
-    dt = frames["dt"].to_numpy(np.float64)
-    step = np.sqrt((np.diff(m, axis=0) ** 2).sum(axis=1))
-    step = np.concatenate([[0.0], step])
+    return gesture_from_arrays(m, frames["dt"].to_numpy(np.float64), seg, centre_radius)
+
+
+def gesture_from_arrays(
+    m: np.ndarray, dt: np.ndarray, seg: Segments, centre_radius: float = CENTRE_RADIUS
+) -> pd.DataFrame:
+    """:func:`gesture_metrics` on arrays: the PAD point ``m`` (rows, 3) and ``dt`` (rows,)."""
+    step = np.zeros(len(m))
+    step[1:] = np.sqrt(_sum_of_squares(np.diff(m, axis=0)))
     step[seg.starts] = 0.0
-    dist = np.sqrt((m**2).sum(axis=1))
-    out = seg.keys.copy()
-    out["n_frames"] = seg.lengths
-    out["duration"] = np.add.reduceat(dt, seg.starts)
-    out["path_length"] = np.add.reduceat(step, seg.starts)
-    out["mean_distance"] = np.add.reduceat(dist, seg.starts) / seg.lengths
-    out["max_distance"] = np.maximum.reduceat(dist, seg.starts)
+    dist = np.sqrt(_sum_of_squares(m))
     code = 4 * (m[:, 0] > 0) + 2 * (m[:, 1] > 0) + (m[:, 2] > 0)
     octant = np.where(dist < centre_radius, 8, _octant_index()[code])
     idx = seg.row_ids() * 9 + octant
     time = np.bincount(idx, weights=dt, minlength=9 * len(seg.starts)).reshape(-1, 9)
-    out["time_centre"] = time[:, 8]
-    for i, e in enumerate(EMOTIONS):
-        out[f"time_{e}"] = time[:, i]
-    return out
+    cols = {
+        "n_frames": seg.lengths,
+        "duration": np.add.reduceat(dt, seg.starts),
+        "path_length": np.add.reduceat(step, seg.starts),
+        "mean_distance": np.add.reduceat(dist, seg.starts) / seg.lengths,
+        "max_distance": np.maximum.reduceat(dist, seg.starts),
+        "time_centre": time[:, 8],
+        **{f"time_{e}": time[:, i] for i, e in enumerate(EMOTIONS)},
+    }
+    return pd.concat([seg.keys, pd.DataFrame(cols, index=seg.keys.index)], axis=1)
 
 
 def summary_by_profile(metrics: pd.DataFrame, columns: list[str]) -> pd.DataFrame:

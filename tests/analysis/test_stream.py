@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 import analysis
-from analysis import aggregate, fitmerge, readers
+from analysis import aggregate, fitmerge, readers, stream
 from analysis.aggregate import fit_parts
 from analysis.bezier import bezier_eval
 from analysis.contract import EMOTIONS
@@ -63,6 +63,29 @@ def test_rerun_reads_the_aggregates_and_parses_nothing(frames_study, monkeypatch
     _same_tables(first, again)
     fits = list(frames_study.rglob("profile-fits-*.arrow"))
     assert len(fits) == 1
+
+
+def test_the_cached_fits_are_keyed_by_the_fit_version(frames_study, monkeypatch):
+    # A changed fit (issue #12's noise bands) must not be served the old fits from the cache.
+    analysis.analyse(frames_study)  # every aggregate cached
+    study = analysis.load(frames_study, frames="stream")
+    path = stream.fits_cache_path(study)
+    monkeypatch.setattr(stream, "FIT_VERSION", stream.FIT_VERSION + 1)
+    other = stream.fits_cache_path(study)
+    assert path is not None and other is not None
+    assert path.parent == other.parent and path.name != other.name
+
+
+def test_frames_out_of_order_give_the_in_memory_tables(tmp_path):
+    # The streamed path orders each session's rows itself (segments.session_segments); the
+    # in-memory path sorts all frames (segments.segment): the same tables either way.
+    spec = StudySpec(participants=6, repeats=2, duration=3.0, observer=Observer(0.7), seed=11)
+    write_study(tmp_path, spec)  # the frames_study fixture's spec, written afresh
+    csv = sorted(tmp_path.rglob("frames.csv"))[1]
+    header, *rows = csv.read_text().splitlines(keepends=True)
+    np.random.default_rng(1).shuffle(rows)
+    csv.write_text(header + "".join(rows))
+    _same_tables(_in_memory(tmp_path), analysis.analyse(tmp_path))
 
 
 def test_a_changed_session_is_aggregated_again(tmp_path):
@@ -122,10 +145,10 @@ def test_merged_fit_with_thinning_matches_the_in_memory_fit(monkeypatch, sd):
         memory["noise_c"].to_numpy(), rel=0.1, abs=1e-7
     )
     assert streamed["n_max"].tolist() == memory["n_max"].tolist()
-    if sd:
-        return  # with noise, neither fit's curve is close to the truth (see the report)
-    # Clean log: the curves agree within 0.001 over the range of N explored (both are
-    # within 1e-4 of the truth, measured), the counts of curve frames within 1 %.
+    # The curves agree within 0.001 over the range of N explored (both are within 3e-4 of
+    # the truth, measured, clean or with noise since the noise bands of issue #12), the
+    # counts of curve frames within 1 % (clean; measured 0.8 %) or 2 % (noise: the steps
+    # within the bounds' noise bands are counted from the sample; measured 1.2 %).
     for a, b, top in zip(memory["curve"], streamed["curve"], memory["n_max"], strict=True):
         pa_, pb = (
             np.array([[float(v) for v in p.strip("()").split(",")] for p in s.split(") (")])
@@ -134,7 +157,7 @@ def test_merged_fit_with_thinning_matches_the_in_memory_fit(monkeypatch, sd):
         grid = np.linspace(0, top, 201)
         assert np.abs(bezier_eval(pa_, grid) - bezier_eval(pb, grid)).max() < 1e-3
     assert streamed["n_curve_frames"].to_numpy() == pytest.approx(
-        memory["n_curve_frames"].to_numpy(), rel=0.01
+        memory["n_curve_frames"].to_numpy(), rel=0.02 if sd else 0.01
     )
 
 
