@@ -1,17 +1,19 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Admiration: approval of someone else's praiseworthy act (OCC), close to awe
-     (Shiota, Keltner & Mossman 2007: AU1 + AU2 + AU5, often with a slight smile, lips
-     parted). Composite: the whole brow fully raised with forehead lines (AU1 D + AU2 E;
-     AU1 at E would take the blends past what the inner brow skin can stretch),
-     the eyes clearly widened, white showing above the iris (AU5 D), a light smile
-     (AU12 C) and the lips parted (AU25 C) with the jaw a little dropped (AU26 B): impressed
-     rather than surprised (surprise drops the jaw further and has no smile). -->
+<!-- Admiration: approval of someone else's praiseworthy act (OCC), warm appreciation
+     (Algoe & Haidt 2009: admiration and elevation are warm, other-praising emotions;
+     Shiota, Keltner & Mossman 2007 on awe: AU1 + AU2 + AU5, often with a smile, lips
+     parted). Composite: the brows raised (AU1 C + AU2 D), the eyes open but less startled
+     than fear's (AU5 B), a clear smile (AU12 D) with the cheeks a little raised (AU6 B:
+     warmth, not surprise), the lips softly parted (AU25 C) with the jaw a little dropped
+     (AU26 B). Fear raises the lids fully and stretches the lips; surprise drops the
+     jaw further and has no smile. -->
 <expression emotion="admiration" version="1">
-  <description>Impressed, approving: AU1 D + AU2 E + AU5 D + AU12 C + AU25 C + AU26 B</description>
-  <au id="1" intensity="D"/>   <!-- inner brow raiser -->
-  <au id="2" intensity="E"/>   <!-- outer brow raiser -->
-  <au id="5" intensity="D"/>   <!-- upper lid raiser: white above the iris -->
-  <au id="12" intensity="C"/>  <!-- lip corner puller -->
+  <description>Warm, appreciative: AU1 C + AU2 D + AU5 B + AU6 B + AU12 D + AU25 C + AU26 B</description>
+  <au id="1" intensity="C"/>   <!-- inner brow raiser -->
+  <au id="2" intensity="D"/>   <!-- outer brow raiser -->
+  <au id="5" intensity="B"/>   <!-- upper lid raiser: open, not startled -->
+  <au id="6" intensity="B"/>   <!-- cheek raiser: a warm smile -->
+  <au id="12" intensity="D"/>  <!-- lip corner puller -->
   <au id="25" intensity="C"/>  <!-- lips part -->
   <au id="26" intensity="B"/>  <!-- jaw drop: a little -->
 </expression>

@@ -1,22 +1,25 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Reproach: disapproval of someone else's blameworthy act (Ortony, Clore & Collins
-     1988). Composite: the cool, superior look of contempt rather than anger's heat. The
-     one-sided lip corner of contempt (AU14 E + a light AU12 on the left; Ekman & Friesen
-     1986, Matsumoto & Ekman 2004), the right corner a little down (AU15 B), the chin
-     raised pushing the lower lip up into a closed, disapproving pout (AU17 C); the upper
-     lids clearly lowered, "looking down on" the other (FAPs 19/20 +230 IRISD: the lid
-     reaches the top of the pupil), the brows only lightly drawn (AU4 A; Scherer's
-     component process model predicts a light brow lowering for an appraised norm
-     violation). Against anger: no upper-lid raise (no AU5) and no lower-lid tension
-     (no AU7), closed lips, no flush. No cheek raise (not amusement). Keltner (1995) and
-     Rozin et al. (1999) place contempt with the other-condemning emotions. -->
+     1988). Composite: the cool, superior look of contempt rather than anger's heat. A
+     strong one-sided contempt corner, tightened, dimpled and pulled up and sideways
+     (AU14 E + AU12 D on the left; Ekman & Friesen 1986's unilateral R14, Matsumoto &
+     Ekman 2004), the right corner a little down (AU15 B), the chin raised pushing the
+     lower lip up into a closed, disapproving pout (AU17 C); the upper lids lowered,
+     "looking down on" the other (FAPs 19/20 +300 IRISD: the lid over the top of the
+     pupil), one brow raised a little on the same side (AU2 D left, the sceptical brow)
+     and the brows only lightly drawn (AU4 A; Scherer's component process model predicts
+     a light brow lowering for an appraised norm violation). Against anger: no upper-lid
+     raise (no AU5), no lower-lid tension (no AU7), closed lips, no flush. No cheek raise
+     (not amusement). Keltner (1995) and Rozin et al. (1999) place contempt with the
+     other-condemning emotions. -->
 <expression emotion="reproach" version="1">
-  <description>Disapproval, one-sided, looking down: AU4 A + AU14 E (left) + AU12 B (left) + AU15 B (right) + AU17 C, lids lowered</description>
+  <description>Disapproval, one-sided, looking down: AU4 A + AU2 D (left) + AU14 E (left) + AU12 D (left) + AU15 B (right) + AU17 C, lids lowered</description>
   <au id="4" intensity="A"/>   <!-- brow lowerer: a trace, anger's is full -->
+  <au id="2" intensity="D" side="left"/>  <!-- outer brow raiser, one-sided: sceptical -->
   <au id="14" intensity="E" side="left"/>  <!-- dimpler, one-sided -->
-  <au id="12" intensity="B" side="left"/>  <!-- the tightened corner lifts a little -->
+  <au id="12" intensity="D" side="left"/>  <!-- the tightened corner pulled up and out -->
   <au id="15" intensity="B" side="right"/>  <!-- the other corner turns down -->
   <au id="17" intensity="C"/>  <!-- chin raiser: the pout -->
-  <fap id="19" name="close_t_l_eyelid" value="230"/>  <!-- lids lowered: looking down on -->
-  <fap id="20" name="close_t_r_eyelid" value="230"/>
+  <fap id="19" name="close_t_l_eyelid" value="300"/>  <!-- lids lowered: looking down on -->
+  <fap id="20" name="close_t_r_eyelid" value="300"/>
 </expression>

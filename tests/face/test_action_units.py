@@ -60,14 +60,16 @@ def test_joy_is_a_broad_duchenne_smile_with_the_upper_teeth(moved):
 
 
 def test_anger_glares_with_lowered_brows_and_a_squared_mouth(moved):
-    # measured: inner brows -100 ENS and 55 ES together, upper lids +424 IRISD, lower lids
-    # +394, inner upper lip +380 MNS, lips parted 584 MNS, jaw 0, nostril wing +30 ENS
+    # measured (AU4 E + AU5 C + AU7 E + ...): inner brows -100 ENS and 55 ES together, upper
+    # lids +220 IRISD (fear's +457: a glare, not alarm), lower lids +497, inner upper lip
+    # +341 MNS, lips parted 546 MNS, jaw 0, nostril wing +30 ENS
     for inner, towards in (("4.1", -1), ("4.2", +1)):
         assert moved("anger", inner, Y, "ENS") < -70, "AU4 lowers the inner brows"
         assert towards * moved("anger", inner, X, "ES") > 35, "AU4 draws them together"
     for lid in ("3.1", "3.2"):
-        assert moved("anger", lid, Y, "IRISD") > 280, "AU5 raises the upper lids"
-    assert moved("anger", "3.3", Y, "IRISD") > 260, "AU7 tenses the lower lids"
+        upper = moved("anger", lid, Y, "IRISD")
+        assert 145 < upper < 330, "AU5 C raises the upper lids, less than fear's AU5 E"
+    assert moved("anger", "3.3", Y, "IRISD") > 330, "AU7 E tenses the lower lids"
     assert moved("anger", "2.2", Y, "MNS") > 250, "AU10 bares the upper teeth"
     assert _gap(moved, "anger") > 390, "AU25: the squared opening"
     assert moved("anger", "2.1", Y, "MNS") > -10, "clenched: no jaw drop (fear has one)"
@@ -90,48 +92,56 @@ def test_fear_raises_the_brows_widens_the_eyes_and_opens_the_jaw(moved):
 
 
 def test_distress_raises_the_inner_brows_and_lowers_the_lip_corners(moved):
-    # measured: inner brows +165 ENS, outer -76, corners -429/-432 MNS, lower lip +79 MNS,
-    # upper lids -113 IRISD
+    # measured (AU1 E + AU4 C + AU15 D + AU17 A): inner brows +165 ENS, outer -76, corners
+    # -344/-346 MNS, lower lip +33 MNS, upper lids -113 IRISD
     for inner in ("4.1", "4.2"):
         assert moved("distress", inner, Y, "ENS") > 110, "AU1 raises the inner brows"
     for outer in ("4.5", "4.6"):
         assert moved("distress", outer, Y, "ENS") < -40, "the outer brows sink: oblique brows"
     for corner in ("8.3", "8.4"):
-        assert moved("distress", corner, Y, "MNS") < -280, "AU15 E lowers the lip corners"
-    assert moved("distress", "8.2", Y, "MNS") > 40, "AU17 pushes the lower lip up"
+        assert moved("distress", corner, Y, "MNS") < -230, "AU15 D lowers the lip corners"
+    lower_lip = moved("distress", "8.2", Y, "MNS")
+    # issue #10 round 3: AU17 B (+79 MNS) with AU15 E bulged the lower lip into a pout whose
+    # crease read as a fold in the mesh; AU17 A keeps a trace of the push
+    assert 20 < lower_lip < 60, "AU17 A pushes the lower lip up a little, no bulging pout"
     assert moved("distress", "3.1", Y, "IRISD") < -70, "heavy upper lids"
 
 
 def test_reproach_is_one_sided_disapproval(moved):
-    # measured (AU4 A + AU14 E left + AU12 B left + AU15 B right + AU17 C, lids lowered):
-    # left corner +181 MNS, right -151, upper lids -220 IRISD, lower lids 0, inner brow
-    # -15 ENS, lower lip +126 MNS, cheek +7 ENS, corners in 52 / -18 MNS
+    # measured (AU4 A + AU2 D left + AU14 E left + AU12 D left + AU15 B right + AU17 C, lids
+    # +300 IRISD): left corner +358 MNS, right -151, upper lids -289 IRISD, lower lids 0,
+    # inner brow -15 ENS, outer brows +148 (left) / -5 ENS, lower lip +126 MNS, cheek +16
+    # ENS, corners sideways +84 / -18 MNS (the left one pulled out, the right one barely)
     left_up, right_up = moved("reproach", "8.3", Y, "MNS"), moved("reproach", "8.4", Y, "MNS")
-    assert left_up - right_up > 220, "the contempt display: one corner up, the other down"
+    assert left_up - right_up > 340, "the contempt display: one corner up, the other down"
     assert right_up < -100, "AU15 on the right: the corner turns down"
     for lid in ("3.1", "3.2"):
-        assert moved("reproach", lid, Y, "IRISD") < -145, "lowered lids: looking down on"
+        assert moved("reproach", lid, Y, "IRISD") < -190, "lowered lids: looking down on"
     assert abs(moved("reproach", "3.3", Y, "IRISD")) < 5, "no AU7: anger tenses the lower lids"
     assert moved("reproach", "4.1", Y, "ENS") < -8, "AU4 draws the brows a little"
     assert moved("reproach", "4.1", Y, "ENS") > -40, "not anger's full brow lowering"
     assert moved("reproach", "8.2", Y, "MNS") > 80, "AU17 pushes the lower lip up"
-    assert abs(_gap(moved, "reproach")) < 100, "closed lips (anger bares the teeth)"
+    # the gap is negative when the pout presses the lower lip up against the upper (-93)
+    assert _gap(moved, "reproach") < 100, "closed lips (anger bares the teeth)"
     assert moved("reproach", "5.3", Y, "ENS") < 30, "no cheek raise: not amusement"
-    left_in = -moved("reproach", "8.3", X, "MNS")
-    right_in = moved("reproach", "8.4", X, "MNS")
-    assert left_in - right_in > 45, "AU14 on the left only: one-sided"
+    # a symmetric table moves 8.3 and 8.4 sideways as mirror images (sum 0)
+    sideways = moved("reproach", "8.3", X, "MNS") + moved("reproach", "8.4", X, "MNS")
+    assert sideways > 45, "AU14 + AU12 on the left only: one corner pulled to the side"
+    left_brow, right_brow = moved("reproach", "4.5", Y, "ENS"), moved("reproach", "4.6", Y, "ENS")
+    assert left_brow - right_brow > 100, "AU2 on the left only: one brow raised"
 
 
-def test_relief_is_a_release_not_drowsiness(moved):
-    # measured (AU1 B + AU12 C + AU25 B + AU26 A, upper lids +130 IRISD): upper lids -123
-    # IRISD, lower lids 0, inner brows +77 ENS, outer -6, corners +217 MNS, lips parted
+def test_relief_is_the_relieved_face_not_drowsiness(moved):
+    # issue #10 round 3: Unicode's "relieved face" (eyes closed, a soft smile, inner brows
+    # a little up) with an exhale mouth; not drowsy: brows never lowered, a smile.
+    # measured (AU1 C + AU12 C + AU25 B + AU26 A, upper lids +900 IRISD): upper lids -879
+    # IRISD, lower lids 0, inner brows +121 ENS, outer -6, corners +217 MNS, lips parted
     # 213 MNS, jaw -75 MNS
     for lid in ("3.1", "3.2"):
-        upper = moved("relief", lid, Y, "IRISD")
-        assert -170 < upper < -80, "the upper lids relaxed, a little lowered, not drooping"
+        assert moved("relief", lid, Y, "IRISD") < -590, "the eyes nearly closed"
     assert abs(moved("relief", "3.3", Y, "IRISD")) < 5, "the lower lids stay: no cheek raise"
     for inner in ("4.1", "4.2"):
-        assert 40 < moved("relief", inner, Y, "ENS") < 100, "inner brows only a little up"
+        assert 80 < moved("relief", inner, Y, "ENS") < 170, "inner brows a little up"
     assert moved("relief", "4.5", Y, "ENS") < 20, "outer brows not raised (admiration)"
     assert moved("relief", "8.3", Y, "MNS") > 140, "a soft smile"
     assert 140 < _gap(moved, "relief") < 330, "lips parted softly: the exhale"
@@ -150,47 +160,69 @@ def test_satisfaction_is_a_closed_lip_smile(moved):
 
 
 def test_admiration_raises_the_brows_widens_the_eyes_and_smiles_lightly(moved):
-    # measured (AU1 E + AU2 E + AU5 D + AU12 C + AU25 C + AU26 B): brows +175..220 ENS,
-    # upper lid +377 IRISD, corner +217 MNS, lips parted 406 MNS, jaw -175 MNS
+    # issue #10 round 3: warm appreciation, not surprise. measured (AU1 C + AU2 D + AU5 B +
+    # AU6 B + AU12 D + AU25 C + AU26 B): brows +121..146 ENS, upper lid +154 IRISD (fear's
+    # +457), cheek +45 ENS, corner +329 MNS, lips parted 406 MNS, jaw -175 MNS
     for brow in ("4.1", "4.3", "4.5"):
-        assert moved("admiration", brow, Y, "ENS") > 115, "AU1 + AU2 raise the brows"
-    assert moved("admiration", "3.1", Y, "IRISD") > 250, "AU5 widens the eyes"
-    assert moved("admiration", "8.3", Y, "MNS") > 140, "AU12: a light smile"
+        assert moved("admiration", brow, Y, "ENS") > 80, "AU1 + AU2 raise the brows"
+    upper = moved("admiration", "3.1", Y, "IRISD")
+    assert 100 < upper < 250, "AU5 B opens the eyes, less startled than fear's AU5 E"
+    assert moved("admiration", "5.3", Y, "ENS") > 30, "AU6 B: the cheeks lift a little"
+    assert moved("admiration", "8.3", Y, "MNS") > 220, "AU12 D: a clear smile"
     assert _gap(moved, "admiration") > 270, "lips parted: awe"
     assert -260 < moved("admiration", "2.1", Y, "MNS") < -110, "the jaw a little dropped"
 
 
 def _shape(moved, emotion: str) -> tuple[bool, ...]:
     """What a viewer sees first: mouth open, upper teeth bared, brows raised, eyes widened,
-    eyes narrowed from below, upper lids lowered (thresholds: about a third of the unit's
-    apex, in FAP units; lids lowered: 100 IRISD, the top of the iris covered)."""
+    eyes narrowed from below, upper lids lowered, eyes nearly closed, a smile, brows
+    lowered (thresholds: about a third of the unit's apex, in FAP units; lids widened or
+    lowered: 100 IRISD, the top of the iris shown or covered; nearly closed: 500 IRISD;
+    a smile: both corners up 150 MNS; brows lowered: 50 ENS, half of AU4 E)."""
+    corners = min(moved(emotion, c, Y, "MNS") for c in ("8.3", "8.4"))
     return (
         _gap(moved, emotion) > 150,
         moved(emotion, "2.2", Y, "MNS") > 250,
         moved(emotion, "4.1", Y, "ENS") > 80,
-        moved(emotion, "3.1", Y, "IRISD") > 150,
+        moved(emotion, "3.1", Y, "IRISD") > 100,
         moved(emotion, "3.3", Y, "IRISD") > 100,
         moved(emotion, "3.1", Y, "IRISD") < -100,
+        moved(emotion, "3.1", Y, "IRISD") < -500,
+        corners > 150,
+        moved(emotion, "4.1", Y, "ENS") < -50,
     )
 
 
 def test_each_group_of_four_differs_in_shape_not_only_in_intensity(moved):
-    # joy: open, teeth, narrowed; satisfaction: closed, narrowed, lids lowered; relief:
-    # open, lids lowered; admiration: open, brows up, wide. fear: open, teeth, brows up,
-    # wide; distress: brows up, lids lowered; anger: open, teeth, wide, narrowed below;
-    # reproach: lids lowered
+    # joy: open, teeth, narrowed, smile; satisfaction: closed, narrowed, lids lowered,
+    # smile; relief: open, brows up, lids lowered, eyes closed, smile; admiration: open,
+    # brows up, wide, narrowed, smile. fear: open, teeth, brows up, wide; distress: brows
+    # up, lids lowered; anger: open, teeth, wide, narrowed below, brows lowered; reproach:
+    # lids lowered
     for group in (EMOTIONS[4:], EMOTIONS[:4]):
         shapes = {e: _shape(moved, e) for e in group}
         assert len(set(shapes.values())) == 4, shapes
 
 
 @pytest.mark.parametrize(
-    "a, b", [("relief", "admiration"), ("satisfaction", "joy"), ("reproach", "anger")]
+    "a, b",
+    [
+        ("relief", "admiration"),
+        ("satisfaction", "joy"),
+        ("reproach", "anger"),
+        ("relief", "satisfaction"),
+        ("admiration", "fear"),
+        ("anger", "fear"),
+    ],
 )
 def test_the_pairs_a_judge_confused_differ_in_three_shape_features(moved, a, b):
-    # issue #10, round 2: a naive judge told these apart only by intensity or one cue;
-    # measured: relief/admiration differ in brows, eye width and lids (3), satisfaction/joy
-    # in mouth, teeth and lids (3), reproach/anger in all but the brows (5)
+    # issue #10: naive judges told these apart only by intensity or one cue (round 2: the
+    # first three; round 3: relief/satisfaction, admiration read as surprise or fear, the
+    # wide-eyed anger as alarm); measured: relief/admiration differ in eye width, narrowing
+    # and lids (4 with closure), satisfaction/joy in mouth, teeth and lids (3),
+    # reproach/anger in 6, relief/satisfaction in mouth, brows, narrowing and closure (4),
+    # admiration/fear in teeth, narrowing and smile (3), anger/fear in brows raised,
+    # narrowing and brows lowered (3)
     differ = sum(x != y for x, y in zip(_shape(moved, a), _shape(moved, b), strict=True))
     assert differ >= 3, (a, b, _shape(moved, a), _shape(moved, b))
 
@@ -293,20 +325,29 @@ def _elevation(face, p: np.ndarray, code: str) -> float:
 @pytest.mark.parametrize("name", ["default", "ben", "chloe", "dara"])
 def test_the_eye_aperture_reads(coarse_face, name):
     # issue #10 round 2: AU5 must show white above the iris, AU6/AU7 must narrow the eye
-    # from below. The iris's edge sits at asin(0.49 x iris_size) from the eye's axis (the
-    # eyeball shader's iris_r, shaders.py); measured on the default face (iris 29.3 deg):
-    # upper margin fear 47.5, anger 45.3, admiration 42.3 (neutral 21.6); lower margin joy
-    # -7.5, anger -8.1 (neutral -27.3)
+    # from below; round 3: anger (AU5 C) and admiration (AU5 B) open the eyes less than
+    # fear (AU5 E), and relief nearly closes them. The iris's edge sits at
+    # asin(0.49 x iris_size) from the eye's axis (the eyeball shader's iris_r, shaders.py);
+    # measured on all four faces (iris 29.3-30.6 deg): upper margin fear 47.5, anger 33.1,
+    # admiration 29.5, relief -20.0 (neutral 21.6); lower margin joy -7.5, anger -3.3,
+    # relief -27.3 (neutral -27.3)
     from face_helpers import COARSE_MM
 
     from experiment.face import load_face
 
     face = coarse_face if name == "default" else load_face(name, resolution_mm=COARSE_MM)
     iris = float(np.degrees(np.arcsin(0.49 * face.params.eyes.iris_size)))
-    for emotion in ("fear", "anger", "admiration"):
-        p = face.blend_positions(c_of(**{emotion: 1.0}))
-        for code in ("3.1", "3.2"):
-            assert _elevation(face, p, code) > iris + 9.0, f"{name}, {emotion}: white above"
+    neutral = face.blend_positions(np.zeros(len(EMOTIONS)))
+    fear = face.blend_positions(c_of(fear=1.0))
+    relief = face.blend_positions(c_of(relief=1.0))
+    for code, lower in (("3.1", "3.3"), ("3.2", "3.4")):
+        assert _elevation(face, fear, code) > iris + 9.0, f"{name}, fear: white above"
+        for emotion in ("anger", "admiration"):
+            e = _elevation(face, face.blend_positions(c_of(**{emotion: 1.0})), code)
+            assert e > _elevation(face, neutral, code) + 5.0, f"{name}, {emotion}: raised"
+            assert e < _elevation(face, fear, code) - 10.0, f"{name}, {emotion}: not fear's"
+        closed = _elevation(face, relief, code) - _elevation(face, relief, lower)
+        assert 0.0 < closed < 10.0, f"{name}, relief: the eyes nearly closed"
     for emotion in ("joy", "anger"):
         p = face.blend_positions(c_of(**{emotion: 1.0}))
         for code in ("3.3", "3.4"):

@@ -83,9 +83,9 @@ def test_each_emotion_moves_the_regions_it_should(renderer, coarse_face):
         assert d[1] < -0.3, "anger lowers the inner brows"
         assert d[0] * towards > 0.2, "anger draws the inner brows together"
     for lid in ("3.1", "3.2"):
-        # relief is a release, not drowsiness: issue #10's round 2 lowers its upper lids a
-        # little (relaxed, relief.xml 19/20 +130 IRISD = 0.15 cm on the default face) to
-        # tell it from admiration's widened eyes, but far from closed: the margin stays
-        # above the pupil (less than a third of the ~1.2 cm iris)
-        assert -0.35 < moved("relief", lid)[1] < -0.05, "relief relaxes the upper lids a little"
+        # relief is Unicode's "relieved face" (issue #10 round 3): relief.xml 19/20 +900
+        # IRISD nearly close the eyes, about 1.0 cm of lid travel on the default face (the
+        # ~1.2 cm iris covered); the margins stay apart (the eyeball checks in
+        # test_action_units)
+        assert -1.4 < moved("relief", lid)[1] < -0.7, "relief nearly closes the eyes"
         assert moved("fear", lid)[1] > 0.2, "fear raises the upper lids"

@@ -223,13 +223,15 @@ def test_reproach_and_relief_leave_out_what_would_make_them_anger_or_joy():
     assert not {5, 6} & {au for au, _, _ in t["relief"].aus}
 
 
-def test_satisfaction_keeps_the_lips_closed_and_relief_relaxes_the_lids():
+def test_satisfaction_keeps_the_lips_closed_and_relief_closes_the_eyes():
     t = load_tables()
     assert 3 not in t["satisfaction"].values and 5 not in t["satisfaction"].values
-    # relief's upper lids a little lowered (relaxed), far from a droop: distress's heavy
-    # lids are +120 IRISD, reproach's "looking down" +230; relief stays at most 150
+    # issue #10 round 3: relief is the "relieved face", the eyes nearly closed (+900 IRISD;
+    # the lid travel's range ends at 1100), satisfaction keeps them open (relaxed lids at
+    # most 150 IRISD, the margin above the pupil), so the two smiles differ in the eyes
     for lid in (19, 20):
-        assert 0.0 < t["relief"].values[lid] <= 150.0
+        assert 700.0 <= t["relief"].values[lid] < 1100.0
+        assert 0.0 < t["satisfaction"].values[lid] <= 150.0
 
 
 def test_write_then_read_keeps_the_action_units(tmp_path):
