@@ -30,6 +30,10 @@ from experiment.face.sdf import smoothstep
 #: the first value, not at all from the second (see ``Rig._lid_skin``).
 SKIN_FOLLOW = (0.2, 1.4)
 
+#: Half-width (cm) of the upper/lower lip split at the mouth corners (0.03 cm mid-lip):
+#: the lips part less towards the corners (``memberships``).
+CORNER_TAPER = 0.7
+
 REGIONS = (
     "upper_lip",
     "lower_lip",
@@ -242,7 +246,10 @@ def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
     pivot = lm.jaw_pivot
     slope = (pivot[1] + 0.5 - my) / (5.6 - mw)
     boundary = my + np.clip(beyond, 0, None) * slope * smoothstep(0.0, 1.2, beyond)
-    width = 0.03 + 0.55 * beyond
+    # the split softens over the last centimetre before each corner, so an open mouth
+    # tapers to its corners instead of ending in a vertical wall (issue #10, round 3)
+    corner = CORNER_TAPER * smoothstep(mw - 1.6, mw - 0.1, ax)
+    width = 0.03 + corner + 0.55 * beyond
     upper = smoothstep(-width, width, y - boundary)
     # inside the mouth cavity, a vertex belongs to the half it faces
     lower = 1.0 - upper
@@ -256,7 +263,7 @@ def memberships(mesh: FaceMesh) -> dict[str, np.ndarray]:
     )
     # the jaw's own split is wider past the corners than the lips' (the cheek skin
     # stretches over centimetres when the mouth opens, the lips part at the slit)
-    jaw_width = 0.03 + 3.0 * beyond
+    jaw_width = 0.03 + corner + 3.0 * beyond
     jaw_lower = 1.0 - smoothstep(-jaw_width, jaw_width, y - boundary)
     jaw = jaw_lower * behind * np.clip(neck, 0, 1) * head
 

@@ -22,16 +22,39 @@ def test_a_translation_fap_moves_its_feature_point_by_value_times_fapu(coarse_ri
 
 def test_upper_lip_does_not_follow_lower_lip_faps(coarse_rig):
     m = coarse_rig.mesh
-    up = coarse_rig.membership["upper_lip"] > 0.99
+    # the vertices fully in the upper lip (the split softens towards the corners, so
+    # vertices near them belong to both halves in part: test_the_mouth_tapers_to_its_corners)
+    up = coarse_rig.membership["upper_lip"] == 1.0
+    assert up.sum() > 200
     for fap_id in (5, 10, 11, 52, 57, 58, 16):
         d = coarse_rig.displacement(fap_id, 300.0)
         assert np.abs(d[up]).max() == 0.0, BY_ID[fap_id].name
         assert np.abs(d[coarse_rig.fp_index["2.2"]]).max() == 0.0
-    lo = coarse_rig.membership["lower_lip"] > 0.99
+    lo = coarse_rig.membership["lower_lip"] == 1.0
+    assert lo.sum() > 200
     for fap_id in (4, 8, 9, 51, 55, 56, 17):
         d = coarse_rig.displacement(fap_id, 300.0)
         assert np.abs(d[lo]).max() == 0.0, BY_ID[fap_id].name
     assert m.positions[coarse_rig.fp_index["2.2"]][1] > m.positions[coarse_rig.fp_index["2.3"]][1]
+
+
+@pytest.mark.parametrize("name", ["default", "ben", "chloe", "dara"])
+def test_the_mouth_tapers_to_its_corners(coarse_rig, name):
+    # issue #10 round 3: with a sharp split the corner points moved with one lip only (the
+    # default face's 8.3/8.4 fully with the upper lip, dara's 8.4 fully with the lower),
+    # so an open mouth ended in a vertical wall at each corner. The split softens over the
+    # last 1.5 cm (CORNER_TAPER): the corner points belong to both halves (measured
+    # upper-lip membership 0.32-0.69 on the four faces), the mid-lip points to one
+    from face_helpers import COARSE_MM
+
+    from experiment.face import load_face
+
+    rig = coarse_rig if name == "default" else load_face(name, resolution_mm=COARSE_MM).rig
+    upper = rig.membership["upper_lip"]
+    for code in ("2.4", "2.5", "8.3", "8.4"):
+        assert 0.25 < upper[rig.fp_index[code]] < 0.75, (name, code)
+    for code, full in (("2.2", 1.0), ("8.1", 1.0), ("2.3", 0.0), ("8.2", 0.0)):
+        assert upper[rig.fp_index[code]] == full, (name, code)
 
 
 def test_left_and_right_brows_are_independent(coarse_rig):
