@@ -49,8 +49,9 @@ X, Y = 0, 1
 
 
 def test_joy_is_a_broad_duchenne_smile_with_the_upper_teeth(moved):
-    # measured: corners +549/+509 MNS, cheek +179 ENS, lower lid +408 IRISD, lips parted
-    # 869 MNS, inner upper lip +505 MNS, jaw -175 MNS
+    # measured: corners +431/+438 MNS, cheek +158 ENS, lower lid +408 IRISD, lips parted
+    # 830 MNS, inner upper lip +467 MNS, jaw -175 MNS (corners and cheek: with the lip
+    # split softened at the corners, round 3)
     for corner in ("8.3", "8.4"):
         assert moved("joy", corner, Y, "MNS") > 340, "AU12 E raises the lip corners"
     assert moved("joy", "5.3", Y, "ENS") > 120, "AU6 E lifts the cheeks"
@@ -135,7 +136,7 @@ def test_relief_is_the_relieved_face_not_drowsiness(moved):
     # issue #10 round 3: Unicode's "relieved face" (eyes closed, a soft smile, inner brows
     # a little up) with an exhale mouth; not drowsy: brows never lowered, a smile.
     # measured (AU1 C + AU12 C + AU25 B + AU26 A, upper lids +900 IRISD): upper lids -879
-    # IRISD, lower lids 0, inner brows +121 ENS, outer -6, corners +217 MNS, lips parted
+    # IRISD, lower lids 0, inner brows +121 ENS, outer -6, corners +187 MNS, lips parted
     # 213 MNS, jaw -75 MNS
     for lid in ("3.1", "3.2"):
         assert moved("relief", lid, Y, "IRISD") < -590, "the eyes nearly closed"
@@ -162,7 +163,7 @@ def test_satisfaction_is_a_closed_lip_smile(moved):
 def test_admiration_raises_the_brows_widens_the_eyes_and_smiles_lightly(moved):
     # issue #10 round 3: warm appreciation, not surprise. measured (AU1 C + AU2 D + AU5 B +
     # AU6 B + AU12 D + AU25 C + AU26 B): brows +121..146 ENS, upper lid +154 IRISD (fear's
-    # +457), cheek +45 ENS, corner +329 MNS, lips parted 406 MNS, jaw -175 MNS
+    # +457), cheek +45 ENS, corner +260 MNS, lips parted 406 MNS, jaw -175 MNS
     for brow in ("4.1", "4.3", "4.5"):
         assert moved("admiration", brow, Y, "ENS") > 80, "AU1 + AU2 raise the brows"
     upper = moved("admiration", "3.1", Y, "IRISD")
