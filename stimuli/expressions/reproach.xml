@@ -3,8 +3,8 @@
      1988). Composite: the cool, superior look of contempt rather than anger's heat. A
      strong one-sided contempt corner, tightened, dimpled and pulled up and sideways
      (AU14 E + AU12 D on the left; Ekman & Friesen 1986's unilateral R14, Matsumoto &
-     Ekman 2004), the right corner a little down (AU15 B), the chin raised pushing the
-     lower lip up into a closed, disapproving pout (AU17 C); the upper lids lowered,
+     Ekman 2004), the right corner down (AU15 C), the chin raised pushing the
+     lower lip up into a closed, disapproving pout (AU17 D); the upper lids lowered,
      "looking down on" the other (FAPs 19/20 +300 IRISD: the lid over the top of the
      pupil), one brow raised a little on the same side (AU2 D left, the sceptical brow)
      and the brows only lightly drawn (AU4 A; Scherer's component process model predicts
@@ -13,13 +13,13 @@
      (not amusement). Keltner (1995) and Rozin et al. (1999) place contempt with the
      other-condemning emotions. -->
 <expression emotion="reproach" version="1">
-  <description>Disapproval, one-sided, looking down: AU4 A + AU2 D (left) + AU14 E (left) + AU12 D (left) + AU15 B (right) + AU17 C, lids lowered</description>
+  <description>Disapproval, one-sided, looking down: AU4 A + AU2 D (left) + AU14 E (left) + AU12 D (left) + AU15 C (right) + AU17 D, lids lowered</description>
   <au id="4" intensity="A"/>   <!-- brow lowerer: a trace, anger's is full -->
   <au id="2" intensity="D" side="left"/>  <!-- outer brow raiser, one-sided: sceptical -->
   <au id="14" intensity="E" side="left"/>  <!-- dimpler, one-sided -->
   <au id="12" intensity="D" side="left"/>  <!-- the tightened corner pulled up and out -->
-  <au id="15" intensity="B" side="right"/>  <!-- the other corner turns down -->
-  <au id="17" intensity="C"/>  <!-- chin raiser: the pout -->
+  <au id="15" intensity="C" side="right"/>  <!-- the other corner turns down -->
+  <au id="17" intensity="D"/>  <!-- chin raiser: the pout -->
   <fap id="19" name="close_t_l_eyelid" value="300"/>  <!-- lids lowered: looking down on -->
   <fap id="20" name="close_t_r_eyelid" value="300"/>
 </expression>

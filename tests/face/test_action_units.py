@@ -109,10 +109,10 @@ def test_distress_raises_the_inner_brows_and_lowers_the_lip_corners(moved):
 
 
 def test_reproach_is_one_sided_disapproval(moved):
-    # measured (AU4 A + AU2 D left + AU14 E left + AU12 D left + AU15 B right + AU17 C, lids
-    # +300 IRISD): left corner +358 MNS, right -151, upper lids -289 IRISD, lower lids 0,
-    # inner brow -15 ENS, outer brows +148 (left) / -5 ENS, lower lip +126 MNS, cheek +16
-    # ENS, corners sideways +84 / -18 MNS (the left one pulled out, the right one barely)
+    # measured (AU4 A + AU2 D left + AU14 E left + AU12 D left + AU15 C right + AU17 D, lids
+    # +300 IRISD): left corner +358 MNS, right -238, upper lids -289 IRISD, lower lids 0,
+    # inner brow -15 ENS, outer brows +148 (left) / -5 ENS, lower lip +183 MNS, cheek +16
+    # ENS, corners sideways +84 / -28 MNS (the left one pulled out, the right one barely)
     left_up, right_up = moved("reproach", "8.3", Y, "MNS"), moved("reproach", "8.4", Y, "MNS")
     assert left_up - right_up > 340, "the contempt display: one corner up, the other down"
     assert right_up < -100, "AU15 on the right: the corner turns down"
@@ -122,7 +122,7 @@ def test_reproach_is_one_sided_disapproval(moved):
     assert moved("reproach", "4.1", Y, "ENS") < -8, "AU4 draws the brows a little"
     assert moved("reproach", "4.1", Y, "ENS") > -40, "not anger's full brow lowering"
     assert moved("reproach", "8.2", Y, "MNS") > 80, "AU17 pushes the lower lip up"
-    # the gap is negative when the pout presses the lower lip up against the upper (-93)
+    # the gap is negative when the pout presses the lower lip up against the upper (-119)
     assert _gap(moved, "reproach") < 100, "closed lips (anger bares the teeth)"
     assert moved("reproach", "5.3", Y, "ENS") < 30, "no cheek raise: not amusement"
     # a symmetric table moves 8.3 and 8.4 sideways as mirror images (sum 0)
