@@ -113,7 +113,8 @@ def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.5 * W, 4.0 * L, 4.3 * D))
     cheek = S.ellipsoid(m, (3.3 * W, -3.2 * L, 6.4 * D), (2.0 * W, 1.9 * L, 2.2 * D))
     d = S.smin(midface, cheek, 2.2)
-    buccal = S.ellipsoid(m, (3.9 * W, -5.6 * L, 4.8 * D), (1.8 * W, 2.1 * L, 2.4 * D))
+    # buccal fat: kept inside the cheekbone's width, so the lower face is not puffy
+    buccal = S.ellipsoid(m, (3.5 * W, -5.4 * L, 4.8 * D), (1.6 * W, 2.0 * L, 2.3 * D))
     d = S.smin(d, buccal, 2.0)
     # the zygomatic arch runs back towards the ear below the eye, not a lump under it
     # the lateral orbital rim: skin in front of the eyeball's outer side
@@ -126,7 +127,7 @@ def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
 def _jaw(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
     """Mandible with its angle and lower border, the mouth area and the chin."""
     W, D, L, jw = g.width, g.depth, g.lower_face, g.jaw_width
-    jaw = S.ellipsoid(p, (0, -7.4 * L, 2.8 * D), (4.5 * W * jw, 3.1 * L, 5.8 * D))
+    jaw = S.ellipsoid(p, (0, -7.4 * L, 2.8 * D), (4.3 * W * jw, 3.1 * L, 5.8 * D))
     lower = S.ellipsoid(p, (0, -8.0 * L, 4.4 * D), (3.7 * W * jw, 3.4 * L, 4.7 * D))
     d = S.smin(jaw, lower, 2.0)
     # the jaw line: from the angle below the ear to the chin, a rounded edge
@@ -134,6 +135,10 @@ def _jaw(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray
     gonion = (4.2 * W * jw, -8.9 * L, 0.2 * D)
     border = S.capsule(m, gonion, (1.5, cy, 7.0 * D), 0.6, 0.8)
     d = S.smin(d, border, 1.0)
+    # ramus and masseter: the side of the face runs flat from the cheekbone down to
+    # the jaw angle (no hollow in front of the ear, no ridge down the cheek)
+    ramus = S.capsule(m, (4.85 * W, -2.0, 2.2 * D), (4.1 * W * jw, -8.0 * L, 0.6 * D), 0.75, 0.6)
+    d = S.smin(d, ramus, 2.4)
     muzzle = S.ellipsoid(p, (0, -6.9 * L, 6.9 * D), (3.1 * g.mouth_width, 2.3 * L, 2.75 * D))
     d = S.smin(d, muzzle, 1.6)
     chin = S.ellipsoid(p, (0, -9.9 * L * g.chin_length, 8.0 * D), (1.9, 1.45, 1.4))
@@ -199,8 +204,9 @@ def _ears(m: np.ndarray, g: Geometry) -> np.ndarray:
     """Ears: a tilted disc with a rolled helix, a scapha groove, the antihelix and the concha."""
     # a tenth smaller than the first head's and set closer to it (11 degrees off
     # the side of the head, not 17), so they do not stick out
-    W, D, E = g.width, g.depth, 0.9 * g.ear_size
-    c = np.array([7.0 * W, -1.7, -0.8 * D])
+    # the top of the ear is near the brow line, the lobe near the nose base
+    W, D, E = g.width, g.depth, 0.95 * g.ear_size
+    c = np.array([6.95 * W, -1.25, -0.75 * D])
     q = S.rotate(S.rotate(m, c, "x", 0.25), c, "z", -0.2)  # ear plane: y-z, the face side +x
     disc = S.ellipsoid(q, c, (0.7, 3.0 * E, 1.8 * E))
     u = (q - c)[:, 1:] / np.array([3.0 * E, 1.8 * E])
@@ -239,6 +245,9 @@ def hairline(p: np.ndarray, g: Geometry) -> np.ndarray:
     # the front: a soft arc over the forehead, a little lower in the middle
     front = 1.9 + 0.5 * z * hl + 0.9 * (hl - 1.0) * 4 - 0.45 * S.smoothstep(4.0, 0.0, x) ** 2
     front = front + 0.18 * np.sin(1.7 * p[:, 0] + 0.6)  # not a ruled line: a slight waver
+    # the hair falls over the edge in small clumps: a scalloped edge, not a ruled fringe
+    clump = np.sin(4.3 * p[:, 0] + 0.8 * np.sin(2.1 * z)) * (0.6 + 0.4 * np.sin(1.3 * p[:, 0]))
+    front = front - 0.3 * S.smoothstep(0.1, 0.9, clump)
     cut = y - front
     # temples: the hairline recedes at the front corners (less so under long hair)
     temple = S.smoothstep(3.5, 6.0, x) * S.smoothstep(2.0, 7.0, z)
@@ -269,6 +278,7 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
     # over the forehead the hair is combed back: it lies flatter there (no shelf)
     swept = 1.0 - 0.45 * S.smoothstep(2.0, 8.0, p[:, 2]) * S.smoothstep(4.0, 0.0, np.abs(p[:, 0]))
     thk = t * (0.45 + 0.85 * crown) * grow * swept * (1.0 + clumps + locks * grow)
+    thk = thk * _parting(p) + (1.0 - min(g.hair_length, 1.0)) * _tufts(p) * grow
     hair = scalp - thk
     hair = np.maximum(hair, -above - 0.6)
     cover = S.smoothstep(-0.5, 1.0, above)  # a soft hairline, about a centimetre wide
@@ -281,15 +291,41 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         # the drape's front edge: behind the jaw low down, forward to the temples above
         front = 1.0 + 0.8 * np.clip(p[:, 1] + 0.6 + 1.2 * L, 0.0, 7.0)
         # everything the drape's volume reaches is hair, up to just past its front edge
-        near = S.smoothstep(0.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
+        # (a wide reach: the scalp layer can stand a little proud of the drape behind the
+        # cheek, and must not show skin there)
+        near = S.smoothstep(1.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
         # thinner towards its front edge, so it meets the temple and cheek without a step
         drape = S.smax(drape + 0.5 * S.smoothstep(-2.5, 0.0, p[:, 2] - front), p[:, 2] - front, 0.8)
         # locks: broad soft ridges running down the drape, so it reads as hair
         az = np.arctan2(p[:, 0], p[:, 2] + 2.4 * D)
         drape = drape - L * (0.1 * np.sin(11.0 * az + 0.25 * p[:, 1]) + 0.06 * np.sin(23.0 * az))
+        # creases between the locks, deepest low down where the locks separate, and the
+        # ends hanging to different lengths (a ragged lower edge, not a cut block)
+        low = S.smoothstep(0.0, -8.0, p[:, 1])
+        crease = np.abs(np.sin(8.5 * az + 0.3 * p[:, 1] + 0.5 * np.sin(3.0 * az)))
+        drape = drape + L * (0.12 + 0.25 * low) * (1.0 - crease) ** 3
+        ends = S.smoothstep(-6.0, -14.0, p[:, 1]) * (1.0 - crease) ** 2
+        drape = drape + 1.2 * L * ends
         hair = S.smin(hair, drape, 1.2)
         cover = np.maximum(cover, np.maximum(S.smoothstep(0.4, 0.0, drape - hair), near))
     return hair, cover
+
+
+def _parting(p: np.ndarray) -> np.ndarray:
+    """Thickness factor of a side parting: a narrow groove on the face's left, the hair
+    swept up and over from it (fuller on the far side), from the front to the crown."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    on_top = S.smoothstep(4.0, 7.5, y) * S.smoothstep(-3.0, 1.0, z)
+    groove = 0.6 * np.exp(-(((x - 2.2) / 0.35) ** 2)) * on_top
+    sweep = 0.18 * np.tanh((2.2 - x) / 1.5) * on_top
+    return (1.0 - groove) * (1.0 + sweep)
+
+
+def _tufts(p: np.ndarray) -> np.ndarray:
+    """Small irregular tufts (cm, up to 1.5 mm) so a crop's outline is not a smooth cap."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    n = np.sin(1.9 * x + 1.1 * y) * np.sin(1.7 * z - 0.9 * x) + 0.5 * np.sin(2.6 * y + 2.1 * z)
+    return 0.1 * np.clip(n, -1.0, 1.5)
 
 
 class HeadParts(TypedDict):
@@ -326,7 +362,7 @@ class HeadField:
         scalp = d
         if g.hair_length < 0.3:  # long hair covers the ears
             d = S.smin(d, _ears(m, g), 0.4)
-        d = S.smin(d, _neck(p, g, lm), 0.9)
+        d = S.smin(d, _neck(p, g, lm), 1.4)  # a soft under-jaw, not a crease
         skin = d
         hair_cover = _hair(p, scalp, g)
         hair = cover = None
