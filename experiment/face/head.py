@@ -110,8 +110,10 @@ def _skull(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
 def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     """Midface, cheeks, buccal fat and cheekbones."""
     W, D, L = g.width, g.depth, g.lower_face
-    midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.5 * W, 4.0 * L, 4.3 * D))
-    cheek = S.ellipsoid(m, (3.3 * W, -3.2 * L, 6.4 * D), (2.0 * W, 1.9 * L, 2.2 * D))
+    midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.3 * W, 4.0 * L, 4.3 * D))
+    # the cheek sits forward and medial: the face turns back towards its side in a
+    # curve (no flat front plane meeting a flat side at a ridge)
+    cheek = S.ellipsoid(m, (3.0 * W, -3.1 * L, 6.7 * D), (1.85 * W, 1.85 * L, 2.0 * D))
     d = S.smin(midface, cheek, 2.2)
     # buccal fat: kept inside the cheekbone's width, so the lower face is not puffy
     buccal = S.ellipsoid(m, (3.5 * W, -5.4 * L, 4.8 * D), (1.6 * W, 2.0 * L, 2.3 * D))
@@ -120,15 +122,16 @@ def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     # the lateral orbital rim: skin in front of the eyeball's outer side
     rim = S.ellipsoid(m, (4.35 * W, -0.3, 6.2 * D), (0.9, 1.7, 1.3))
     d = S.smin(d, rim, 0.9)
-    zyg = S.capsule(m, (4.3 * W, -1.9, 5.8 * D), (5.7 * W, -1.6, 2.8 * D), 0.7 * g.cheekbones)
-    return S.smin(d, zyg, 1.3)
+    # (a slim arch blended wide: no ledge under the cheekbone to cast a shadow patch)
+    zyg = S.capsule(m, (4.2 * W, -1.8, 5.8 * D), (5.6 * W, -1.6, 2.6 * D), 0.55 * g.cheekbones)
+    return S.smin(d, zyg, 1.9)
 
 
 def _jaw(p: np.ndarray, m: np.ndarray, g: Geometry, lm: Landmarks) -> np.ndarray:
     """Mandible with its angle and lower border, the mouth area and the chin."""
     W, D, L, jw = g.width, g.depth, g.lower_face, g.jaw_width
     jaw = S.ellipsoid(p, (0, -7.4 * L, 2.8 * D), (4.3 * W * jw, 3.1 * L, 5.8 * D))
-    lower = S.ellipsoid(p, (0, -8.0 * L, 4.4 * D), (3.7 * W * jw, 3.4 * L, 4.7 * D))
+    lower = S.ellipsoid(p, (0, -8.0 * L, 4.4 * D), (3.45 * W * jw, 3.4 * L, 4.7 * D))
     d = S.smin(jaw, lower, 2.0)
     # the jaw line: from the angle below the ear to the chin, a rounded edge
     cy = lm.chin[1] + 0.9
@@ -278,7 +281,8 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
     # over the forehead the hair is combed back: it lies flatter there (no shelf)
     swept = 1.0 - 0.45 * S.smoothstep(2.0, 8.0, p[:, 2]) * S.smoothstep(4.0, 0.0, np.abs(p[:, 0]))
     thk = t * (0.45 + 0.85 * crown) * grow * swept * (1.0 + clumps + locks * grow)
-    thk = thk * _parting(p) + (1.0 - min(g.hair_length, 1.0)) * _tufts(p) * grow
+    part = _parting(p, t)
+    thk = thk * _swept(p, part, t) + (1.0 - min(g.hair_length, 1.0)) * _tufts(p) * grow
     hair = scalp - thk
     hair = np.maximum(hair, -above - 0.6)
     cover = S.smoothstep(-0.5, 1.0, above)  # a soft hairline, about a centimetre wide
@@ -308,17 +312,23 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         drape = drape + 1.2 * L * ends
         hair = S.smin(hair, drape, 1.2)
         cover = np.maximum(cover, np.maximum(S.smoothstep(0.4, 0.0, drape - hair), near))
-    return hair, cover
+    return hair, cover * (1.0 - 0.45 * part)  # the scalp shows a little along the parting
 
 
-def _parting(p: np.ndarray) -> np.ndarray:
-    """Thickness factor of a side parting: a narrow groove on the face's left, the hair
-    swept up and over from it (fuller on the far side), from the front to the crown."""
+def _parting(p: np.ndarray, t: float) -> np.ndarray:
+    """Depth (0-1) of a side parting: a narrow line on the face's left, from the front to
+    the crown; none on a close crop."""
     x, y, z = p[:, 0], p[:, 1], p[:, 2]
-    on_top = S.smoothstep(4.0, 7.5, y) * S.smoothstep(-3.0, 1.0, z)
-    groove = 0.6 * np.exp(-(((x - 2.2) / 0.35) ** 2)) * on_top
-    sweep = 0.18 * np.tanh((2.2 - x) / 1.5) * on_top
-    return (1.0 - groove) * (1.0 + sweep)
+    on_top = S.smoothstep(4.0, 7.5, y) * S.smoothstep(-3.0, 1.0, z) * S.smoothstep(0.4, 0.8, t)
+    return np.exp(-(((x - 2.2 - 0.15 * np.sin(0.9 * z)) / 0.3) ** 2)) * on_top
+
+
+def _swept(p: np.ndarray, part: np.ndarray, t: float) -> np.ndarray:
+    """Thickness factor: thinner in the parting, the hair swept up and over from it
+    (fuller on the far side)."""
+    on_top = S.smoothstep(4.0, 7.5, p[:, 1]) * S.smoothstep(-3.0, 1.0, p[:, 2])
+    sweep = 0.18 * np.tanh((2.2 - p[:, 0]) / 1.5) * on_top * S.smoothstep(0.4, 0.8, t)
+    return (1.0 - 0.6 * part) * (1.0 + sweep)
 
 
 def _tufts(p: np.ndarray) -> np.ndarray:

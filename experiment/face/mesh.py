@@ -106,11 +106,19 @@ def ambient_occlusion(
     count: int = 5,
     strength: float = 1.1,
 ) -> np.ndarray:
-    """Distance-field ambient occlusion (1 = open, 0 = fully occluded)."""
+    """Distance-field ambient occlusion (1 = open, 0 = fully occluded).
+
+    The smooth unions make the field grow slower than the true distance where wide
+    blends overlap (a flat cheek would read as occluded); the distances are divided by
+    the field's own slope just off the surface, so only real concavities darken.
+    """
     occ = np.zeros(len(p))
+    e = 0.1 * step
+    slope = field((p + e * n).astype(np.float32)).astype(np.float64) / e
+    slope = np.clip(slope, 0.5, 1.0)
     for i in range(1, count + 1):
         h = step * i
-        d = field((p + h * n).astype(np.float32)).astype(np.float64)
+        d = field((p + h * n).astype(np.float32)).astype(np.float64) / slope
         occ += np.maximum(h - d, 0.0) / (2.0 ** (i - 1))
     return np.clip(1.0 - strength * occ / step / 2.0, 0.0, 1.0)
 
