@@ -205,11 +205,11 @@ def _abs_x(p: np.ndarray) -> np.ndarray:
 
 def _ears(m: np.ndarray, g: Geometry) -> np.ndarray:
     """Ears: a tilted disc with a rolled helix, a scapha groove, the antihelix and the concha."""
-    # a tenth smaller than the first head's and set closer to it (11 degrees off
-    # the side of the head, not 17), so they do not stick out
-    # the top of the ear is near the brow line, the lobe near the nose base
-    W, D, E = g.width, g.depth, 0.95 * g.ear_size
-    c = np.array([6.95 * W, -1.25, -0.75 * D])
+    # set close to the head (11 degrees off its side, not the first head's 17), so they
+    # do not stick out; about 6 cm long, the top near the brow line, the lobe near the
+    # nose base (the earlier, smaller ear sat low)
+    W, D, E = g.width, g.depth, 1.05 * g.ear_size
+    c = np.array([6.95 * W, -1.45, -0.75 * D])
     q = S.rotate(S.rotate(m, c, "x", 0.25), c, "z", -0.2)  # ear plane: y-z, the face side +x
     disc = S.ellipsoid(q, c, (0.7, 3.0 * E, 1.8 * E))
     u = (q - c)[:, 1:] / np.array([3.0 * E, 1.8 * E])
@@ -299,7 +299,7 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
         # cheek, and must not show skin there)
         near = S.smoothstep(1.6, 0.0, drape) * S.smoothstep(1.4, 0.6, p[:, 2] - front)
         # thinner towards its front edge, so it meets the temple and cheek without a step
-        drape = S.smax(drape + 0.5 * S.smoothstep(-2.5, 0.0, p[:, 2] - front), p[:, 2] - front, 0.8)
+        drape = S.smax(drape + 0.9 * S.smoothstep(-3.0, 0.0, p[:, 2] - front), p[:, 2] - front, 1.2)
         # locks: broad soft ridges running down the drape, so it reads as hair
         az = np.arctan2(p[:, 0], p[:, 2] + 2.4 * D)
         drape = drape - L * (0.1 * np.sin(11.0 * az + 0.25 * p[:, 1]) + 0.06 * np.sin(23.0 * az))

@@ -583,7 +583,7 @@ void main() {
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
     float hb = HB0 * (1.0 + 0.3 * bm + 0.1 * mott + 0.12 * fine) + 0.4 * blush * bm * (1.0 - hair)
              - HB0 * 0.45 * clamp(pallor * pmask, 0.0, 1.0);
-    albedo = layered_skin(u_skin * (1.0 + 0.1 * mott + 0.08 * fine + 0.14 * pores), max(hb, 0.0));
+    albedo = layered_skin(u_skin * (1.0 + 0.1 * mott + 0.08 * fine + 0.1 * pores), max(hb, 0.0));
     // pallor is ashen as well as bloodless: a touch of desaturation
     float ash = 0.12 * clamp(pallor * pmask, 0.0, 1.0);
     albedo = mix(albedo, vec3(dot(albedo, vec3(0.3, 0.59, 0.11))), ash);
@@ -657,7 +657,8 @@ void main() {
         ao *= 1.0 - 0.3 * clamp(-h, 0.0, 1.0);
     }
     float hs = (strands - 0.5) * hair * 0.02;
-    n = bump(n, 0.11 * h + (0.01 * fine + 0.02 * pores) * (1.0 - hair) + 0.004 * lines * lip + hs, 1.0);
+    float relief = (0.01 * fine + 0.014 * pores) * (1.0 - hair);
+    n = bump(n, 0.11 * h + relief + 0.004 * lines * lip + hs, 1.0);
     vec3 tangent = normalize(mat3(u_view) * flow);
     tangent = normalize(tangent - n * dot(tangent, n));
 #endif

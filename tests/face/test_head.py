@@ -29,7 +29,8 @@ REFERENCE = Path(__file__).parent / "reference"
 TOLERANCE = 4.0
 #: Vertex budget of a shipped face at its 3 mm spacing: software OpenGL runs the vertex
 #: shader for every vertex (33k before the hair and teeth were rebuilt, 31.9-36.6k after,
-#: counted 2026-12-15; 31.8-37.3k with the hairline, drape and neck of issue #10, 2026-12-18).
+#: counted 2026-12-15; 31.8-37.3k with the hairline, drape and neck of issue #10, 2026-12-18;
+#: 31.8-39.1k with the parting, tufts and ragged locks of its second round, chloe the most).
 BUDGET_3MM = 40_000
 
 
@@ -247,3 +248,35 @@ def test_reference_image(gl_ctx, faces, name, view, regen_reference):
     assert ref.shape == img.shape
     rms = float(np.sqrt(np.mean((ref - img.astype(float)) ** 2)))
     assert rms < TOLERANCE, f"{name} {view}: RMS {rms:.2f} against the reference"
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_the_side_of_the_face_is_open_skin(faces, name):
+    """Below the cheekbone and in front of the ear the skin is convex and lit, not shadowed.
+
+    The smooth unions make the field grow slower than the distance where wide blends
+    overlap; occlusion read from the raw field put a dark patch there (10th percentile
+    0.25-0.31 on the head of 2ff425f; 0.96-0.98 measured at 4 mm on 2026-12-18).
+    """
+    m = faces[name].mesh
+    sl = m.part("head")
+    p, h, ao = m.positions[sl], m.masks[sl, 0], m.masks[sl, 3]
+    side = (np.abs(p[:, 0]) > 4.5) & (p[:, 1] < -2.0) & (p[:, 1] > -5.0)
+    side &= (p[:, 2] > 2.0) & (p[:, 2] < 5.0) & (h < 0.1)
+    assert side.sum() > 100
+    assert float(np.percentile(ao[side], 10)) > 0.85
+
+
+@pytest.mark.parametrize("name", ("default", "ben", "chloe"))
+def test_hair_has_a_parting(faces, name):
+    """A side parting on the crown shows a little scalp (none on Dara's close crop)."""
+    m = faces[name].mesh
+    sl = m.part("head")
+    p, h, n = m.positions[sl], m.masks[sl, 0], m.normals[sl]
+    top = (p[:, 1] > 6.0) & (p[:, 2] > -1.0) & (p[:, 2] < 3.0) & (n[:, 1] > 0.5)
+    off = np.abs(p[:, 0] - 2.2)
+    on_line, beside = top & (off < 0.3), top & (off > 1.0) & (off < 2.0)
+    assert on_line.sum() >= 5 and beside.sum() >= 50
+    # measured at 4 mm (2026-12-18): 0.63-0.88 on the line, 1.0 beside it (1.0 and 1.0
+    # on the head before the parting)
+    assert float(h[on_line].mean()) < float(h[beside].mean()) - 0.1
