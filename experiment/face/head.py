@@ -110,7 +110,7 @@ def _skull(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
 def _cheeks(p: np.ndarray, m: np.ndarray, g: Geometry) -> np.ndarray:
     """Midface, cheeks, buccal fat and cheekbones."""
     W, D, L = g.width, g.depth, g.lower_face
-    midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.3 * W, 4.0 * L, 4.3 * D))
+    midface = S.ellipsoid(p, (0, -4.2 * L, 5.3 * D), (4.5 * W, 4.0 * L, 4.3 * D))
     # the cheek sits forward and medial: the face turns back towards its side in a
     # curve (no flat front plane meeting a flat side at a ridge)
     cheek = S.ellipsoid(m, (3.0 * W, -3.1 * L, 6.7 * D), (1.85 * W, 1.85 * L, 2.0 * D))
