@@ -149,6 +149,11 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])
     lip = smoothstep(0.03, -0.03, y - up) * smoothstep(-0.03, 0.03, y - lo) * front * (1.0 - hair)
     interior = smoothstep(-0.05, -0.45, parts["before_mouth"])
+    # only the mouth has an inside: elsewhere a vertex below the surface is a coarse
+    # grid's error (the parting's narrow groove at 6 mm), not a cavity to paint dark red
+    lm = field.lm
+    mouth = np.array([0.0, lm.mouth_y - 0.2, lm.lip_front_z - 2.75])
+    interior = interior * smoothstep(5.0, 3.5, np.linalg.norm(v - mouth, axis=1))
     ao = ambient_occlusion(field, v, n)
     # the skin's edge where it tucks under the lids is a fold, not a cavity: no black seam
     q = v.copy()

@@ -280,3 +280,17 @@ def test_hair_has_a_parting(faces, name):
     # measured at 4 mm (2026-12-18): 0.63-0.88 on the line, 1.0 beside it (1.0 and 1.0
     # on the head before the parting)
     assert float(h[on_line].mean()) < float(h[beside].mean()) - 0.1
+
+
+def test_only_the_mouth_is_painted_as_its_inside():
+    """On the coarse 6 mm mesh of software OpenGL, vertices that fall below the surface in
+    the parting's narrow groove are not the mouth's inside (they were painted dark red
+    there: a vertex at y = 10.6 cm had interior 1.0 before the mouth-region limit)."""
+    face = load_face("default", resolution_mm=6.0)
+    m = face.mesh
+    sl = m.part("head")
+    p, inside = m.positions[sl], m.masks[sl, 2] > 0.5
+    lm = m.landmarks
+    mouth = np.array([0.0, lm.mouth_y - 0.2, lm.lip_front_z - 2.75])
+    assert inside.sum() > 20, "the mouth's inside is still marked"
+    assert float(np.linalg.norm(p[inside] - mouth, axis=1).max()) < 5.0
