@@ -106,11 +106,19 @@ def ambient_occlusion(
     count: int = 5,
     strength: float = 1.1,
 ) -> np.ndarray:
-    """Distance-field ambient occlusion (1 = open, 0 = fully occluded)."""
+    """Distance-field ambient occlusion (1 = open, 0 = fully occluded).
+
+    The smooth unions make the field grow slower than the true distance where wide
+    blends overlap (a flat cheek would read as occluded); the distances are divided by
+    the field's own slope just off the surface, so only real concavities darken.
+    """
     occ = np.zeros(len(p))
+    e = 0.1 * step
+    slope = field((p + e * n).astype(np.float32)).astype(np.float64) / e
+    slope = np.clip(slope, 0.5, 1.0)
     for i in range(1, count + 1):
         h = step * i
-        d = field((p + h * n).astype(np.float32)).astype(np.float64)
+        d = field((p + h * n).astype(np.float32)).astype(np.float64) / slope
         occ += np.maximum(h - d, 0.0) / (2.0 ** (i - 1))
     return np.clip(1.0 - strength * occ / step / 2.0, 0.0, 1.0)
 
@@ -141,6 +149,11 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray) -> np.ndarray:
     front = smoothstep(field.lm.lip_front_z - 1.6, field.lm.lip_front_z - 1.1, v[:, 2])
     lip = smoothstep(0.03, -0.03, y - up) * smoothstep(-0.03, 0.03, y - lo) * front * (1.0 - hair)
     interior = smoothstep(-0.05, -0.45, parts["before_mouth"])
+    # only the mouth has an inside: elsewhere a vertex below the surface is a coarse
+    # grid's error (the parting's narrow groove at 6 mm), not a cavity to paint dark red
+    lm = field.lm
+    mouth = np.array([0.0, lm.mouth_y - 0.2, lm.lip_front_z - 2.75])
+    interior = interior * smoothstep(5.0, 3.5, np.linalg.norm(v - mouth, axis=1))
     ao = ambient_occlusion(field, v, n)
     # the skin's edge where it tucks under the lids is a fold, not a cavity: no black seam
     q = v.copy()
