@@ -20,8 +20,11 @@ the frame loop is timed with perf_counter around the collaborator call:
   GL driver's share; "PADlab's own CPU per frame" is the thread CPU per frame
   minus those two (PADlab's and PsychoPy's Python work outside the driver)
 
-The demo protocol is run with agent life off (the reduced face of software GL
-does not take life arguments yet); ``--renderer none`` draws no agent at all.
+The demo protocol is run with agent life off unless ``--life`` (the demo's own
+life: blinks, gaze, breathing); ``--renderer none`` draws no agent at all.
+``--face-resolution N`` sets ``display.face_resolution`` (the offscreen
+square's side on software OpenGL). "Late frames" are the gaps between flips
+(frames.csv) longer than 1.5 refresh periods.
 
 and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
@@ -181,7 +184,15 @@ def baselines(n: int = 20000) -> dict[str, np.ndarray]:
     return {"os.write(288 B)": times, "empty call": empty}
 
 
-def build(seconds: float, size, data: Path, renderer: str, source: str = "simulated"):
+def build(
+    seconds: float,
+    size,
+    data: Path,
+    renderer: str,
+    source: str = "simulated",
+    face_resolution: str = "auto",
+    life: bool = False,
+):
     from experiment.app import wiring
     from experiment.app.options import Prepared, RunOptions
     from experiment.files.paths import protocols_dir
@@ -195,7 +206,8 @@ def build(seconds: float, size, data: Path, renderer: str, source: str = "simula
         proto,
         blocks=(Block("bench", (label,)),),
         questions=(),
-        life=LIFE_OFF,
+        life=proto.life if life else LIFE_OFF,
+        display=replace(proto.display, face_resolution=_resolution(face_resolution)),
         trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)),
     )
     plan = make_plan(proto, "bench", 1)
@@ -217,6 +229,10 @@ def build(seconds: float, size, data: Path, renderer: str, source: str = "simula
     return wiring.build(opts, Prepared(proto, plan, root)), proto
 
 
+def _resolution(text: str) -> str | int:
+    return text if text in ("auto", "full") else int(text)
+
+
 class Gate:
     """An observer that switches frame timing on during the exploration only."""
 
@@ -236,7 +252,14 @@ class Gate:
         return lambda *a: None
 
 
-def run(seconds: float, size, renderer: str, source: str = "simulated") -> dict[str, np.ndarray]:
+def run(
+    seconds: float,
+    size,
+    renderer: str,
+    source: str = "simulated",
+    face_resolution: str = "auto",
+    life: bool = False,
+) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
     sinks = {
@@ -255,7 +278,7 @@ def run(seconds: float, size, renderer: str, source: str = "simulated") -> dict[
         )
     }
     with tempfile.TemporaryDirectory() as tmp:
-        built, _ = build(seconds, size, Path(tmp), renderer, source)
+        built, _ = build(seconds, size, Path(tmp), renderer, source, face_resolution, life)
         spec, io = built.spec, built.io
         log = spec.observers[0]
         timer = FrameTimer(
@@ -322,12 +345,22 @@ def run(seconds: float, size, renderer: str, source: str = "simulated") -> dict[
         span,
         built.io.display.refresh,
         float(1 / np.median(gaps)) if len(gaps) else float("nan"),
+        int(np.sum(gaps > 1.5 * built.io.display.refresh.period)),
+        getattr(built.io.renderers(proto_face(spec)), "square_px", None),
     )
     return out
 
 
 def proto_face(spec):
     return spec.plan.trials[0].face
+
+
+def _set_samples(samples: int) -> None:
+    """Every session built from now on draws a scaled face with ``samples``."""
+    from experiment.app import wiring
+
+    choose = wiring._face_drawing
+    wiring._face_drawing = lambda win, protocol: replace(choose(win, protocol), samples=samples)
 
 
 def main() -> int:
@@ -347,7 +380,21 @@ def main() -> int:
         help="the stick (default: the simulated participant's gesture); e.g. "
         "scripted:FILE.csv with a held position, where the face stops changing",
     )
+    ap.add_argument(
+        "--face-resolution",
+        default="auto",
+        help="display.face_resolution: auto, full or the offscreen square's side (pixels)",
+    )
+    ap.add_argument("--life", action="store_true", help="keep the demo's agent life on")
+    ap.add_argument(
+        "--samples",
+        type=int,
+        default=None,
+        help="multisampling of the scaled face's square (default: the session's choice)",
+    )
     args = ap.parse_args()
+    if args.samples is not None:
+        _set_samples(args.samples)
     size = tuple(int(v) for v in args.size.split("x"))
     try:
         from experiment.virtual_display import virtual_display
@@ -356,19 +403,24 @@ def main() -> int:
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
-        results = run(args.seconds, size, args.renderer, args.input)
+        results = run(
+            args.seconds, size, args.renderer, args.input, args.face_resolution, args.life
+        )
     base = baselines()
-    kind, n_frames, span, refresh, rate = results.pop("_meta")
+    kind, n_frames, span, refresh, rate, late, square = results.pop("_meta")
     in_place = results.pop("_in_place")
     load = os.getloadavg()
     print(
         f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
         f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
-        f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}, input {args.input}"
+        f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}, input {args.input}, "
+        f"face_resolution {args.face_resolution}, samples {args.samples}, "
+        f"life {'on' if args.life else 'off'}, "
+        f"face square {square} px"
     )
     print(
         f"  {n_frames} frames in {span:.1f} s, median {rate:.1f} frames/s "
-        f"({refresh.note or 'vsync'})"
+        f"({refresh.note or 'vsync'}), late frames (gap > 1.5 periods) {late}"
     )
     print(f"  {'part':<24}{'median':>10}{'p99':>10}   (microseconds)")
     for name, v in {**results, **base}.items():

@@ -20,18 +20,25 @@ from experiment.session.display import is_software
 
 #: Side of the offscreen square on a software renderer (pixels): 11-20 ms a frame
 #: with the coarse mesh on the 2-core benchmark machine (benchmarks/RESULTS.md, Session).
+#: The largest side that keeps the demo at >= 50 frames/s there: 160 px already
+#: gives 39-49 (benchmarks/RESULTS.md, "Software face resolution", 2026-12-18).
 SOFTWARE_RENDER_PX = 128
 #: Mesh spacing on a software renderer (mm): 11.6k vertices instead of 32.7k.
 SOFTWARE_MESH_MM = 6.0
+#: Multisampling of a scaled face's offscreen square (samples per pixel; 0: none).
+#: None: 4x costs the 128 px demo on llvmpipe ~40 % of its frame rate (same section).
+SCALED_SAMPLES = 0
 
 
 @dataclass(frozen=True)
 class FaceDrawing:
-    """``render_px`` None: full resolution; ``mesh_mm`` None: the face's own mesh."""
+    """``render_px`` None: full resolution; ``mesh_mm`` None: the face's own mesh;
+    ``samples``: multisampling of the offscreen square (0: none; unused unscaled)."""
 
     render_px: int | None
     mesh_mm: float | None
     reason: str
+    samples: int = 0
 
     def describe(self, square_px: int | None = None) -> dict[str, Any]:
         """The session.json entry."""
@@ -40,6 +47,7 @@ class FaceDrawing:
             "square_px": square_px,
             "scaled": self.render_px is not None,
             "mesh_mm": self.mesh_mm,
+            "samples": self.samples if self.render_px is not None else 0,
             "reason": self.reason,
         }
 
@@ -66,4 +74,4 @@ def choose(renderer: str, display: DisplaySettings) -> FaceDrawing:
         reason = f"software OpenGL ({renderer.split('(')[0].strip()}): reduced"
     else:
         reason = "hardware OpenGL: full resolution"
-    return FaceDrawing(render_px, mesh_mm, reason)
+    return FaceDrawing(render_px, mesh_mm, reason, SCALED_SAMPLES)

@@ -91,7 +91,9 @@ class FaceStimRenderer:
         size, pos = (FACE_SIZE, FACE_POS) if height else (None, None)
         self._stim: Any
         if drawing.render_px is not None:
-            self._stim = ScaledFaceStim(win, face, drawing.render_px, size=size, pos=pos)
+            self._stim = ScaledFaceStim(
+                win, face, drawing.render_px, size=size, pos=pos, samples=drawing.samples
+            )
         else:
             self._stim = FaceStim(win, face, size=size, pos=pos)
         self.square_px = int(self._stim.rect[2])

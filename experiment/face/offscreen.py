@@ -47,7 +47,9 @@ class ScaledFaceStim:
     """Draws ``face`` into a ``render_px`` square offscreen, then scaled into its window square.
 
     ``size`` and ``pos`` as for :class:`FaceStim` (window units); ``fade`` the
-    fraction of the square over which the neck fades into the background.
+    fraction of the square over which the neck fades into the background;
+    ``samples`` > 0 renders the square multisampled (edges smoothed before the
+    scaling; resolved into a plain square, which is what is copied).
     """
 
     mode = "scaled"
@@ -61,6 +63,7 @@ class ScaledFaceStim:
         size: float | None = None,
         pos: tuple[float, float] | None = None,
         fade: float = 0.15,
+        samples: int = 0,
     ):
         import moderngl
 
@@ -81,9 +84,16 @@ class ScaledFaceStim:
         self._state = GLState()
         saved = self._state.save()
         try:
+            self.samples = int(samples)
             self._colour = self.ctx.renderbuffer(self.render_size, 4)
             self._depth = self.ctx.depth_renderbuffer(self.render_size)
             self.fbo = self.ctx.framebuffer([self._colour], self._depth)
+            self._ms: tuple[Any, ...] = ()
+            if self.samples > 0:
+                ms = self.samples
+                colour = self.ctx.renderbuffer(self.render_size, 4, samples=ms)
+                depth = self.ctx.depth_renderbuffer(self.render_size, samples=ms)
+                self._ms = (self.ctx.framebuffer([colour], depth), colour, depth)
             self.renderer = FaceRenderer(self.ctx, face)
         finally:
             self._state.restore(saved)
@@ -146,7 +156,8 @@ class ScaledFaceStim:
         """The face into the offscreen square (the window's state is saved by the caller)."""
         gl = self._state.gl
         w, h = self.render_size
-        self.fbo.use()
+        target = self._ms[0] if self._ms else self.fbo
+        target.use()
         self.ctx.viewport = (0, 0, w, h)
         gl.glDisable(gl.GL_SCISSOR_TEST)
         gl.glDisable(gl.GL_BLEND)
@@ -154,13 +165,17 @@ class ScaledFaceStim:
         gl.glDepthFunc(gl.GL_LESS)
         self.ctx.clear(*self._clear, 1.0, depth=1.0)
         self.renderer.draw(c, pose=pose, view=view, blink=blink, gaze=gaze)
+        if self._ms:  # resolve the samples into the plain square
+            gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, target.glo)
+            gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, self.fbo.glo)
+            gl.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
         self.renders += 1
 
     def release(self) -> None:
         saved = self._state.save()
         try:
             self.renderer.release()
-            for obj in (self.fbo, self._colour, self._depth):
+            for obj in (self.fbo, self._colour, self._depth, *self._ms):
                 obj.release()
         finally:
             self._state.restore(saved)

@@ -136,3 +136,22 @@ def test_the_scaled_face_s_neck_fades_into_the_background(window, coarse_face): 
             stim.release()
     assert rows[0.0].max() > 60  # the neck reaches the square's edge
     assert rows[0.15].max() <= 3  # the window's background (black)
+
+
+def test_a_multisampled_square_smooths_the_edges_only(window, coarse_face):  # noqa: F811
+    """``samples`` > 0: the same face, its silhouette and part edges antialiased."""
+    from experiment.face.offscreen import ScaledFaceStim
+
+    images = {}
+    for samples in (0, 4):
+        stim = ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0), samples=samples)
+        assert stim.samples == samples
+        try:
+            images[samples] = _draw_with(window, stim, c_of(joy=0.6))[35:125, 35:125]
+        finally:
+            stim.release()
+    # measured (llvmpipe, 2026-12-18): 666 of the 8100 pixels differ by > 2 levels
+    # (the silhouette, lids, lips), the square's mean by 0.02 levels
+    d = np.abs(images[0] - images[4]).max(axis=2)
+    assert 100 < (d > 2).sum() <= 0.2 * 90 * 90
+    assert abs(images[0].mean() - images[4].mean()) < 0.5

@@ -6,7 +6,14 @@ from dataclasses import replace
 
 import pytest
 
-from experiment.app.facedraw import SOFTWARE_MESH_MM, SOFTWARE_RENDER_PX, choose, is_software
+from experiment.app.facedraw import (
+    SCALED_SAMPLES,
+    SOFTWARE_MESH_MM,
+    SOFTWARE_RENDER_PX,
+    FaceDrawing,
+    choose,
+    is_software,
+)
 from experiment.protocol.schema import DisplaySettings
 
 LLVMPIPE = "llvmpipe (LLVM 15.0.6, 256 bits)"
@@ -40,6 +47,7 @@ def test_auto_is_reduced_on_software_and_full_on_a_gpu():
         "square_px": 800,
         "scaled": False,
         "mesh_mm": None,
+        "samples": 0,
         "reason": "hardware OpenGL: full resolution",
     }
 
@@ -51,3 +59,12 @@ def test_the_protocol_overrides_the_choice():
     set_px = choose(GPU, replace(DisplaySettings(), face_resolution=300, face_mesh=3.0))
     assert (set_px.render_px, set_px.mesh_mm) == (300, 3.0)
     assert set_px.describe(600)["scaled"] is True
+
+
+def test_session_json_says_how_a_scaled_square_was_multisampled():
+    soft = choose(LLVMPIPE, DisplaySettings())
+    assert soft.samples == SCALED_SAMPLES
+    assert soft.describe(413)["samples"] == SCALED_SAMPLES
+    # an unscaled face has no offscreen square: no samples, whatever the drawing holds
+    assert FaceDrawing(None, None, "full", samples=4).describe(413)["samples"] == 0
+    assert FaceDrawing(128, 6.0, "set", samples=4).describe(413)["samples"] == 4
