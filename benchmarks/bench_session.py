@@ -355,12 +355,18 @@ def proto_face(spec):
     return spec.plan.trials[0].face
 
 
-def _set_samples(samples: int) -> None:
-    """Every session built from now on draws a scaled face with ``samples``."""
+def _set_drawing(samples: int | None, fxaa: bool | None) -> None:
+    """Every session built from now on draws a scaled face with ``samples`` and ``fxaa``."""
     from experiment.app import wiring
 
     choose = wiring._face_drawing
-    wiring._face_drawing = lambda win, protocol: replace(choose(win, protocol), samples=samples)
+
+    def drawing(win, protocol):
+        d = choose(win, protocol)
+        d = d if samples is None else replace(d, samples=samples)
+        return d if fxaa is None else replace(d, fxaa=fxaa)
+
+    wiring._face_drawing = drawing
 
 
 def main() -> int:
@@ -387,14 +393,20 @@ def main() -> int:
     )
     ap.add_argument("--life", action="store_true", help="keep the demo's agent life on")
     ap.add_argument(
+        "--fxaa",
+        choices=("on", "off"),
+        default=None,
+        help="edge-smooth the scaled face's square (default: the session's choice)",
+    )
+    ap.add_argument(
         "--samples",
         type=int,
         default=None,
         help="multisampling of the scaled face's square (default: the session's choice)",
     )
     args = ap.parse_args()
-    if args.samples is not None:
-        _set_samples(args.samples)
+    if args.samples is not None or args.fxaa is not None:
+        _set_drawing(args.samples, args.fxaa == "on" if args.fxaa else None)
     size = tuple(int(v) for v in args.size.split("x"))
     try:
         from experiment.virtual_display import virtual_display
@@ -414,7 +426,7 @@ def main() -> int:
         f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
         f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
         f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}, input {args.input}, "
-        f"face_resolution {args.face_resolution}, samples {args.samples}, "
+        f"face_resolution {args.face_resolution}, samples {args.samples}, fxaa {args.fxaa}, "
         f"life {'on' if args.life else 'off'}, "
         f"face square {square} px"
     )

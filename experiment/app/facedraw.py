@@ -26,8 +26,11 @@ SOFTWARE_RENDER_PX = 128
 #: Mesh spacing on a software renderer (mm): 11.6k vertices instead of 32.7k.
 SOFTWARE_MESH_MM = 6.0
 #: Multisampling of a scaled face's offscreen square (samples per pixel; 0: none).
-#: None: 4x costs the 128 px demo on llvmpipe ~40 % of its frame rate (same section).
+#: Off: 4x costs the 128 px demo on llvmpipe ~58 % of its frame rate (same section).
 SCALED_SAMPLES = 0
+#: Whether a scaled face's square is edge-smoothed (FXAA) before it is scaled up.
+#: Off: 0.95x the demo's frame rate on llvmpipe (55 frames/s), a thin margin (same section).
+SCALED_FXAA = False
 
 
 @dataclass(frozen=True)
@@ -39,6 +42,7 @@ class FaceDrawing:
     mesh_mm: float | None
     reason: str
     samples: int = 0
+    fxaa: bool = False
 
     def describe(self, square_px: int | None = None) -> dict[str, Any]:
         """The session.json entry."""
@@ -48,6 +52,7 @@ class FaceDrawing:
             "scaled": self.render_px is not None,
             "mesh_mm": self.mesh_mm,
             "samples": self.samples if self.render_px is not None else 0,
+            "fxaa": self.fxaa and self.render_px is not None,
             "reason": self.reason,
         }
 
@@ -74,4 +79,4 @@ def choose(renderer: str, display: DisplaySettings) -> FaceDrawing:
         reason = f"software OpenGL ({renderer.split('(')[0].strip()}): reduced"
     else:
         reason = "hardware OpenGL: full resolution"
-    return FaceDrawing(render_px, mesh_mm, reason, SCALED_SAMPLES)
+    return FaceDrawing(render_px, mesh_mm, reason, SCALED_SAMPLES, SCALED_FXAA)

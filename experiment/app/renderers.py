@@ -92,7 +92,13 @@ class FaceStimRenderer:
         self._stim: Any
         if drawing.render_px is not None:
             self._stim = ScaledFaceStim(
-                win, face, drawing.render_px, size=size, pos=pos, samples=drawing.samples
+                win,
+                face,
+                drawing.render_px,
+                size=size,
+                pos=pos,
+                samples=drawing.samples,
+                fxaa=drawing.fxaa,
             )
         else:
             self._stim = FaceStim(win, face, size=size, pos=pos)

@@ -49,7 +49,8 @@ class ScaledFaceStim:
     ``size`` and ``pos`` as for :class:`FaceStim` (window units); ``fade`` the
     fraction of the square over which the neck fades into the background;
     ``samples`` > 0 renders the square multisampled (edges smoothed before the
-    scaling; resolved into a plain square, which is what is copied).
+    scaling; resolved into a plain square, which is what is copied); ``fxaa``
+    runs :class:`~experiment.face.fxaa.Fxaa` over the square before it is copied.
     """
 
     mode = "scaled"
@@ -64,6 +65,7 @@ class ScaledFaceStim:
         pos: tuple[float, float] | None = None,
         fade: float = 0.15,
         samples: int = 0,
+        fxaa: bool = False,
     ):
         import moderngl
 
@@ -84,10 +86,17 @@ class ScaledFaceStim:
         self._state = GLState()
         saved = self._state.save()
         try:
-            self.samples = int(samples)
-            self._colour = self.ctx.renderbuffer(self.render_size, 4)
+            self.samples, self.fxaa = int(samples), bool(fxaa)
+            make = self.ctx.texture if self.fxaa else self.ctx.renderbuffer
+            self._colour = make(self.render_size, 4)
             self._depth = self.ctx.depth_renderbuffer(self.render_size)
             self.fbo = self.ctx.framebuffer([self._colour], self._depth)
+            self._shown, self._smooth = self.fbo, None
+            if self.fxaa:
+                from experiment.face.fxaa import Fxaa
+
+                self._shown = self.ctx.framebuffer([self.ctx.renderbuffer(self.render_size, 4)])
+                self._smooth = Fxaa(self.ctx)
             self._ms: tuple[Any, ...] = ()
             if self.samples > 0:
                 ms = self.samples
@@ -135,7 +144,7 @@ class ScaledFaceStim:
                 self._render(c, pose, view, blink, gaze)
                 self._drawn = key
             x, y, sw, sh = self.rect
-            gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo.glo)
+            gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self._shown.glo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved["draw_fbo"])
             gl.glBlitFramebuffer(
                 0, 0, w, h, x, y, x + sw, y + sh, gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR
@@ -169,6 +178,10 @@ class ScaledFaceStim:
             gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, target.glo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, self.fbo.glo)
             gl.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+        if self._smooth is not None:  # the edge-smoothing pass into the square shown
+            self._shown.use()
+            gl.glDisable(gl.GL_DEPTH_TEST)
+            self._smooth.apply(self._colour)
         self.renders += 1
 
     def release(self) -> None:
@@ -177,5 +190,9 @@ class ScaledFaceStim:
             self.renderer.release()
             for obj in (self.fbo, self._colour, self._depth, *self._ms):
                 obj.release()
+            if self._smooth is not None:
+                self._smooth.release()
+                for obj in (*self._shown.color_attachments, self._shown):
+                    obj.release()
         finally:
             self._state.restore(saved)

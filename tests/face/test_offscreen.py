@@ -155,3 +155,28 @@ def test_a_multisampled_square_smooths_the_edges_only(window, coarse_face):  # n
     d = np.abs(images[0] - images[4]).max(axis=2)
     assert 100 < (d > 2).sum() <= 0.2 * 90 * 90
     assert abs(images[0].mean() - images[4].mean()) < 0.5
+
+
+def test_fxaa_smooths_the_square_s_edges_and_keeps_the_face(window, coarse_face):  # noqa: F811
+    """``fxaa``: pixels blended across edges (less total variation), flat areas kept."""
+    from experiment.face.offscreen import ScaledFaceStim
+
+    images = {}
+    for fxaa in (False, True):
+        stim = ScaledFaceStim(window, coarse_face, 90, size=90, pos=(0, 0), fxaa=fxaa)
+        try:
+            _draw_with(window, stim, c_of())  # a first render, then a second one
+            images[fxaa] = _draw_with(window, stim, c_of(joy=0.6))[35:125, 35:125]
+            assert stim.renders == 2
+        finally:
+            stim.release()
+
+    def variation(img):
+        return np.abs(np.diff(img, axis=0)).sum() + np.abs(np.diff(img, axis=1)).sum()
+
+    # measured (llvmpipe, 2026-12-18): 1,519 of the 8100 pixels differ by > 2 levels,
+    # total variation 0.81x the plain square's, the mean 0.12 levels apart
+    d = np.abs(images[False] - images[True]).max(axis=2)
+    assert 100 < (d > 2).sum() <= 0.5 * 90 * 90
+    assert variation(images[True]) < 0.9 * variation(images[False])
+    assert abs(images[False].mean() - images[True].mean()) < 0.5

@@ -7,6 +7,7 @@ from dataclasses import replace
 import pytest
 
 from experiment.app.facedraw import (
+    SCALED_FXAA,
     SCALED_SAMPLES,
     SOFTWARE_MESH_MM,
     SOFTWARE_RENDER_PX,
@@ -48,6 +49,7 @@ def test_auto_is_reduced_on_software_and_full_on_a_gpu():
         "scaled": False,
         "mesh_mm": None,
         "samples": 0,
+        "fxaa": False,
         "reason": "hardware OpenGL: full resolution",
     }
 
@@ -68,3 +70,11 @@ def test_session_json_says_how_a_scaled_square_was_multisampled():
     # an unscaled face has no offscreen square: no samples, whatever the drawing holds
     assert FaceDrawing(None, None, "full", samples=4).describe(413)["samples"] == 0
     assert FaceDrawing(128, 6.0, "set", samples=4).describe(413)["samples"] == 4
+
+
+def test_session_json_says_whether_a_scaled_square_was_edge_smoothed():
+    soft = choose(LLVMPIPE, DisplaySettings())
+    assert soft.fxaa is SCALED_FXAA
+    assert soft.describe(413)["fxaa"] is SCALED_FXAA
+    assert FaceDrawing(None, None, "full", fxaa=True).describe(413)["fxaa"] is False
+    assert FaceDrawing(128, 6.0, "set", fxaa=True).describe(413)["fxaa"] is True
