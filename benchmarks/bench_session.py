@@ -24,7 +24,8 @@ The demo protocol is run with agent life off unless ``--life`` (the demo's own
 life: blinks, gaze, breathing); ``--renderer none`` draws no agent at all.
 ``--face-resolution N`` sets ``display.face_resolution`` (the offscreen
 square's side on software OpenGL). "Late frames" are the gaps between flips
-(frames.csv) longer than 1.5 refresh periods.
+(frames.csv) longer than 1.5 refresh periods. ``--samples N`` and ``--fxaa on|off``
+override the scaled face's multisampling and edge-smoothing pass.
 
 and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
@@ -34,7 +35,8 @@ file, and an empty Python call, so the logging figure can be read as a ratio.
 stick (a held position: the face stops changing once the model settles).
 
 Usage: .venv/bin/python benchmarks/bench_session.py [--seconds S] [--size WxH]
-       [--renderer auto|face|shape|none] [--input SOURCE]
+       [--renderer auto|face|shape|none] [--input SOURCE] [--life]
+       [--face-resolution N] [--samples N] [--fxaa on|off]
 """
 
 from __future__ import annotations
