@@ -25,12 +25,10 @@ from experiment.session.display import is_software
 SOFTWARE_RENDER_PX = 128
 #: Mesh spacing on a software renderer (mm): 11.6k vertices instead of 32.7k.
 SOFTWARE_MESH_MM = 6.0
-#: Multisampling of a scaled face's offscreen square (samples per pixel; 0: none).
-#: Off: 4x costs the 128 px demo on llvmpipe ~58 % of its frame rate (same section).
-SCALED_SAMPLES = 0
-#: Whether a scaled face's square is edge-smoothed (FXAA) before it is scaled up.
-#: Off: 0.95x the demo's frame rate on llvmpipe (55 frames/s), a thin margin (same section).
-SCALED_FXAA = False
+#: Samples per pixel of a scaled face's square with ``display.face_smoothing: msaa4``.
+#: Not the default: 4x costs the 128 px demo on llvmpipe ~58 % of its frame rate, and
+#: ``fxaa`` 5 % (55 frames/s, a thin margin; same section).
+MSAA_SAMPLES = 4
 
 
 @dataclass(frozen=True)
@@ -79,4 +77,6 @@ def choose(renderer: str, display: DisplaySettings) -> FaceDrawing:
         reason = f"software OpenGL ({renderer.split('(')[0].strip()}): reduced"
     else:
         reason = "hardware OpenGL: full resolution"
-    return FaceDrawing(render_px, mesh_mm, reason, SCALED_SAMPLES, SCALED_FXAA)
+    smoothing = display.face_smoothing
+    samples = MSAA_SAMPLES if smoothing == "msaa4" else 0
+    return FaceDrawing(render_px, mesh_mm, reason, samples, smoothing == "fxaa")

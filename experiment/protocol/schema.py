@@ -53,6 +53,8 @@ class DisplaySettings:
     face_resolution: str | int = "auto"
     #: the face mesh's spacing in mm, "full" (the face's own) or "auto" (coarser in software)
     face_mesh: str | float = "auto"
+    #: smoothing of a reduced-resolution face before scaling: "none", "fxaa" or "msaa4"
+    face_smoothing: str = "none"
 
 
 @dataclass(frozen=True)

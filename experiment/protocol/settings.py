@@ -55,6 +55,7 @@ DISPLAY_KEYS = (
     "monitor",
     "face_resolution",
     "face_mesh",
+    "face_smoothing",
 )
 MONITOR_KEYS = ("width_cm", "distance_cm")
 INPUT_KEYS = ("source", "axis_map", "calibration", "end_button", "confirm_button")
@@ -92,12 +93,16 @@ def read_display(ck: Checker, value: Any) -> DisplaySettings:
         ),
         face_resolution=_auto_or_number(s, "face_resolution", FACE_RESOLUTION_RANGE, True),
         face_mesh=_auto_or_number(s, "face_mesh", FACE_MESH_RANGE, False),
+        face_smoothing=s.choice("face_smoothing", d.face_smoothing, FACE_SMOOTHINGS),
     )
 
 
 #: Accepted numbers of ``display.face_resolution`` (pixels) and ``display.face_mesh`` (mm).
 FACE_RESOLUTION_RANGE = (16, 4096)
 FACE_MESH_RANGE = (0.8, 6.0)
+#: ``display.face_smoothing``: how a face drawn at a reduced resolution is smoothed
+#: before it is scaled up (none; one FXAA pass; 4x multisampling of the square).
+FACE_SMOOTHINGS = ("none", "fxaa", "msaa4")
 _AUTO_WORDS = ("auto", "full")
 
 

@@ -24,6 +24,7 @@ from experiment.protocol.settings import (
     DISPLAY_KEYS,
     FACE_MESH_RANGE,
     FACE_RESOLUTION_RANGE,
+    FACE_SMOOTHINGS,
     GATE_KEYS,
     INPUT_KEYS,
     MAX_BUTTON,
@@ -85,6 +86,7 @@ def _display() -> dict[str, Any]:
                     "anyOf": [enum(("auto", "full")), number(*FACE_RESOLUTION_RANGE, integer=True)]
                 },
                 "face_mesh": {"anyOf": [enum(("auto", "full")), number(*FACE_MESH_RANGE)]},
+                "face_smoothing": enum(FACE_SMOOTHINGS),
             },
         )
     )

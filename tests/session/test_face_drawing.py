@@ -7,8 +7,7 @@ from dataclasses import replace
 import pytest
 
 from experiment.app.facedraw import (
-    SCALED_FXAA,
-    SCALED_SAMPLES,
+    MSAA_SAMPLES,
     SOFTWARE_MESH_MM,
     SOFTWARE_RENDER_PX,
     FaceDrawing,
@@ -65,8 +64,9 @@ def test_the_protocol_overrides_the_choice():
 
 def test_session_json_says_how_a_scaled_square_was_multisampled():
     soft = choose(LLVMPIPE, DisplaySettings())
-    assert soft.samples == SCALED_SAMPLES
-    assert soft.describe(413)["samples"] == SCALED_SAMPLES
+    assert (soft.samples, soft.describe(413)["samples"]) == (0, 0)  # face_smoothing: none
+    msaa = choose(LLVMPIPE, replace(DisplaySettings(), face_smoothing="msaa4"))
+    assert (msaa.samples, msaa.fxaa, msaa.describe(413)["samples"]) == (MSAA_SAMPLES, False, 4)
     # an unscaled face has no offscreen square: no samples, whatever the drawing holds
     assert FaceDrawing(None, None, "full", samples=4).describe(413)["samples"] == 0
     assert FaceDrawing(128, 6.0, "set", samples=4).describe(413)["samples"] == 4
@@ -74,7 +74,8 @@ def test_session_json_says_how_a_scaled_square_was_multisampled():
 
 def test_session_json_says_whether_a_scaled_square_was_edge_smoothed():
     soft = choose(LLVMPIPE, DisplaySettings())
-    assert soft.fxaa is SCALED_FXAA
-    assert soft.describe(413)["fxaa"] is SCALED_FXAA
+    assert soft.fxaa is False and soft.describe(413)["fxaa"] is False
+    fxaa = choose(LLVMPIPE, replace(DisplaySettings(), face_smoothing="fxaa"))
+    assert (fxaa.fxaa, fxaa.samples, fxaa.describe(413)["fxaa"]) == (True, 0, True)
     assert FaceDrawing(None, None, "full", fxaa=True).describe(413)["fxaa"] is False
     assert FaceDrawing(128, 6.0, "set", fxaa=True).describe(413)["fxaa"] is True
