@@ -274,10 +274,10 @@ uniform vec4 u_brows;       // thickness, density, upper lid margin (deg), iris 
 uniform vec2 u_hair_style;  // hair volume (0-2), hair length (0-1)
 uniform mat4 u_view;        // rest directions (hair flow) to view space
 
-const vec3 KEY_DIR = vec3(-0.52, 0.55, 0.65);
-const vec3 KEY_COL = vec3(2.55, 2.42, 2.25);
+const vec3 KEY_DIR = vec3(-0.5, 0.72, 0.6);
+const vec3 KEY_COL = vec3(2.8, 2.65, 2.45);
 const vec3 FILL_DIR = vec3(0.75, 0.05, 0.55);
-const vec3 FILL_COL = vec3(0.55, 0.6, 0.72);
+const vec3 FILL_COL = vec3(0.42, 0.46, 0.56);
 const vec3 RIM_DIR = vec3(0.45, 0.5, -0.75);
 const vec3 RIM_COL = vec3(1.3, 1.25, 1.2);
 const vec3 SKY = vec3(0.36, 0.38, 0.44);
@@ -380,13 +380,17 @@ float brow_mask(vec3 p) {
 
 // -- hair: strands flowing from the crown -----------------------------------
 const vec3 CROWN = vec3(0.0, 12.5, -2.0);
-float hair_strands(vec3 p, out vec3 flow) {
+float hair_strands(vec3 p, out vec3 flow, out vec2 lock) {
     vec3 r = p - CROWN;
     flow = normalize(vec3(r.x, min(r.y, -1.0), r.z));   // downwards and outwards
     float az = atan(r.x, r.z + 1e-4);
     float across = az * max(length(r.xz), 1.0);
     float along = length(r);
     float cropped = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
+    // broad locks (x: their tone; y, the strands' middle scale: where a lock's
+    // highlight breaks off along it)
+    lock = vec2(noise(vec3(across * 0.9, along * 0.1, 7.3)),
+                noise(vec3(across * 5.0, along * 0.5, 6.2)));
     // long hair: fine strands in locks; cropped hair: tight grain without a direction
     // (branches on a uniform: each face pays only for the patterns it shows; a pattern
     // too fine for the pixel is skipped, not only faded)
@@ -394,6 +398,7 @@ float hair_strands(vec3 p, out vec3 flow) {
     float grain = 0.0;
     if (cropped < 1.0) {
         st = 0.6 * (noise(vec3(across * 2.2, along * 0.35, 1.7)) - 0.5)
+           + 0.55 * (lock.y - 0.5) * aa(5.0)
            + 0.7 * (noise(vec3(across * 9.0, along * 0.9, 0.3)) - 0.5) * aa(9.0);
         float k2 = aa(26.0);
         if (k2 > 0.0) st += 0.56 * (noise(vec3(across * 26.0, along * 2.0, 4.1)) - 0.5) * k2;
@@ -571,9 +576,23 @@ void main() {
 #if MATERIAL == 0
     // a soft, uneven hairline: the hair mask broken up by the strands themselves
     float strands = 0.5;
-    if (v_mask.x > 0.02) strands = hair_strands(p, flow);
-    // (hair thins out over the last centimetre: single strands with skin between them)
-    hair = smoothstep(0.15, 0.85, v_mask.x + 0.8 * (strands - 0.5) * (1.0 - v_mask.x));
+    vec2 lock = vec2(0.5);
+    float recede = 0.0;
+    if (v_mask.x > 0.02) {
+        strands = hair_strands(p, flow, lock);
+        // the hairline: receding at the temples and wavering (higher at the temples than
+        // in the middle, not a straight cut); the hair thins out over the last centimetre
+        // in single strands with skin between them
+        float waver = lock.x - 0.5;
+        float edge = 1.0 - v_mask.x;
+        // (the recession: about a centimetre at the front corners, on the forehead only)
+        float temple = exp(-pow((abs(p.x) - 3.7) / 1.4, 2.0))
+                       * smoothstep(3.0, 5.0, p.z - u_eye.z + 7.0);
+        recede = temple * (1.0 - smoothstep(u_eye.y + 6.0, u_eye.y + 7.5,
+                                            p.y + 0.9 * (strands - 0.5) + 0.5 * waver));
+        hair = smoothstep(0.2, 0.85, v_mask.x - 0.9 * recede + 0.35 * waver * edge
+                                     + 1.1 * (strands - 0.5) * edge);
+    }
     lip = lip_mask(p, lip_t) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
@@ -614,11 +633,19 @@ void main() {
     albedo = mix(albedo, u_brow, b);
     spec_w *= 1.0 - 0.8 * b;
     // hair: strands in locks; sparse fine hairs just below the hairline
-    vec3 hc = u_hair * (0.55 + 0.9 * strands);
+    // strand-direction variation at several scales, broad locks a little lighter or
+    // darker, the roots and the hollows between locks darker (occlusion towards the
+    // scalp), and a less saturated, sparser edge where the hair meets the skin
+    vec3 hc = u_hair * (0.5 + 1.0 * strands) * (0.8 + 0.4 * lock.x);
+    hc *= 0.62 + 0.38 * smoothstep(0.15, 0.7, strands);
+    hc *= mix(0.7, 1.0, smoothstep(0.35, 1.0, v_mask.x));
+    hc = mix(hc, vec3(dot(hc, vec3(0.3, 0.59, 0.11))), 0.3 * (1.0 - v_mask.x));
     // cropped hair lets the scalp show between the hairs
     float crop = 1.0 - smoothstep(0.4, 0.9, u_hair_style.x);
     hc = mix(hc, albedo * 0.6, crop * 0.3 * smoothstep(0.45, 0.8, strands));
-    albedo = mix(albedo, mix(albedo, u_hair, 0.25), smoothstep(0.0, 0.3, v_mask.x) * (1.0 - hair));
+    // (fine hairs just below the hairline: a faint, unsaturated shade of the skin)
+    albedo = mix(albedo, mix(albedo, u_hair, 0.12) * 0.93,
+                 smoothstep(0.0, 0.3, v_mask.x) * (1.0 - hair) * (1.0 - 0.7 * recede));
     albedo = mix(albedo, hc, hair);
     spec_w = mix(spec_w, 0.0, hair);
     wrap_w = mix(wrap_w, 0.3, hair);
@@ -661,6 +688,13 @@ void main() {
     n = bump(n, 0.11 * h + relief + 0.004 * lines * lip + hs, 1.0);
     vec3 tangent = normalize(mat3(u_view) * flow);
     tangent = normalize(tangent - n * dot(tangent, n));
+    // Marschner-like two lobes as shifted Kajiya-Kay tangents (Scheuermann 2004): the
+    // white primary shifted towards the tip, the hair-coloured secondary towards the
+    // root, the shift varying strand by strand so the sheen breaks up
+    float shift = 0.3 * (strands - 0.5) + 0.2 * (lock.y - 0.5);
+    vec3 t1 = normalize(tangent + (shift - 0.08) * n);
+    vec3 t2 = normalize(tangent + (shift + 0.12) * n);
+    float sheen = smoothstep(0.3, 0.75, lock.y) * (0.4 + 1.2 * smoothstep(0.35, 0.8, strands));
 #endif
 
 #elif MATERIAL == 1
@@ -722,7 +756,18 @@ void main() {
     for (int i = 0; i < 3; ++i) {
         vec3 l = dirs[i];
         float ndl = dot(n, l);
-        float dw = wrap(ndl, wrap_w);
+        // the key light wraps less than the fill: soft shadow under the brows, the nose
+        // and the chin, where the surface turns away from the light above
+        float dw = wrap(ndl, i == 0 ? wrap_w * 0.55 : wrap_w);
+#if MATERIAL == 0
+        // hair: Kajiya-Kay diffuse (light across the strands) mixed into the wrapped term,
+        // so the lock shapes, not a moulded shell, carry the shading
+        if (hair > 0.0) {
+            float tl = dot(tangent, l);
+            float kk = sqrt(max(1.0 - tl * tl, 0.0)) * smoothstep(-0.35, 0.6, ndl);
+            dw = mix(dw, 0.8 * kk, 0.5 * hair);
+        }
+#endif
         float term = max(dw - max(ndl, 0.0), 0.0);
         lit += cols[i] * (dw + sss * term * 2.0);
         vec3 hv = normalize(l + v);
@@ -736,9 +781,8 @@ void main() {
         if (hair > 0.0) {
             float lit_h = smoothstep(-0.1, 0.4, ndl) * hair * (1.0 - 0.7 * crop)
                           * (i == 2 ? 0.25 : 1.0);
-            vec3 hv2 = normalize(hv + 0.25 * n);
-            spec += cols[i] * lit_h * (0.02 * strand_spec(tangent, hv, 120.0)
-                    + 0.05 * u_hair * strand_spec(tangent, hv2, 30.0)) * (0.6 + 0.8 * strands);
+            spec += cols[i] * lit_h * sheen * (0.008 * strand_spec(t1, hv, 90.0)
+                    + 0.03 * u_hair * strand_spec(t2, hv, 22.0));
         }
 #endif
     }
