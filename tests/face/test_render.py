@@ -146,3 +146,29 @@ def test_wrinkles_follow_the_blended_faps_and_clamp(gl_ctx, coarse_face):
     w = coarse_face.wrinkle_weights(np.ones(8))
     assert all(0.0 <= v <= 1.0 for v in w.values())
     assert max(w.values()) == 1.0, "weights clamp to 1"
+
+
+def _front_pixels(face, img, size, x, y):
+    """Pixels around the head vertex nearest (x, y) on the front of the head."""
+    head = face.mesh.positions[face.mesh.part("head")]
+    i = np.argmin(((head - np.array([x, y, 20.0])) * (1, 1, 0.02)) ** 2 @ np.ones(3))
+    return patch(img, project(head[i : i + 1], size)[0], radius=2)
+
+
+def test_the_hairline_recedes_at_the_temples(gl_ctx, coarse_face):
+    """Not a straight cut across the forehead: skin at the front corners, hair in the middle.
+
+    At 6.6 cm above the eyes the mesh's hair mask is full across the whole front (its ramp
+    ends at 6.4-6.7 cm there, measured on the 3 mm default mesh, 2026-12-18), so only the
+    shader's recession leaves skin at the temples; before it, both read as hair.
+    """
+    size = 160
+    img = _render(gl_ctx, coarse_face, np.zeros(8), size=size)
+    y = coarse_face.mesh.landmarks.eye_left[1] + 6.6
+    lum = lambda px: float(np.mean(px @ np.array([0.3, 0.59, 0.11])))  # noqa: E731
+    middle = lum(_front_pixels(coarse_face, img, size, 0.3, y))
+    for side in (1.0, -1.0):
+        temple = lum(_front_pixels(coarse_face, img, size, side * 3.7, y))
+        # measured on the 4 mm test mesh, 2026-12-18: temples 142 and 182, middle 60 (8-bit
+        # luminance); main's shader (23e80e8) gave 39 at the temple, 72 in the middle
+        assert temple > middle + 60, (side, temple, middle)
