@@ -758,7 +758,7 @@ void main() {
         float ndl = dot(n, l);
         // the key light wraps less than the fill: soft shadow under the brows, the nose
         // and the chin, where the surface turns away from the light above
-        float dw = wrap(ndl, i == 0 ? wrap_w * 0.55 : wrap_w);
+        float dw = wrap(ndl, i == 0 ? wrap_w * 0.35 : wrap_w);
 #if MATERIAL == 0
         // hair: Kajiya-Kay diffuse (light across the strands) mixed into the wrapped term,
         // so the lock shapes, not a moulded shell, carry the shading
