@@ -32,4 +32,4 @@ face:
     colour: [0.36, 0.20, 0.11]
     thickness: 0.85
   hair:
-    colour: [0.33, 0.17, 0.10]
+    colour: [0.31, 0.175, 0.11]
