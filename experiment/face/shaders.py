@@ -592,6 +592,15 @@ void main() {
                                             p.y + 0.9 * (strands - 0.5) + 0.5 * waver));
         hair = smoothstep(0.2, 0.85, v_mask.x - 0.9 * recede + 0.35 * waver * edge
                                      + 1.1 * (strands - 0.5) * edge);
+        // the parting (the line of head._parting, where the mask falls to about 0.6) is
+        // not ruled: strands stray over it, so the scalp shows in an uneven, broken line
+        float dpart = p.x - 2.2 - 0.15 * sin(0.9 * p.z);
+        if (abs(dpart) < 0.7 && v_mask.x > 0.45 && p.y > u_eye.y + 7.0) {
+            float stray = noise(vec3(p.z * 2.6, p.y * 2.6, 4.4));
+            float gap = exp(-pow((dpart + 0.3 * (stray - 0.5)) / 0.3, 2.0));
+            float cover = smoothstep(0.35, 0.65, stray) * smoothstep(0.45, 0.55, v_mask.x);
+            hair = max(hair, gap * cover);
+        }
     }
     lip = lip_mask(p, lip_t) * (1.0 - hair);
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
