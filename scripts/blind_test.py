@@ -24,18 +24,10 @@ import sys
 from collections import Counter, defaultdict
 from pathlib import Path
 
+from experiment.vocabulary import EMOTIONS
+
 FACES = ("default", "ben", "chloe", "dara")
-STATES = (
-    "neutral",
-    "fear",
-    "distress",
-    "anger",
-    "reproach",
-    "joy",
-    "relief",
-    "satisfaction",
-    "admiration",
-)
+STATES = ("neutral", *EMOTIONS)
 VIEWS = ("front", "three-quarter")
 
 
@@ -53,7 +45,6 @@ def render(out: Path, key: Path, count: int, seed: int, size: int) -> None:
 
     from experiment.face import load_face
     from experiment.face.headless import render_image, standalone_context
-    from experiment.model.pad import EMOTIONS
 
     out.mkdir(parents=True, exist_ok=True)
     ctx = standalone_context()
