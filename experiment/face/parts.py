@@ -156,6 +156,26 @@ def eyelid(
     return Part(verts, faces, aux)
 
 
+#: Mesio-distal crown widths in cm from the midline back (central and lateral incisor,
+#: canine, two premolars, two molars), typical adult values (Wheeler's dental anatomy:
+#: upper 8.5, 6.5, 7.5, 7, 6.5, 10, 9 mm; lower 5, 5.5, 7, 7, 7, 11, 10.5 mm).
+UPPER_TOOTH_WIDTHS = (0.85, 0.65, 0.75, 0.70, 0.65, 1.00, 0.90)
+LOWER_TOOTH_WIDTHS = (0.50, 0.55, 0.70, 0.70, 0.70, 1.10, 1.05)
+
+
+def tooth_coordinate(arc: np.ndarray, widths: tuple[float, ...]) -> np.ndarray:
+    """The signed tooth coordinate of arc lengths (cm) from the midline along the arch.
+
+    Integer values are the gaps between neighbouring teeth (0 the midline), the
+    fraction is the position across a tooth; beyond the last width the teeth keep it.
+    """
+    bounds = np.concatenate([[0.0], np.cumsum(widths)])
+    s = np.abs(arc)
+    k = np.interp(s, bounds, np.arange(len(bounds), dtype=float))
+    k = np.where(s > bounds[-1], len(widths) + (s - bounds[-1]) / widths[-1], k)
+    return np.sign(arc) * k
+
+
 def dental_arch(
     front_z: float,
     y_top: float,
@@ -167,7 +187,11 @@ def dental_arch(
     upper: bool,
     cols: int = 48,
 ) -> Part:
-    """A band of teeth along a parabolic arch; ``aux.x`` is the tooth coordinate."""
+    """A band of teeth along a parabolic arch.
+
+    ``aux`` = (tooth coordinate, see :func:`tooth_coordinate`; height fraction, 0 at
+    the biting edge and 1 at the root; 1 for the upper arch / -1 for the lower).
+    """
     u = np.linspace(-1.0, 1.0, cols)
     # a broad front (incisors and canines close to the lips, as in a real arch, so an
     # open mouth in three-quarter view shows the whole front row) curving back fast
@@ -178,10 +202,9 @@ def dental_arch(
     tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
     outward = np.stack([tangent[:, 2], np.zeros_like(x), -tangent[:, 0]], -1)
     outward *= np.sign(outward[cols // 2, 2])
-    # tooth boundaries: incisors ~0.85 cm wide at the front, narrower canines behind
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(z)))])
-    arc -= arc[cols // 2]
-    tooth = arc / 0.82
+    arc -= np.interp(0.0, u, arc)  # the midline, between two columns when cols is even
+    tooth = tooth_coordinate(arc, UPPER_TOOTH_WIDTHS if upper else LOWER_TOOTH_WIDTHS)
     edge_y = y_bottom if upper else y_top
     root_y = y_top if upper else y_bottom
     scallop = 0.025 * (1.0 - np.cos(2 * np.pi * tooth)) * (1.0 if upper else -1.0)

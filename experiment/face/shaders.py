@@ -343,6 +343,34 @@ float aa(float k) {
     return 1.0 - smoothstep(0.25, 0.5, k * g_px);
 }
 
+#if MATERIAL == 3
+// -- teeth: aux = (tooth coordinate, integer at the gaps between teeth; height
+// fraction, 0 at the biting edge and 1 at the root; +-1 upper / lower arch), tw the
+// tooth coordinate's change per pixel. Returns the albedo; gum is 1 on the gums.
+vec3 tooth_albedo(vec3 aux, float tw, out float gum) {
+    float k = floor(aux.x);
+    float e = 1.0 - abs(2.0 * (aux.x - k) - 1.0);  // 0 at a gap, 1 mid-tooth
+    float h = aux.y;
+    float fw = 2.0 * tw + 1e-4;                    // one pixel in units of e
+    // a slightly different shade per tooth, warmer towards the neck
+    vec3 c = vec3(0.74, 0.70, 0.60) * (0.95 + 0.1 * hash(vec3(k, aux.z * 7.0, 3.0)));
+    c = mix(c, c * vec3(1.0, 0.95, 0.84), smoothstep(0.3, 0.8, h));
+    // each tooth rounds off towards its neighbours; the biting edge is translucent
+    c *= 1.0 - 0.35 * pow(1.0 - e, 3.0);
+    c = mix(c, vec3(0.45, 0.47, 0.5), 0.5 * (1.0 - smoothstep(0.0, 0.16, h)));
+    // the gap: a narrow dark line, opening at the biting edge and towards the gum
+    float cut = 1.0 - smoothstep(0.0, 0.16, h);
+    float gw = 0.05 + 0.35 * cut * cut + 0.12 * smoothstep(0.5, 0.75, h);
+    c = mix(c, vec3(0.1, 0.05, 0.045), 0.8 * (1.0 - smoothstep(gw - fw, gw + fw, e)));
+    // the gum line: a scallop over each tooth, the papilla reaching down between teeth
+    float hg = 0.8 - 0.16 * (1.0 - e) * (1.0 - e);
+    gum = smoothstep(hg - 0.015, hg + 0.015, h);
+    c *= 1.0 - 0.3 * smoothstep(hg - 0.07, hg, h);  // the tooth's neck in the gum's shade
+    vec3 pink = vec3(0.62, 0.28, 0.29) * (1.0 - 0.25 * smoothstep(hg, 1.0, h));
+    return mix(c, pink, gum);
+}
+#endif
+
 // -- brows: an arched band per side in rest coordinates ---------------------
 // The rest position is a vertex attribute that moves with the vertex, so the brow
 // (like the lips, hairline and wrinkles) is carried by the skin under any blend.
@@ -662,7 +690,10 @@ void main() {
     spec_w *= (1.0 + 0.6 * gauss2(vec2(p.x, p.y), vec2(1.2, 5.0)) * (1.0 - hair))
               * (1.0 + 0.9 * mott);
     // mouth interior and the inner sides of the lips
-    albedo = mix(albedo, vec3(0.09, 0.02, 0.025), smoothstep(0.0, 0.6, v_mask.z));
+    // (a little lighter just behind the lips, near black towards the throat)
+    vec3 cavity = mix(vec3(0.13, 0.035, 0.04), vec3(0.025, 0.007, 0.009),
+                      smoothstep(u_mouth.z - 0.6, u_mouth.z - 2.6, p.z));
+    albedo = mix(albedo, cavity, smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
 #else
     if (dot(n, v) < 0.0) n = -n;   // thin lid seen from behind
@@ -734,21 +765,23 @@ void main() {
 
 #else
     // ---- teeth (aux.z = +-1) and tongue (aux = 0)
+    float tw = fwidth(v_aux.x);  // in uniform control flow
+    // the mouth is darker towards its back (the tongue's root lies in shadow)
+    float deep = smoothstep(u_mouth.z - 1.2, u_mouth.z - 3.0, p.z);
     if (abs(v_aux.z) > 0.5) {
-        float gap = smoothstep(0.38, 0.5, abs(fract(v_aux.x + 0.5) - 0.5));
-        albedo = vec3(0.72, 0.68, 0.58) * (1.0 - 0.35 * gap);
+        float gum;
+        albedo = tooth_albedo(v_aux.xyz, tw, gum);
         ao *= 0.85;
-        albedo = mix(albedo, vec3(0.55, 0.22, 0.22), smoothstep(0.75, 0.95, v_aux.y));
         // the arch runs back into the cheeks: the back teeth lie in the mouth's shadow
-        float back = smoothstep(2.4, 4.2, abs(v_aux.x));
+        float back = smoothstep(2.6, 4.2, abs(v_aux.x));
         albedo *= 1.0 - 0.85 * back;
         ao *= 1.0 - 0.7 * back;
-        spec_w = 0.4;
-        rough = 0.25;
+        spec_w = mix(0.4, 0.3, gum);
+        rough = mix(0.25, 0.35, gum);
         wrap_w = 0.5;
-        sss = vec3(0.1, 0.08, 0.05);
+        sss = mix(vec3(0.1, 0.08, 0.05), vec3(0.4, 0.12, 0.1), gum);
     } else {
-        albedo = vec3(0.42, 0.14, 0.14) * (0.9 + 0.2 * noise(p * 8.0));
+        albedo = vec3(0.42, 0.14, 0.14) * (0.9 + 0.2 * noise(p * 8.0)) * (1.0 - 0.6 * deep);
         ao *= 0.5;
         spec_w = 0.5;
         rough = 0.3;
