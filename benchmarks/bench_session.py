@@ -24,8 +24,8 @@ The demo protocol is run with agent life off unless ``--life`` (the demo's own
 life: blinks, gaze, breathing); ``--renderer none`` draws no agent at all.
 ``--face-resolution N`` sets ``display.face_resolution`` (the offscreen
 square's side on software OpenGL). "Late frames" are the gaps between flips
-(frames.csv) longer than 1.5 refresh periods. ``--samples N`` and ``--fxaa on|off``
-override the scaled face's multisampling and edge-smoothing pass.
+(frames.csv) longer than 1.5 refresh periods. ``--face-smoothing none|fxaa|msaa4``
+sets ``display.face_smoothing`` (the scaled face's edge-smoothing pass or multisampling).
 
 and the input-to-flip latency (flip time - sample time, from frames.csv).
 Baselines measured in the same run: a bare ``os.write`` of one record to a
@@ -36,7 +36,7 @@ stick (a held position: the face stops changing once the model settles).
 
 Usage: .venv/bin/python benchmarks/bench_session.py [--seconds S] [--size WxH]
        [--renderer auto|face|shape|none] [--input SOURCE] [--life]
-       [--face-resolution N] [--samples N] [--fxaa on|off]
+       [--face-resolution N] [--face-smoothing none|fxaa|msaa4]
 """
 
 from __future__ import annotations
@@ -194,6 +194,7 @@ def build(
     source: str = "simulated",
     face_resolution: str = "auto",
     life: bool = False,
+    face_smoothing: str = "none",
 ):
     from experiment.app import wiring
     from experiment.app.options import Prepared, RunOptions
@@ -209,7 +210,11 @@ def build(
         blocks=(Block("bench", (label,)),),
         questions=(),
         life=proto.life if life else LIFE_OFF,
-        display=replace(proto.display, face_resolution=_resolution(face_resolution)),
+        display=replace(
+            proto.display,
+            face_resolution=_resolution(face_resolution),
+            face_smoothing=face_smoothing,
+        ),
         trial=replace(proto.trial, duration=seconds, centre_gate=CentreGate(False)),
     )
     plan = make_plan(proto, "bench", 1)
@@ -261,6 +266,7 @@ def run(
     source: str = "simulated",
     face_resolution: str = "auto",
     life: bool = False,
+    face_smoothing: str = "none",
 ) -> dict[str, np.ndarray]:
     from experiment.session.runner import run_session
 
@@ -280,7 +286,9 @@ def run(
         )
     }
     with tempfile.TemporaryDirectory() as tmp:
-        built, _ = build(seconds, size, Path(tmp), renderer, source, face_resolution, life)
+        built, _ = build(
+            seconds, size, Path(tmp), renderer, source, face_resolution, life, face_smoothing
+        )
         spec, io = built.spec, built.io
         log = spec.observers[0]
         timer = FrameTimer(
@@ -357,20 +365,6 @@ def proto_face(spec):
     return spec.plan.trials[0].face
 
 
-def _set_drawing(samples: int | None, fxaa: bool | None) -> None:
-    """Every session built from now on draws a scaled face with ``samples`` and ``fxaa``."""
-    from experiment.app import wiring
-
-    choose = wiring._face_drawing
-
-    def drawing(win, protocol):
-        d = choose(win, protocol)
-        d = d if samples is None else replace(d, samples=samples)
-        return d if fxaa is None else replace(d, fxaa=fxaa)
-
-    wiring._face_drawing = drawing
-
-
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
@@ -395,30 +389,25 @@ def main() -> int:
     )
     ap.add_argument("--life", action="store_true", help="keep the demo's agent life on")
     ap.add_argument(
-        "--fxaa",
-        choices=("on", "off"),
-        default=None,
-        help="edge-smooth the scaled face's square (default: the session's choice)",
-    )
-    ap.add_argument(
-        "--samples",
-        type=int,
-        default=None,
-        help="multisampling of the scaled face's square (default: the session's choice)",
+        "--face-smoothing",
+        choices=("none", "fxaa", "msaa4"),
+        default="none",
+        help="display.face_smoothing: how the scaled face's square is smoothed",
     )
     args = ap.parse_args()
-    if args.samples is not None or args.fxaa is not None:
-        _set_drawing(args.samples, args.fxaa == "on" if args.fxaa else None)
     size = tuple(int(v) for v in args.size.split("x"))
-    try:
-        from experiment.virtual_display import virtual_display
-    except ImportError:  # a tree from before experiment/virtual_display.py (baselines)
-        from experiment.virtual_display import virtual_display
+    from experiment.virtual_display import virtual_display
 
     with virtual_display(size):
         virtual = "virtual display (Xvfb)" if not os.environ.get("PADLAB_REAL_DISPLAY") else ""
         results = run(
-            args.seconds, size, args.renderer, args.input, args.face_resolution, args.life
+            args.seconds,
+            size,
+            args.renderer,
+            args.input,
+            args.face_resolution,
+            args.life,
+            args.face_smoothing,
         )
     base = baselines()
     kind, n_frames, span, refresh, rate, late, square = results.pop("_meta")
@@ -428,7 +417,7 @@ def main() -> int:
         f"bench_session: {platform.node()} {platform.machine()}, {os.cpu_count()} CPUs, "
         f"load {load[0]:.1f} {load[1]:.1f} {load[2]:.1f}, "
         f"{virtual}, window {size[0]}x{size[1]}, renderer {kind}, input {args.input}, "
-        f"face_resolution {args.face_resolution}, samples {args.samples}, fxaa {args.fxaa}, "
+        f"face_resolution {args.face_resolution}, face_smoothing {args.face_smoothing}, "
         f"life {'on' if args.life else 'off'}, "
         f"face square {square} px"
     )
