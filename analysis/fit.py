@@ -25,7 +25,7 @@ few noise SDs instead of the exact-arithmetic ones, and only frames whose rate l
 :data:`BAND_SDS` rate-noise SDs inside both bounds are curve samples (the frames on
 a bound scatter to both sides of it; :func:`band_threshold`). A curve is reported only
 when N reached 0.2, and flagged when N stayed below 0.95 (``curve_flag``) or when the
-noise hides which steps were rate-limited (:func:`too_noisy`).
+noise hides which steps were rate-limited (:func:`no_curve_note`).
 
 The first frame of each trial is never used as a step (C before it is unknown).
 """
@@ -202,7 +202,7 @@ def _rate_bound(r: np.ndarray, rate_noise: float = 0.0) -> tuple[float, np.ndarr
         return np.nan, none, none
     top = float(r.max())
     if not noisy(top, rate_noise):
-        on = r >= top - (1e-3 * top + 5e-5)
+        on = r >= top - clean_tolerance(top)
         return top, on, on
     on = r >= top - 4.0 * rate_noise
     rate = float(np.median(r[on]))
@@ -220,14 +220,20 @@ def band_threshold(rate: float, top: float, rate_noise: float) -> float:
     of the frames on the bound.
     """
     if not noisy(top, rate_noise):
-        return top - (1e-3 * top + 5e-5)
+        return top - clean_tolerance(top)
     return rate - BAND_SDS * rate_noise
+
+
+def clean_tolerance(top: float) -> float:
+    """How far below the largest rate ``top`` a step of a clean log still sits on the
+    bound: 1e-3 relative + 5e-5 (the log's rounding)."""
+    return 1e-3 * top + 5e-5
 
 
 def noisy(top: float, rate_noise: float) -> bool:
     """Whether the noise on the rate (SD ``rate_noise``) exceeds a third of the clean
-    tolerance around the largest rate ``top`` (1e-3 relative + 5e-5)."""
-    return 3.0 * rate_noise > 1e-3 * top + 5e-5
+    tolerance around the largest rate ``top``."""
+    return 3.0 * rate_noise > clean_tolerance(top)
 
 
 def fit_emotion(
@@ -275,7 +281,7 @@ def fit_emotion(
     n_max = float(n[valid].max()) if valid.any() else float(n.max())
     if free.sum() < 2:
         tops = (float(r.max()), float(np.max(np.where(valid, -r, -np.inf))))
-        note = too_noisy(noise) if any(noisy(t, rate_noise) for t in tops) else ""
+        note = no_curve_note(tops, noise, rate_noise)
         return EmotionFit(emotion, inc, False, dec, False, (), n_max, 0, np.nan, noise, note)
     pts, rmse = fit_curve(n[free], c[free], degree)
     fitted = curve_on(pts, n, _basis(degree))
@@ -289,8 +295,11 @@ def fit_emotion(
     return EmotionFit(emotion, inc, inc_ok, dec, dec_ok, curve, n_max, int(free.sum()), rmse, noise)
 
 
-def too_noisy(noise: float) -> str:
-    """The curve flag of an emotion whose every step lies within the bounds' noise bands."""
+def no_curve_note(tops: tuple[float, float], noise: float, rate_noise: float) -> str:
+    """Why an emotion with too few curve samples has no curve: the noise, when the rate
+    noise is large next to either bound's largest rate (``tops``); else nothing to add."""
+    if not any(noisy(t, rate_noise) for t in tops):
+        return ""
     return f"not identified: the noise on C (SD {noise:.2g}) hides which steps were rate-limited"
 
 

@@ -29,12 +29,13 @@ from analysis.fit import (
     EmotionFit,
     _basis,
     band_threshold,
+    clean_tolerance,
     curve_on,
     fit_curve,
     fit_table,
+    no_curve_note,
     noisy,
     simulate_c,
-    too_noisy,
 )
 from analysis.segments import Segments
 from analysis.sketch import RowSample, TopSet
@@ -91,7 +92,7 @@ def _bound(top: TopSet, r: np.ndarray, w: np.ndarray, rate_noise: float) -> Boun
     if not peak > 0:
         return Bound(np.nan, np.inf, 0, np.inf, 0)
     is_noisy = noisy(peak, rate_noise)
-    threshold = peak - 4.0 * rate_noise if is_noisy else peak - (1e-3 * peak + 5e-5)
+    threshold = peak - 4.0 * rate_noise if is_noisy else peak - clean_tolerance(peak)
     if top.complete_above(threshold):
         on = top.value[top.value >= threshold]
         rate = float(np.median(on)) if is_noisy else peak
@@ -171,8 +172,7 @@ class ProfileAccumulator:
         free = ~band_up & ~band_down
         n_max = float(self.n_max[i])
         if self.count - up.band_count - down.band_count < 2 or free.sum() < 2:
-            tops = (self.up[i].top, self.down[i].top)
-            note = too_noisy(noise) if any(noisy(t, rate_noise) for t in tops) else ""
+            note = no_curve_note((self.up[i].top, self.down[i].top), noise, rate_noise)
             return EmotionFit(
                 name, up.rate, False, down.rate, False, (), n_max, 0, np.nan, noise, note
             )
