@@ -241,15 +241,14 @@ def locate(mesh: FaceMesh) -> dict[str, int]:
     # the face's left point is found on the lip border, the right one is the vertex of
     # the right side nearest its mirror image, so symmetric FAPs move the two alike
     mirror = np.array([-1.0, 1.0, 1.0])
-    for left, right, mask, key in (
-        ("8.3", "8.4", corner & (x > 0), x),
-        ("8.5", "8.6", up_l & (np.abs(x - 0.5 * mw) < 0.3), y),
-        ("8.7", "8.8", lo_l & (np.abs(x - 0.5 * mw) < 0.3), -y),
-        ("8.10", "8.9", up_l & (np.abs(x - 0.45) < 0.25), y),
+    for left, right, region, band, key in (
+        ("8.3", "8.4", corner, x > 0, x),
+        ("8.5", "8.6", up_l, np.abs(x - 0.5 * mw) < 0.3, y),
+        ("8.7", "8.8", lo_l, np.abs(x - 0.5 * mw) < 0.3, -y),
+        ("8.10", "8.9", up_l, np.abs(x - 0.45) < 0.25, y),
     ):
-        out[left] = extreme(mask, key)
-        rmask = (up_l if left in ("8.5", "8.10") else lo_l if left == "8.7" else corner) & (x < 0)
-        out[right] = _nearest(p, rmask, p[out[left]] * mirror)
+        out[left] = extreme(region & band, key)
+        out[right] = _nearest(p, region & (x < 0), p[out[left]] * mirror)
 
     # -- group 9: nose
     tip = lm.nose_tip
