@@ -207,6 +207,13 @@ def _with_nose(
     """The face ``d`` with the nose joined on and the nostrils cut; also the nostrils."""
     nose, ala, nostril = _nose(p, m, g, lm)
     d = S.smin(d, nose, 0.8)
+    # the radix: the nose's root rises to the glabella in a shallow saddle and runs on
+    # along the dorsum's line from the glabella (the bridge's capsule dived into the face
+    # above the eyes, and the brow ridge's underside ran on across the midline: a V-notch
+    # 2 mm deep, read as a dark line from eye to eye)
+    r = 0.5 * g.nose_width
+    radix = S.capsule(p, (0, 0.5, 9.05 * g.depth - r), (0, -0.9, 9.85 * g.depth - r), r)
+    d = S.smin(d, radix, 0.3)
     # the hollows beside the bridge, between it and the inner eye corners: the brow and
     # glabella masses filled them into a broad flat board (no dip between the eyes); a
     # smaller, sharper cut left dark pits at the inner corners, a 1 mm deeper one dark
