@@ -312,7 +312,9 @@ float gauss2(vec2 d, vec2 r) {
 }
 
 float wrap(float ndl, float w) {
-    return max((ndl + w) / (1.0 + w), 0.0);
+    float x = (ndl + w) / (1.0 + w);
+    const float t = 0.15;
+    return x >= t ? x : (x <= -t ? 0.0 : (x + t) * (x + t) / (4.0 * t));
 }
 
 vec3 fresnel(float cosv, vec3 f0) {

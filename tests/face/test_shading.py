@@ -283,3 +283,62 @@ def test_the_nostrils_are_dark_openings(gl_ctx, faces, name):
         col, row = (int(v) for v in project(centre, 512)[0])
         nostril = float(np.median(y[row - 4 : row + 5, col - 4 : col + 5]))
         assert nostril < MAX_NOSTRIL_LIGHT * lit, (name, side, nostril / lit)
+
+
+def _glsl_function(src: str, signature: str) -> str:
+    """The text of one GLSL function (its signature up to its closing brace) in ``src``."""
+    start = src.index(signature)
+    end = src.index("\n}\n", start) + 3
+    return src[start:end]
+
+
+def _sample_wrap(gl_ctx, w: float, n: int = 256) -> tuple[np.ndarray, np.ndarray]:
+    """The fragment shader's ``wrap(ndl, w)`` at ``n`` values of ndl across [-1, 1]."""
+    from experiment.face.shaders import FRAGMENT
+
+    prog = gl_ctx.program(
+        vertex_shader="""#version 330
+        in vec2 pos;
+        void main() { gl_Position = vec4(pos, 0.0, 1.0); }""",
+        fragment_shader="#version 330\nuniform float w;\nuniform float n;\nout vec4 o;\n"
+        + _glsl_function(FRAGMENT, "float wrap(float ndl, float w)")
+        + "void main() { o = vec4(wrap(-1.0 + 2.0 * gl_FragCoord.x / n, w)); }\n",
+    )
+    prog["w"].value, prog["n"].value = w, float(n)
+    vbo = gl_ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype="f4").tobytes())
+    vao = gl_ctx.vertex_array(prog, [(vbo, "2f", "pos")])
+    tex = gl_ctx.texture((n, 1), 4, dtype="f4")
+    fbo = gl_ctx.framebuffer([tex])
+    try:
+        fbo.use()
+        vao.render()
+        out = np.frombuffer(fbo.read(components=4, dtype="f4"), "f4").reshape(n, 4)[:, 0]
+    finally:
+        gl_ctx.detect_framebuffer(0).use()  # (as HeadlessRenderer.release leaves it)
+        for obj in (fbo, tex, vao, vbo, prog):
+            obj.release()
+    ndl = -1.0 + 2.0 * (np.arange(n) + 0.5) / n
+    return ndl, out.astype(float)
+
+
+@pytest.mark.parametrize("w", [0.42 * 0.4, 0.42])
+def test_the_lights_wrap_has_no_kink_at_the_terminator(gl_ctx, w):
+    """Wrapped diffuse light fades out with a continuous slope (C1), not at a corner.
+
+    A clamped linear wrap turns from slope 0 to 1/(1 + w) in one step where the light
+    ends; the eye sees such a corner in shading as a line (a Mach band), and the key's
+    terminator (w = 0.168) drew one down the face from the nose wing to the chin in every
+    front view (2026-12-22). Here the wrap rounds the corner over a toe 0.15 wide (a
+    quadratic that meets the line with its slope): above the toe it is the linear wrap
+    exactly; on a 256-sample ramp the slope changes by at most 0.06 between samples
+    (0.86 with the corner).
+    """
+    ndl, v = _sample_wrap(gl_ctx, w)
+    linear = (ndl + w) / (1.0 + w)
+    above = linear >= 0.15
+    assert np.allclose(v[above], linear[above], atol=1e-6)
+    assert np.all(v[linear <= -0.15] == 0.0)
+    assert np.all(np.diff(v) >= 0.0)
+    slope = np.diff(v) / np.diff(ndl)
+    assert float(np.abs(np.diff(slope)).max()) < 0.1
+
