@@ -832,7 +832,10 @@ void main() {
     float lash_fade = smoothstep(-70.0, -40.0, az) * (1.0 - smoothstep(50.0, 70.0, az))
                       * (upper ? 1.0 : 0.65);
     albedo = mix(albedo, vec3(0.025, 0.018, 0.015), lash * lash_fade);
-    albedo = mix(albedo, vec3(0.5, 0.22, 0.2), step(d, 0.0) * (1.0 - lash * lash_fade));
+    // the wet margin takes the skin's own tone, reddened (a fixed pink ringed brown eyes
+    // as if sore)
+    vec3 wet = mix(albedo * vec3(0.9, 0.6, 0.58), vec3(0.5, 0.22, 0.2), 0.4);
+    albedo = mix(albedo, wet, step(d, 0.0) * (1.0 - lash * lash_fade));
     spec_w = mix(spec_w, 0.05, lash * lash_fade);
     ao *= mix(0.5, 1.0, smoothstep(0.0, 0.04, d));
     // a soft crease shadow high on the upper lid

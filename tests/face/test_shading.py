@@ -342,3 +342,29 @@ def test_the_lights_wrap_has_no_kink_at_the_terminator(gl_ctx, w):
     slope = np.diff(v) / np.diff(ndl)
     assert float(np.abs(np.diff(slope)).max()) < 0.1
 
+
+@pytest.mark.parametrize("name", FACES)
+def test_the_lower_lids_wet_margin_takes_the_skins_tone(gl_ctx, faces, name):
+    """The lower lid's margin under the pupil is no pale pink ring round the eye.
+
+    Down the column through the pupil of a 512 px front render: the iris, then the
+    margin (the first row far brighter than the iris above it, and the row after),
+    then the lid's skin. A fixed pink margin stood 1.64 times as bright as Dara's skin
+    (0.69-1.06 on the others), ringing her brown eyes as if sore; tinted from the skin
+    it is 0.59-1.10 times as bright, the palest skin the most (measured on the coarse
+    test faces, 2026-12-22).
+    """
+    face = faces[name]
+    lm = face.mesh.landmarks
+    size = 512
+    img = _render(gl_ctx, face, np.zeros(8), size, samples=0).astype(float)
+    top = lm.eye_left + np.array([0.0, 0.0, lm.eye_radius])
+    (col, r0), (_, r1) = project(np.array([top, top - [0.0, 1.6, 0.0]]), size)
+    col = int(round(col))
+    px = img[int(round(r0)) : int(round(r1)), col - 1 : col + 2, :3].mean(1)
+    lum = px @ LUM
+    # (the iris is dark, or bluer than red: the margin is the first bright, red row)
+    first = next(i for i in range(len(lum)) if lum[i] > 40 and px[i, 0] > 1.3 * px[i, 2])
+    margin = lum[first : first + 2].mean()
+    skin = float(np.median(lum[first + 3 : first + 9]))
+    assert margin < 1.2 * skin, f"{name}: margin {margin:.0f}, skin {skin:.0f}"
