@@ -42,6 +42,13 @@ CORNER_TAPER = 0.7
 #: everted ring of lip with the teeth half hidden.
 INNER_LIP_DEPTH = 3.0
 
+#: The lip-corner raises that bunch the cheek (FAP -> the side, +1 the face's left).
+CHEEK_BUNCH_FAPS = {12: 1.0, 59: 1.0, 13: -1.0, 60: -1.0}
+
+#: How far forward (and a little up) the cheek beside the nasolabial line bunches, per
+#: cm a lip-corner raise lifts its corner.
+CHEEK_BUNCH = 0.6
+
 REGIONS = (
     "upper_lip",
     "lower_lip",
@@ -109,7 +116,10 @@ class Rig:
             return out
         amount = value * self.fapu.of(fap.unit)
         if fap.kind == "translate":
-            return self.weights(fap)[:, None] * (amount * np.asarray(fap.direction))[None, :]
+            out = self.weights(fap)[:, None] * (amount * np.asarray(fap.direction))[None, :]
+            if fap.id in CHEEK_BUNCH_FAPS and amount > 0.0:
+                out += self._cheek_bunch(CHEEK_BUNCH_FAPS[fap.id], amount)
+            return out
         if fap.kind == "jaw":
             return self._jaw(amount)
         if fap.kind == "lid":
@@ -123,6 +133,32 @@ class Rig:
         for fap_id, value in sorted(values.items()):
             total += self.displacement(fap_id, value)
         return p + total
+
+    def _cheek_bunch(self, lat: float, lift: float) -> np.ndarray:
+        """The cheek beside the nasolabial line bunches forward as a lip corner rises.
+
+        Pulled up and back by the zygomaticus, the corner pushes the cheek's tissue ahead of
+        it against the fold, which deepens into the nasolabial furrow (the lip side of
+        the line stays). ``lat`` is the side (+1 the face's left), ``lift`` the corner's
+        rise in cm; the line is the shader's fold line (:func:`nasolabial_line`).
+        """
+        mesh = self.mesh
+        lm = mesh.landmarks
+        p = mesh.positions.astype(np.float64)
+        y = p[:, 1]
+        fold_x = nasolabial_line(y, lm.nose_tip[1], lm.mouth_y, lm.mouth_half_width)
+        d = lat * p[:, 0] - fold_x  # > 0: the cheek's side of the line
+        across = smoothstep(-0.3, 0.6, d) * (1.0 - smoothstep(0.7, 2.0, d))
+        along = smoothstep(lm.mouth_y - 1.6, lm.mouth_y - 0.6, y) * (
+            1.0 - smoothstep(lm.nose_tip[1] + 0.2, lm.nose_tip[1] + 1.6, y)
+        )
+        # (the front of the face: the side of the jaw, 4-5 cm out, stays)
+        front = smoothstep(4.0, 6.5, p[:, 2])
+        w = np.zeros(len(p))
+        head = mesh.part("head")
+        w[head] = (across * along * front)[head]
+        direction = np.array([0.0, 0.4, 1.0]) / np.hypot(0.4, 1.0)
+        return (CHEEK_BUNCH * lift * w)[:, None] * direction[None, :]
 
     def _jaw(self, drop: float) -> np.ndarray:
         """Rotate the jaw region about the x axis through the pivot so 2.1 drops by ``drop``."""
@@ -205,6 +241,16 @@ class Rig:
         out = np.zeros_like(mesh.positions, dtype=np.float64)
         out[sl] = np.where((w > 0.0)[:, None], q - p, 0.0)
         return out
+
+
+def nasolabial_line(
+    y: np.ndarray, nose_tip_y: float, mouth_y: float, mouth_half_width: float
+) -> np.ndarray:
+    """|x| (cm) of the nasolabial line at height ``y``: from beside the nose wing, just
+    below the tip, out and down to beyond the mouth corner (the fragment shader's fold)."""
+    top, bottom = nose_tip_y - 0.5, mouth_y - 0.9
+    t = np.clip((top - y) / (top - bottom), 0.0, 1.0)
+    return 1.5 + (mouth_half_width + 0.8 - 1.5) * t + 0.3 * np.sin(np.pi * t)
 
 
 def _angle_for_drop(chin: np.ndarray, drop: float) -> float:

@@ -547,7 +547,8 @@ vec3 wrinkle_height(vec3 p, out float bumps) {
             h -= vec3(c.x, c.y * g * vec2(sx, 1.0));
         }
     }
-    // nasolabial fold: a crease from the nose wing to beyond the mouth corner
+    // nasolabial fold: a crease from the nose wing to beyond the mouth corner (the line
+    // is rig.nasolabial_line, where a lip-corner raise bunches the cheek)
     float nw = mix(v_wr1.z, v_wr1.y, side_l);
     if (nw > 0.0 && p.y < ty + 0.1 && p.y > my - 1.4 && ax > 0.8 && ax < mw + 1.6) {
         float span = ty - 0.5 - (my - 0.9);

@@ -425,3 +425,31 @@ def test_the_symmetric_tables_move_the_mouth_symmetrically(moved, emotion):
         for axis, sign in ((X, -1.0), (Y, 1.0)):
             a, b = moved(emotion, left, axis, "MNS"), moved(emotion, right, axis, "MNS")
             assert abs(a - sign * b) < 1.0, (left, axis, a, b)
+
+
+def _bunch(face, emotion: str, side: float) -> float:
+    """How much further forward (cm) the skin 8 mm out from the nasolabial line moves than
+    the skin 5 mm inside it, 1 cm above the mouth line, at C = 1."""
+    from experiment.face.rig import nasolabial_line
+
+    lm = face.mesh.landmarks
+    head = face.mesh.positions[face.mesh.part("head")]
+    e = (face.blend_positions(c_of(**{emotion: 1.0})) - face.mesh.positions)[face.mesh.part("head")]
+    y = lm.mouth_y + 1.0
+    fold = float(nasolabial_line(np.array(y), lm.nose_tip[1], lm.mouth_y, lm.mouth_half_width))
+
+    def forward(x: float) -> float:
+        i = np.argmin(((head - [side * x, y, 20.0]) * [1.0, 1.0, 0.02]) ** 2 @ np.ones(3))
+        return float(e[i, 2])
+
+    return forward(fold + 0.8) - forward(fold - 0.5)
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_a_smile_bunches_the_cheek_against_the_nasolabial_fold(coarse_face, side):
+    # measured on the coarse default face (2026-12-22): joy 0.33 cm, satisfaction 0.33,
+    # relief 0.27, admiration 0.23; -0.10 before (the corner raise moved the skin up only,
+    # and a smile showed no nasolabial furrow); corners pulled down (distress) bunch none
+    assert _bunch(coarse_face, "joy", side) > 0.22
+    assert _bunch(coarse_face, "admiration", side) > 0.15
+    assert abs(_bunch(coarse_face, "distress", side)) < 0.01
