@@ -432,6 +432,9 @@ float brow_mask(vec3 p) {
 const vec3 CROWN = vec3(0.0, 12.5, -2.0);
 const float SWEEP = 0.6;
 const float PARTING_X = 2.2;  // cm on the face's left, head._parting's line
+// how much of the parting's line of scalp shows where no stray hair covers it: at 0.35
+// it read as a pale seam at 768 px, and as a ladder of stitches at 1536 px
+const float PARTING_SCALP = 0.15;
 float hair_strands(vec3 p, out vec3 flow, out vec2 lock) {
     vec3 r = p - CROWN;
     flow = normalize(vec3(r.x, min(r.y, -1.0), r.z));   // downwards and outwards
@@ -727,7 +730,8 @@ void main() {
             // pale seam to every naive viewer
             float line = exp(-pow((dpart + 0.25 * (wander - 0.5)) / 0.065, 2.0));
             float cover = smoothstep(0.5, 0.75, stray);
-            float covered = (1.0 - 0.35 * line * (1.0 - cover)) * smoothstep(0.3, 0.4, v_mask.x);
+            float covered = (1.0 - PARTING_SCALP * line * (1.0 - cover))
+                            * smoothstep(0.3, 0.4, v_mask.x);
             hair = max(hair, w * covered);
             scalp_shade = w * line;
         }

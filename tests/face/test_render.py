@@ -196,19 +196,23 @@ def test_parted_hair_sweeps_away_from_the_parting(gl_ctx, coarse_face):
 def test_the_parting_is_a_faint_line_not_a_seam(gl_ctx, coarse_face):
     """The scalp shows along the parting as a faint line, mostly covered by stray hairs.
 
-    The brightest pixel of a row across the parting (x 1.2-3.2 cm, 9 cm above the eyes,
-    512 px) against the row's median, 8-bit luminance: 22.7 measured (2026-12-22; 32.8
-    while the parting's groove took a third of the hair's thickness, not a fifth); 57.6
-    when a 2 mm line of bare scalp showed there, which both naive viewers of two blind sets
-    called a pale seam; 8.2 with no line at all (the strands' own highlights).
+    The brightest pixel of a row across the parting (x 1.4-3.0 cm, 512 px, 8-bit
+    luminance) against the row's median, at its largest over the rows 7.8-9.6 cm above
+    the eyes: 22.6 with a fifth of the scalp line showing (measured 2026-12-22); 31.6
+    with a third, which still read as a pale seam at 768 px and a ladder of stitches at
+    1536 px (a 2 mm line of bare scalp, before, both naive viewers of two blind sets
+    called a pale seam); 11.1 with no line at all (the strands' own highlights).
     """
     size = 512
     img = _render(gl_ctx, coarse_face, np.zeros(8), size=size).astype(float)
     lum = img @ np.array([0.3, 0.59, 0.11])
-    y = coarse_face.mesh.landmarks.eye_left[1] + 9.0
-    (c0, r0), (c1, _) = (front_pixel(coarse_face.mesh, x, y, size) for x in (1.2, 3.2))
-    row = lum[int(round(r0)), int(c0) : int(c1) + 1]
-    assert 15.0 < float(row.max() - np.median(row)) < 45.0
+    ey = coarse_face.mesh.landmarks.eye_left[1]
+    contrast = []
+    for y in np.arange(ey + 7.8, ey + 9.61, 0.3):
+        (c0, r0), (c1, _) = (front_pixel(coarse_face.mesh, x, y, size) for x in (1.4, 3.0))
+        row = lum[int(round(r0)), int(c0) : int(c1) + 1]
+        contrast.append(float(row.max() - np.median(row)))
+    assert 14.0 < max(contrast) < 28.0
 
 
 def _vertical_profile(img: np.ndarray, mesh, x: float, y_top: float, y_bottom: float):
