@@ -57,6 +57,11 @@ PARTS: tuple[tuple[str, int], ...] = (
 )
 
 
+#: At the slit's ends, inside the lip corners: the share of the mouth's inside paint they
+#: lose, and the least ambient occlusion they keep.
+CORNER_PAINT = 0.75
+CORNER_AO = 0.55
+
 #: The array fields of :class:`FaceMesh` (also the cache file's entries).
 _ARRAYS = ("positions", "normals", "material", "masks", "aux", "faces")
 
@@ -272,6 +277,18 @@ def _head_masks(field: HeadField, v: np.ndarray, n: np.ndarray, wall: np.ndarray
         np.linalg.norm(q - field.lm.eye_left, axis=1),
     )
     ao = np.maximum(ao, 0.8 * np.maximum(near_eye, wall))
+    # the slit's ends inside the lip corners: their narrow crevice is dark at rest (little
+    # occlusion, the mouth's inside paint), and an open mouth stretched its few vertices
+    # into a dark star at each corner; they are lip in a soft shade
+    mw = lm.mouth_half_width
+    ax = np.abs(v[:, 0])
+    corner = (
+        smoothstep(mw - 0.7, mw - 0.15, ax)
+        * (1.0 - smoothstep(mw + 0.05, mw + 0.4, ax))
+        * (1.0 - smoothstep(0.15, 0.45, np.abs(v[:, 1] - lm.mouth_y)))
+    )
+    interior = interior * (1.0 - CORNER_PAINT * corner)
+    ao = np.maximum(ao, CORNER_AO * corner)
     # the nostrils are dark openings, painted as an inside like the mouth's: the cut is
     # too shallow to be dark by itself, and the skin beyond it (the lip below, the
     # septum's sides) showed through as pale facets; the paint fades in from 2.5 mm

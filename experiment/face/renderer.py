@@ -157,6 +157,12 @@ class FaceRenderer:
             )
             for prog in self.programs
         ]
+        # per program: how far the lips part as shown (the closed slit's crease fades),
+        # from each table's gap between the inner lip midpoints
+        self._open_uniforms = [_optional_uniform(prog, "u_mouth_open") for prog in self.programs]
+        fi = face.rig.fp_index
+        e = face.baked.displacements
+        self._gap = (e[:, fi["2.2"], 1] - e[:, fi["2.3"], 1]).astype(np.float64)
         # per program: the four wrinkle matrices (scaled per channel by the blend rule)
         self._wrinkle_uniforms = [
             tuple(_optional_uniform(prog, f"u_wr_{k}") for k in "abcd") for prog in self.programs
@@ -321,8 +327,8 @@ class FaceRenderer:
             self._last_pose = key
 
     def _frame(self, c: np.ndarray, eyes: EyeState) -> None:
-        """Upload the blend rule's region and wrinkle factors, the gaze/blink and the shown
-        lid travel.
+        """Upload the blend rule's region and wrinkle factors, the lips' opening, the
+        gaze/blink and the shown lid travel.
 
         Each is uploaded only when it changed since the last draw.
         """
@@ -333,6 +339,10 @@ class FaceRenderer:
                 s, t = np.ones(3), np.ones(len(self._wr))
             self._last_c = c.copy()
             s0, s1, s2 = (float(x) for x in s)
+            opening = max(s2 * float(self._gap @ c), 0.0)
+            for u_open in self._open_uniforms:
+                if u_open is not None:
+                    u_open.value = opening
             if s1 != self._last_s[1]:
                 # the eyeball's shadow follows the lid as shown: s_eyes x sum C_i travel_i
                 self._write_skin(s1)

@@ -270,6 +270,7 @@ uniform float u_beard;      // beard shadow of a shaven face (0-1)
 uniform vec3 u_gains;       // blush, pallor, wrinkle depth
 uniform vec4 u_eye;         // eye centre x (left eye), y, z, eyeball radius
 uniform vec4 u_mouth;       // mouth y, half width, lip front z, nose tip y
+uniform float u_mouth_open; // how far the lips part at the midline as shown (cm)
 uniform vec2 u_lips;        // vermilion height of the upper and lower lip (cm)
 uniform vec4 u_brows;       // thickness, density, upper lid margin (deg), iris size
 uniform vec2 u_hair_style;  // hair volume (0-2), hair length (0-1)
@@ -740,6 +741,9 @@ void main() {
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
            * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z);
+    // (a crease only while the lips meet: parted, the slit's rows are the lips' inner
+    // edges, and at each corner an open mouth stretched them into a dark slash)
+    slit *= 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
 #endif
     // blood: resting redness where it shows, plus blush, minus pallor
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);

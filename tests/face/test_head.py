@@ -558,3 +558,26 @@ def test_the_underside_of_the_chin_is_smooth(faces, name):
     cos = np.einsum("ij,ij->i", n[e[sel, 0]], n[e[sel, 1]])
     turn = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
     assert float(np.percentile(turn, 99)) < MAX_CHIN_TURN
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_the_slits_ends_are_lip_in_a_soft_shade(faces, name):
+    """Inside each lip corner (1.5-4.5 mm from it, within 1.2 mm of the mouth line, the
+    front 1.5 cm of the lips) the slit's vertices keep some ambient light and lose most of
+    the mouth's inside paint: measured at 4 mm (2026-12-22) occlusion 0.24-0.39 at the
+    least and inside paint 0.47-0.67 at the most; 0 and 1 before, which an open mouth
+    stretched into a dark star at each corner."""
+    m = faces[name].mesh
+    lm = m.landmarks
+    sl = m.part("head")
+    p, masks = m.positions[sl], m.masks[sl]
+    ax, mw = np.abs(p[:, 0]), lm.mouth_half_width
+    ends = (
+        (ax > mw - 0.45)
+        & (ax < mw - 0.15)
+        & (np.abs(p[:, 1] - lm.mouth_y) < 0.12)
+        & (p[:, 2] > lm.lip_front_z - 1.5)
+    )
+    assert ends.sum() >= 3
+    assert float(masks[ends, 3].min()) > 0.2
+    assert float(masks[ends, 2].max()) < 0.75

@@ -368,3 +368,56 @@ def test_the_lower_lids_wet_margin_takes_the_skins_tone(gl_ctx, faces, name):
     margin = lum[first : first + 2].mean()
     skin = float(np.median(lum[first + 3 : first + 9]))
     assert margin < 1.2 * skin, f"{name}: margin {margin:.0f}, skin {skin:.0f}"
+
+
+def _mouth_open(r: HeadlessRenderer) -> float:
+    """The lips' opening the skin program was last given (``u_mouth_open``, cm)."""
+    return float(r.renderer.programs[0]["u_mouth_open"].value)
+
+
+def test_the_shown_lip_gap_reaches_the_shader(gl_ctx, faces):
+    """The skin shader learns how far the lips part: fear's open mouth, joy's parted lips,
+    none for a closed smile or the neutral face (measured 2026-12-22 on the coarse
+    default face: fear 1.96 cm, joy 1.53, anger 1.0, relief 0.35, satisfaction 0, neutral
+    0)."""
+    face = faces["default"]
+    with HeadlessRenderer(face, 64, ctx=gl_ctx, samples=0) as r:
+        got = {}
+        for emotion in ("fear", "joy", "satisfaction"):
+            r.render(c_of(**{emotion: 1.0}))
+            got[emotion] = _mouth_open(r)
+        r.render(np.zeros(8))
+        got["neutral"] = _mouth_open(r)
+    assert got["fear"] > 0.9 and got["joy"] > 0.9
+    assert got["satisfaction"] == 0.0 and got["neutral"] == 0.0
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_an_open_mouth_has_no_dark_slash_at_its_corners(gl_ctx, faces, name):
+    """Parted, the lips' inner edges are not shaded as the closed slit's crease.
+
+    The closed slit is darkened to a quarter along its rows (rest positions within 1 mm
+    of the mouth line); an open mouth carries those rows apart, and at each corner it
+    stretched them into a dark slash. Fear at 512 px: the mean light of a patch just
+    inside each corner (3-13 px towards the midline, 7 rows), as drawn against with the
+    crease forced back on (``u_mouth_open`` set to 0 for a second draw of the same C):
+    1.12-1.24 times as light (measured 2026-12-22 on the coarse test faces).
+    """
+    face = faces[name]
+    c = c_of(fear=1.0)
+    size = 512
+    with HeadlessRenderer(face, size, ctx=gl_ctx, samples=4) as r:
+        open_img = r.render(c).astype(float)
+        for prog in r.renderer.programs:
+            if "u_mouth_open" in prog:
+                prog["u_mouth_open"].value = 0.0
+        crease_img = r.render(c).astype(float)  # the same C: nothing uploaded again
+    p = face.blend_positions(c)
+    for code, inward in (("2.4", -1), ("2.5", 1)):
+        col, row = (int(round(v)) for v in project(p[face.rig.fp_index[code]][None], size)[0])
+        cols = sorted((col + inward * 3, col + inward * 13))
+        lit = [
+            float((img[row - 3 : row + 4, cols[0] : cols[1], :3] @ LUM).mean())
+            for img in (open_img, crease_img)
+        ]
+        assert lit[0] > 1.08 * lit[1], f"{name} {code}: {lit[0]:.1f} vs {lit[1]:.1f}"
