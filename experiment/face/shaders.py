@@ -738,12 +738,12 @@ void main() {
         }
     }
     lip = lip_mask(p, lip_t) * (1.0 - hair);
-    slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
-           * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
-           * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z);
     // (a crease only while the lips meet: parted, the slit's rows are the lips' inner
     // edges, and at each corner an open mouth stretched them into a dark slash)
-    slit *= 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+    float closed = 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+    slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
+           * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
+           * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z) * closed;
 #endif
     // blood: resting redness where it shows, plus blush, minus pallor
     float pmask = (0.7 + 0.3 * bm) * (1.0 - hair) * (1.0 - v_mask.z);
@@ -828,6 +828,9 @@ void main() {
                       smoothstep(u_mouth.z - 0.6, u_mouth.z - 2.6, p.z));
     // (the nostrils, above the mouth: a dark brownish red, their walls in shade)
     cavity = mix(cavity, vec3(0.035, 0.014, 0.012), step(u_mouth.w - 1.6, p.y));
+    // (behind closed lips only the slit's far walls show, lit through it: in three-
+    // quarter view they drew a jagged red line between the lips)
+    cavity *= 1.0 - 0.7 * closed;
     albedo = mix(albedo, cavity, smoothstep(0.0, 0.6, v_mask.z));
     spec_w = mix(spec_w, 0.0, smoothstep(0.0, 0.5, v_mask.z));
 #else

@@ -421,3 +421,26 @@ def test_an_open_mouth_has_no_dark_slash_at_its_corners(gl_ctx, faces, name):
             for img in (open_img, crease_img)
         ]
         assert lit[0] > 1.08 * lit[1], f"{name} {code}: {lit[0]:.1f} vs {lit[1]:.1f}"
+
+
+def test_a_closed_mouth_shows_no_red_line_between_the_lips(gl_ctx, faces):
+    """Behind closed lips only the slit's far walls show, and they are dark.
+
+    Dara, neutral, three-quarter view at 512 px: along the mouth line from corner to
+    corner, the reddest pixel (R - G) within 3 rows of it. Lit through the slit, the
+    walls' cavity colour drew a jagged red line there (R - G 91, where the lips give 47),
+    which a naive viewer named (measured 2026-12-22 on the coarse test face: 47 with the
+    walls darkened while the lips meet).
+    """
+    face = faces["dara"]
+    size = 512
+    with HeadlessRenderer(face, size, ctx=gl_ctx, samples=4) as r:
+        img = r.render(np.zeros(8), view="three-quarter").astype(float)
+    p, fi = face.mesh.positions, face.rig.fp_index
+    (lc, lr), (rc, rr) = (project(p[fi[k]][None], size, "three-quarter")[0] for k in ("2.4", "2.5"))
+    reddest = 0.0
+    for col in range(int(min(lc, rc)) + 3, int(max(lc, rc)) - 2):
+        row = int(rr + (col - rc) / (lc - rc) * (lr - rr))
+        band = img[row - 3 : row + 4, col]
+        reddest = max(reddest, float((band[:, 0] - band[:, 1]).max()))
+    assert reddest < 60.0
