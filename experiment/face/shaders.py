@@ -498,6 +498,9 @@ const vec4 CROW_RAYS[4] = vec4[4](
     vec4(-0.22, 0.8, 0.10, 0.70), vec4(-0.48, 0.65, 0.16, 0.55));
 const float CROW_START = 1.75;
 const float CROW_W2 = 0.0025;
+// the nasolabial fold's shaded crease (the rig bunches the cheek against it: at 1.1,
+// the two together drew the fold as a hard painted groove in a closed smile)
+const float NASO_CREASE = 0.55;
 // forehead lines: their depth, and they fade out above the third line
 const float FOREHEAD_DEPTH = 0.8;
 vec3 wrinkle_height(vec3 p, out float bumps) {
@@ -564,7 +567,7 @@ vec3 wrinkle_height(vec3 p, out float bumps) {
         float dist = ax - fx;
         float nmask = nw * smoothstep(ty + 0.1, ty - 0.6, p.y)
                       * (1.0 - smoothstep(my - 0.4, my - 1.4, p.y));
-        vec2 c = 1.1 * crease(dist, 0.09) - 0.45 * crease(dist + 0.45, 0.12);
+        vec2 c = NASO_CREASE * (crease(dist, 0.09) - 0.41 * crease(dist + 0.45, 0.12));
         h -= nmask * vec3(c.x, c.y * vec2(sx, -dfx * dtdy));
     }
     // chin raiser: the mentolabial furrow deepens and the chin boss puckers in a few

@@ -138,7 +138,9 @@ def test_folds_change_only_the_frames_with_a_wrinkle_drive(gl_ctx, faces):
         _render(gl_ctx, face, joy, 96, samples=0).astype(int)
         - _render(gl_ctx, flat, joy, 96, samples=0).astype(int)
     )
-    assert diff.max() > 10
+    # (joy's crow's feet and nasolabial folds at 96 px: 8 at the most since the folds'
+    # crease was halved, 2026-12-22, the rig's cheek bunch carrying the furrow)
+    assert diff.max() > 5
 
 
 def test_the_beard_shadow_is_a_skin_key_in_range(tmp_path, gl_ctx, faces):
