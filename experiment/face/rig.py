@@ -31,6 +31,9 @@ from experiment.face.sdf import smoothstep
 #: the first value, not at all from the second (see ``Rig._lid_skin``).
 SKIN_FOLLOW = (0.2, 1.4)
 
+#: How far the skin under a raised lower lid follows it (a share of the margin's travel).
+LOWER_SKIN_FOLLOW = 0.6
+
 #: Half-width (cm) of the upper/lower lip split at the mouth corners (0.03 cm mid-lip):
 #: the lips part less towards the corners (``memberships``).
 CORNER_TAPER = 0.7
@@ -202,15 +205,22 @@ class Rig:
         out[sl] = q - p
         if upper and amount < 0.0:
             out += self._lid_skin(centre, lat, -deg)
+        elif not upper and amount > 0.0:
+            out += self._lid_skin(centre, lat, LOWER_SKIN_FOLLOW * deg, upper=False)
         return out
 
-    def _lid_skin(self, centre: np.ndarray, lat: float, deg: float) -> np.ndarray:
-        """The skin over a raised upper lid (AU5) slides up with it, ``deg`` at the margin.
+    def _lid_skin(
+        self, centre: np.ndarray, lat: float, deg: float, upper: bool = True
+    ) -> np.ndarray:
+        """The skin over a raised upper lid (AU5) slides up with it, ``deg`` at the margin;
+        with ``upper`` false, the skin under a raised lower lid (AU6, AU7) slides up.
 
         Without it the lid only slides under the skin's fixed opening and the eye hardly
-        widens. The skin turns about the eye centre like the lid, fully where it wraps the
-        lid (up to ``SKIN_FOLLOW`` cm past the lid's outer radius), fading out towards the
-        brow (AU1/AU2 move the brow) and towards the eye corners (where the lid stays).
+        widens (upper), or the lower lid's shell rises out from under the skin as a round
+        pouch, read as a swollen bag under each eye (lower). The skin turns about the eye
+        centre like the lid, fully where it wraps the lid (up to ``SKIN_FOLLOW`` cm past the
+        lid's outer radius), fading out towards the brow (AU1/AU2 move the brow) or the
+        cheek, and towards the eye corners (where the lid stays).
         """
         mesh = self.mesh
         sl = mesh.part("head")
@@ -222,10 +232,17 @@ class Rig:
         opening = shape.upper(az) - shape.lower(az)
         centre_opening = float(shape.upper(np.array(0.0)) - shape.lower(np.array(0.0)))
         r_out = mesh.landmarks.lid_outer
+        if upper:
+            band = smoothstep(shape.upper(az) - 14.0, shape.upper(az) + 4.0, el) * (
+                1.0 - smoothstep(45.0, 75.0, el)
+            )
+        else:
+            band = (1.0 - smoothstep(shape.lower(az) - 4.0, shape.lower(az) + 14.0, el)) * (
+                smoothstep(-75.0, -45.0, el)
+            )
         w = (
             (1.0 - smoothstep(r_out + SKIN_FOLLOW[0], r_out + SKIN_FOLLOW[1], r))
-            * smoothstep(shape.upper(az) - 14.0, shape.upper(az) + 4.0, el)
-            * (1.0 - smoothstep(45.0, 75.0, el))
+            * band
             * np.clip(opening / centre_opening, 0.0, 1.0) ** 1.5
             * smoothstep(0.0, 0.6, p[:, 2])
         )

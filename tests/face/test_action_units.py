@@ -453,3 +453,21 @@ def test_a_smile_bunches_the_cheek_against_the_nasolabial_fold(coarse_face, side
     assert _bunch(coarse_face, "joy", side) > 0.22
     assert _bunch(coarse_face, "admiration", side) > 0.15
     assert abs(_bunch(coarse_face, "distress", side)) < 0.01
+
+
+def test_the_skin_under_a_raised_lower_lid_rises_with_it(coarse_face):
+    """AU7 (anger) and AU6 (joy) raise the lower lid, and the skin 3.5 mm under its margin
+    rises with it (``rig.LOWER_SKIN_FOLLOW``): the lid's shell no longer comes out from
+    under a fixed skin as a round pouch, which a naive viewer saw as swollen bags under
+    angry eyes. Measured on the coarse default face (2026-12-22), the margin 3.3 rising
+    0.56 cm (anger) and 0.46 cm (joy): the skin under it 0.33 and 0.36 cm (0.01 and 0.10
+    before, the cheek lift alone)."""
+    f = coarse_face
+    head = f.mesh.part("head")
+    rest = f.mesh.positions[head]
+    margin = f.mesh.positions[f.rig.fp_index["3.3"]]
+    below = np.argmin(np.linalg.norm(rest - (margin + [0.0, -0.35, 0.2]), axis=1))
+    for emotion in ("anger", "joy"):
+        e = f.blend_positions(c_of(**{emotion: 1.0})) - f.mesh.positions
+        lid = e[f.rig.fp_index["3.3"], 1]
+        assert e[head][below, 1] > 0.45 * lid, emotion
