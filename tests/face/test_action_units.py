@@ -158,14 +158,15 @@ def test_relief_is_the_relieved_face_not_drowsiness(moved):
     # IRISD, lower lids 0, inner brows +121 ENS, outer -6, corners +187 MNS, lips parted
     # 213 MNS, jaw -75 MNS; 2026-12-22 AU1 B + AU12 D (with AU1 C + AU12 C the face read as
     # neutral or pained to naive viewers): inner brows +77 ENS, corners +302 MNS, lips
-    # parted 194 MNS
+    # parted 194 MNS; later that day AU12 E (at D a photo recogniser's categories gave
+    # neutral in three-quarter view): corners +383 MNS, lips parted 191 MNS
     for lid in ("3.1", "3.2"):
         assert moved("relief", lid, Y, "IRISD") < -590, "the eyes nearly closed"
     assert abs(moved("relief", "3.3", Y, "IRISD")) < 5, "the lower lids stay: no cheek raise"
     for inner in ("4.1", "4.2"):
         assert 40 < moved("relief", inner, Y, "ENS") < 170, "inner brows a little up"
     assert moved("relief", "4.5", Y, "ENS") < 20, "outer brows not raised (admiration)"
-    assert moved("relief", "8.3", Y, "MNS") > 140, "a soft smile"
+    assert moved("relief", "8.3", Y, "MNS") > 250, "a clear smile"
     assert 140 < _gap(moved, "relief") < 330, "lips parted softly: the exhale"
     assert moved("relief", "2.1", Y, "MNS") > -120, "the jaw barely let down"
 
@@ -448,7 +449,7 @@ def _bunch(face, emotion: str, side: float) -> float:
 @pytest.mark.parametrize("side", [1.0, -1.0])
 def test_a_smile_bunches_the_cheek_against_the_nasolabial_fold(coarse_face, side):
     # measured on the coarse default face (2026-12-22): joy 0.33 cm, satisfaction 0.33,
-    # relief 0.27, admiration 0.23; -0.10 before (the corner raise moved the skin up only,
+    # relief 0.35, admiration 0.23; -0.10 before (the corner raise moved the skin up only,
     # and a smile showed no nasolabial furrow); corners pulled down (distress) bunch none
     assert _bunch(coarse_face, "joy", side) > 0.22
     assert _bunch(coarse_face, "admiration", side) > 0.15

@@ -380,7 +380,7 @@ def _mouth_open(r: HeadlessRenderer) -> float:
 def test_the_shown_lip_gap_reaches_the_shader(gl_ctx, faces):
     """The skin shader learns how far the lips part: fear's open mouth, joy's parted lips,
     none for a closed smile or the neutral face (measured 2026-12-22 on the coarse
-    default face: fear 1.96 cm, joy 1.53, anger 1.0, relief 0.35, satisfaction 0, neutral
+    default face: fear 1.96 cm, joy 1.53, anger 1.0, relief 0.34, satisfaction 0, neutral
     0)."""
     face = faces["default"]
     with HeadlessRenderer(face, 64, ctx=gl_ctx, samples=0) as r:
