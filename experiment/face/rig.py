@@ -8,7 +8,10 @@ point, 0 beyond the FAP's radii, smooth in between); the memberships are soft
 masks that keep the upper lip out of lower-lip FAPs, the two brows apart, and
 so on. The jaw opens as a rotation of the lower face about the
 temporomandibular axis, the eyelids slide
-over the eyeball sphere. The eyeballs are not rigged: a table's eyeball FAPs (23-26)
+over the eyeball sphere (the skin over a raised upper lid and under a raised lower one
+turns with them), and a lip-corner raise also bunches the cheek beside the nasolabial
+line forward (``Rig._cheek_bunch``; it leaves the corner's own feature point where the
+FAP puts it). The eyeballs are not rigged: a table's eyeball FAPs (23-26)
 are a gaze (:mod:`experiment.face.expression_pose`), drawn by the shader like life's.
 
 The deformation is a sum of one displacement field per FAP, each computed from
