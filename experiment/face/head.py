@@ -333,6 +333,9 @@ def _hair(p: np.ndarray, scalp: np.ndarray, g: Geometry) -> tuple[np.ndarray, np
     clumps = 0.08 * np.sin(1.3 * p[:, 0] + 0.5 * p[:, 2]) * np.sin(1.1 * p[:, 2] - 0.7 * p[:, 1])
     az = np.arctan2(p[:, 0], p[:, 2] + 2.0)
     locks = 0.1 * np.sin(7.0 * az + 0.35 * p[:, 1]) + 0.06 * np.sin(13.0 * az - 0.5 * p[:, 1])
+    # (the locks fan out from the crown: round the axis their angle turns fast, and at
+    # full depth they spiked the top of the outline into a jagged notch)
+    locks = locks * S.smoothstep(0.8, 3.0, np.hypot(p[:, 0], p[:, 2] + 2.0))
     # over the forehead the hair is combed back: it lies flatter there (no shelf)
     swept = 1.0 - 0.45 * S.smoothstep(2.0, 8.0, p[:, 2]) * S.smoothstep(4.0, 0.0, np.abs(p[:, 0]))
     thk = t * (0.45 + 0.85 * crown) * grow * swept * (1.0 + clumps + locks * grow)

@@ -581,3 +581,26 @@ def test_the_slits_ends_are_lip_in_a_soft_shade(faces, name):
     assert ends.sum() >= 3
     assert float(masks[ends, 3].min()) > 0.2
     assert float(masks[ends, 2].max()) < 0.75
+
+
+@pytest.mark.parametrize("name", FACES)
+def test_the_crown_is_a_smooth_outline(faces, name):
+    """Across the top of the head the hair's outline has no spikes.
+
+    The locks fan out from the crown, where their angle round the axis turns fast; at
+    full depth there they spiked the outline of the head's top into a jagged notch, which
+    naive viewers of two blind sets named on Chloe. The height of the hair's top, 1 mm
+    apart over x = -2..2 cm at three depths behind the ears (0.05 mm steps): the sharpest
+    bend over 1 mm arms 0.10-0.34 cm before, 0.010-0.020 cm measured 2026-12-22.
+    """
+    field = _field(faces[name])
+    ys = np.linspace(17.0, 8.0, 1801)
+    worst = 0.0
+    for z in (-3.0, -2.0, -1.0):
+        tops = []
+        for x in np.arange(-2.0, 2.01, 0.1):
+            pts = np.stack([np.full_like(ys, x), ys, np.full_like(ys, z)], -1).astype(np.float32)
+            tops.append(ys[np.argmax(field(pts) < 0)])
+        top = np.array(tops)
+        worst = max(worst, float(np.abs(top[:-2] + top[2:] - 2.0 * top[1:-1]).max()))
+    assert worst < 0.05
