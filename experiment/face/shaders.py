@@ -971,6 +971,11 @@ void main() {
         spec_w = 0.5;
         rough = 0.3;
     }
+    // behind closed lips the teeth and tongue show only through the slit, in its shadow
+    // (lit, the teeth glinted there as white specks along the mouth line)
+    float shut = 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+    albedo *= 1.0 - 0.75 * shut;
+    spec_w *= 1.0 - 0.9 * shut;
     if (dot(n, v) < 0.0) n = -n;
 #endif
 #if MATERIAL != 0

@@ -426,7 +426,7 @@ def test_an_open_mouth_has_no_dark_slash_at_its_corners(gl_ctx, faces, name):
 
 
 def test_a_closed_mouth_shows_no_red_line_between_the_lips(gl_ctx, faces):
-    """Behind closed lips only the slit's far walls show, and they are dark.
+    """Behind closed lips only the slit's far walls and the teeth show, and they are dark.
 
     Dara, neutral, three-quarter view at 512 px: along the mouth line from corner to
     corner, the reddest pixel (R - G) within 3 rows of it. Lit through the slit, the
@@ -440,9 +440,14 @@ def test_a_closed_mouth_shows_no_red_line_between_the_lips(gl_ctx, faces):
         img = r.render(np.zeros(8), view="three-quarter").astype(float)
     p, fi = face.mesh.positions, face.rig.fp_index
     (lc, lr), (rc, rr) = (project(p[fi[k]][None], size, "three-quarter")[0] for k in ("2.4", "2.5"))
-    reddest = 0.0
+    reddest = brightest = 0.0
     for col in range(int(min(lc, rc)) + 3, int(max(lc, rc)) - 2):
         row = int(rr + (col - rc) / (lc - rc) * (lr - rr))
         band = img[row - 3 : row + 4, col]
         reddest = max(reddest, float((band[:, 0] - band[:, 1]).max()))
+        brightest = max(brightest, float((band @ LUM).max()))
     assert reddest < 60.0
+    # the teeth behind the closed lips glinted through the slit as white specks: the
+    # brightest pixel along the mouth line 137 (8-bit luminance), 67 with the teeth in
+    # the slit's shadow while the lips meet
+    assert brightest < 90.0
