@@ -348,6 +348,11 @@ float lip_mask(vec3 p, out float across) {
     return smoothstep(0.12, -0.12, p.y - up) * smoothstep(-0.24, 0.18, p.y - lo) * front * corner;
 }
 
+// 1 while the lips meet, 0 once they part by 3 mm or more (the shown gap, u_mouth_open)
+float lips_closed() {
+    return 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+}
+
 // A pattern of k periods per cm fades to its mean where it would alias: 1 while a
 // period covers several pixels, 0 once it is under about two. g_px (cm of skin per
 // pixel) is measured once per fragment, in uniform control flow, in main().
@@ -743,7 +748,7 @@ void main() {
     lip = lip_mask(p, lip_t) * (1.0 - hair);
     // (a crease only while the lips meet: parted, the slit's rows are the lips' inner
     // edges, and at each corner an open mouth stretched them into a dark slash)
-    float closed = 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+    float closed = lips_closed();
     slit = (1.0 - smoothstep(0.03, 0.11, abs(p.y - u_mouth.x)))
            * (1.0 - smoothstep(u_mouth.y * 0.8, u_mouth.y * 0.95, abs(p.x)))
            * smoothstep(u_mouth.z - 1.6, u_mouth.z - 1.0, p.z) * closed;
@@ -973,7 +978,7 @@ void main() {
     }
     // behind closed lips the teeth and tongue show only through the slit, in its shadow
     // (lit, the teeth glinted there as white specks along the mouth line)
-    float shut = 1.0 - smoothstep(0.05, 0.3, u_mouth_open);
+    float shut = lips_closed();
     albedo *= 1.0 - 0.75 * shut;
     spec_w *= 1.0 - 0.9 * shut;
     if (dot(n, v) < 0.0) n = -n;

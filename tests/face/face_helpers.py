@@ -30,11 +30,15 @@ def project(points: np.ndarray, size: int, view: str = "front") -> np.ndarray:
     return np.stack([col, row], -1)
 
 
+def front_index(mesh, x: float, y: float) -> int:
+    """Index (into the head part) of the head vertex nearest (x, y) on the front of the head."""
+    head = mesh.positions[mesh.part("head")]
+    return int(np.argmin(((head - np.array([x, y, 20.0])) * (1, 1, 0.02)) ** 2 @ np.ones(3)))
+
+
 def front_point(mesh, x: float, y: float) -> np.ndarray:
     """The head vertex nearest (x, y) on the front of the head (model space)."""
-    head = mesh.positions[mesh.part("head")]
-    i = np.argmin(((head - np.array([x, y, 20.0])) * (1, 1, 0.02)) ** 2 @ np.ones(3))
-    return head[i]
+    return mesh.positions[mesh.part("head")][front_index(mesh, x, y)]
 
 
 def front_pixel(mesh, x: float, y: float, size: int) -> np.ndarray:

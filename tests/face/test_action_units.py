@@ -15,7 +15,7 @@ import itertools
 
 import numpy as np
 import pytest
-from face_helpers import c_of
+from face_helpers import c_of, front_index
 
 from experiment.face.geometry import folded, lids_in_eyeballs, torn
 from experiment.model.pad import EMOTIONS
@@ -434,14 +434,12 @@ def _bunch(face, emotion: str, side: float) -> float:
     from experiment.face.rig import nasolabial_line
 
     lm = face.mesh.landmarks
-    head = face.mesh.positions[face.mesh.part("head")]
     e = (face.blend_positions(c_of(**{emotion: 1.0})) - face.mesh.positions)[face.mesh.part("head")]
     y = lm.mouth_y + 1.0
     fold = float(nasolabial_line(np.array(y), lm.nose_tip[1], lm.mouth_y, lm.mouth_half_width))
 
     def forward(x: float) -> float:
-        i = np.argmin(((head - [side * x, y, 20.0]) * [1.0, 1.0, 0.02]) ** 2 @ np.ones(3))
-        return float(e[i, 2])
+        return float(e[front_index(face.mesh, side * x, y), 2])
 
     return forward(fold + 0.8) - forward(fold - 0.5)
 
