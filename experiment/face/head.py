@@ -207,10 +207,10 @@ def _with_nose(
     """The face ``d`` with the nose joined on and the nostrils cut; also the nostrils."""
     nose, ala, nostril = _nose(p, m, g, lm)
     d = S.smin(d, nose, 0.8)
-    # the radix: the nose's root rises to the glabella in a shallow saddle and runs on
-    # along the dorsum's line from the glabella (the bridge's capsule dived into the face
-    # above the eyes, and the brow ridge's underside ran on across the midline: a V-notch
-    # 2 mm deep, read as a dark line from eye to eye)
+    # the radix: the nose's root runs up the dorsum's line into the glabella, a shallow
+    # saddle between them (the bridge's capsule dived into the face above the eyes, and the
+    # brow ridge's underside ran on across the midline: a V-notch 2 mm deep, read as a dark
+    # line from eye to eye)
     r = 0.5 * g.nose_width
     radix = S.capsule(p, (0, 0.5, 9.05 * g.depth - r), (0, -0.9, 9.85 * g.depth - r), r)
     d = S.smin(d, radix, 0.3)
